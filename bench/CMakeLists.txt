@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark); peers (Chipmunk2D, Box2D) are optional.

@@ -1,0 +1,18 @@
+# Installs meko::runtime with a CMake package (mekoConfig.cmake, version file, exported targets).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+install(TARGETS meko_runtime EXPORT mekoTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY runtime/include/meko DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mekoTargets NAMESPACE meko:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meko)
+
+configure_package_config_file(cmake/mekoConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/mekoConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meko)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/mekoConfig.cmake" "${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meko)

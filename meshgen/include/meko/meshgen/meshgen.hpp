@@ -1,0 +1,90 @@
+#pragma once
+
+// meshgen's public API: hull sources in, baked assets out. CGAL stays inside meshgen's .cpp files.
+
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "meko/asset.hpp"
+#include "meko/vec2.hpp"
+
+namespace meko::meshgen {
+
+// Spring-mesh algorithms: the paper's greedy max-min angle, CGAL's constrained Delaunay of the
+// polygon, CGAL's CDT of the convex hull (outside faces give external springs), CGAL Delaunay
+// refinement (adds interior particles), and every pair of particles.
+enum class Algorithm { greedy, cdt, cdt_hull, refined, all_pairs };
+
+// "greedy", "cdt", "cdt-hull", "refined", "all-pairs".
+const char* to_string(Algorithm algorithm);
+// Parses an algorithm name; std::nullopt when unknown.
+std::optional<Algorithm> parse_algorithm(std::string_view name);
+// Every algorithm, in the order tables list them.
+std::span<const Algorithm> all_algorithms();
+
+// Stiffness (N/m) and damping (N*s/m) of one spring.
+struct SpringCoefficients {
+    double stiffness = 0.0;
+    double damping = 0.0;
+};
+
+// raw: per-kind coefficients and one mass per particle, as in the paper.
+// calibrated: a material stiffness and density give per-spring stiffness and per-particle masses
+// from triangle areas, so meshes of the same hull at different resolutions behave alike.
+enum class CoefficientMode { raw, calibrated };
+
+// How a hull's springs and masses are derived.
+struct Material {
+    CoefficientMode mode = CoefficientMode::raw;
+    SpringCoefficients hull{2000.0, 10.0};     // raw mode: hull springs
+    SpringCoefficients internal{2000.0, 10.0}; // raw mode: internal springs
+    double particle_mass = 1.0;                // raw mode: kg per particle
+    double stiffness = 2000.0;                 // calibrated mode: material stiffness (N/m)
+    double damping_ratio = 0.05;               // calibrated mode: fraction of critical damping per spring
+    double density = 1.0;                      // calibrated mode: kg per square unit
+    double external_factor = 0.25;             // external springs' coefficients = factor * internal's
+    bool stretch_limit = false;                // bake the stretch-limit feature flag
+    double stretch_stiffness_factor = 10.0;    // stretch stiffness = factor * stiffness
+    double stretch_damping_factor = 10.0;      // stretch damping = factor * damping
+};
+
+// Meshing parameters.
+struct MeshOptions {
+    double min_angle_deg = 15.0;        // greedy: stop when the best candidate's min angle is below
+    double refine_min_angle_deg = 20.7; // refined: Delaunay refinement angle bound
+    double refine_max_edge = 0.0;       // refined: longest allowed edge, 0 = no bound
+    int lloyd_iterations = 0;           // refined: Lloyd smoothing iterations after refinement
+    double resample_spacing = 0.0;      // resample the hull to this particle spacing first, 0 = off
+};
+
+// A hull source (.hull.json): the drawn polygon plus material and meshing options.
+struct HullSource {
+    std::string name;
+    std::vector<Vec2> hull; // as drawn (either orientation)
+    Material material;
+    MeshOptions options;
+    std::uint64_t source_hash = 0; // FNV-1a 64 of the file bytes it was read from, 0 if none
+};
+
+// Parses and validates .hull.json text; throws meko::Error naming `source` and the field.
+HullSource decode_hull_json(std::string_view text, std::string_view source);
+// Reads a .hull.json file.
+HullSource read_hull_file(const std::filesystem::path& path);
+// Encodes a hull source as .hull.json text (round-trips through decode_hull_json).
+std::string encode_hull_json(const HullSource& source);
+
+// Validates a polygon (>= 3 vertices, finite, no near-duplicates, no crossing or touching edges,
+// non-zero area) and returns it counter-clockwise; throws meko::Error naming `source`.
+std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source);
+
+// Builds, weights and measures a mesh of `source` with `algorithm`, centred on its centre of mass.
+Asset bake(const HullSource& source, Algorithm algorithm);
+
+// Measures an asset's mesh quality (angles, rigidity, stable time step); build_ms is left as is.
+QualityMetrics measure_quality(const Asset& asset);
+
+} // namespace meko::meshgen

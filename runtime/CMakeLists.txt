@@ -1,0 +1,18 @@
+# meko::runtime: what a game links. Public headers use only the C++ standard library;
+# nlohmann-json and Eigen are header-only and used inside .cpp files only.
+find_package(nlohmann_json 3.10 REQUIRED)
+
+file(GLOB MEKO_RUNTIME_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(meko_runtime STATIC ${MEKO_RUNTIME_SOURCES})
+add_library(meko::runtime ALIAS meko_runtime)
+set_target_properties(meko_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME meko_runtime
+                                              POSITION_INDEPENDENT_CODE ON)
+target_compile_features(meko_runtime PUBLIC cxx_std_20)
+target_include_directories(meko_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(meko_runtime SYSTEM PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings>)
+# Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
+target_compile_options(meko_runtime PRIVATE -ffp-contract=off)

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// What a spring joins: two consecutive hull particles, two particles across the body's interior,
+// or two particles across a concavity outside the body (weaker, the paper's "external" springs).
+enum class SpringKind : std::uint8_t { hull = 0, internal = 1, external = 2 };
+
+// Number of spring kinds, for per-kind tables.
+inline constexpr int spring_kind_count = 3;
+
+// "hull", "internal" or "external".
+const char* to_string(SpringKind kind);
+
+// One baked spring. Coefficients are in scene units (N/m, N*s/m with masses in kg).
+struct AssetSpring {
+    std::uint32_t i = 0;            // first particle index
+    std::uint32_t j = 0;            // second particle index
+    double rest_length = 0.0;       // length at rest, > 0
+    double stiffness = 0.0;         // Hooke stiffness k, >= 0
+    double damping = 0.0;           // damping pk along the spring, >= 0
+    double stretch_stiffness = 0.0; // stiffness while longer than rest length (stretch limit on), >= 0
+    double stretch_damping = 0.0;   // damping while longer than rest length (stretch limit on), >= 0
+    SpringKind kind = SpringKind::internal;
+};
+
+// A fill triangle over three particles, counter-clockwise at rest.
+struct AssetTriangle {
+    std::uint32_t a = 0;
+    std::uint32_t b = 0;
+    std::uint32_t c = 0;
+};
+
+// Feature flags stored in an asset: what the baked data asks of the runtime.
+namespace feature {
+inline constexpr std::uint32_t stretch_limit = 1u << 0; // springs use stretch coefficients when long
+inline constexpr std::uint32_t all = stretch_limit;     // every flag this version knows
+} // namespace feature
+
+// Mesh quality measured by meshgen when baking. Angles in degrees, time in seconds.
+struct QualityMetrics {
+    std::uint32_t hull_particles = 0;    // particles on the hull loop
+    std::uint32_t added_particles = 0;   // particles added inside by the mesher
+    std::uint32_t hull_springs = 0;      // springs of kind hull
+    std::uint32_t internal_springs = 0;  // springs of kind internal
+    std::uint32_t external_springs = 0;  // springs of kind external
+    std::uint32_t triangles = 0;         // fill triangles
+    std::int32_t floppy_modes = 0;       // 2V - 3 - rank of the rigidity matrix (0 = rigid)
+    double min_spring_angle_deg = 0.0;   // smallest angle between two springs at a particle
+    double max_spring_angle_deg = 0.0;   // largest angle between angularly adjacent springs at a particle
+    double min_triangle_angle_deg = 0.0; // smallest fill-triangle angle
+    double max_triangle_angle_deg = 0.0; // largest fill-triangle angle
+    double p5_min_angle_deg = 0.0;       // 5th percentile of the per-triangle minimum angle
+    double worst_radius_edge = 0.0;      // largest circumradius / shortest edge over fill triangles
+    double stable_dt = 0.0;              // largest stable explicit time step, 2 / omega_max (s)
+    double build_ms = 0.0;               // time meshgen took to build the mesh (ms)
+};
+
+// A baked soft body: everything the runtime needs, nothing it must compute.
+// Rest positions are centred on the centre of mass.
+struct Asset {
+    std::string name;                     // human-readable name, from the hull source
+    std::string generator;                // mesh algorithm, e.g. "greedy", "cdt"
+    std::string parameters = "{}";        // generator parameters as JSON object text
+    std::uint64_t source_hash = 0;        // FNV-1a 64 of the hull source bytes (0 if none)
+    std::uint32_t features = 0;           // feature:: flags
+    std::vector<Vec2> positions;          // rest position per particle
+    std::vector<double> masses;           // mass per particle, > 0
+    std::vector<AssetSpring> springs;     // all springs, any order
+    std::vector<std::uint32_t> hull;      // hull loop as particle indices, counter-clockwise
+    std::vector<AssetTriangle> triangles; // fill triangles for rendering
+    QualityMetrics metrics;               // mesh quality at bake time
+};
+
+} // namespace meko

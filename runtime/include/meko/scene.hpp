@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// How a body's drawn outline is kept (PAPER.md sections 6-7); cosmetic, never changes physics.
+enum class ShapeKeeping : std::uint8_t { none, perimeter, area };
+
+// Time integrators, by the names used in scene files and on the command line.
+enum class Integrator : std::uint8_t { paper_euler, euler, symplectic_euler, verlet, rk2, rk4 };
+
+// Fixed steps through an accumulator (default), or the paper's dt = last frame's duration.
+enum class TimeStepping : std::uint8_t { fixed, variable };
+
+// Scene-file names: "none", "perimeter", "area"; "paper-euler", "euler", "symplectic-euler",
+// "verlet", "rk2", "rk4"; "fixed", "variable".
+const char* to_string(ShapeKeeping value);
+const char* to_string(Integrator value);
+const char* to_string(TimeStepping value);
+// Parses a scene-file name; std::nullopt when unknown.
+std::optional<ShapeKeeping> parse_shape_keeping(std::string_view name);
+std::optional<Integrator> parse_integrator(std::string_view name);
+std::optional<TimeStepping> parse_time_stepping(std::string_view name);
+
+// Contact response against static obstacles.
+struct ContactSettings {
+    double restitution =
+        0.0;               // normal velocity kept after a bounce, in [0, 1]; 1 = the paper's elastic bounce
+    double friction = 0.5; // Coulomb-like tangential velocity loss on contact, in [0, 1]
+};
+
+// One body placed in a scene.
+struct SceneBody {
+    std::filesystem::path asset; // asset path as written (relative to the scene file)
+    Vec2 position;               // where the asset's centre of mass goes
+    Vec2 velocity;               // initial velocity of every particle
+    double rotation = 0.0;       // radians, counter-clockwise, about the centre of mass
+    double scale = 1.0;          // uniform scale of rest positions and lengths, > 0
+    ShapeKeeping shape_keeping = ShapeKeeping::none;
+    std::optional<bool> stretch_limit; // overrides the asset's stretch_limit flag
+    double stiffness_scale = 1.0;      // multiplies every spring stiffness, > 0
+    double damping_scale = 1.0;        // multiplies every spring damping, >= 0
+};
+
+// A scene: gravity, static obstacles, bodies and time-stepping settings.
+struct Scene {
+    Vec2 gravity{0.0, -9.81};                 // m/s^2
+    std::vector<std::vector<Vec2>> obstacles; // each a polyline of static segments (>= 2 points)
+    std::vector<SceneBody> bodies;
+    Integrator integrator = Integrator::symplectic_euler;
+    TimeStepping stepping = TimeStepping::fixed;
+    double dt = 1.0 / 120.0; // fixed step (s), > 0
+    int substeps = 1;        // steps per dt, >= 1
+    ContactSettings contact;
+    std::filesystem::path directory; // folder asset paths are relative to (set on load)
+};
+
+// Parses and validates .scene.json text; throws meko::Error naming `source` and the field.
+Scene decode_scene_json(std::string_view text, std::string_view source);
+// Reads a .scene.json file; asset paths are kept as written, `directory` is the file's folder.
+Scene read_scene(const std::filesystem::path& path);
+// Encodes a scene as .scene.json text (round-trips through decode_scene_json).
+std::string encode_scene_json(const Scene& scene);
+// The asset path of `body` resolved against the scene's directory.
+std::filesystem::path resolve_asset_path(const Scene& scene, const SceneBody& body);
+
+} // namespace meko

@@ -1,0 +1,13 @@
+find_package(GTest 1.12 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+include(MekoTesting)
+
+add_subdirectory(runtime)
+if(MEKO_BUILD_TOOLS)
+  add_subdirectory(meshgen)
+  add_subdirectory(tools)
+  add_subdirectory(package)
+endif()
+if(MEKO_BUILD_EDITOR)
+  add_subdirectory(editor)
+endif()

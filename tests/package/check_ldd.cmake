@@ -1,0 +1,12 @@
+# Fails when BINARY (linked against meko::runtime only) loads Qt, CGAL, GMP, MPFR or Boost.
+execute_process(COMMAND ldd ${BINARY} OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${BINARY} failed")
+endif()
+foreach(forbidden Qt CGAL gmp mpfr boost)
+  string(REGEX MATCH "[^\n]*${forbidden}[^\n]*" hit "${libs}")
+  if(hit)
+    message(FATAL_ERROR "${BINARY} loads ${forbidden}: ${hit}")
+  endif()
+endforeach()
+message(STATUS "ldd ${BINARY}: no Qt, CGAL, GMP, MPFR or Boost\n${libs}")

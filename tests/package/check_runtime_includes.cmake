@@ -1,0 +1,16 @@
+# Fails when a file under runtime/ includes Qt, CGAL or Boost, or a public header includes anything
+# but the standard library and meko's own headers.
+file(GLOB_RECURSE files "${RUNTIME_DIR}/*.hpp" "${RUNTIME_DIR}/*.cpp" "${RUNTIME_DIR}/*.h")
+foreach(f IN LISTS files)
+  file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS includes)
+    if(line MATCHES "<(Q[A-Za-z]*|CGAL/|boost/|gmp|mpfr)")
+      message(FATAL_ERROR "${f} includes a forbidden header: ${line}")
+    endif()
+    if(f MATCHES "/include/" AND line MATCHES "<(Eigen|nlohmann)")
+      message(FATAL_ERROR "public header ${f} includes a third-party header: ${line}")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH files n)
+message(STATUS "${n} runtime files include only the standard library (and Eigen/nlohmann in .cpp)")

@@ -1,0 +1,17 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace meko::cli {
+
+void add_bench_command(CLI::App& app, int& exit_code)
+{
+    auto* sub = app.add_subcommand("bench", "(not built yet)");
+    sub->callback([&exit_code] {
+        std::cerr << "meko bench: not built yet\n";
+        exit_code = 2;
+    });
+}
+
+} // namespace meko::cli
