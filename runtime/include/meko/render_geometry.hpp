@@ -1,0 +1,112 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "meko/asset.hpp"
+#include "meko/scene.hpp"
+#include "meko/shape_keeping.hpp"
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// Straight pieces each bent hull spring is drawn with when a body keeps its perimeter or area.
+inline constexpr int default_segments_per_spring = 8;
+
+// Writes a closed outline: for hull spring k, hull point k followed by segments - 1 points on the
+// spring's parabola of signed height heights[k] (> 0 to the right of the spring's direction, i.e.
+// outward for a counter-clockwise hull). With `exact_area` the points lie on a parabola scaled by
+// s^2 / (s^2 - 1) (s = segments), so that the polyline itself encloses the parabola's area.
+// `out` holds hull_points.size() * segments points; segments >= 2.
+void tessellate_outline(std::span<const Vec2> hull_points, std::span<const double> heights, int segments,
+                        bool exact_area, std::span<Vec2> out);
+
+// One body's drawn outline, rebuilt each frame from its particles with no allocation after
+// construction. With ShapeKeeping::none the outline is the hull polygon, copied.
+class BodyOutline {
+public:
+    BodyOutline() = default;
+    // `scale` is the body's placement scale (> 0); segments_per_spring >= 2.
+    BodyOutline(const Asset& asset, double scale, ShapeKeeping keeping,
+                int segments_per_spring = default_segments_per_spring);
+    // From a hull loop of particle indices and its rest shape (ignored when keeping is none).
+    BodyOutline(std::vector<std::uint32_t> hull, HullShape shape, ShapeKeeping keeping,
+                int segments_per_spring = default_segments_per_spring);
+
+    // Points the outline has: the hull size, times segments_per_spring when keeping is on.
+    std::size_t point_count() const
+    {
+        return mKeeping == ShapeKeeping::none ? mHull.size() : mHull.size() * mSegments;
+    }
+    // Writes the outline for the current particle positions `particles` (indexed like the hull
+    // loop's indices) into `out` (point_count() points).
+    void build(std::span<const Vec2> particles, std::span<Vec2> out);
+
+    ShapeKeeping keeping() const { return mKeeping; }
+    int segments_per_spring() const { return mSegments; }
+    // The hull's rest shape (empty when keeping is none: nothing is computed then).
+    const HullShape& shape() const { return mShape; }
+    // Signed parabola height of each hull spring from the last build (m; empty when none).
+    std::span<const double> heights() const { return mHeights; }
+    // Current hull point positions from the last build.
+    std::span<const Vec2> hull_points() const { return mHullPoints; }
+
+private:
+    std::vector<std::uint32_t> mHull;
+    ShapeKeeping mKeeping = ShapeKeeping::none;
+    int mSegments = default_segments_per_spring;
+    HullShape mShape;
+    std::vector<Vec2> mHullPoints;
+    std::vector<double> mHeights;
+};
+
+// Where one body's data lies inside RenderGeometry's shared buffers (element offsets and counts).
+struct BodyRenderRange {
+    std::uint32_t first_particle = 0; // into RenderGeometry::particles
+    std::uint32_t particle_count = 0;
+    std::uint32_t first_fill_index = 0;    // into RenderGeometry::fill_indices
+    std::uint32_t fill_index_count = 0;    // 3 per triangle
+    std::uint32_t first_outline_point = 0; // into RenderGeometry::outline
+    std::uint32_t outline_point_count = 0; // a closed loop: the last point joins the first
+    std::array<std::uint32_t, spring_kind_count> first_spring_index{}; // into spring_indices[kind]
+    std::array<std::uint32_t, spring_kind_count> spring_index_count{}; // 2 per spring
+};
+
+// Renderer-neutral geometry of all bodies: positions (scene units, m) plus indices. Indices are
+// absolute into `particles`, so each buffer can be drawn for all bodies with one call.
+struct RenderGeometry {
+    std::vector<Vec2> particles;             // current particle positions, body after body
+    std::vector<std::uint32_t> fill_indices; // fill triangles (3 indices each), following the particles
+    std::vector<Vec2> outline;               // drawn outlines (closed loops), body after body
+    std::array<std::vector<std::uint32_t>, spring_kind_count> spring_indices; // line pairs, by SpringKind
+    std::vector<BodyRenderRange> bodies; // per body ranges, in the order bodies were added
+};
+
+// Fills RenderGeometry frame after frame: topology once per body, positions and outlines per frame
+// into the same buffers (no allocation after add_body).
+class RenderGeometryBuilder {
+public:
+    explicit RenderGeometryBuilder(int segments_per_spring = default_segments_per_spring);
+
+    // Adds a body's triangles, springs and outline layout; returns its index.
+    std::size_t add_body(const Asset& asset, double scale, ShapeKeeping keeping);
+    // Copies body `body`'s current particle positions (asset order) and rebuilds its outline.
+    void update_body(std::size_t body, std::span<const Vec2> particles);
+    // Removes every body (keeps the buffers' capacity).
+    void clear();
+
+    const RenderGeometry& geometry() const { return mGeometry; }
+    std::size_t body_count() const { return mOutlines.size(); }
+    // The outline builder of body `body` (rest shape, last bend heights).
+    const BodyOutline& outline(std::size_t body) const { return mOutlines[body]; }
+
+private:
+    int mSegments;
+    RenderGeometry mGeometry;
+    std::vector<BodyOutline> mOutlines;
+};
+
+} // namespace meko

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "meko/asset.hpp"
+#include "meko/scene.hpp"
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// The rest shape of a body's hull loop, fixed at load: what perimeter and area keeping compare the
+// current hull against. Hull spring k joins hull points k and k + 1 (mod the loop size).
+struct HullShape {
+    std::vector<double> rest_lengths; // rest length d of hull spring k (m)
+    double rest_area = 0.0;           // shoelace area P0 of the rest hull polygon (m^2), > 0 when CCW
+};
+
+// The hull's rest shape from a baked asset placed at uniform `scale` (> 0): rest lengths from the
+// hull springs joining consecutive hull particles (the rest distance where no such spring exists).
+HullShape make_hull_shape(const Asset& asset, double scale);
+
+// Signed shoelace area of a closed polygon (m^2): positive when counter-clockwise.
+double polygon_area(std::span<const Vec2> points);
+
+// How much each hull spring is bent, for the hull points `hull_points` (the current positions of
+// the hull loop, in order), as signed heights of its parabola (m; > 0 bends outward, away from
+// the body, for a counter-clockwise hull). `heights` has one entry per hull spring.
+// ShapeKeeping::none writes zeros; perimeter and area follow PAPER.md sections 6 and 7.
+void compute_bend_heights(ShapeKeeping keeping, std::span<const Vec2> hull_points, const HullShape& shape,
+                          std::span<double> heights);
+
+// Perimeter keeping (PAPER 6): every shortened hull spring bends outward so that its arc length is
+// its rest length; stretched springs stay straight (the physics' stretch limit shortens them).
+void perimeter_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape,
+                            std::span<double> heights);
+
+// Area keeping (PAPER 7): the area error P0 - P is spread over the stretched (bent inward) and
+// compressed (bent outward) hull springs as the paper gives it, so that the hull polygon plus the
+// parabola areas is exactly P0. Degenerate cases are described in docs/shape-keeping.md.
+void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape, std::span<double> heights);
+
+} // namespace meko

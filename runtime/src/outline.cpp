@@ -1,0 +1,72 @@
+#include <cmath>
+#include <utility>
+
+#include "meko/render_geometry.hpp"
+
+namespace meko {
+namespace {
+
+// Outward unit normal of hull spring k (to the right of its direction). A spring of zero length has
+// no direction of its own, so it borrows the one of the path from its previous to its next point.
+Vec2 outward_normal(std::span<const Vec2> points, std::size_t k)
+{
+    const std::size_t n = points.size();
+    Vec2 along = points[(k + 1) % n] - points[k];
+    if (length_squared(along) == 0.0) along = points[(k + 2) % n] - points[(k + n - 1) % n];
+    const double norm = length(along);
+    if (norm == 0.0) return {};
+    return Vec2{along.y, -along.x} / norm;
+}
+
+} // namespace
+
+void tessellate_outline(std::span<const Vec2> hull_points, std::span<const double> heights, int segments,
+                        bool exact_area, std::span<Vec2> out)
+{
+    const std::size_t n = hull_points.size();
+    const double s = segments;
+    // The inscribed polyline of a parabola with s equal steps in x encloses (1 - 1/s^2) of its area.
+    const double height_scale = exact_area ? s * s / (s * s - 1.0) : 1.0;
+    std::size_t o = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 start = hull_points[k];
+        out[o++] = start;
+        const double height = heights[k] * height_scale;
+        const Vec2 half = (hull_points[(k + 1) % n] - start) * 0.5;
+        const Vec2 middle = start + half;
+        const Vec2 normal = height != 0.0 ? outward_normal(hull_points, k) : Vec2{};
+        for (int i = 1; i < segments; ++i) {
+            const double x = -1.0 + 2.0 * i / s; // x / b along the chord
+            out[o++] = middle + half * x + normal * (height * (1.0 - x * x));
+        }
+    }
+}
+
+BodyOutline::BodyOutline(const Asset& asset, double scale, ShapeKeeping keeping, int segments_per_spring)
+    : BodyOutline(asset.hull, keeping == ShapeKeeping::none ? HullShape{} : make_hull_shape(asset, scale),
+                  keeping, segments_per_spring)
+{
+}
+
+BodyOutline::BodyOutline(std::vector<std::uint32_t> hull, HullShape shape, ShapeKeeping keeping,
+                         int segments_per_spring)
+    : mHull(std::move(hull)), mKeeping(keeping), mSegments(segments_per_spring < 2 ? 2 : segments_per_spring)
+{
+    if (mKeeping == ShapeKeeping::none) return;
+    mShape = std::move(shape);
+    mHullPoints.resize(mHull.size());
+    mHeights.resize(mHull.size());
+}
+
+void BodyOutline::build(std::span<const Vec2> particles, std::span<Vec2> out)
+{
+    if (mKeeping == ShapeKeeping::none) {
+        for (std::size_t k = 0; k < mHull.size(); ++k) out[k] = particles[mHull[k]];
+        return;
+    }
+    for (std::size_t k = 0; k < mHull.size(); ++k) mHullPoints[k] = particles[mHull[k]];
+    compute_bend_heights(mKeeping, mHullPoints, mShape, mHeights);
+    tessellate_outline(mHullPoints, mHeights, mSegments, mKeeping == ShapeKeeping::area, out);
+}
+
+} // namespace meko
