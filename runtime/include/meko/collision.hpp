@@ -1,0 +1,48 @@
+#pragma once
+
+#include "meko/obstacle.hpp"
+#include "meko/scene.hpp"
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// Parameters of the contact response against static segments (PAPER.md section 2 plus
+// restitution, friction and the robustness margins).
+struct ContactModel {
+    ContactSettings settings;            // restitution and friction
+    double restitution_threshold = 0.25; // normal speeds below this (m/s) do not bounce, so resting
+                                         // contact does not jitter
+    double offset = 1e-7;                // how far a reflected particle is kept off the segment (m)
+    int max_bounces = 16;                // bound on the paper's recursion at corners
+};
+
+// Exact sign of the orientation of c relative to the directed line a->b for double inputs:
+// +1 counter-clockwise (left), -1 clockwise (right), 0 exactly collinear.
+int orientation(Vec2 a, Vec2 b, Vec2 c);
+
+// Exact test whether the closed segments [p, q] and [a, b] share a point.
+bool segments_touch(Vec2 p, Vec2 q, Vec2 a, Vec2 b);
+
+// Exact test whether p lies on the closed segment [a, b].
+bool point_on_segment(Vec2 p, Vec2 a, Vec2 b);
+
+// True when moving straight from `from` to `to` touches no segment, except at `from` itself when
+// `from` lies on a segment and `to` is off that segment's line. Exact for double inputs.
+bool path_is_clear(const Obstacles& obstacles, Vec2 from, Vec2 to);
+
+// A particle's move after contact resolution.
+struct ParticleMove {
+    Vec2 position;   // where the particle ends the step
+    Vec2 velocity;   // its velocity after bounces
+    int bounces = 0; // segments it was reflected off (0 = free flight)
+};
+
+// Resolves the displacement `from` -> `to` of a particle with velocity `velocity` (its velocity at
+// the end of the step, before contact) against the obstacles: reflects the end point and the
+// velocity off the first segment hit, repeats for corners up to max_bounces, and finally keeps the
+// particle at `from` if the straight path from `from` to the result would touch a segment.
+// Guarantee: path_is_clear(obstacles, from, result.position) or result.position == from.
+ParticleMove resolve_particle_move(const Obstacles& obstacles, const ContactModel& model, Vec2 from, Vec2 to,
+                                   Vec2 velocity);
+
+} // namespace meko

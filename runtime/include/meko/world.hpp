@@ -1,0 +1,180 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "meko/asset.hpp"
+#include "meko/body.hpp"
+#include "meko/collision.hpp"
+#include "meko/obstacle.hpp"
+#include "meko/scene.hpp"
+#include "meko/vec2.hpp"
+
+namespace meko {
+
+// Settings of a world, fixed at creation (Box2D-style definition with defaults).
+struct WorldDef {
+    Vec2 gravity{0.0, -9.81};                             // acceleration of every particle (m/s^2)
+    Integrator integrator = Integrator::symplectic_euler; // one integrator for the whole world
+    TimeStepping stepping = TimeStepping::fixed; // accumulator + fixed steps, or the paper's variable dt
+    double dt = 1.0 / 120.0;                     // fixed step (s), > 0
+    int substeps = 1;                            // integrator steps per fixed step, >= 1
+    int max_steps_per_update = 8;                // fixed steps one update() may take; the rest is dropped
+    ContactModel contact;                        // contact response against obstacles
+};
+
+// A world's definition with every field at its default.
+inline WorldDef default_world_def()
+{
+    return WorldDef{};
+}
+
+// Particles joined by damped springs, moving among static obstacle segments.
+// Storage is structure-of-arrays; each body is a contiguous range of particles and springs.
+// Memory is reserved when bodies are added: stepping never allocates.
+class World {
+public:
+    // An empty world; throws meko::Error on invalid settings (dt <= 0, substeps < 1, ...).
+    explicit World(const WorldDef& def = default_world_def());
+
+    // Adds a body made from a validated asset; returns its id. Throws meko::Error on a bad definition.
+    BodyId add_body(const Asset& asset, const BodyDef& def = default_body_def());
+    // Adds a static obstacle polyline (>= 2 points, m); returns the index of its first segment.
+    std::size_t add_obstacle(std::span<const Vec2> polyline);
+
+    // Advances by one fixed step: `substeps` integrator steps of dt / substeps.
+    void step();
+    // Advances one integrator step of h seconds, whatever the stepping mode (h > 0).
+    void advance(double h);
+    // Advances by a frame of `frame_seconds`: in fixed mode through the accumulator (whole steps
+    // only, at most max_steps_per_update), in variable mode one step of the frame's duration (the
+    // paper). Returns the number of integrator steps taken.
+    int update(double frame_seconds);
+
+    // Adds a force (N) to one particle for the next step() / advance() / update() call; cleared after it.
+    void apply_force(std::uint32_t particle, Vec2 force);
+    // Adds a force (N) to a body, spread over its particles by mass (a uniform acceleration).
+    void apply_body_force(BodyId body, Vec2 force);
+    // Sets every particle of a body to the same velocity (m/s).
+    void set_body_velocity(BodyId body, Vec2 velocity);
+
+    // The settings the world was created with.
+    const WorldDef& def() const { return mDef; }
+    // Simulated time (s) and integrator steps taken so far.
+    double time() const { return mTime; }
+    std::uint64_t step_count() const { return mStepCount; }
+    // Particles reflected off an obstacle during the last integrator step.
+    std::uint32_t last_contacts() const { return mLastContacts; }
+    // Time left in the fixed-step accumulator (s).
+    double accumulator() const { return mAccumulator; }
+
+    // Bodies in creation order.
+    std::span<const Body> bodies() const { return mBodies; }
+    const Body& body(BodyId id) const { return mBodies.at(id.index); }
+    // Static obstacle segments.
+    const Obstacles& obstacles() const { return mObstacles; }
+
+    // Particle state, one entry per particle (m, m/s, 1/kg, kg). Forces (N) are the spring and
+    // external forces of the last evaluation; gravity is applied as an acceleration, not stored.
+    std::span<const double> positions_x() const { return mX; }
+    std::span<const double> positions_y() const { return mY; }
+    std::span<const double> velocities_x() const { return mVX; }
+    std::span<const double> velocities_y() const { return mVY; }
+    std::span<const double> inverse_masses() const { return mInvMass; }
+    std::span<const double> masses() const { return mMass; }
+    std::span<const double> forces_x() const { return mFX; }
+    std::span<const double> forces_y() const { return mFY; }
+    // Position and velocity of one particle.
+    Vec2 position(std::uint32_t particle) const { return {mX[particle], mY[particle]}; }
+    Vec2 velocity(std::uint32_t particle) const { return {mVX[particle], mVY[particle]}; }
+    // Number of particles in the world.
+    std::size_t particle_count() const { return mX.size(); }
+
+    // Spring data, one entry per spring; i and j are world particle indices. Stiffness and damping
+    // are the scaled values in use (N/m, N*s/m).
+    std::span<const std::uint32_t> spring_i() const { return mSpringI; }
+    std::span<const std::uint32_t> spring_j() const { return mSpringJ; }
+    std::span<const double> spring_rest_lengths() const { return mRest; }
+    std::span<const double> spring_stiffness() const { return mStiffness; }
+    std::span<const double> spring_damping() const { return mDamping; }
+    std::span<const SpringKind> spring_kinds() const { return mKind; }
+    // Stretch coefficients of a body's springs (parallel to its spring range); empty without stretch limit.
+    std::span<const double> stretch_stiffness(BodyId body) const;
+    std::span<const double> stretch_damping(BodyId body) const;
+    // Current length of a spring (m).
+    double spring_length(std::uint32_t spring) const;
+    // Number of springs in the world.
+    std::size_t spring_count() const { return mSpringI.size(); }
+
+    // A body's hull loop (world particle indices, counter-clockwise at rest).
+    std::span<const std::uint32_t> hull(BodyId body) const;
+    // For each hull edge hull[h] -> hull[h + 1] (closing the loop), the world index of the spring
+    // joining those particles, or no_spring when the asset has none.
+    std::span<const std::uint32_t> hull_springs(BodyId body) const;
+    // Rest length of each hull edge (m), from its spring or the scaled rest positions.
+    std::span<const double> hull_rest_lengths(BodyId body) const;
+    // A body's fill triangles (world particle indices).
+    std::span<const AssetTriangle> triangles(BodyId body) const;
+    // Marker in hull_springs() for a hull edge without a spring.
+    static constexpr std::uint32_t no_spring = 0xffffffffu;
+
+    // Mass-weighted centre of a body's particles (m).
+    Vec2 center_of_mass(BodyId body) const;
+    // Area centroid of the current hull polygon (m); the centre of mass if the area is zero.
+    Vec2 centroid(BodyId body) const;
+    // Signed area of the current hull polygon (m^2, positive counter-clockwise).
+    double hull_area(BodyId body) const;
+    // Length of the current hull polygon (m).
+    double hull_perimeter(BodyId body) const;
+    // Bounding box of a body's particles (m).
+    Box bounding_box(BodyId body) const;
+
+    // Kinetic energy sum(m v^2 / 2) of all particles (J).
+    double kinetic_energy() const;
+    // Gravitational (relative to the origin) plus elastic spring energy (J).
+    double potential_energy() const;
+
+private:
+    void evaluate(const double* x, const double* y, const double* vx, const double* vy);
+    void accumulate_plain_springs(const Body& body, const double* x, const double* y, const double* vx,
+                                  const double* vy);
+    void accumulate_limited_springs(const Body& body, const double* x, const double* y, const double* vx,
+                                    const double* vy);
+    void integrate_step(double h);
+    void integrate(double h);
+    void resolve_contacts();
+    void resize_scratch();
+    void clear_external_forces();
+
+    WorldDef mDef;
+    Obstacles mObstacles;
+    std::vector<Body> mBodies;
+
+    std::vector<double> mX, mY, mVX, mVY, mInvMass, mMass, mFX, mFY;
+    std::vector<double> mExtFX, mExtFY; // external forces for the next step
+    bool mHasExternalForces = false;
+
+    std::vector<std::uint32_t> mSpringI, mSpringJ;
+    std::vector<double> mRest, mStiffness, mDamping;
+    std::vector<SpringKind> mKind;
+    std::vector<double> mStretchStiffness, mStretchDamping; // stretch-limited bodies only
+
+    std::vector<std::uint32_t> mHull, mHullSprings;
+    std::vector<double> mHullRest;
+    std::vector<AssetTriangle> mTriangles;
+
+    // Integrator scratch, sized when bodies are added, only as many arrays as the integrator needs.
+    std::vector<double> mX0, mY0;             // positions at the start of the step
+    std::vector<double> mSX, mSY, mSVX, mSVY; // a stage's state (rk2, rk4)
+    std::vector<double> mKX, mKY, mKVX, mKVY; // rk4 weighted sums
+    std::vector<double> mAX, mAY;             // accelerations of the last evaluation
+
+    double mTime = 0.0;
+    double mAccumulator = 0.0;
+    std::uint64_t mStepCount = 0;
+    std::uint32_t mLastContacts = 0;
+};
+
+} // namespace meko

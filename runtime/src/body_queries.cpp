@@ -1,0 +1,68 @@
+#include <algorithm>
+#include <cmath>
+
+#include "meko/world.hpp"
+
+namespace meko {
+
+Vec2 World::center_of_mass(BodyId id) const
+{
+    const Body& b = body(id);
+    Vec2 sum;
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
+        sum.x += mMass[p] * mX[p];
+        sum.y += mMass[p] * mY[p];
+    }
+    return sum / b.mass;
+}
+
+double World::hull_area(BodyId id) const
+{
+    double twice = 0.0;
+    const auto loop = hull(id);
+    for (std::size_t h = 0; h < loop.size(); ++h) {
+        twice += cross(position(loop[h]), position(loop[(h + 1) % loop.size()]));
+    }
+    return 0.5 * twice;
+}
+
+double World::hull_perimeter(BodyId id) const
+{
+    double sum = 0.0;
+    const auto loop = hull(id);
+    for (std::size_t h = 0; h < loop.size(); ++h) {
+        sum += length(position(loop[(h + 1) % loop.size()]) - position(loop[h]));
+    }
+    return sum;
+}
+
+Vec2 World::centroid(BodyId id) const
+{
+    const auto loop = hull(id);
+    // Relative to the first hull particle, so far-away bodies keep their precision.
+    const Vec2 origin = position(loop[0]);
+    double twice_area = 0.0;
+    Vec2 moment;
+    for (std::size_t h = 0; h < loop.size(); ++h) {
+        const Vec2 a = position(loop[h]) - origin;
+        const Vec2 b = position(loop[(h + 1) % loop.size()]) - origin;
+        const double w = cross(a, b);
+        twice_area += w;
+        moment += (a + b) * w;
+    }
+    if (twice_area == 0.0) return center_of_mass(id);
+    return origin + moment / (3.0 * twice_area);
+}
+
+Box World::bounding_box(BodyId id) const
+{
+    const Body& b = body(id);
+    Box box{position(b.first_particle), position(b.first_particle)};
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
+        box.min = {std::min(box.min.x, mX[p]), std::min(box.min.y, mY[p])};
+        box.max = {std::max(box.max.x, mX[p]), std::max(box.max.y, mY[p])};
+    }
+    return box;
+}
+
+} // namespace meko

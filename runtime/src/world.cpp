@@ -1,0 +1,230 @@
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+#include "meko/world.hpp"
+
+namespace meko {
+namespace {
+
+void check_world_def(const WorldDef& def)
+{
+    const char* source = "world";
+    if (!std::isfinite(def.gravity.x) || !std::isfinite(def.gravity.y))
+        throw Error(source, "gravity", "must be finite");
+    if (!(def.dt > 0.0) || !std::isfinite(def.dt)) throw Error(source, "dt", "must be a finite number > 0");
+    if (def.substeps < 1) throw Error(source, "substeps", "must be >= 1");
+    if (def.max_steps_per_update < 1) throw Error(source, "max_steps_per_update", "must be >= 1");
+    const ContactModel& c = def.contact;
+    if (!(c.settings.restitution >= 0.0 && c.settings.restitution <= 1.0))
+        throw Error(source, "contact.restitution", "must be in [0, 1]");
+    if (!(c.settings.friction >= 0.0 && c.settings.friction <= 1.0))
+        throw Error(source, "contact.friction", "must be in [0, 1]");
+    if (!(c.restitution_threshold >= 0.0))
+        throw Error(source, "contact.restitution_threshold", "must be >= 0");
+    if (!(c.offset > 0.0) || !std::isfinite(c.offset)) throw Error(source, "contact.offset", "must be > 0");
+    if (c.max_bounces < 1) throw Error(source, "contact.max_bounces", "must be >= 1");
+}
+
+void check_body_def(const BodyDef& def, const std::string& source)
+{
+    if (!std::isfinite(def.position.x) || !std::isfinite(def.position.y))
+        throw Error(source, "position", "must be finite");
+    if (!std::isfinite(def.velocity.x) || !std::isfinite(def.velocity.y))
+        throw Error(source, "velocity", "must be finite");
+    if (!std::isfinite(def.rotation)) throw Error(source, "rotation", "must be finite");
+    if (!(def.scale > 0.0) || !std::isfinite(def.scale))
+        throw Error(source, "scale", "must be a finite number > 0");
+    if (!(def.stiffness_scale > 0.0) || !std::isfinite(def.stiffness_scale))
+        throw Error(source, "stiffness_scale", "must be a finite number > 0");
+    if (!(def.damping_scale >= 0.0) || !std::isfinite(def.damping_scale))
+        throw Error(source, "damping_scale", "must be a finite number >= 0");
+}
+
+std::uint64_t pair_key(std::uint32_t a, std::uint32_t b)
+{
+    if (a > b) std::swap(a, b);
+    return (std::uint64_t{a} << 32) | b;
+}
+
+Vec2 center_of_mass_of(const Asset& asset)
+{
+    Vec2 sum;
+    double mass = 0.0;
+    for (std::size_t k = 0; k < asset.positions.size(); ++k) {
+        sum += asset.positions[k] * asset.masses[k];
+        mass += asset.masses[k];
+    }
+    return sum / mass;
+}
+
+} // namespace
+
+World::World(const WorldDef& def) : mDef(def)
+{
+    check_world_def(def);
+}
+
+BodyId World::add_body(const Asset& asset, const BodyDef& def)
+{
+    const std::string source = asset.name.empty() ? std::string("asset") : asset.name;
+    validate_asset(asset, source);
+    check_body_def(def, source);
+
+    Body body;
+    body.first_particle = static_cast<std::uint32_t>(mX.size());
+    body.particle_count = static_cast<std::uint32_t>(asset.positions.size());
+    body.first_spring = static_cast<std::uint32_t>(mSpringI.size());
+    body.spring_count = static_cast<std::uint32_t>(asset.springs.size());
+    body.first_stretch = static_cast<std::uint32_t>(mStretchStiffness.size());
+    body.first_hull = static_cast<std::uint32_t>(mHull.size());
+    body.hull_count = static_cast<std::uint32_t>(asset.hull.size());
+    body.first_triangle = static_cast<std::uint32_t>(mTriangles.size());
+    body.triangle_count = static_cast<std::uint32_t>(asset.triangles.size());
+    body.stretch_limit = def.stretch_limit.value_or((asset.features & feature::stretch_limit) != 0);
+    body.shape_keeping = def.shape_keeping;
+
+    // Rest positions relative to the centre of mass, scaled, rotated, then placed.
+    const Vec2 com = center_of_mass_of(asset);
+    const double c = std::cos(def.rotation);
+    const double s = std::sin(def.rotation);
+    std::vector<Vec2> rest(asset.positions.size());
+    for (std::size_t k = 0; k < asset.positions.size(); ++k) {
+        const Vec2 local = (asset.positions[k] - com) * def.scale;
+        rest[k] = local;
+        mX.push_back(def.position.x + (c * local.x - s * local.y));
+        mY.push_back(def.position.y + (s * local.x + c * local.y));
+        mVX.push_back(def.velocity.x);
+        mVY.push_back(def.velocity.y);
+        mMass.push_back(asset.masses[k]);
+        mInvMass.push_back(1.0 / asset.masses[k]);
+        body.mass += asset.masses[k];
+    }
+
+    std::unordered_map<std::uint64_t, std::uint32_t> spring_of_pair;
+    for (std::size_t k = 0; k < asset.springs.size(); ++k) {
+        const AssetSpring& spring = asset.springs[k];
+        mSpringI.push_back(body.first_particle + spring.i);
+        mSpringJ.push_back(body.first_particle + spring.j);
+        mRest.push_back(spring.rest_length * def.scale);
+        mStiffness.push_back(spring.stiffness * def.stiffness_scale);
+        mDamping.push_back(spring.damping * def.damping_scale);
+        mKind.push_back(spring.kind);
+        if (body.stretch_limit) {
+            mStretchStiffness.push_back(spring.stretch_stiffness * def.stiffness_scale);
+            mStretchDamping.push_back(spring.stretch_damping * def.damping_scale);
+        }
+        spring_of_pair.emplace(pair_key(spring.i, spring.j),
+                               body.first_spring + static_cast<std::uint32_t>(k));
+    }
+
+    for (std::size_t h = 0; h < asset.hull.size(); ++h) {
+        const std::uint32_t a = asset.hull[h];
+        const std::uint32_t b = asset.hull[(h + 1) % asset.hull.size()];
+        mHull.push_back(body.first_particle + a);
+        const auto found = spring_of_pair.find(pair_key(a, b));
+        const std::uint32_t spring = found == spring_of_pair.end() ? no_spring : found->second;
+        mHullSprings.push_back(spring);
+        mHullRest.push_back(spring == no_spring ? length(rest[b] - rest[a]) : mRest[spring]);
+        body.rest_perimeter += length(rest[b] - rest[a]);
+        body.rest_area += 0.5 * cross(rest[a], rest[b]);
+    }
+    for (const AssetTriangle& t : asset.triangles) {
+        mTriangles.push_back(
+            {body.first_particle + t.a, body.first_particle + t.b, body.first_particle + t.c});
+    }
+
+    mBodies.push_back(body);
+    resize_scratch();
+    return BodyId{static_cast<std::uint32_t>(mBodies.size() - 1)};
+}
+
+std::size_t World::add_obstacle(std::span<const Vec2> polyline)
+{
+    return mObstacles.add_polyline(polyline);
+}
+
+void World::resize_scratch()
+{
+    const std::size_t n = mX.size();
+    for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX, &mAY}) v->resize(n, 0.0);
+    if (mDef.integrator == Integrator::rk2 || mDef.integrator == Integrator::rk4) {
+        for (auto* v : {&mSX, &mSY, &mSVX, &mSVY}) v->resize(n, 0.0);
+    }
+    if (mDef.integrator == Integrator::rk4) {
+        for (auto* v : {&mKX, &mKY, &mKVX, &mKVY}) v->resize(n, 0.0);
+    }
+}
+
+void World::apply_force(std::uint32_t particle, Vec2 force)
+{
+    mExtFX.at(particle) += force.x;
+    mExtFY.at(particle) += force.y;
+    mHasExternalForces = true;
+}
+
+void World::apply_body_force(BodyId id, Vec2 force)
+{
+    const Body& b = body(id);
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
+        apply_force(p, force * (mMass[p] / b.mass));
+    }
+}
+
+void World::set_body_velocity(BodyId id, Vec2 velocity)
+{
+    const Body& b = body(id);
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
+        mVX[p] = velocity.x;
+        mVY[p] = velocity.y;
+    }
+}
+
+std::span<const double> World::stretch_stiffness(BodyId id) const
+{
+    const Body& b = body(id);
+    if (!b.stretch_limit) return {};
+    return std::span<const double>(mStretchStiffness).subspan(b.first_stretch, b.spring_count);
+}
+
+std::span<const double> World::stretch_damping(BodyId id) const
+{
+    const Body& b = body(id);
+    if (!b.stretch_limit) return {};
+    return std::span<const double>(mStretchDamping).subspan(b.first_stretch, b.spring_count);
+}
+
+double World::spring_length(std::uint32_t spring) const
+{
+    const std::uint32_t i = mSpringI.at(spring);
+    const std::uint32_t j = mSpringJ.at(spring);
+    return std::sqrt((mX[i] - mX[j]) * (mX[i] - mX[j]) + (mY[i] - mY[j]) * (mY[i] - mY[j]));
+}
+
+std::span<const std::uint32_t> World::hull(BodyId id) const
+{
+    const Body& b = body(id);
+    return std::span<const std::uint32_t>(mHull).subspan(b.first_hull, b.hull_count);
+}
+
+std::span<const std::uint32_t> World::hull_springs(BodyId id) const
+{
+    const Body& b = body(id);
+    return std::span<const std::uint32_t>(mHullSprings).subspan(b.first_hull, b.hull_count);
+}
+
+std::span<const double> World::hull_rest_lengths(BodyId id) const
+{
+    const Body& b = body(id);
+    return std::span<const double>(mHullRest).subspan(b.first_hull, b.hull_count);
+}
+
+std::span<const AssetTriangle> World::triangles(BodyId id) const
+{
+    const Body& b = body(id);
+    return std::span<const AssetTriangle>(mTriangles).subspan(b.first_triangle, b.triangle_count);
+}
+
+} // namespace meko
