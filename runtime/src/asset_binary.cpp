@@ -1,0 +1,431 @@
+// The binary .meko form: a 32-byte header, a table of sections, then arrays of fixed-size
+// little-endian records (layout in docs/formats.md). Decoding copies records; nothing is parsed.
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "asset_binary_detail.hpp"
+#include "little_endian.hpp"
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+
+namespace meko {
+namespace {
+
+using detail::LittleEndianWriter;
+
+constexpr std::array<std::byte, 8> magic{std::byte{0x89}, std::byte{'M'},  std::byte{'E'},  std::byte{'K'},
+                                         std::byte{'O'},  std::byte{0x0D}, std::byte{0x0A}, std::byte{0x1A}};
+constexpr std::size_t header_bytes = 32;
+constexpr std::size_t section_entry_bytes = 24;
+constexpr std::size_t crc_offset = 12;
+constexpr std::size_t checked_from = 16; // the CRC covers every byte from here to the end
+constexpr std::size_t section_alignment = 8;
+
+// The sections of version 1.0, in file order.
+enum class SectionId { text, info, metrics, particles, springs, hull, triangles };
+struct SectionKind {
+    SectionId id;
+    const char tag[5];
+    std::uint32_t record_bytes;
+    std::uint64_t max_count;
+    const char* field; // the field name used in error messages, as in the JSON form
+};
+constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
+constexpr std::array<SectionKind, 7> section_kinds{{
+    {SectionId::text, "TEXT", 1, max_text_section_bytes, "text"},
+    {SectionId::info, "INFO", 16, 1, "info"},
+    {SectionId::metrics, "QUAL", 96, 1, "metrics"},
+    {SectionId::particles, "PART", 24, max_asset_particles, "particles"},
+    {SectionId::springs, "SPRG", 56, max_asset_springs, "springs"},
+    {SectionId::hull, "HULL", 4, max_asset_particles, "hull"},
+    {SectionId::triangles, "TRIS", 12, max_asset_triangles, "triangles"},
+}};
+
+std::span<const std::byte> text_bytes(const std::string& s)
+{
+    return std::as_bytes(std::span(s.data(), s.size()));
+}
+
+void write_text_section(LittleEndianWriter& w, const Asset& a)
+{
+    for (const std::string* s : {&a.name, &a.generator, &a.parameters}) {
+        w.u32(static_cast<std::uint32_t>(s->size()));
+        w.bytes(text_bytes(*s));
+    }
+}
+
+void write_metrics(LittleEndianWriter& w, const QualityMetrics& m)
+{
+    for (std::uint32_t v : {m.hull_particles, m.added_particles, m.hull_springs, m.internal_springs,
+                            m.external_springs, m.triangles})
+        w.u32(v);
+    w.i32(m.floppy_modes);
+    w.u32(0);
+    for (double v :
+         {m.min_spring_angle_deg, m.max_spring_angle_deg, m.min_triangle_angle_deg, m.max_triangle_angle_deg,
+          m.p5_min_angle_deg, m.worst_radius_edge, m.stable_dt, m.build_ms})
+        w.f64(v);
+}
+
+void write_section(LittleEndianWriter& w, SectionId id, const Asset& a)
+{
+    switch (id) {
+    case SectionId::text: write_text_section(w, a); break;
+    case SectionId::info:
+        w.u64(a.source_hash);
+        w.u32(a.features);
+        w.u32(0);
+        break;
+    case SectionId::metrics: write_metrics(w, a.metrics); break;
+    case SectionId::particles:
+        for (std::size_t k = 0; k < a.positions.size(); ++k) {
+            w.f64(a.positions[k].x);
+            w.f64(a.positions[k].y);
+            w.f64(a.masses[k]);
+        }
+        break;
+    case SectionId::springs:
+        for (const AssetSpring& s : a.springs) {
+            w.u32(s.i);
+            w.u32(s.j);
+            w.u8(static_cast<std::uint8_t>(s.kind));
+            w.zeros(7);
+            for (double v : {s.rest_length, s.stiffness, s.damping, s.stretch_stiffness, s.stretch_damping})
+                w.f64(v);
+        }
+        break;
+    case SectionId::hull:
+        for (std::uint32_t h : a.hull) w.u32(h);
+        break;
+    case SectionId::triangles:
+        for (const AssetTriangle& t : a.triangles) {
+            w.u32(t.a);
+            w.u32(t.b);
+            w.u32(t.c);
+        }
+        break;
+    }
+}
+
+std::uint64_t record_count(SectionId id, const Asset& a)
+{
+    switch (id) {
+    case SectionId::text: return 12 + a.name.size() + a.generator.size() + a.parameters.size();
+    case SectionId::info:
+    case SectionId::metrics: return 1;
+    case SectionId::particles: return a.positions.size();
+    case SectionId::springs: return a.springs.size();
+    case SectionId::hull: return a.hull.size();
+    case SectionId::triangles: return a.triangles.size();
+    }
+    return 0;
+}
+
+// A section table entry as read from a file.
+struct SectionEntry {
+    std::uint32_t record_bytes = 0;
+    std::uint64_t count = 0;
+    std::uint64_t offset = 0;
+};
+
+std::string tag_text(const std::byte* p)
+{
+    std::string tag;
+    for (int k = 0; k < 4; ++k) {
+        const auto c = std::to_integer<unsigned char>(p[k]);
+        if (c >= 0x20 && c < 0x7F) {
+            tag += static_cast<char>(c);
+        } else {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            tag += hex;
+        }
+    }
+    return tag;
+}
+
+std::string hex32(std::uint32_t v)
+{
+    char text[11];
+    std::snprintf(text, sizeof text, "0x%08x", v);
+    return text;
+}
+
+// Reads and checks the header and section table of a binary image.
+class BinaryReader {
+public:
+    BinaryReader(std::span<const std::byte> bytes, std::string_view source) : mBytes(bytes), mSource(source)
+    {
+    }
+
+    Asset read()
+    {
+        check_header();
+        read_section_table();
+        Asset asset;
+        read_text(asset);
+        read_info(asset);
+        read_metrics(asset.metrics);
+        read_particles(asset);
+        read_springs(asset);
+        read_hull(asset);
+        read_triangles(asset);
+        return asset;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const
+    {
+        throw Error(std::string(mSource), field, problem);
+    }
+
+    void check_header()
+    {
+        const std::size_t n = mBytes.size();
+        const std::size_t compared = std::min(n, magic.size());
+        if (!std::equal(magic.begin(), magic.begin() + static_cast<std::ptrdiff_t>(compared), mBytes.begin()))
+            fail("", "not a meko asset (wrong magic bytes)");
+        if (n < header_bytes)
+            fail("", "truncated: " + std::to_string(n) + " bytes, shorter than the " +
+                         std::to_string(header_bytes) + "-byte header");
+        const std::uint16_t major = detail::load_u16(at(8));
+        mMinor = detail::load_u16(at(10));
+        if (major != asset_major_version)
+            fail("version", "unsupported major version " + std::to_string(major) + "." +
+                                std::to_string(mMinor) + " (this runtime reads " +
+                                std::to_string(asset_major_version) + ".x)");
+        const std::uint64_t file_size = detail::load_u64(at(16));
+        if (file_size > n)
+            fail("", "truncated: the header says " + std::to_string(file_size) + " bytes, the file has " +
+                         std::to_string(n));
+        if (file_size < n)
+            fail("", std::to_string(n - file_size) + " unexpected bytes after the end of the asset (" +
+                         std::to_string(file_size) + " bytes)");
+        const std::uint32_t stored = detail::load_u32(at(crc_offset));
+        const std::uint32_t computed = crc32(mBytes.subspan(checked_from));
+        if (stored != computed)
+            fail("crc32", "checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) +
+                              "): the file is corrupt");
+    }
+
+    bool newer_minor() const { return mMinor > asset_minor_version; }
+
+    void read_section_table()
+    {
+        const std::uint64_t count = detail::load_u32(at(24));
+        if (count > (mBytes.size() - header_bytes) / section_entry_bytes)
+            fail("sections", std::to_string(count) + " section table entries do not fit in the file");
+        const std::uint64_t table_end = header_bytes + count * section_entry_bytes;
+        for (std::uint64_t k = 0; k < count; ++k) {
+            const std::byte* e = at(header_bytes + k * section_entry_bytes);
+            const std::string tag = tag_text(e);
+            const SectionKind* kind = find_kind(tag);
+            if (kind == nullptr) {
+                if (!newer_minor())
+                    fail("sections[" + std::to_string(k) + "]", "unknown section '" + tag + "'");
+                continue; // a section added by a newer minor version: skipped
+            }
+            SectionEntry entry{detail::load_u32(e + 4), detail::load_u64(e + 8), detail::load_u64(e + 16)};
+            check_entry(*kind, entry, table_end);
+            std::optional<SectionEntry>& slot = mSections[static_cast<std::size_t>(kind->id)];
+            if (slot) fail(std::string("section ") + kind->tag, "appears twice");
+            slot = entry;
+        }
+        for (const SectionKind& kind : section_kinds)
+            if (!mSections[static_cast<std::size_t>(kind.id)])
+                fail(std::string("section ") + kind.tag, "missing");
+    }
+
+    static const SectionKind* find_kind(const std::string& tag)
+    {
+        for (const SectionKind& kind : section_kinds)
+            if (tag == kind.tag) return &kind;
+        return nullptr;
+    }
+
+    void check_entry(const SectionKind& kind, const SectionEntry& e, std::uint64_t table_end) const
+    {
+        const std::string field = std::string("section ") + kind.tag;
+        // Newer minor versions may append fields to a record; the fields we know stay in front.
+        if (e.record_bytes < kind.record_bytes || (e.record_bytes > kind.record_bytes && !newer_minor()))
+            fail(field, "record size " + std::to_string(e.record_bytes) + " bytes, expected " +
+                            std::to_string(kind.record_bytes));
+        if (e.count > kind.max_count)
+            fail(kind.field,
+                 "count " + std::to_string(e.count) + " exceeds the limit " + std::to_string(kind.max_count));
+        if (kind.max_count == 1 && e.count != 1) fail(field, "must hold exactly one record");
+        if (e.offset < table_end || e.offset > mBytes.size())
+            fail(field, "offset " + std::to_string(e.offset) + " is outside the data area");
+        if (e.count > (mBytes.size() - e.offset) / e.record_bytes)
+            fail(field, std::to_string(e.count) + " records of " + std::to_string(e.record_bytes) +
+                            " bytes extend past the end of the file");
+    }
+
+    const std::byte* at(std::uint64_t offset) const { return mBytes.data() + offset; }
+    const SectionEntry& section(SectionId id) const { return *mSections[static_cast<std::size_t>(id)]; }
+    const std::byte* record(SectionId id, std::uint64_t k) const
+    {
+        const SectionEntry& e = section(id);
+        return at(e.offset + k * e.record_bytes);
+    }
+
+    void read_text(Asset& a) const
+    {
+        const SectionEntry& e = section(SectionId::text);
+        std::uint64_t cursor = 0;
+        const auto next = [&](const char* field) {
+            if (e.count - cursor < 4) fail(field, "length is cut off by the end of the text section");
+            const std::uint32_t length = detail::load_u32(at(e.offset + cursor));
+            cursor += 4;
+            if (length > max_asset_text_bytes)
+                fail(field, "length " + std::to_string(length) + " exceeds the limit " +
+                                std::to_string(max_asset_text_bytes));
+            if (length > e.count - cursor)
+                fail(field, std::to_string(length) + " bytes extend past the end of the text section");
+            std::string s(reinterpret_cast<const char*>(at(e.offset + cursor)), length);
+            cursor += length;
+            return s;
+        };
+        a.name = next("name");
+        a.generator = next("generator");
+        a.parameters = next("parameters");
+        if (cursor != e.count && !newer_minor())
+            fail("section TEXT", std::to_string(e.count - cursor) + " unexpected bytes after the parameters");
+    }
+
+    void read_info(Asset& a) const
+    {
+        const std::byte* r = record(SectionId::info, 0);
+        a.source_hash = detail::load_u64(r);
+        a.features = detail::load_u32(r + 8);
+    }
+
+    void read_metrics(QualityMetrics& m) const
+    {
+        const std::byte* r = record(SectionId::metrics, 0);
+        std::uint32_t* counts[] = {&m.hull_particles,   &m.added_particles,  &m.hull_springs,
+                                   &m.internal_springs, &m.external_springs, &m.triangles};
+        for (std::size_t k = 0; k < std::size(counts); ++k) *counts[k] = detail::load_u32(r + 4 * k);
+        m.floppy_modes = detail::load_i32(r + 24);
+        double* reals[] = {&m.min_spring_angle_deg,
+                           &m.max_spring_angle_deg,
+                           &m.min_triangle_angle_deg,
+                           &m.max_triangle_angle_deg,
+                           &m.p5_min_angle_deg,
+                           &m.worst_radius_edge,
+                           &m.stable_dt,
+                           &m.build_ms};
+        for (std::size_t k = 0; k < std::size(reals); ++k) *reals[k] = detail::load_f64(r + 32 + 8 * k);
+    }
+
+    void read_particles(Asset& a) const
+    {
+        const std::uint64_t n = section(SectionId::particles).count;
+        a.positions.resize(n);
+        a.masses.resize(n);
+        for (std::uint64_t k = 0; k < n; ++k) {
+            const std::byte* r = record(SectionId::particles, k);
+            a.positions[k] = {detail::load_f64(r), detail::load_f64(r + 8)};
+            a.masses[k] = detail::load_f64(r + 16);
+        }
+    }
+
+    void read_springs(Asset& a) const
+    {
+        const std::uint64_t n = section(SectionId::springs).count;
+        a.springs.resize(n);
+        for (std::uint64_t k = 0; k < n; ++k) {
+            const std::byte* r = record(SectionId::springs, k);
+            AssetSpring& s = a.springs[k];
+            s.i = detail::load_u32(r);
+            s.j = detail::load_u32(r + 4);
+            s.kind = static_cast<SpringKind>(std::to_integer<std::uint8_t>(r[8]));
+            s.rest_length = detail::load_f64(r + 16);
+            s.stiffness = detail::load_f64(r + 24);
+            s.damping = detail::load_f64(r + 32);
+            s.stretch_stiffness = detail::load_f64(r + 40);
+            s.stretch_damping = detail::load_f64(r + 48);
+        }
+    }
+
+    void read_hull(Asset& a) const
+    {
+        const std::uint64_t n = section(SectionId::hull).count;
+        a.hull.resize(n);
+        for (std::uint64_t k = 0; k < n; ++k) a.hull[k] = detail::load_u32(record(SectionId::hull, k));
+    }
+
+    void read_triangles(Asset& a) const
+    {
+        const std::uint64_t n = section(SectionId::triangles).count;
+        a.triangles.resize(n);
+        for (std::uint64_t k = 0; k < n; ++k) {
+            const std::byte* r = record(SectionId::triangles, k);
+            a.triangles[k] = {detail::load_u32(r), detail::load_u32(r + 4), detail::load_u32(r + 8)};
+        }
+    }
+
+    std::span<const std::byte> mBytes;
+    std::string_view mSource;
+    std::uint16_t mMinor = 0;
+    std::array<std::optional<SectionEntry>, section_kinds.size()> mSections;
+};
+
+} // namespace
+
+namespace detail {
+
+std::vector<std::byte> encode_asset_binary_unchecked(const Asset& asset)
+{
+    std::vector<std::byte> out;
+    LittleEndianWriter w(out);
+    w.bytes(magic);
+    w.u16(asset_major_version);
+    w.u16(asset_minor_version);
+    w.u32(0); // CRC, filled in last
+    w.u64(0); // file size, filled in last
+    w.u32(static_cast<std::uint32_t>(section_kinds.size()));
+    w.u32(0);
+    const std::size_t table_at = w.size();
+    w.zeros(section_kinds.size() * section_entry_bytes);
+    for (std::size_t k = 0; k < section_kinds.size(); ++k) {
+        const SectionKind& kind = section_kinds[k];
+        w.pad_to(section_alignment);
+        const std::size_t offset = w.size();
+        write_section(w, kind.id, asset);
+        const std::size_t entry = table_at + k * section_entry_bytes;
+        for (int c = 0; c < 4; ++c) out[entry + c] = static_cast<std::byte>(kind.tag[c]);
+        store_u32(out, entry + 4, kind.record_bytes);
+        store_u64(out, entry + 8, record_count(kind.id, asset));
+        store_u64(out, entry + 16, offset);
+    }
+    w.pad_to(section_alignment);
+    store_u64(out, 16, out.size());
+    store_u32(out, crc_offset, crc32(std::span<const std::byte>(out).subspan(checked_from)));
+    return out;
+}
+
+bool looks_like_binary_asset(std::span<const std::byte> bytes)
+{
+    return !bytes.empty() && bytes[0] == magic[0];
+}
+
+} // namespace detail
+
+std::vector<std::byte> encode_asset_binary(const Asset& asset)
+{
+    validate_asset(asset, "asset \"" + asset.name + "\"");
+    return detail::encode_asset_binary_unchecked(asset);
+}
+
+Asset decode_asset_binary(std::span<const std::byte> bytes, std::string_view source)
+{
+    Asset asset = BinaryReader(bytes, source).read();
+    validate_asset(asset, source);
+    return asset;
+}
+
+} // namespace meko

@@ -1,0 +1,264 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "json_fields.hpp"
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+
+namespace meko {
+namespace {
+
+// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool is_utf8(std::string_view text)
+{
+    std::size_t k = 0;
+    while (k < text.size()) {
+        const auto c = static_cast<unsigned char>(text[k]);
+        int extra = 0;
+        std::uint32_t cp = 0;
+        if (c < 0x80) {
+            ++k;
+            continue;
+        } else if ((c & 0xE0) == 0xC0) {
+            extra = 1;
+            cp = c & 0x1Fu;
+        } else if ((c & 0xF0) == 0xE0) {
+            extra = 2;
+            cp = c & 0x0Fu;
+        } else if ((c & 0xF8) == 0xF0) {
+            extra = 3;
+            cp = c & 0x07u;
+        } else {
+            return false;
+        }
+        if (text.size() - k <= static_cast<std::size_t>(extra)) return false;
+        for (int e = 1; e <= extra; ++e) {
+            const auto cc = static_cast<unsigned char>(text[k + static_cast<std::size_t>(e)]);
+            if ((cc & 0xC0) != 0x80) return false;
+            cp = (cp << 6) | (cc & 0x3Fu);
+        }
+        static constexpr std::uint32_t smallest[] = {0, 0x80, 0x800, 0x10000};
+        if (cp < smallest[extra] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+        k += static_cast<std::size_t>(extra) + 1;
+    }
+    return true;
+}
+
+std::string number_text(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+
+// Checks one asset; every problem names the field as the JSON form spells it.
+class AssetValidator {
+public:
+    AssetValidator(const Asset& asset, std::string_view source) : a(asset), mSource(source) {}
+
+    void run() const
+    {
+        check_texts();
+        check_features();
+        check_metrics();
+        check_particles();
+        check_springs();
+        check_hull();
+        check_triangles();
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const
+    {
+        throw Error(std::string(mSource), field, problem);
+    }
+
+    void check_text(const std::string& text, const char* field) const
+    {
+        if (text.size() > max_asset_text_bytes)
+            fail(field, std::to_string(text.size()) + " bytes exceed the limit " +
+                            std::to_string(max_asset_text_bytes));
+        if (!is_utf8(text)) fail(field, "not valid UTF-8");
+    }
+
+    void check_texts() const
+    {
+        check_text(a.name, "name");
+        check_text(a.generator, "generator");
+        check_text(a.parameters, "parameters");
+        nlohmann::ordered_json parameters;
+        try {
+            parameters = detail::parse_json(a.parameters, "parameters");
+        } catch (const Error& e) {
+            fail("parameters", "not JSON text: " + e.problem());
+        }
+        if (!parameters.is_object()) fail("parameters", "must be a JSON object");
+    }
+
+    void check_features() const
+    {
+        const std::uint32_t unknown = a.features & ~feature::all;
+        if (unknown != 0) {
+            char hex[11];
+            std::snprintf(hex, sizeof hex, "0x%08x", unknown);
+            fail("features", std::string("unknown feature flags ") + hex + " (from a newer meko?)");
+        }
+    }
+
+    void check_finite(double v, const std::string& field) const
+    {
+        if (!std::isfinite(v)) fail(field, "not a finite number (" + number_text(v) + ")");
+    }
+
+    void check_metrics() const
+    {
+        const QualityMetrics& m = a.metrics;
+        const std::pair<double, const char*> reals[] = {
+            {m.min_spring_angle_deg, "min_spring_angle_deg"},
+            {m.max_spring_angle_deg, "max_spring_angle_deg"},
+            {m.min_triangle_angle_deg, "min_triangle_angle_deg"},
+            {m.max_triangle_angle_deg, "max_triangle_angle_deg"},
+            {m.p5_min_angle_deg, "p5_min_angle_deg"},
+            {m.worst_radius_edge, "worst_radius_edge"},
+            {m.stable_dt, "stable_dt"},
+            {m.build_ms, "build_ms"},
+        };
+        for (const auto& [v, name] : reals) check_finite(v, std::string("metrics.") + name);
+    }
+
+    std::string particle(std::size_t k) const { return detail::index_path("particles", k); }
+
+    void check_particles() const
+    {
+        const std::size_t n = a.positions.size();
+        if (n > max_asset_particles)
+            fail("particles",
+                 "count " + std::to_string(n) + " exceeds the limit " + std::to_string(max_asset_particles));
+        if (a.masses.size() != n)
+            fail("particles",
+                 std::to_string(a.masses.size()) + " masses for " + std::to_string(n) + " positions");
+        double total_mass = 0.0;
+        Vec2 moment;
+        double extent = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+            check_finite(a.positions[k].x, particle(k) + ".position[0]");
+            check_finite(a.positions[k].y, particle(k) + ".position[1]");
+            const double m = a.masses[k];
+            check_finite(m, particle(k) + ".mass");
+            if (!(m > 0.0)) fail(particle(k) + ".mass", "must be positive, got " + number_text(m));
+            total_mass += m;
+            moment += m * a.positions[k];
+            extent = std::max({extent, std::abs(a.positions[k].x), std::abs(a.positions[k].y)});
+        }
+        check_centred(total_mass, moment, extent);
+    }
+
+    // Rest positions are centred on the centre of mass, so a body's position places that centre.
+    void check_centred(double total_mass, Vec2 moment, double extent) const
+    {
+        if (total_mass <= 0.0 || !std::isfinite(total_mass)) return;
+        const Vec2 centre = moment / total_mass;
+        // Summing m*p over millions of particles loses about n*eps of the extent; 1e-8 leaves room for that.
+        const double tolerance = 1e-8 * extent;
+        if (!(std::abs(centre.x) <= tolerance && std::abs(centre.y) <= tolerance))
+            fail("particles", "centre of mass (" + number_text(centre.x) + ", " + number_text(centre.y) +
+                                  ") is not at the origin");
+    }
+
+    void check_index(std::uint32_t index, const std::string& field) const
+    {
+        if (index >= a.positions.size())
+            fail(field, "particle index " + std::to_string(index) + " out of range (" +
+                            std::to_string(a.positions.size()) + " particles)");
+    }
+
+    void check_coefficient(double v, const std::string& field) const
+    {
+        check_finite(v, field);
+        if (v < 0.0) fail(field, "must be >= 0, got " + number_text(v));
+    }
+
+    void check_springs() const
+    {
+        if (a.springs.size() > max_asset_springs)
+            fail("springs", "count " + std::to_string(a.springs.size()) + " exceeds the limit " +
+                                std::to_string(max_asset_springs));
+        for (std::size_t k = 0; k < a.springs.size(); ++k) {
+            const AssetSpring& s = a.springs[k];
+            const std::string at = detail::index_path("springs", k);
+            check_index(s.i, at + ".i");
+            check_index(s.j, at + ".j");
+            if (s.i == s.j) fail(at, "joins particle " + std::to_string(s.i) + " to itself");
+            check_finite(s.rest_length, at + ".rest_length");
+            if (!(s.rest_length > 0.0))
+                fail(at + ".rest_length", "must be positive, got " + number_text(s.rest_length));
+            check_coefficient(s.stiffness, at + ".stiffness");
+            check_coefficient(s.damping, at + ".damping");
+            check_coefficient(s.stretch_stiffness, at + ".stretch_stiffness");
+            check_coefficient(s.stretch_damping, at + ".stretch_damping");
+            if (static_cast<int>(s.kind) >= spring_kind_count)
+                fail(at + ".kind", "unknown spring kind " + std::to_string(static_cast<int>(s.kind)));
+        }
+    }
+
+    void check_hull() const
+    {
+        if (a.hull.size() < 3)
+            fail("hull", "a hull loop needs at least 3 particles, got " + std::to_string(a.hull.size()));
+        if (a.hull.size() > a.positions.size())
+            fail("hull", std::to_string(a.hull.size()) + " entries for " +
+                             std::to_string(a.positions.size()) + " particles");
+        std::vector<bool> seen(a.positions.size(), false);
+        for (std::size_t k = 0; k < a.hull.size(); ++k) {
+            const std::string at = detail::index_path("hull", k);
+            check_index(a.hull[k], at);
+            if (seen[a.hull[k]])
+                fail(at, "particle " + std::to_string(a.hull[k]) + " appears twice in the hull loop");
+            seen[a.hull[k]] = true;
+        }
+    }
+
+    void check_triangles() const
+    {
+        if (a.triangles.size() > max_asset_triangles)
+            fail("triangles", "count " + std::to_string(a.triangles.size()) + " exceeds the limit " +
+                                  std::to_string(max_asset_triangles));
+        for (std::size_t k = 0; k < a.triangles.size(); ++k) {
+            const AssetTriangle& t = a.triangles[k];
+            const std::string at = detail::index_path("triangles", k);
+            check_index(t.a, at + "[0]");
+            check_index(t.b, at + "[1]");
+            check_index(t.c, at + "[2]");
+            if (t.a == t.b || t.b == t.c || t.a == t.c) fail(at, "repeats a particle");
+        }
+    }
+
+    const Asset& a;
+    std::string_view mSource;
+};
+
+} // namespace
+
+const char* to_string(SpringKind kind)
+{
+    switch (kind) {
+    case SpringKind::hull: return "hull";
+    case SpringKind::internal: return "internal";
+    case SpringKind::external: return "external";
+    }
+    return "unknown";
+}
+
+const char* asset_extension(AssetFormat format)
+{
+    return format == AssetFormat::binary ? ".meko" : ".meko.json";
+}
+
+void validate_asset(const Asset& asset, std::string_view source)
+{
+    AssetValidator(asset, source).run();
+}
+
+} // namespace meko

@@ -1,0 +1,103 @@
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <system_error>
+
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+
+namespace meko {
+namespace {
+
+std::string errno_text(int code)
+{
+    return std::generic_category().message(code);
+}
+
+// Closes a C stream on every path out of a scope.
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
+
+// A hidden name beside `path`, unique per call: the target's name (shortened so the temporary name
+// stays within NAME_MAX) plus a random suffix.
+std::filesystem::path temporary_beside(const std::filesystem::path& path)
+{
+    static std::atomic<std::uint64_t> counter{0};
+    static const std::uint64_t seed = [] {
+        std::random_device device;
+        return (std::uint64_t{device()} << 32) ^ device();
+    }();
+    const std::uint64_t salt = seed ^ (counter.fetch_add(1) * 0x9E3779B97F4A7C15ull);
+    char suffix[24];
+    std::snprintf(suffix, sizeof suffix, ".%016llx.tmp", static_cast<unsigned long long>(salt));
+    std::string stem = path.filename().string().substr(0, 100);
+    return path.parent_path() / ("." + stem + suffix);
+}
+
+// Opens a new temporary file beside `path`, never reusing an existing name.
+std::pair<FileHandle, std::filesystem::path> create_temporary(const std::filesystem::path& path)
+{
+    int last_error = 0;
+    for (int attempt = 0; attempt < 16; ++attempt) {
+        std::filesystem::path temporary = temporary_beside(path);
+        errno = 0;
+        // "x": fail rather than reuse a file someone else created under the same name.
+        FileHandle file(std::fopen(temporary.c_str(), "wbx"));
+        if (file) return {std::move(file), std::move(temporary)};
+        last_error = errno;
+        if (last_error != EEXIST) break;
+    }
+    throw Error(path.string(), "", "cannot create a temporary file beside it: " + errno_text(last_error));
+}
+
+} // namespace
+
+std::vector<std::byte> read_file_bytes(const std::filesystem::path& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error(path.string(), "", "is a directory, not a file");
+    errno = 0;
+    FileHandle file(std::fopen(path.c_str(), "rb"));
+    if (!file) throw Error(path.string(), "", "cannot open: " + errno_text(errno));
+    std::vector<std::byte> bytes;
+    std::byte chunk[65536];
+    for (;;) {
+        const std::size_t got = std::fread(chunk, 1, sizeof chunk, file.get());
+        bytes.insert(bytes.end(), chunk, chunk + got);
+        if (got < sizeof chunk) break;
+    }
+    if (std::ferror(file.get())) throw Error(path.string(), "", "cannot read: " + errno_text(errno));
+    return bytes;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::span<const std::byte> bytes)
+{
+    auto [file, temporary] = create_temporary(path);
+    const auto fail = [&](const std::string& problem) {
+        file.reset();
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error(path.string(), "", problem);
+    };
+    errno = 0;
+    if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
+        fail("cannot write: " + errno_text(errno));
+    if (std::fflush(file.get()) != 0) fail("cannot write: " + errno_text(errno));
+    const int close_result = std::fclose(file.release());
+    if (close_result != 0) fail("cannot write: " + errno_text(errno));
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) fail("cannot replace: " + ec.message());
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text)
+{
+    write_file_atomically(path, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+} // namespace meko
