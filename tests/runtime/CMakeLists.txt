@@ -1,1 +1,8 @@
-meko_add_module_tests(runtime LIBS meko::runtime nlohmann_json::nlohmann_json)
+# CGAL's exact kernel is a test oracle only (collision and tunneling tests); it never reaches meko_runtime.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE BOOL "CGAL is a test oracle here; Debug builds are intended")
+find_package(CGAL REQUIRED)
+meko_add_module_tests(runtime LIBS meko::runtime nlohmann_json::nlohmann_json CGAL::CGAL)
+
+# Counting allocations replaces the global operator new, so that test gets an executable of its own.
+meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
+                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/step_allocation_test.cpp" LIBS meko::runtime)

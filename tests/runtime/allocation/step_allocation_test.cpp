@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "../test_assets.hpp"
+#include "meko/world.hpp"
+
+// Every allocation in this executable is counted, so a test can prove that stepping a world never
+// allocates: all storage is reserved when bodies and obstacles are added.
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+void* operator new(std::size_t size)
+{
+    ++allocations;
+    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t size)
+{
+    return operator new(size);
+}
+void operator delete(void* p) noexcept
+{
+    std::free(p);
+}
+void operator delete[](void* p) noexcept
+{
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept
+{
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept
+{
+    std::free(p);
+}
+
+namespace meko {
+namespace {
+
+TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
+{
+    for (Integrator integrator : {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
+                                  Integrator::verlet, Integrator::rk2, Integrator::rk4}) {
+        World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 4));
+        const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}};
+        world.add_obstacle(floor);
+        world.add_body(test::grid_square(1.0, 4, 0.1, {2000.0, 5.0, 0.0, 0.0}), test::body_at({0.0, 1.0}));
+        world.add_body(test::grid_square(1.0, 3, 0.1, {2000.0, 5.0, 20000.0, 50.0}),
+                       test::body_at({3.0, 0.6}));
+        const long before = allocations.load();
+        for (int s = 0; s < 300; ++s) {
+            world.apply_body_force(BodyId{0}, {1.0, 0.0});
+            world.step();
+            world.update(1.0 / 60.0);
+        }
+        EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
+        EXPECT_GT(world.last_contacts() + world.step_count(), 0u);
+    }
+}
+
+} // namespace
+} // namespace meko
