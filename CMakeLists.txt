@@ -27,6 +27,7 @@ include(MekoWarnings)
 add_subdirectory(runtime)
 
 if(MEKO_BUILD_TOOLS)
+  add_subdirectory(raster)
   add_subdirectory(meshgen)
   add_subdirectory(tools)
   add_subdirectory(samples)

@@ -4,6 +4,7 @@ include(MekoTesting)
 
 add_subdirectory(runtime)
 if(MEKO_BUILD_TOOLS)
+  add_subdirectory(raster)
   add_subdirectory(meshgen)
   add_subdirectory(tools)
   add_subdirectory(package)

@@ -1,5 +1,6 @@
 #include "meko/shape_keeping.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 
@@ -17,6 +18,26 @@ std::uint64_t pair_key(std::uint32_t i, std::uint32_t j)
 Vec2 next_point(std::span<const Vec2> points, std::size_t k)
 {
     return points[k + 1 == points.size() ? 0 : k + 1];
+}
+
+// Relative length change below which a spring counts as at rest length: rounding in positions
+// must not make one spring the sole carrier of the whole area error.
+constexpr double rest_tolerance = 1e-9;
+
+bool is_stretched(double chord, double rest)
+{
+    return chord - rest > rest_tolerance * rest;
+}
+
+bool is_compressed(double chord, double rest)
+{
+    return rest - chord > rest_tolerance * rest;
+}
+
+// A spring shrunk to (almost) nothing cannot hold area, however much it is compressed.
+bool holds_area(double chord, double rest)
+{
+    return chord > rest_tolerance * rest;
 }
 
 } // namespace
@@ -84,11 +105,10 @@ void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape
         const double chord = length(next_point(hull_points, k) - hull_points[k]);
         heights[k] = chord;
         const double rest = shape.rest_lengths[k];
-        // A spring shrunk to (almost) nothing cannot hold area however much it is compressed.
-        if (chord <= 1e-9 * rest) continue;
+        if (!holds_area(chord, rest)) continue;
         length_sum += chord;
-        if (chord > rest) stretched_sum += chord - rest;
-        if (chord < rest) compressed_sum += rest - chord;
+        if (is_stretched(chord, rest)) stretched_sum += chord - rest;
+        if (is_compressed(chord, rest)) compressed_sum += rest - chord;
     }
     const double area_error = shape.rest_area - polygon_area(hull_points); // dP = P0 - P
     const double missing = std::fabs(area_error);
@@ -102,10 +122,10 @@ void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape
         const double chord = heights[k];
         const double rest = shape.rest_lengths[k];
         double area = 0.0;
-        if (area_error != 0.0 && chord > 1e-9 * rest) {
+        if (area_error != 0.0 && holds_area(chord, rest)) {
             const double x = std::fabs(chord - rest);
-            const bool is_main = too_large ? chord > rest : chord < rest;
-            const bool is_other = too_large ? chord < rest : chord > rest;
+            const bool is_main = too_large ? is_stretched(chord, rest) : is_compressed(chord, rest);
+            const bool is_other = too_large ? is_compressed(chord, rest) : is_stretched(chord, rest);
             if (main_sum > 0.0) {
                 // PAPER 7: the main kind takes dP plus the excess (other/main)|dP| that the other
                 // kind gives back bending its habitual way.

@@ -1,0 +1,71 @@
+#include "meko/raster/draw.hpp"
+
+#include <algorithm>
+
+namespace meko::raster {
+
+Painter::Painter(Image& image, const Camera& camera) : mCanvas(image), mCamera(camera) {}
+
+std::span<const Vec2> Painter::to_pixels(std::span<const Vec2> world, std::vector<Vec2>& pixels) const
+{
+    pixels.resize(world.size());
+    for (std::size_t k = 0; k < world.size(); ++k) pixels[k] = mCamera.to_pixel(world[k]);
+    return pixels;
+}
+
+void Painter::clear(const DrawStyle& style)
+{
+    mCanvas.image().fill(style.background);
+}
+
+void Painter::draw_obstacles(std::span<const std::vector<Vec2>> obstacles, const DrawStyle& style)
+{
+    for (const std::vector<Vec2>& polyline : obstacles)
+        mCanvas.stroke_polyline(to_pixels(polyline, mOutlinePixels), false, style.obstacle_width,
+                                style.obstacle);
+}
+
+void Painter::draw_geometry(const RenderGeometry& geometry, const DrawStyle& style)
+{
+    const std::span<const Vec2> particles = to_pixels(geometry.particles, mParticlePixels);
+    for (const BodyRenderRange& body : geometry.bodies) {
+        if (style.fill_triangles) {
+            const auto triangles =
+                std::span(geometry.fill_indices).subspan(body.first_fill_index, body.fill_index_count);
+            mCanvas.fill_triangles(particles, triangles, style.triangle_fill);
+        }
+        const auto outline =
+            to_pixels(std::span(geometry.outline).subspan(body.first_outline_point, body.outline_point_count),
+                      mOutlinePixels);
+        if (style.fill_outline) mCanvas.fill_polygon(outline, style.outline_fill);
+        if (style.draw_springs) {
+            // Internal and external first so that hull springs stay on top.
+            for (const int kind : {2, 1, 0}) {
+                const auto pairs = std::span(geometry.spring_indices[kind])
+                                       .subspan(body.first_spring_index[kind], body.spring_index_count[kind]);
+                if (!pairs.empty())
+                    mCanvas.stroke_lines(particles, pairs, style.spring_width, style.spring_colors[kind]);
+            }
+        }
+        if (style.outline_width > 0.0)
+            mCanvas.stroke_polyline(outline, true, style.outline_width, style.outline);
+        if (style.particle_radius > 0.0) {
+            for (const Vec2 p : particles.subspan(body.first_particle, body.particle_count))
+                mCanvas.fill_disc(p, style.particle_radius, style.particle);
+        }
+    }
+}
+
+std::array<Vec2, 2> bounds_of(std::span<const Vec2> points)
+{
+    if (points.empty()) return {Vec2{}, Vec2{}};
+    Vec2 lo = points.front();
+    Vec2 hi = points.front();
+    for (const Vec2 p : points) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    return {lo, hi};
+}
+
+} // namespace meko::raster
