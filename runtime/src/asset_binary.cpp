@@ -253,10 +253,10 @@ private:
         if (e.record_bytes < kind.record_bytes || (e.record_bytes > kind.record_bytes && !newer_minor()))
             fail(field, "record size " + std::to_string(e.record_bytes) + " bytes, expected " +
                             std::to_string(kind.record_bytes));
+        if (kind.max_count == 1 && e.count != 1) fail(field, "must hold exactly one record");
         if (e.count > kind.max_count)
             fail(kind.field,
                  "count " + std::to_string(e.count) + " exceeds the limit " + std::to_string(kind.max_count));
-        if (kind.max_count == 1 && e.count != 1) fail(field, "must hold exactly one record");
         if (e.offset < table_end || e.offset > mBytes.size())
             fail(field, "offset " + std::to_string(e.offset) + " is outside the data area");
         if (e.count > (mBytes.size() - e.offset) / e.record_bytes)

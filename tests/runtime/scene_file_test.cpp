@@ -1,0 +1,242 @@
+// The .scene.json format: the documented example, defaults, round trips and every field rule.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <map>
+
+#include "asset_test_support.hpp"
+#include "meko/scene.hpp"
+
+namespace meko::format_test {
+namespace {
+
+void expect_same_scene(const Scene& a, const Scene& b)
+{
+    EXPECT_EQ(a.gravity, b.gravity);
+    EXPECT_EQ(a.obstacles, b.obstacles);
+    EXPECT_EQ(a.integrator, b.integrator);
+    EXPECT_EQ(a.stepping, b.stepping);
+    EXPECT_EQ(a.dt, b.dt);
+    EXPECT_EQ(a.substeps, b.substeps);
+    EXPECT_EQ(a.contact.restitution, b.contact.restitution);
+    EXPECT_EQ(a.contact.friction, b.contact.friction);
+    ASSERT_EQ(a.bodies.size(), b.bodies.size());
+    for (std::size_t k = 0; k < a.bodies.size(); ++k) {
+        const SceneBody &x = a.bodies[k], &y = b.bodies[k];
+        EXPECT_EQ(x.asset, y.asset);
+        EXPECT_EQ(x.position, y.position);
+        EXPECT_EQ(x.velocity, y.velocity);
+        EXPECT_EQ(x.rotation, y.rotation);
+        EXPECT_EQ(x.scale, y.scale);
+        EXPECT_EQ(x.shape_keeping, y.shape_keeping);
+        EXPECT_EQ(x.stretch_limit, y.stretch_limit);
+        EXPECT_EQ(x.stiffness_scale, y.stiffness_scale);
+        EXPECT_EQ(x.damping_scale, y.damping_scale);
+    }
+}
+
+TEST(SceneFile, LoadsTheDocumentedExample)
+{
+    const std::filesystem::path path = data_path("scenes/example.scene.json");
+    const Scene s = read_scene(path);
+    EXPECT_EQ(s.directory, path.parent_path());
+    EXPECT_EQ(s.gravity, (Vec2{0.0, -9.81}));
+    EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
+    EXPECT_EQ(s.stepping, TimeStepping::fixed);
+    EXPECT_EQ(s.dt, 1.0 / 120.0);
+    EXPECT_EQ(s.substeps, 4);
+    EXPECT_EQ(s.contact.restitution, 0.2);
+    EXPECT_EQ(s.contact.friction, 0.5);
+    ASSERT_EQ(s.obstacles.size(), 3u);
+    EXPECT_EQ(s.obstacles[2], (std::vector<Vec2>{{3.0, 2.0}, {6.0, 1.0}, {9.0, 2.5}}));
+    ASSERT_EQ(s.bodies.size(), 2u);
+    EXPECT_EQ(s.bodies[0].asset, "../assets/square.meko");
+    EXPECT_EQ(s.bodies[0].velocity, (Vec2{1.5, 0.0}));
+    EXPECT_EQ(s.bodies[0].rotation, 0.3);
+    EXPECT_EQ(s.bodies[0].shape_keeping, ShapeKeeping::area);
+    EXPECT_EQ(s.bodies[0].stretch_limit, std::nullopt);
+    EXPECT_EQ(s.bodies[1].position, (Vec2{4.0, 5.0}));
+    EXPECT_EQ(s.bodies[1].scale, 0.5);
+    EXPECT_EQ(s.bodies[1].shape_keeping, ShapeKeeping::perimeter);
+    EXPECT_EQ(s.bodies[1].stretch_limit, false);
+    EXPECT_EQ(s.bodies[1].stiffness_scale, 2.0);
+    EXPECT_EQ(s.bodies[1].damping_scale, 0.5);
+    // Asset paths are relative to the scene file, and both forms of the golden asset load.
+    for (const SceneBody& body : s.bodies)
+        expect_same_asset(read_asset(resolve_asset_path(s, body)), square_asset());
+}
+
+TEST(SceneFile, EncodingTheExampleGivesTheSameText)
+{
+    const std::filesystem::path path = data_path("scenes/example.scene.json");
+    EXPECT_EQ(encode_scene_json(read_scene(path)), read_text(path));
+}
+
+TEST(SceneFile, OmittedFieldsTakeTheHeaderDefaults)
+{
+    const Scene s = read_scene(data_path("scenes/minimal.scene.json"));
+    Scene expected;
+    expected.bodies.resize(1);
+    expected.bodies[0].asset = "../assets/square.meko";
+    expect_same_scene(s, expected);
+    EXPECT_EQ(s.gravity, (Vec2{0.0, -9.81}));
+    EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
+    EXPECT_EQ(s.dt, 1.0 / 120.0);
+    EXPECT_EQ(s.substeps, 1);
+    EXPECT_EQ(s.contact.friction, 0.5);
+    EXPECT_EQ(s.bodies[0].scale, 1.0);
+    // An empty scene is allowed: obstacles alone, bodies to be added later (e.g. in the editor).
+    EXPECT_TRUE(
+        decode_scene_json(R"({"format": "meko-scene", "version": 1, "bodies": []})", "e").bodies.empty());
+}
+
+TEST(SceneFile, RoundTripsEveryField)
+{
+    Scene s;
+    s.gravity = {0.25, -3.5};
+    s.obstacles = {{{0.0, 0.0}, {1.0, 0.1}}, {{-1.0, 2.0}, {0.0, 3.0}, {1.0 / 3.0, 4.0}}};
+    s.integrator = Integrator::rk4;
+    s.stepping = TimeStepping::variable;
+    s.dt = 1.0 / 60.0;
+    s.substeps = 8;
+    s.contact = {1.0, 0.0};
+    for (int k = 0; k < 3; ++k) {
+        SceneBody b;
+        b.asset = "bodies/b" + std::to_string(k) + ".meko";
+        b.position = {0.1 * k, -0.7 * k};
+        b.velocity = {3.0, -k / 7.0};
+        b.rotation = -1.25 * k;
+        b.scale = 1.0 + k;
+        b.shape_keeping = static_cast<ShapeKeeping>(k);
+        if (k > 0) b.stretch_limit = k == 2;
+        b.stiffness_scale = 0.5 + k;
+        b.damping_scale = 0.0;
+        s.bodies.push_back(b);
+    }
+    expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
+}
+
+TEST(SceneFile, NamesRoundTrip)
+{
+    for (auto v : {ShapeKeeping::none, ShapeKeeping::perimeter, ShapeKeeping::area})
+        EXPECT_EQ(parse_shape_keeping(to_string(v)), v);
+    for (auto v : {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
+                   Integrator::verlet, Integrator::rk2, Integrator::rk4})
+        EXPECT_EQ(parse_integrator(to_string(v)), v);
+    for (auto v : {TimeStepping::fixed, TimeStepping::variable})
+        EXPECT_EQ(parse_time_stepping(to_string(v)), v);
+    EXPECT_STREQ(to_string(Integrator::paper_euler), "paper-euler");
+    EXPECT_EQ(parse_integrator("RK4"), std::nullopt);
+    EXPECT_EQ(parse_shape_keeping(""), std::nullopt);
+}
+
+// {"format": "meko-scene", "version": 1, <members>, "bodies": [<body>]}
+std::string scene_text(const std::string& members, const std::string& body = R"({"asset": "a.meko"})")
+{
+    return R"({"format": "meko-scene", "version": 1, )" + members + (members.empty() ? "" : ", ") +
+           R"("bodies": [)" + body + "]}";
+}
+
+TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
+{
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {R"({"format": "meko-scene", "version": 1})", "bodies: missing"},
+        {R"({"format": "meko-scene", "version": 1, "bodies": {}})",
+         "bodies: expected an array, got an object"},
+        {R"({"version": 1, "bodies": []})", "format: missing"},
+        {R"({"format": "meko-hull", "version": 1, "bodies": []})",
+         "format: expected \"meko-scene\", got \"meko-hull\""},
+        {R"({"format": "meko-scene", "version": 2, "bodies": []})",
+         "version: unsupported version 2 (this runtime reads 1)"},
+        {R"({"format": "meko-scene", "version": "1", "bodies": []})",
+         "version: expected an integer, got a string"},
+        {R"([])", "expected an object, got an array"},
+        {R"({"format": "meko-scene", "version": 1, "bodies": [], "dt": 0.1, "dt": 0.2})",
+         "dt: key appears twice in the same object"},
+        {scene_text(R"("gravty": [0, -9.81])"), "gravty: unknown key (misspelt?)"},
+        {scene_text("", R"({"asset": "a.meko", "postion": [0, 0]})"),
+         "bodies[0].postion: unknown key (misspelt?)"},
+        {scene_text(R"("contact": {"bounce": 1})"), "contact.bounce: unknown key (misspelt?)"},
+        {scene_text(R"("contact": [0.5])"), "contact: expected an object, got an array"},
+        {scene_text(R"("gravity": [1])"), "gravity: expected [x, y]"},
+        {scene_text(R"("gravity": [1, "down"])"), "gravity[1]: expected a number, got a string"},
+        {scene_text(R"("obstacles": [[[0, 0], [1, 0]], [[2, 2]]])"),
+         "obstacles[1]: a polyline needs at least 2 points, got 1"},
+        {scene_text(R"("obstacles": [[[0, 0], [1, 0], [1, 0]]])"),
+         "obstacles[0][2]: repeats the previous point (a zero-length segment)"},
+        {scene_text(R"("obstacles": [[[0, 0], [1, 0, 2]]])"), "obstacles[0][1]: expected [x, y]"},
+        {scene_text(R"("obstacles": [[0, 0]])"), "obstacles[0][0]: expected [x, y]"},
+        {scene_text(R"("obstacles": [5])"), "obstacles[0]: expected an array, got a number"},
+        {scene_text(R"("obstacles": {})"), "obstacles: expected an array, got an object"},
+        {scene_text(R"("dt": 0)"), "dt: must be > 0, got 0"},
+        {scene_text(R"("dt": -0.01)"), "dt: must be > 0, got -0.01"},
+        {scene_text(R"("dt": "1/60")"), "dt: expected a number, got a string"},
+        {scene_text(R"("substeps": 0)"), "substeps: must be in [1, 1000], got 0"},
+        {scene_text(R"("substeps": 5000)"), "substeps: must be in [1, 1000], got 5000"},
+        {scene_text(R"("substeps": 2.5)"), "substeps: expected an integer, got 2.5"},
+        {scene_text(R"("integrator": "rk3")"), "integrator: unknown integrator \"rk3\" (expected "
+                                               "paper-euler, euler, symplectic-euler, verlet, rk2 or rk4)"},
+        {scene_text(R"("integrator": 4)"), "integrator: expected a string, got a number"},
+        {scene_text(R"("stepping": "adaptive")"),
+         "stepping: unknown stepping \"adaptive\" (expected fixed or variable)"},
+        {scene_text(R"("contact": {"restitution": 1.5})"), "contact.restitution: must be in [0, 1], got 1.5"},
+        {scene_text(R"("contact": {"friction": -0.1})"), "contact.friction: must be in [0, 1], got -0.1"},
+        {scene_text("", R"({"position": [0, 0]})"), "bodies[0].asset: missing"},
+        {scene_text("", R"({"asset": ""})"), "bodies[0].asset: must not be empty"},
+        {scene_text("", R"({"asset": 7})"), "bodies[0].asset: expected a string, got a number"},
+        {scene_text("", R"("a.meko")"), "bodies[0]: expected an object, got a string"},
+        {scene_text("", R"({"asset": "a.meko", "velocity": [0, null]})"),
+         "bodies[0].velocity[1]: expected a number, got null"},
+        {scene_text("", R"({"asset": "a.meko", "rotation": true})"),
+         "bodies[0].rotation: expected a number, got a boolean"},
+        {scene_text("", R"({"asset": "a.meko", "scale": 0})"), "bodies[0].scale: must be > 0, got 0"},
+        {scene_text("", R"({"asset": "a.meko", "shape_keeping": "volume"})"),
+         "bodies[0].shape_keeping: unknown shape keeping \"volume\" (expected none, perimeter or area)"},
+        {scene_text("", R"({"asset": "a.meko", "stretch_limit": "yes"})"),
+         "bodies[0].stretch_limit: expected true or false, got a string"},
+        {scene_text("", R"({"asset": "a.meko", "stiffness_scale": -1})"),
+         "bodies[0].stiffness_scale: must be > 0, got -1"},
+        {scene_text("", R"({"asset": "a.meko", "damping_scale": -0.5})"),
+         "bodies[0].damping_scale: must be >= 0, got -0.5"},
+        {scene_text(R"("gravity": [0, 1e400])"), "invalid JSON: number overflow parsing '1e400'"},
+    };
+    std::map<std::string, std::string> seen;
+    for (const auto& [text, message] : cases) {
+        const Error e = expect_error([&] { decode_scene_json(text, "s.scene.json"); });
+        EXPECT_EQ(std::string(e.what()), "s.scene.json: " + message) << text;
+        const auto [it, fresh] = seen.emplace(e.what(), text);
+        EXPECT_TRUE(fresh) << text << " has the same message as " << it->second;
+    }
+}
+
+TEST(SceneFile, EncodingRefusesAnInvalidScene)
+{
+    Scene s;
+    s.dt = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).field(), "dt");
+    s.dt = 0.01;
+    s.obstacles = {{{1.0, 1.0}}};
+    EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).field(), "obstacles[0]");
+}
+
+TEST(SceneFile, ResolvesAssetPathsAgainstTheSceneFolder)
+{
+    Scene s;
+    SceneBody b;
+    b.asset = "../assets/a.meko";
+    EXPECT_EQ(resolve_asset_path(s, b), std::filesystem::path("../assets/a.meko"));
+    s.directory = "/games/level1/scenes";
+    EXPECT_EQ(resolve_asset_path(s, b), std::filesystem::path("/games/level1/assets/a.meko"));
+    b.asset = "/shared/b.meko";
+    EXPECT_EQ(resolve_asset_path(s, b), std::filesystem::path("/shared/b.meko"));
+}
+
+TEST(SceneFile, AMissingFileIsNamed)
+{
+    const std::filesystem::path path = data_path("scenes/no-such.scene.json");
+    EXPECT_EQ(std::string(expect_error([&] { read_scene(path); }).what()),
+              path.string() + ": cannot open: No such file or directory");
+}
+
+} // namespace
+} // namespace meko::format_test
