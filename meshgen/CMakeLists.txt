@@ -3,6 +3,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # NO_MODULE: CGAL's FindEigen3 hides Eigen3::Eigen
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Spectra 1.0 REQUIRED PATHS /usr/share/spectra/cmake) # Lanczos for the stable time step
 
 file(GLOB MEKO_MESHGEN_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(meko_meshgen STATIC ${MEKO_MESHGEN_SOURCES})
@@ -10,4 +11,4 @@ add_library(meko::meshgen ALIAS meko_meshgen)
 target_include_directories(meko_meshgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meko_meshgen PUBLIC meko::runtime
-                                   PRIVATE CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json meko::warnings)
+                                   PRIVATE CGAL::CGAL Eigen3::Eigen Spectra::Spectra nlohmann_json::nlohmann_json meko::warnings)

@@ -2,6 +2,7 @@
 
 // meshgen's public API: hull sources in, baked assets out. CGAL stays inside meshgen's .cpp files.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -77,9 +78,25 @@ HullSource read_hull_file(const std::filesystem::path& path);
 // Encodes a hull source as .hull.json text (round-trips through decode_hull_json).
 std::string encode_hull_json(const HullSource& source);
 
+// Largest absolute hull coordinate accepted (scene units); larger values are rejected as absurd.
+inline constexpr double max_hull_coordinate = 1.0e6;
+// Largest hull (after resampling) accepted, in vertices.
+inline constexpr std::size_t max_hull_vertices = 100000;
+
 // Validates a polygon (>= 3 vertices, finite, no near-duplicates, no crossing or touching edges,
 // non-zero area) and returns it counter-clockwise; throws meko::Error naming `source`.
 std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source);
+
+// Subdivides every edge of a counter-clockwise hull longer than `spacing` into equal parts no
+// longer than `spacing`; the original vertices are kept. Throws meko::Error naming `source`.
+std::vector<Vec2> resampled_hull(std::span<const Vec2> ccw_hull, double spacing, std::string_view source);
+
+// Checks a material's and meshing options' ranges; throws meko::Error naming `source` and the field.
+void validate_settings(const Material& material, const MeshOptions& options, std::string_view source);
+
+// Builds and weights a mesh of `source` with `algorithm`, centred on its centre of mass; the
+// metrics hold only the counts and build_ms (bake() measures the rest).
+Asset build_mesh(const HullSource& source, Algorithm algorithm);
 
 // Builds, weights and measures a mesh of `source` with `algorithm`, centred on its centre of mass.
 Asset bake(const HullSource& source, Algorithm algorithm);

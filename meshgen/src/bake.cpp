@@ -1,0 +1,113 @@
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "coefficients.hpp"
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+#include "meko/meshgen/meshgen.hpp"
+#include "mesh_algorithms.hpp"
+#include "polygon.hpp"
+#include "quality.hpp"
+
+namespace meko::meshgen {
+namespace {
+
+// Refinement that would add more particles than this is refused before it starts.
+constexpr double max_refined_particles = 200000.0;
+
+void check_refinement_size(std::span<const Vec2> hull, const MeshOptions& options, std::string_view source)
+{
+    if (options.refine_max_edge <= 0.0) return;
+    // An equilateral triangle of edge h covers sqrt(3)/4 h^2; twice as many triangles as particles.
+    const double h = options.refine_max_edge;
+    const double particles = std::abs(signed_area(hull)) / (std::sqrt(3.0) / 4.0 * h * h) / 2.0;
+    if (particles > max_refined_particles)
+        throw Error(std::string(source), "meshing.refine_max_edge",
+                    std::to_string(h) + " would add about " +
+                        std::to_string(static_cast<long long>(particles)) + " particles, more than " +
+                        std::to_string(static_cast<long long>(max_refined_particles)));
+}
+
+SpringMesh run(Algorithm algorithm, std::span<const Vec2> hull, const MeshOptions& options)
+{
+    switch (algorithm) {
+    case Algorithm::greedy: return greedy_mesh(hull, options.min_angle_deg);
+    case Algorithm::cdt: return cdt_mesh(hull);
+    case Algorithm::cdt_hull: return cdt_hull_mesh(hull);
+    case Algorithm::refined:
+        return refined_mesh(hull, options.refine_min_angle_deg, options.refine_max_edge,
+                            options.lloyd_iterations);
+    case Algorithm::all_pairs: return all_pairs_mesh(hull);
+    }
+    throw std::logic_error("meshgen: unknown algorithm");
+}
+
+// The generator parameters that shaped this asset, as JSON object text.
+std::string parameters_json(const HullSource& source, Algorithm algorithm)
+{
+    const MeshOptions& o = source.options;
+    const Material& m = source.material;
+    nlohmann::json p = nlohmann::json::object();
+    if (algorithm == Algorithm::greedy) p["min_angle_deg"] = o.min_angle_deg;
+    if (algorithm == Algorithm::refined) {
+        p["refine_min_angle_deg"] = o.refine_min_angle_deg;
+        p["refine_max_edge"] = o.refine_max_edge;
+        p["lloyd_iterations"] = o.lloyd_iterations;
+    }
+    p["resample_spacing"] = o.resample_spacing;
+    p["coefficients"] = m.mode == CoefficientMode::raw ? "raw" : "calibrated";
+    if (m.mode == CoefficientMode::raw) {
+        p["hull"] = {{"stiffness", m.hull.stiffness}, {"damping", m.hull.damping}};
+        p["internal"] = {{"stiffness", m.internal.stiffness}, {"damping", m.internal.damping}};
+        p["particle_mass"] = m.particle_mass;
+    } else {
+        p["stiffness"] = m.stiffness;
+        p["damping_ratio"] = m.damping_ratio;
+        p["density"] = m.density;
+    }
+    p["external_factor"] = m.external_factor;
+    p["stretch_limit"] = m.stretch_limit;
+    p["stretch_stiffness_factor"] = m.stretch_stiffness_factor;
+    p["stretch_damping_factor"] = m.stretch_damping_factor;
+    return p.dump();
+}
+
+} // namespace
+
+Asset build_mesh(const HullSource& source, Algorithm algorithm)
+{
+    validate_settings(source.material, source.options, source.name);
+    std::vector<Vec2> hull = normalised_hull(source.hull, source.name);
+    if (source.options.resample_spacing > 0.0)
+        hull = resampled_hull(hull, source.options.resample_spacing, source.name);
+    if (algorithm == Algorithm::refined) check_refinement_size(hull, source.options, source.name);
+
+    const auto start = std::chrono::steady_clock::now();
+    const SpringMesh mesh = run(algorithm, hull, source.options);
+    const auto stop = std::chrono::steady_clock::now();
+
+    Asset asset;
+    asset.name = source.name;
+    asset.generator = to_string(algorithm);
+    asset.parameters = parameters_json(source, algorithm);
+    asset.source_hash = source.source_hash;
+    weight_mesh(mesh, source.material, asset);
+    count_elements(asset, asset.metrics);
+    asset.metrics.build_ms = std::chrono::duration<double, std::milli>(stop - start).count();
+    return asset;
+}
+
+Asset bake(const HullSource& source, Algorithm algorithm)
+{
+    Asset asset = build_mesh(source, algorithm);
+    const double build_ms = asset.metrics.build_ms;
+    asset.metrics = measure_quality(asset);
+    asset.metrics.build_ms = build_ms;
+    validate_asset(asset, source.name);
+    return asset;
+}
+
+} // namespace meko::meshgen

@@ -1,0 +1,15 @@
+#pragma once
+
+// Turns a SpringMesh into an asset's particles and springs: masses and spring coefficients from a
+// Material (raw per-kind values, or calibrated from triangle areas), centred on the centre of mass.
+
+#include "meko/asset.hpp"
+#include "meko/meshgen/meshgen.hpp"
+#include "spring_mesh.hpp"
+
+namespace meko::meshgen {
+
+// Fills positions, masses, springs, hull, triangles and features of `asset` from `mesh`.
+void weight_mesh(const SpringMesh& mesh, const Material& material, Asset& asset);
+
+} // namespace meko::meshgen

@@ -1,0 +1,155 @@
+// Hull validation with CGAL's exact orientation predicates: a hull is accepted only when it is a
+// simple polygon, so every mesh algorithm can rely on it.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "meko/error.hpp"
+#include "meko/meshgen/meshgen.hpp"
+#include "polygon.hpp"
+
+namespace meko::meshgen {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_2;
+
+// Vertices closer than this fraction of the hull's bounding-box diagonal count as duplicates.
+constexpr double duplicate_tolerance = 1e-9;
+// A hull whose area is below this fraction of its squared diagonal has zero area.
+constexpr double zero_area_tolerance = 1e-12;
+
+std::string vertex_field(std::size_t i)
+{
+    return "hull[" + std::to_string(i) + "]";
+}
+
+void check_coordinates(std::span<const Vec2> polygon, std::string_view source)
+{
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec2 p = polygon[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+            throw Error(std::string(source), vertex_field(i), "coordinate is not a finite number");
+        if (std::abs(p.x) > max_hull_coordinate || std::abs(p.y) > max_hull_coordinate)
+            throw Error(std::string(source), vertex_field(i),
+                        "coordinate beyond +-" + std::to_string(max_hull_coordinate) + " is absurd");
+    }
+}
+
+double bounding_diagonal(std::span<const Vec2> polygon)
+{
+    Vec2 lo = polygon[0];
+    Vec2 hi = polygon[0];
+    for (Vec2 p : polygon) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    return length(hi - lo);
+}
+
+// Sweeps vertices sorted by x so that the check is O(n log n) for well-spread hulls.
+void check_duplicates(std::span<const Vec2> polygon, double diagonal, std::string_view source)
+{
+    const double tolerance = duplicate_tolerance * diagonal;
+    std::vector<std::size_t> order(polygon.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return polygon[a].x < polygon[b].x || (polygon[a].x == polygon[b].x && a < b);
+    });
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        for (std::size_t m = k + 1; m < order.size(); ++m) {
+            const Vec2 a = polygon[order[k]];
+            const Vec2 b = polygon[order[m]];
+            if (b.x - a.x > tolerance) break;
+            if (length(b - a) > tolerance) continue;
+            const std::size_t first = std::min(order[k], order[m]);
+            const std::size_t second = std::max(order[k], order[m]);
+            const char* what = a == b ? "repeats " : "nearly duplicates ";
+            throw Error(std::string(source), vertex_field(second), what + vertex_field(first));
+        }
+    }
+}
+
+Point point(Vec2 p)
+{
+    return {p.x, p.y};
+}
+
+// Edges k and k+1 share a vertex; they touch elsewhere only when they fold back on a line.
+bool adjacent_edges_overlap(Vec2 a, Vec2 b, Vec2 c)
+{
+    return CGAL::orientation(point(a), point(b), point(c)) == CGAL::COLLINEAR && dot(a - b, c - b) > 0.0;
+}
+
+bool boxes_overlap(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+    return std::max(a.x, b.x) >= std::min(c.x, d.x) && std::max(c.x, d.x) >= std::min(a.x, b.x) &&
+           std::max(a.y, b.y) >= std::min(c.y, d.y) && std::max(c.y, d.y) >= std::min(a.y, b.y);
+}
+
+// "cross" when each edge's end points lie strictly on both sides of the other edge.
+const char* contact_kind(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+    const auto o1 = CGAL::orientation(point(a), point(b), point(c));
+    const auto o2 = CGAL::orientation(point(a), point(b), point(d));
+    const auto o3 = CGAL::orientation(point(c), point(d), point(a));
+    const auto o4 = CGAL::orientation(point(c), point(d), point(b));
+    const bool proper =
+        o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR;
+    return proper ? "cross" : "touch";
+}
+
+void check_simple(std::span<const Vec2> polygon, std::string_view source)
+{
+    const std::size_t n = polygon.size();
+    auto at = [&](std::size_t i) { return polygon[i % n]; };
+    for (std::size_t k = 0; k < n; ++k) {
+        if (adjacent_edges_overlap(at(k), at(k + 1), at(k + 2)))
+            throw Error(std::string(source), "hull",
+                        "edges " + std::to_string(k) + " and " + std::to_string((k + 1) % n) + " overlap");
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        for (std::size_t m = k + 2; m < n; ++m) {
+            if (k == 0 && m == n - 1) continue; // adjacent through vertex 0
+            const Vec2 a = at(k), b = at(k + 1), c = at(m), d = at(m + 1);
+            if (!boxes_overlap(a, b, c, d)) continue;
+            if (!CGAL::do_intersect(Kernel::Segment_2(point(a), point(b)),
+                                    Kernel::Segment_2(point(c), point(d))))
+                continue;
+            throw Error(std::string(source), "hull",
+                        "edges " + std::to_string(k) + " and " + std::to_string(m) + " " +
+                            contact_kind(a, b, c, d));
+        }
+    }
+}
+
+} // namespace
+
+std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source)
+{
+    if (polygon.size() < 3)
+        throw Error(std::string(source), "hull",
+                    "needs at least 3 vertices, got " + std::to_string(polygon.size()));
+    if (polygon.size() > max_hull_vertices)
+        throw Error(std::string(source), "hull",
+                    "has " + std::to_string(polygon.size()) + " vertices, more than " +
+                        std::to_string(max_hull_vertices));
+    check_coordinates(polygon, source);
+    const double diagonal = bounding_diagonal(polygon);
+    check_duplicates(polygon, diagonal, source);
+    const double area = signed_area(polygon);
+    if (std::abs(area) <= zero_area_tolerance * diagonal * diagonal)
+        throw Error(std::string(source), "hull", "has zero area");
+    check_simple(polygon, source);
+    std::vector<Vec2> ccw(polygon.begin(), polygon.end());
+    // Reversal keeps vertex 0 first: v0, v(n-1), ..., v1.
+    if (area < 0.0) std::reverse(ccw.begin() + 1, ccw.end());
+    return ccw;
+}
+
+} // namespace meko::meshgen

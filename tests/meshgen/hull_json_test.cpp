@@ -1,0 +1,219 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+#include "meko/meshgen/meshgen.hpp"
+#include "sample_hulls.hpp"
+
+namespace meko::meshgen {
+namespace {
+
+std::string hull_text(const std::string& hull, const std::string& extra = "")
+{
+    return R"({"format": "meko-hull", "version": 1, "name": "t", "hull": )" + hull + extra + "}";
+}
+
+// The message of the meko::Error that decoding `text` throws ("" when it does not throw).
+std::string decode_error(const std::string& text)
+{
+    try {
+        decode_hull_json(text, "t.hull.json");
+    } catch (const Error& e) {
+        EXPECT_EQ(e.source(), "t.hull.json");
+        return e.what();
+    }
+    return "";
+}
+
+const std::string square = "[[0,0],[1,0],[1,1],[0,1]]";
+
+TEST(HullJson, DecodesHullMaterialAndOptions)
+{
+    const HullSource s = decode_hull_json(
+        hull_text(
+            square,
+            R"(, "material": {"mode": "calibrated", "stiffness": 500, "density": 2, "hull": {"stiffness": 7,
+        "damping": 1}, "stretch_limit": true}, "meshing": {"min_angle_deg": 5, "lloyd_iterations": 3})"),
+        "t.hull.json");
+    EXPECT_EQ(s.name, "t");
+    ASSERT_EQ(s.hull.size(), 4u);
+    EXPECT_EQ(s.hull[2].x, 1.0);
+    EXPECT_EQ(s.material.mode, CoefficientMode::calibrated);
+    EXPECT_EQ(s.material.stiffness, 500.0);
+    EXPECT_EQ(s.material.density, 2.0);
+    EXPECT_EQ(s.material.hull.stiffness, 7.0);
+    EXPECT_TRUE(s.material.stretch_limit);
+    EXPECT_EQ(s.options.min_angle_deg, 5.0);
+    EXPECT_EQ(s.options.lloyd_iterations, 3);
+    EXPECT_EQ(s.options.refine_min_angle_deg, MeshOptions{}.refine_min_angle_deg);
+}
+
+TEST(HullJson, SourceHashIsFnv1aOfTheBytes)
+{
+    const std::string text = hull_text(square);
+    const auto* bytes = reinterpret_cast<const std::byte*>(text.data());
+    EXPECT_EQ(decode_hull_json(text, "t").source_hash, fnv1a64({bytes, text.size()}));
+    EXPECT_NE(decode_hull_json(text + " ", "t").source_hash, decode_hull_json(text, "t").source_hash);
+}
+
+TEST(HullJson, EncodeRoundTrips)
+{
+    HullSource s = test::hull_of("round", {{0, 0}, {2, 0}, {1, 1.5}});
+    s.material.mode = CoefficientMode::calibrated;
+    s.material.external_factor = 0.125;
+    s.options.refine_max_edge = 0.3;
+    s.options.resample_spacing = 0.1;
+    const HullSource back = decode_hull_json(encode_hull_json(s), "encoded");
+    EXPECT_EQ(back.name, s.name);
+    EXPECT_EQ(back.hull, s.hull);
+    EXPECT_EQ(back.material.mode, s.material.mode);
+    EXPECT_EQ(back.material.external_factor, 0.125);
+    EXPECT_EQ(back.options.refine_max_edge, 0.3);
+    EXPECT_EQ(back.options.resample_spacing, 0.1);
+    EXPECT_EQ(encode_hull_json(back), encode_hull_json(s));
+}
+
+TEST(HullJson, RejectsUnknownFormatAndVersion)
+{
+    EXPECT_NE(decode_error(R"({"format": "other", "version": 1, "name": "t", "hull": [[0,0],[1,0],[0,1]]})")
+                  .find("format: expected \"meko-hull\""),
+              std::string::npos);
+    EXPECT_NE(
+        decode_error(R"({"format": "meko-hull", "version": 2, "name": "t", "hull": [[0,0],[1,0],[0,1]]})")
+            .find("version: unsupported version 2"),
+        std::string::npos);
+    EXPECT_NE(decode_error(R"({"version": 1, "name": "t", "hull": []})").find("format: is missing"),
+              std::string::npos);
+}
+
+TEST(HullJson, RejectsUnknownKeys)
+{
+    EXPECT_NE(decode_error(hull_text(square, R"(, "colour": 3)")).find("colour: unknown key"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"stifness": 3})"))
+                  .find("material.stifness: unknown key"),
+              std::string::npos);
+    EXPECT_NE(
+        decode_error(hull_text(square, R"(, "meshing": {"angle": 3})")).find("meshing.angle: unknown key"),
+        std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"hull": {"k": 1}})"))
+                  .find("material.hull.k: unknown key"),
+              std::string::npos);
+}
+
+TEST(HullJson, RejectsBadFieldValues)
+{
+    EXPECT_NE(decode_error("{not json").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1],[0,1]]")).find("hull[1]: must be a pair"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"mode": "soft"})")).find("material.mode"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"density": -1})"))
+                  .find("material.density: must be in"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "meshing": {"lloyd_iterations": 1.5})"))
+                  .find("meshing.lloyd_iterations: must be an integer"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "meshing": {"refine_min_angle_deg": 40})"))
+                  .find("meshing.refine_min_angle_deg"),
+              std::string::npos);
+    EXPECT_NE(
+        decode_error(R"({"format": "meko-hull", "version": 1, "name": "a/b", "hull": [[0,0],[1,0],[0,1]]})")
+            .find("name: must not contain path separators"),
+        std::string::npos);
+}
+
+TEST(HullJson, RejectsInvalidPolygons)
+{
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1,0]]")).find("hull: needs at least 3 vertices, got 2"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1,0],[1,1],[0,1],[0,0]]")).find("hull[4]: repeats hull[0]"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1,0],[1,1],[0,1e9]]")).find("hull[3]: coordinate beyond"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text("[[0,0],[2,0],[0,1],[1,1.5]]")).find("hull: edges 1 and 3 cross"),
+              std::string::npos);
+}
+
+std::string polygon_error(std::vector<Vec2> polygon)
+{
+    try {
+        normalised_hull(polygon, "p");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(NormalisedHull, RejectsFewerThanThreeVertices)
+{
+    EXPECT_EQ(polygon_error({{0, 0}, {1, 1}}), "p: hull: needs at least 3 vertices, got 2");
+}
+
+TEST(NormalisedHull, RejectsNonFiniteAndAbsurdCoordinates)
+{
+    EXPECT_EQ(polygon_error({{0, 0}, {NAN, 0}, {0, 1}}), "p: hull[1]: coordinate is not a finite number");
+    EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {0, INFINITY}}),
+              "p: hull[2]: coordinate is not a finite number");
+    EXPECT_NE(polygon_error({{0, 0}, {2e6, 0}, {0, 1}}).find("p: hull[1]: coordinate beyond"),
+              std::string::npos);
+}
+
+TEST(NormalisedHull, RejectsRepeatedAndNearDuplicateVertices)
+{
+    EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), "p: hull[2]: repeats hull[1]");
+    EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {1, 1e-12}, {0, 1}}), "p: hull[2]: nearly duplicates hull[1]");
+    // The tolerance is relative to the hull's size: the same gap in a tiny hull is fine.
+    EXPECT_EQ(polygon_error({{0, 0}, {1e-9, 0}, {1e-9, 1e-12}, {0, 1e-9}}), "");
+}
+
+TEST(NormalisedHull, NamesCrossingAndTouchingEdges)
+{
+    // Bow tie: edge 0 (v0-v1) crosses edge 2 (v2-v3).
+    EXPECT_EQ(polygon_error({{0, 0}, {2, 2}, {2, 0}, {0, 3}}), "p: hull: edges 0 and 2 cross");
+    // Vertex 3 lies on edge 0, where edges 2 and 3 meet it.
+    EXPECT_EQ(polygon_error({{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}), "p: hull: edges 0 and 2 touch");
+    // Edge 1 folds back over edge 0.
+    EXPECT_EQ(polygon_error({{0, 0}, {2, 0}, {1, 0}, {1, 1}}), "p: hull: edges 0 and 1 overlap");
+}
+
+TEST(NormalisedHull, RejectsZeroArea)
+{
+    EXPECT_EQ(polygon_error({{0, 0}, {1, 1}, {2, 2}}), "p: hull: has zero area");
+}
+
+TEST(NormalisedHull, TurnsClockwiseCounterClockwiseKeepingVertexZero)
+{
+    const std::vector<Vec2> clockwise = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    const std::vector<Vec2> ccw = normalised_hull(clockwise, "p");
+    const std::vector<Vec2> expected = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    EXPECT_EQ(ccw, expected);
+    EXPECT_EQ(normalised_hull(expected, "p"), expected);
+}
+
+TEST(ResampledHull, SubdividesLongEdgesKeepingCorners)
+{
+    const std::vector<Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const std::vector<Vec2> out = resampled_hull(square, 0.3, "p");
+    ASSERT_EQ(out.size(), 16u); // ceil(1 / 0.3) = 4 parts per edge
+    EXPECT_EQ(out[0], square[0]);
+    EXPECT_EQ(out[4], square[1]);
+    EXPECT_EQ(out[8], square[2]);
+    for (std::size_t k = 0; k < out.size(); ++k)
+        EXPECT_LE(length(out[(k + 1) % out.size()] - out[k]), 0.3 + 1e-12);
+    EXPECT_NO_THROW(normalised_hull(out, "p"));
+    EXPECT_THROW(resampled_hull(square, 1e-9, "p"), Error);
+    EXPECT_THROW(resampled_hull(square, 0.0, "p"), Error);
+}
+
+TEST(HullJson, SamplesAllDecode)
+{
+    const auto hulls = test::sample_hulls();
+    EXPECT_GE(hulls.size(), 10u);
+}
+
+} // namespace
+} // namespace meko::meshgen

@@ -1,0 +1,46 @@
+#include "mesh_flags.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace meko::cli {
+
+void add_mesh_flags(CLI::App& command, MeshOverrides& o)
+{
+    command
+        .add_option("--min-angle", o.min_angle_deg, "greedy: stop angle in degrees (overrides the hull file)")
+        ->check(CLI::Range(0.0, 60.0));
+    command
+        .add_option("--refine-min-angle", o.refine_min_angle_deg, "refined: minimum angle bound in degrees")
+        ->check(CLI::Range(1.0, 30.0));
+    command.add_option("--max-edge", o.refine_max_edge, "refined: longest edge in scene units, 0 = no bound")
+        ->check(CLI::Range(0.0, meshgen::max_hull_coordinate));
+    command.add_option("--lloyd", o.lloyd_iterations, "refined: Lloyd smoothing iterations")
+        ->check(CLI::Range(0, 1000));
+    command.add_option("--resample", o.resample_spacing, "resample the hull to this spacing first, 0 = off")
+        ->check(CLI::Range(0.0, meshgen::max_hull_coordinate));
+    command.add_option("--coefficients", o.coefficients, "coefficient mode")
+        ->check(CLI::IsMember({"raw", "calibrated"}));
+    command
+        .add_option("--external-factor", o.external_factor,
+                    "external springs' coefficients relative to internal")
+        ->check(CLI::Range(0.0, 1.0));
+    command.add_flag("--stretch-limit", o.stretch_limit, "bake the stretch-limit feature");
+}
+
+void apply(const MeshOverrides& o, meshgen::HullSource& source)
+{
+    meshgen::MeshOptions& options = source.options;
+    meshgen::Material& material = source.material;
+    if (o.min_angle_deg) options.min_angle_deg = *o.min_angle_deg;
+    if (o.refine_min_angle_deg) options.refine_min_angle_deg = *o.refine_min_angle_deg;
+    if (o.refine_max_edge) options.refine_max_edge = *o.refine_max_edge;
+    if (o.lloyd_iterations) options.lloyd_iterations = *o.lloyd_iterations;
+    if (o.resample_spacing) options.resample_spacing = *o.resample_spacing;
+    if (o.coefficients)
+        material.mode =
+            *o.coefficients == "raw" ? meshgen::CoefficientMode::raw : meshgen::CoefficientMode::calibrated;
+    if (o.external_factor) material.external_factor = *o.external_factor;
+    if (o.stretch_limit) material.stretch_limit = true;
+}
+
+} // namespace meko::cli
