@@ -13,6 +13,8 @@
 
 namespace meko {
 
+class World;
+
 // Straight pieces each bent hull spring is drawn with when a body keeps its perimeter or area.
 inline constexpr int default_segments_per_spring = 8;
 
@@ -95,6 +97,11 @@ public:
     std::size_t add_body(const Asset& asset, double scale, ShapeKeeping keeping);
     // Copies body `body`'s current particle positions (asset order) and rebuilds its outline.
     void update_body(std::size_t body, std::span<const Vec2> particles);
+    // Adds every body of `world`, in creation order, with its shape_keeping setting.
+    void add_world(const World& world);
+    // Copies the positions of the bodies added by add_world and rebuilds their outlines; call once
+    // per drawn frame (shape keeping is cosmetic, so it is computed here, not inside World::step).
+    void update(const World& world);
     // Removes every body (keeps the buffers' capacity).
     void clear();
 
@@ -105,6 +112,7 @@ public:
 
 private:
     int mSegments;
+    std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
 };

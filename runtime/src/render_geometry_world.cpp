@@ -1,0 +1,81 @@
+#include <utility>
+
+#include "meko/render_geometry.hpp"
+#include "meko/world.hpp"
+
+namespace meko {
+
+void RenderGeometryBuilder::add_world(const World& world)
+{
+    RenderGeometry& g = mGeometry;
+    mFirstWorldBody = mOutlines.size();
+    const std::span<const std::uint32_t> spring_i = world.spring_i();
+    const std::span<const std::uint32_t> spring_j = world.spring_j();
+    const std::span<const SpringKind> kinds = world.spring_kinds();
+    for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
+        const BodyId id{b};
+        const Body& body = world.body(id);
+        // World indices are global; the buffers here are indexed from this builder's own offsets.
+        const auto first_particle = static_cast<std::uint32_t>(g.particles.size());
+        const auto local = [&body](std::uint32_t world_index) { return world_index - body.first_particle; };
+        BodyRenderRange range;
+        range.first_particle = first_particle;
+        range.particle_count = body.particle_count;
+        g.particles.resize(g.particles.size() + body.particle_count);
+
+        range.first_fill_index = static_cast<std::uint32_t>(g.fill_indices.size());
+        for (const AssetTriangle& t : world.triangles(id)) {
+            g.fill_indices.insert(
+                g.fill_indices.end(),
+                {first_particle + local(t.a), first_particle + local(t.b), first_particle + local(t.c)});
+        }
+        range.fill_index_count = static_cast<std::uint32_t>(g.fill_indices.size()) - range.first_fill_index;
+
+        for (int kind = 0; kind < spring_kind_count; ++kind)
+            range.first_spring_index[kind] = static_cast<std::uint32_t>(g.spring_indices[kind].size());
+        for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
+            auto& lines = g.spring_indices[static_cast<int>(kinds[s])];
+            lines.insert(lines.end(),
+                         {first_particle + local(spring_i[s]), first_particle + local(spring_j[s])});
+        }
+        for (int kind = 0; kind < spring_kind_count; ++kind) {
+            range.spring_index_count[kind] =
+                static_cast<std::uint32_t>(g.spring_indices[kind].size()) - range.first_spring_index[kind];
+        }
+
+        std::vector<std::uint32_t> hull;
+        for (const std::uint32_t p : world.hull(id)) hull.push_back(local(p));
+        HullShape shape;
+        if (body.shape_keeping != ShapeKeeping::none) {
+            const std::span<const double> rest = world.hull_rest_lengths(id);
+            shape.rest_lengths.assign(rest.begin(), rest.end());
+            shape.rest_area = body.rest_area;
+        }
+        const BodyOutline& outline =
+            mOutlines.emplace_back(std::move(hull), std::move(shape), body.shape_keeping, mSegments);
+        range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
+        range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
+        g.outline.resize(g.outline.size() + outline.point_count());
+        g.bodies.push_back(range);
+    }
+    update(world);
+}
+
+void RenderGeometryBuilder::update(const World& world)
+{
+    const std::span<const double> x = world.positions_x();
+    const std::span<const double> y = world.positions_y();
+    for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
+        const Body& body = world.body(BodyId{b});
+        const std::size_t index = mFirstWorldBody + b;
+        const BodyRenderRange& range = mGeometry.bodies[index];
+        Vec2* out = mGeometry.particles.data() + range.first_particle;
+        for (std::uint32_t p = 0; p < body.particle_count; ++p)
+            out[p] = {x[body.first_particle + p], y[body.first_particle + p]};
+        mOutlines[index].build(
+            std::span<const Vec2>(out, range.particle_count),
+            std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
+    }
+}
+
+} // namespace meko
