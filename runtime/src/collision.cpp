@@ -88,6 +88,40 @@ Vec2 pushed_off(const Obstacles& obstacles, const ContactModel& model, const Hit
     return cur;
 }
 
+// Removes the velocity into each segment the particle rests against (inelastic: resting speeds are
+// below the restitution threshold by definition), with Coulomb friction.
+Vec2 settle_velocity(const Obstacles& obstacles, const ContactModel& model, Vec2 p, Vec2 v)
+{
+    const auto segments = obstacles.segments();
+    const auto boxes = obstacles.boxes();
+    const double reach = model.resting_distance;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const double* box = &boxes[4 * k];
+        if (p.x < box[0] - reach || p.x > box[2] + reach || p.y < box[1] - reach || p.y > box[3] + reach)
+            continue;
+        const Segment& s = segments[k];
+        const Vec2 e = s.b - s.a;
+        const double along = dot(p - s.a, e) / length_squared(e);
+        const double t = std::clamp(along, 0.0, 1.0);
+        const Vec2 away = p - (s.a + e * t);
+        const double distance = length(away);
+        if (distance == 0.0 || distance > reach) continue;
+        // Beside the segment its own normal (the projection's rounding would tilt it); past an
+        // end the direction from that end point.
+        const Vec2 left = perp(e) / length(e);
+        const Vec2 n =
+            along > 0.0 && along < 1.0 ? (orientation(s.a, s.b, p) > 0 ? left : -left) : away / distance;
+        const double vn = dot(v, n);
+        if (vn >= 0.0) continue;
+        const Vec2 vt = v - n * vn;
+        const double vt_len = length(vt);
+        const double tangential =
+            vt_len > 0.0 ? std::max(0.0, 1.0 - model.settings.friction * -vn / vt_len) : 0.0;
+        v = vt * tangential;
+    }
+    return v;
+}
+
 double magnitude(Vec2 a, Vec2 b)
 {
     return std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
@@ -104,7 +138,7 @@ ParticleMove resolve_particle_move(const Obstacles& obstacles, const ContactMode
         // A blown-up integration step must not teleport the particle; it stops where it was.
         return {from, {0.0, 0.0}, 0};
     }
-    if (obstacles.empty() || from == to) return move;
+    if (obstacles.empty()) return move;
     Vec2 cur = from;
     Vec2 target = to;
     Vec2 v = velocity;
@@ -143,7 +177,7 @@ ParticleMove resolve_particle_move(const Obstacles& obstacles, const ContactMode
     // The paper's final check, exact here: never accept a straight path that touches a segment.
     if (target != from && !path_is_clear(obstacles, from, target)) target = from;
     move.position = target;
-    move.velocity = v;
+    move.velocity = settle_velocity(obstacles, model, target, v);
     return move;
 }
 

@@ -25,6 +25,7 @@ void check_world_def(const WorldDef& def)
     if (!(c.restitution_threshold >= 0.0))
         throw Error(source, "contact.restitution_threshold", "must be >= 0");
     if (!(c.offset > 0.0) || !std::isfinite(c.offset)) throw Error(source, "contact.offset", "must be > 0");
+    if (!(c.resting_distance >= 0.0)) throw Error(source, "contact.resting_distance", "must be >= 0");
     if (c.max_bounces < 1) throw Error(source, "contact.max_bounces", "must be >= 1");
 }
 

@@ -1,0 +1,256 @@
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cmath>
+#include <random>
+
+#include "meko/collision.hpp"
+#include "meko/world.hpp"
+#include "test_assets.hpp"
+
+namespace meko {
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+Epick::Point_2 cgal(Vec2 p)
+{
+    return {p.x, p.y};
+}
+
+int cgal_orientation(Vec2 a, Vec2 b, Vec2 c)
+{
+    return static_cast<int>(CGAL::orientation(cgal(a), cgal(b), cgal(c)));
+}
+
+Obstacles floor_obstacle()
+{
+    Obstacles obstacles;
+    const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}};
+    obstacles.add_polyline(floor);
+    return obstacles;
+}
+
+ContactModel model(double restitution, double friction)
+{
+    ContactModel m;
+    m.settings.restitution = restitution;
+    m.settings.friction = friction;
+    return m;
+}
+
+TEST(Collision, OrientationIsExactOnNearlyCollinearPoints)
+{
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> real(-100.0, 100.0);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int collinear = 0;
+    for (int k = 0; k < 100000; ++k) {
+        const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-6.0, 6.0)(rng));
+        const Vec2 a{real(rng) * scale, real(rng) * scale};
+        const Vec2 b{real(rng) * scale, real(rng) * scale};
+        Vec2 c = a + (b - a) * unit(rng);
+        if (k % 3 == 1) c.x = std::nextafter(c.x, 1e300);
+        if (k % 3 == 2) c = {std::nextafter(c.x, -1e300), std::nextafter(c.y, 1e300)};
+        if (k % 5 == 0) c = b * 2.0 - a; // often exactly collinear
+        const int expected = cgal_orientation(a, b, c);
+        collinear += expected == 0;
+        ASSERT_EQ(orientation(a, b, c), expected) << k;
+        ASSERT_EQ(orientation(b, c, a), expected) << k;
+    }
+    EXPECT_GT(collinear, 1000);
+}
+
+TEST(Collision, SegmentsTouchAgreesWithCgal)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<int> grid(-4, 4);
+    const auto point = [&] { return Vec2{grid(rng) / 4.0, grid(rng) / 4.0}; };
+    int touching = 0;
+    for (int k = 0; k < 50000; ++k) {
+        const Vec2 p = point(), q = point(), a = point(), b = point();
+        const bool expected =
+            CGAL::do_intersect(Epick::Segment_2(cgal(p), cgal(q)), Epick::Segment_2(cgal(a), cgal(b)));
+        touching += expected;
+        ASSERT_EQ(segments_touch(p, q, a, b), expected) << k;
+    }
+    EXPECT_GT(touching, 5000);
+}
+
+TEST(Collision, ElasticBounceReflectsEndPointAndVelocity)
+{
+    const Obstacles floor = floor_obstacle();
+    const ParticleMove move =
+        resolve_particle_move(floor, model(1.0, 0.0), {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0});
+    EXPECT_EQ(move.bounces, 1);
+    EXPECT_NEAR(move.position.x, 0.8, 1e-12);
+    EXPECT_NEAR(move.position.y, 1.0, 1e-6);
+    EXPECT_GT(move.position.y, 1.0); // kept the offset above the floor's line
+    EXPECT_DOUBLE_EQ(move.velocity.x, 0.5);
+    EXPECT_DOUBLE_EQ(move.velocity.y, 2.0);
+}
+
+TEST(Collision, InelasticContactStopsOnTheSurface)
+{
+    const Obstacles floor = floor_obstacle();
+    const ContactModel m = model(0.0, 0.0);
+    const ParticleMove move = resolve_particle_move(floor, m, {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0});
+    EXPECT_NEAR(move.position.x, 0.8, 1e-12);
+    EXPECT_GT(move.position.y, 0.0);
+    EXPECT_LE(move.position.y, 2.0 * m.offset);
+    EXPECT_DOUBLE_EQ(move.velocity.y, 0.0);
+    EXPECT_DOUBLE_EQ(move.velocity.x, 0.5);
+}
+
+TEST(Collision, FrictionRemovesTangentialSpeedInProportionToTheNormalChange)
+{
+    const Obstacles floor = floor_obstacle();
+    const ParticleMove move =
+        resolve_particle_move(floor, model(0.0, 0.5), {0.0, 1.0}, {3.0, -1.0}, {3.0, -2.0});
+    EXPECT_NEAR(move.velocity.x, 3.0 - 0.5 * 2.0, 1e-12);
+    EXPECT_DOUBLE_EQ(move.velocity.y, 0.0);
+    // Hit at x = 1.5, then the remaining 1.5 of tangential travel is scaled by 2/3.
+    EXPECT_NEAR(move.position.x, 1.5 + 1.5 * (2.0 / 3.0), 1e-9);
+    const ParticleMove stuck =
+        resolve_particle_move(floor, model(0.0, 1.0), {0.0, 1.0}, {0.5, -1.0}, {0.5, -2.0});
+    EXPECT_DOUBLE_EQ(stuck.velocity.x, 0.0);
+}
+
+TEST(Collision, SlowContactsDoNotBounce)
+{
+    const Obstacles floor = floor_obstacle();
+    ContactModel m = model(1.0, 0.0);
+    m.restitution_threshold = 0.25;
+    const ParticleMove slow = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.2});
+    EXPECT_DOUBLE_EQ(slow.velocity.y, 0.0);
+    const ParticleMove fast = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.3});
+    EXPECT_DOUBLE_EQ(fast.velocity.y, 0.3);
+}
+
+TEST(Collision, CornerHitsRecurseAndStayInside)
+{
+    Obstacles valley;
+    const Vec2 v[] = {{-1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
+    valley.add_polyline(v);
+    for (const Vec2 to : {Vec2{0.0, -5.0}, Vec2{0.3, -2.0}, Vec2{-0.01, -100.0}, Vec2{0.0, 0.0}}) {
+        const Vec2 from{0.0, 0.5};
+        const ParticleMove move =
+            resolve_particle_move(valley, model(1.0, 0.0), from, to, (to - from) * 60.0);
+        EXPECT_GT(move.position.y, std::abs(move.position.x)) << to.x << " " << to.y; // inside the V
+        EXPECT_TRUE(path_is_clear(valley, from, move.position));
+    }
+}
+
+TEST(Collision, ParticleStartingOnASegmentLeavesToTheSideItCameFrom)
+{
+    const Obstacles floor = floor_obstacle();
+    const ParticleMove move =
+        resolve_particle_move(floor, model(0.0, 0.0), {0.5, 0.0}, {0.6, -0.1}, {6.0, -6.0});
+    EXPECT_GT(move.position.y, 0.0);
+    EXPECT_TRUE(path_is_clear(floor, {0.5, 0.0}, move.position));
+    // Exactly at an end point shared by two segments.
+    Obstacles corner;
+    const Vec2 l[] = {{-1.0, 0.0}, {0.0, 0.0}, {0.0, 1.0}};
+    corner.add_polyline(l);
+    const ParticleMove at_corner =
+        resolve_particle_move(corner, model(0.5, 0.3), {0.0, 0.0}, {-0.5, -0.5}, {-1, -1});
+    EXPECT_TRUE(at_corner.position == Vec2{} || path_is_clear(corner, {0.0, 0.0}, at_corner.position));
+}
+
+TEST(Collision, BouncesAreBoundedInANarrowCorridor)
+{
+    Obstacles corridor;
+    const Vec2 low[] = {{-1.0, 0.0}, {1e5, 0.0}};
+    const Vec2 high[] = {{-1.0, 1e-3}, {1e5, 1e-3}};
+    corridor.add_polyline(low);
+    corridor.add_polyline(high);
+    ContactModel m = model(1.0, 0.0);
+    m.offset = 1e-8;
+    const Vec2 from{0.0, 5e-4};
+    const ParticleMove move = resolve_particle_move(corridor, m, from, {1.0, 1e4}, {60.0, 6e5});
+    EXPECT_EQ(move.bounces, m.max_bounces);
+    EXPECT_GT(move.position.y, 0.0);
+    EXPECT_LT(move.position.y, 1e-3);
+}
+
+TEST(Collision, NonFiniteTargetsStopTheParticle)
+{
+    const Obstacles floor = floor_obstacle();
+    const ParticleMove move =
+        resolve_particle_move(floor, model(0.0, 0.0), {0.0, 1.0}, {NAN, 0.0}, {1.0, 1.0});
+    EXPECT_EQ(move.position, (Vec2{0.0, 1.0}));
+    EXPECT_EQ(move.velocity, (Vec2{0.0, 0.0}));
+}
+
+constexpr Integrator all_integrators[] = {
+    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
+    Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+
+// A 1 m square of 16 particles dropped from 1 m: it must come to rest on the floor, never below
+// it, and then stay still (no jitter: no particle moves more than 1e-7 m in a step) with every
+// integrator. Multi-stage methods evaluate their last stage before contacts, which leaves a small
+// bias in the reported velocity of particles next to the floor (see docs/runtime.md).
+TEST(Collision, DroppedBodyComesToRestWithoutSinkingOrJitter)
+{
+    for (Integrator integrator : all_integrators) {
+        World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 8));
+        const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}};
+        world.add_obstacle(floor);
+        const BodyId id = world.add_body(test::grid_square(1.0, 4, 0.1, {2000.0, 4.0, 0.0, 0.0}),
+                                         test::body_at({0.0, 1.5}));
+        double lowest = 1e9;
+        for (int s = 0; s < 8 * 120; ++s) {
+            world.step();
+            for (std::size_t p = 0; p < world.particle_count(); ++p)
+                lowest = std::min(lowest, world.positions_y()[p]);
+        }
+        EXPECT_GT(lowest, 0.0) << to_string(integrator);
+        const std::vector<double> settled(world.positions_y().begin(), world.positions_y().end());
+        std::vector<double> previous = settled;
+        double largest_step = 0.0;
+        double largest_drift = 0.0;
+        for (int s = 0; s < 120; ++s) {
+            world.step();
+            for (std::size_t p = 0; p < world.particle_count(); ++p) {
+                const double y = world.positions_y()[p];
+                largest_step = std::max(largest_step, std::abs(y - previous[p]));
+                largest_drift = std::max(largest_drift, std::abs(y - settled[p]));
+                lowest = std::min(lowest, y);
+                previous[p] = y;
+            }
+        }
+        EXPECT_GT(lowest, 0.0) << to_string(integrator);
+        EXPECT_LT(largest_step, 1e-7) << to_string(integrator);
+        EXPECT_LT(largest_drift, 1e-5) << to_string(integrator);
+        EXPECT_LT(world.kinetic_energy(), 1e-6) << to_string(integrator);
+        // Resting on the floor: the lowest particles are within the contact offset of it.
+        EXPECT_LT(world.bounding_box(id).min.y, 1e-6) << to_string(integrator);
+        EXPECT_GT(world.center_of_mass(id).y, 0.45) << to_string(integrator);
+    }
+}
+
+// A 1 m body fired at a thin wall at 10^4 body lengths per integrator step never gets through it.
+TEST(Collision, BodyFiredAtAThinWallAtExtremeSpeedStaysOnItsSide)
+{
+    for (Integrator integrator : all_integrators) {
+        const double dt = 1.0 / 60.0;
+        const int substeps = 16;
+        World world(test::world_def({0.0, 0.0}, integrator, dt, substeps));
+        const Vec2 wall[] = {{0.0, -1e3}, {0.0, 1e3}};
+        world.add_obstacle(wall);
+        const double speed = 1e4 / (dt / substeps);
+        world.add_body(test::grid_square(1.0, 3, 0.1, {500.0, 2.0, 0.0, 0.0}),
+                       test::body_at({-2.0, 0.3}, {speed, 1.0}));
+        for (int s = 0; s < 60; ++s) {
+            world.step();
+            for (std::size_t p = 0; p < world.particle_count(); ++p) {
+                ASSERT_LT(world.positions_x()[p], 0.0) << to_string(integrator) << " step " << s;
+                ASSERT_LT(std::abs(world.positions_y()[p]), 1e3) << to_string(integrator) << " step " << s;
+            }
+        }
+    }
+}
+
+} // namespace
+} // namespace meko

@@ -1,0 +1,18 @@
+#include <gtest/gtest.h>
+
+#include "tunneling_oracle.hpp"
+
+namespace meko {
+namespace {
+
+// The default suite's check at scale: 2.4 * 10^6 moves over many obstacle sets and seeds.
+TEST(TunnelingSlow, MillionsOfRandomMovesNeverCrossAnObstacle)
+{
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const test::TunnelingReport report = test::run_random_trajectories(seed, 100000, 8, 512);
+        EXPECT_EQ(report.violations, 0) << "seed " << seed << ": " << report.first;
+    }
+}
+
+} // namespace
+} // namespace meko
