@@ -1,1 +1,41 @@
 # Benchmarks (Google Benchmark); peers (Chipmunk2D, Box2D) are optional.
+
+# --- bench engineer: `meko bench` peers, build facts and plot script; runtime micro-benchmarks ---
+# The peers are optional: each is compiled into `meko bench` only when its Debian package is found.
+if(TARGET meko)
+  find_path(MEKO_CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
+  find_library(MEKO_CHIPMUNK_LIBRARY chipmunk)
+  if(MEKO_CHIPMUNK_INCLUDE_DIR AND MEKO_CHIPMUNK_LIBRARY)
+    target_include_directories(meko SYSTEM PRIVATE ${MEKO_CHIPMUNK_INCLUDE_DIR})
+    target_link_libraries(meko PRIVATE ${MEKO_CHIPMUNK_LIBRARY})
+    target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_CHIPMUNK=1)
+  else()
+    message(STATUS "meko bench: Chipmunk2D not found (libchipmunk-dev), its peer benchmark is skipped")
+  endif()
+  find_package(box2d 2.4 CONFIG QUIET)
+  if(box2d_FOUND)
+    target_link_libraries(meko PRIVATE box2d::box2d)
+    target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_BOX2D=1)
+  else()
+    message(STATUS "meko bench: Box2D 2.4 not found (libbox2d-dev), its peer benchmark is skipped")
+  endif()
+  target_compile_definitions(meko PRIVATE
+    MEKO_BENCH_BUILD_TYPE="$<CONFIG>"
+    MEKO_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MEKO_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+endif()
+
+find_package(benchmark 1.7 QUIET)
+if(benchmark_FOUND)
+  add_executable(meko_bench_runtime ${CMAKE_CURRENT_SOURCE_DIR}/runtime_bench.cpp)
+  target_link_libraries(meko_bench_runtime PRIVATE meko::runtime benchmark::benchmark meko::warnings)
+else()
+  message(STATUS "meko bench: Google Benchmark not found (libbenchmark-dev), meko_bench_runtime is skipped")
+endif()
+
+# --- meshgen: every mesh algorithm on hulls of 10 to 1,000 vertices (results: bench/results/meshgen.json) ---
+if(TARGET meko_meshgen)
+  find_package(benchmark REQUIRED)
+  add_executable(meko_bench_meshgen meshgen_bench.cpp)
+  target_link_libraries(meko_bench_meshgen PRIVATE meko::meshgen benchmark::benchmark meko::warnings)
+endif()

@@ -1,16 +1,159 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <string>
+#include <vector>
 
+#include "bench_suites.hpp"
 #include "commands.hpp"
+#include "meko/error.hpp"
+
+#ifndef MEKO_BENCH_SOURCE_DIR
+#define MEKO_BENCH_SOURCE_DIR "."
+#endif
 
 namespace meko::cli {
 
+namespace {
+
+struct BenchOptions {
+    bool quick = false;
+    bool smoke = false;
+    std::string out;
+    std::string plots;
+    bool no_plots = false;
+    std::vector<std::string> only;
+    std::string samples = std::string(MEKO_BENCH_SOURCE_DIR) + "/samples/hulls";
+    std::string python = "/usr/bin/python3";
+    std::string plot_script = std::string(MEKO_BENCH_SOURCE_DIR) + "/bench/plot.py";
+};
+
+std::string quoted(const std::string& text)
+{
+    std::string q = "'";
+    for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::vector<const bench::Suite*> chosen_suites(const BenchOptions& options, bench::Scale scale)
+{
+    std::vector<const bench::Suite*> chosen;
+    for (const std::string& name : options.only) {
+        const auto& suites = bench::all_suites();
+        const auto found =
+            std::find_if(suites.begin(), suites.end(), [&](const auto& s) { return s.name == name; });
+        if (found == suites.end()) {
+            std::string known;
+            for (const auto& s : suites) known += (known.empty() ? "" : ", ") + s.name;
+            throw Error("--only", name, "unknown suite (known: " + known + ")");
+        }
+    }
+    for (const bench::Suite& suite : bench::all_suites()) {
+        const bool named =
+            std::find(options.only.begin(), options.only.end(), suite.name) != options.only.end();
+        // The Google Benchmark binaries take minutes: a full run includes them, others only on request.
+        const bool wanted =
+            options.only.empty() ? (suite.name != "micro" || scale == bench::Scale::full) : named;
+        if (wanted) chosen.push_back(&suite);
+    }
+    return chosen;
+}
+
+void print_summary(const std::vector<bench::SummaryRow>& rows)
+{
+    std::size_t suite_width = 5;
+    std::size_t metric_width = 6;
+    for (const auto& row : rows) {
+        suite_width = std::max(suite_width, row.suite.size());
+        metric_width = std::max(metric_width, row.metric.size());
+    }
+    std::cout << std::left << std::setw(static_cast<int>(suite_width)) << "suite"
+              << "  " << std::setw(static_cast<int>(metric_width)) << "metric"
+              << "  value\n";
+    for (const auto& row : rows) {
+        std::cout << std::setw(static_cast<int>(suite_width)) << row.suite << "  "
+                  << std::setw(static_cast<int>(metric_width)) << row.metric << "  " << row.value << '\n';
+    }
+}
+
+// Runs bench/plot.py when Debian's matplotlib is there; says plainly when it is not.
+void write_plots(const BenchOptions& options, const std::filesystem::path& out,
+                 const std::filesystem::path& plots)
+{
+    const std::string probe = quoted(options.python) + " -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) != 0) {
+        std::cout << "plots: skipped, " << options.python
+                  << " cannot import matplotlib (install python3-matplotlib); results are in " << out.string()
+                  << '\n';
+        return;
+    }
+    const std::string command = quoted(options.python) + " " + quoted(options.plot_script) + " --results " +
+                                quoted(out.string()) + " --plots " + quoted(plots.string());
+    if (std::system(command.c_str()) != 0) {
+        throw Error(options.plot_script, "", "the plot script failed (command: " + command + ")");
+    }
+    std::cout << "plots: written to " << plots.string() << '\n';
+}
+
+void run_bench(const BenchOptions& options, const std::filesystem::path& bin)
+{
+    if (options.quick && options.smoke) throw Error("--smoke", "", "cannot be combined with --quick");
+    const bench::Scale scale = options.smoke   ? bench::Scale::smoke
+                               : options.quick ? bench::Scale::quick
+                                               : bench::Scale::full;
+    const std::filesystem::path default_root = scale == bench::Scale::full ? "." : "meko-bench-quick";
+    const std::filesystem::path out =
+        options.out.empty() ? default_root / "bench" / "results" : std::filesystem::path(options.out);
+    const std::filesystem::path plots =
+        options.plots.empty()
+            ? (scale == bench::Scale::full ? std::filesystem::path("docs/bench") : default_root / "plots")
+            : std::filesystem::path(options.plots);
+    if (!std::filesystem::is_directory(options.samples)) {
+        throw Error(options.samples, "--samples", "not a folder of sample hulls");
+    }
+
+    const bench::SuiteContext context{scale, options.samples, out, bin};
+    std::vector<bench::SummaryRow> summary;
+    for (const bench::Suite* suite : chosen_suites(options, scale)) {
+        std::cerr << "[bench] " << suite->name << " (" << bench::to_string(scale) << ")\n";
+        bench::SuiteResult result = suite->run(context);
+        if (!result.document.is_null()) {
+            std::cout << "wrote " << bench::write_result(out, result.document).string() << '\n';
+        }
+        summary.insert(summary.end(), result.summary.begin(), result.summary.end());
+    }
+    print_summary(summary);
+    if (!options.no_plots) write_plots(options, out, plots);
+}
+
+} // namespace
+
 void add_bench_command(CLI::App& app, int& exit_code)
 {
-    auto* sub = app.add_subcommand("bench", "(not built yet)");
-    sub->callback([&exit_code] {
-        std::cerr << "meko bench: not built yet\n";
-        exit_code = 2;
+    auto options = std::make_shared<BenchOptions>();
+    auto* sub = app.add_subcommand(
+        "bench", "Run the benchmark suite: writes JSON results, then PNG plots through bench/plot.py.");
+    sub->add_flag("--quick", options->quick,
+                  "the quick subset: under two minutes, results in meko-bench-quick/");
+    sub->add_flag("--smoke", options->smoke, "a seconds-long run of the harness itself (for tests)");
+    sub->add_option("--out", options->out, "results folder (full run default: bench/results)");
+    sub->add_option("--plots", options->plots, "plots folder (full run default: docs/bench)");
+    sub->add_flag("--no-plots", options->no_plots, "write the JSON results only");
+    std::string names;
+    for (const auto& s : bench::all_suites()) names += "\n  " + s.name + ": " + s.description;
+    sub->add_option("--only", options->only, "run only these suites:" + names);
+    sub->add_option("--samples", options->samples, "folder of sample hulls")->capture_default_str();
+    sub->add_option("--python", options->python, "Python with matplotlib")->capture_default_str();
+    sub->add_option("--plot-script", options->plot_script, "the plot script")->capture_default_str();
+    sub->callback([options, &exit_code] {
+        const char* self = "/proc/self/exe";
+        std::error_code error;
+        const auto bin = std::filesystem::read_symlink(self, error).parent_path();
+        run_bench(*options, bin);
+        exit_code = 0;
     });
 }
 

@@ -1,0 +1,216 @@
+#!/usr/bin/python3
+"""Draws the PNG plots of `meko bench` from its JSON results (Debian's python3-matplotlib).
+
+Usage: /usr/bin/python3 bench/plot.py --results bench/results --plots docs/bench
+Each result file present (peers.json, work-precision.json, ...) gives its plots; missing ones are skipped.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+INTEGRATORS = ["paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4"]
+MARKERS = dict(zip(INTEGRATORS, "os^vDx"))
+
+
+def load(folder, suite):
+    path = os.path.join(folder, suite + ".json")
+    if not os.path.exists(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def caption(doc):
+    m = doc["machine"]
+    return "%s, %s cores, %s build, %s, commit %s, %s run" % (
+        m["cpu"], m["nproc"], m["build_type"], m["date"][:10], m["git_commit"][:8], doc["scale"])
+
+
+def save(fig, doc, folder, name):
+    fig.text(0.01, 0.005, caption(doc), fontsize=6, color="gray")
+    fig.tight_layout(rect=(0, 0.02, 1, 1))
+    path = os.path.join(folder, name)
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+    plt.close(fig)
+    print("plot: " + path)
+
+
+def plot_peers(doc, folder):
+    records = doc["records"]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for engine in doc["parameters"]["peers"]:
+        rows = sorted((r for r in records if r["engine"] == engine), key=lambda r: r["bodies"])
+        if not rows:
+            continue
+        xs = [r["bodies"] for r in rows]
+        ys = [r["wall_per_simulated_s"] for r in rows]
+        line, = ax.loglog(xs, ys, marker="o", label=engine)
+        for r in rows:
+            flag = ("T" if r["tunneled"] else "") + ("B" if r["blew_up"] else "")
+            if flag:
+                ax.annotate(flag, (r["bodies"], r["wall_per_simulated_s"]), color=line.get_color(),
+                            textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax.axhline(1.0, color="gray", linestyle=":", linewidth=1)
+    ax.text(1, 1.05, "real time", color="gray", fontsize=7)
+    p = doc["parameters"]
+    ax.set_title("Soft bodies (%s, %d particles, %d springs each) dropped on a terrain\n"
+                 "step %.3g ms; T = tunneled, B = blew up" % (
+                     p["hull"], p["body_particles"], p["body_springs"], 1e3 * p["step_dt"]), fontsize=9)
+    ax.set_xlabel("bodies")
+    ax.set_ylabel("wall seconds per simulated second")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, doc, folder, "peers.png")
+
+
+def plot_work_precision(doc, folder):
+    records = doc["records"]
+    for ref in doc["parameters"]["references"]:
+        scene = ref["scene"]
+        fig, ax = plt.subplots(figsize=(7, 4.8))
+        for integrator in INTEGRATORS:
+            rows = [r for r in records if r["scene"] == scene and r["integrator"] == integrator]
+            # Blow-ups break the curve: they are drawn as missing points.
+            xs = [r["wall_s"] if not r["blew_up"] else math.nan for r in rows]
+            ys = [r["error_m"] if not r["blew_up"] else math.nan for r in rows]
+            ys = [y if (y is not None and y > 0) else math.nan for y in ys]
+            ax.loglog(xs, ys, marker=MARKERS[integrator], label=integrator)
+        ax.axhline(ref["halving_change_m"], color="gray", linestyle=":", linewidth=1)
+        ax.text(ax.get_xlim()[0], ref["halving_change_m"], " reference halving change", color="gray",
+                fontsize=7, va="bottom")
+        ax.set_title("Work-precision: %s (%s)\nRMS position error at T = %g s vs RK4 at dt = %.2g s" % (
+            scene, ref["description"], doc["parameters"]["end_time_s"], ref["reference_dt"]), fontsize=9)
+        ax.set_xlabel("wall time (s), min of %d runs after a warm-up" % doc["parameters"]["repeats"])
+        ax.set_ylabel("RMS particle position error (m)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, doc, folder, "work-precision-%s.png" % scene)
+
+
+def plot_stability(doc, folder):
+    records = doc["records"]
+    stiff = [r for r in records if r["axis"] == "stiffness"]
+    if stiff:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        scales = sorted({r["stiffness_scale"] for r in stiff})
+        for integrator in INTEGRATORS:
+            rows = sorted((r for r in stiff if r["integrator"] == integrator), key=lambda r: r["stiffness_scale"])
+            ax.loglog([r["stiffness_scale"] for r in rows], [r["largest_stable_dt"] for r in rows],
+                      marker=MARKERS[integrator], label=integrator)
+        pred = sorted({(r["stiffness_scale"], r["predicted_stable_dt"]) for r in stiff})
+        ax.loglog([s for s, _ in pred], [d for _, d in pred], "k--", label="meshgen stable_dt")
+        ax.set_xticks(scales)
+        ax.set_title("Largest stable dt against spring stiffness (star, greedy; undamped, %d steps)" %
+                     doc["parameters"]["steps"], fontsize=9)
+        ax.set_xlabel("stiffness scale (x the hull's material)")
+        ax.set_ylabel("largest stable dt (s)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, doc, folder, "stability-stiffness.png")
+    algo = [r for r in records if r["axis"] == "algorithm"]
+    if algo:
+        algorithms = []
+        for r in algo:
+            if r["algorithm"] not in algorithms:
+                algorithms.append(r["algorithm"])
+        hulls = sorted({r["hull"] for r in algo})
+        fig, ax = plt.subplots(figsize=(8, 4.5))
+        width = 0.8 / (len(INTEGRATORS) + 1)
+        for k, integrator in enumerate(INTEGRATORS):
+            # Median over hulls of measured / predicted, per algorithm.
+            ys = []
+            for a in algorithms:
+                vals = sorted(r["ratio_to_predicted"] for r in algo if r["algorithm"] == a and r["integrator"] == integrator)
+                ys.append(vals[len(vals) // 2] if vals else math.nan)
+            ax.bar([i + k * width for i in range(len(algorithms))], ys, width, label=integrator)
+        ax.axhline(1.0, color="k", linestyle="--", linewidth=1, label="meshgen stable_dt")
+        ax.set_yscale("log")
+        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(algorithms))])
+        ax.set_xticklabels(algorithms)
+        ax.set_title("Largest stable dt / meshgen's predicted stable_dt, per mesh algorithm\n"
+                     "(median over %d hull%s: %s)" % (len(hulls), "s" if len(hulls) > 1 else "", ", ".join(hulls)),
+                     fontsize=9)
+        ax.set_ylabel("measured / predicted")
+        ax.grid(True, axis="y", which="both", alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+        save(fig, doc, folder, "stability-algorithms.png")
+
+
+def plot_meshes(doc, folder):
+    records = doc["records"]
+    metrics = [("area_error", "max area deviation (fraction)"),
+               ("perimeter_error", "max perimeter deviation (fraction)"),
+               ("max_strain", "max spring strain"),
+               ("inverted_triangles", "inverted triangles (max at one time)")]
+    algorithms = []
+    for r in records:
+        if r["algorithm"] not in algorithms:
+            algorithms.append(r["algorithm"])
+    fig, axes = plt.subplots(2, 2, figsize=(9, 7))
+    for ax, (key, label) in zip(axes.flat, metrics):
+        for a in algorithms:
+            rows = [r for r in records if r["algorithm"] == a]
+            ax.scatter([1e6 * r["step_s"] for r in rows], [r[key] for r in rows], label=a, s=18)
+        ax.set_xscale("log")
+        if key != "inverted_triangles":
+            ax.set_yscale("log")
+        ax.set_xlabel("time per step (us)")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+    axes.flat[0].legend(fontsize=7)
+    hulls = sorted({r["hull"] for r in records})
+    fig.suptitle("Mesh algorithms: cost against shape error in a drop test (%s)" % ", ".join(hulls), fontsize=9)
+    save(fig, doc, folder, "meshes.png")
+
+
+def plot_scaling(doc, folder):
+    records = doc["records"]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for integrator in INTEGRATORS:
+        rows = sorted((r for r in records if r["integrator"] == integrator), key=lambda r: r["particles"])
+        if rows:
+            ax.loglog([r["particles"] for r in rows], [r["step_s"] for r in rows], marker=MARKERS[integrator],
+                      label=integrator)
+    if records:
+        # A slope-1 guide through the largest symplectic-euler point: linear cost.
+        ref = max((r for r in records if r["integrator"] == "symplectic-euler"), key=lambda r: r["particles"])
+        xs = sorted({r["particles"] for r in records})
+        ax.loglog(xs, [ref["step_s"] * x / ref["particles"] for x in xs], "k:", label="linear")
+    ax.set_title("Time per step against particle count (many star bodies over a floor)", fontsize=9)
+    ax.set_xlabel("particles")
+    ax.set_ylabel("wall seconds per step")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, doc, folder, "scaling.png")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", required=True, help="folder of meko bench JSON results")
+    parser.add_argument("--plots", required=True, help="folder the PNG plots are written to")
+    args = parser.parse_args()
+    os.makedirs(args.plots, exist_ok=True)
+    drawn = 0
+    for suite, draw in [("peers", plot_peers), ("work-precision", plot_work_precision),
+                        ("stability", plot_stability), ("meshes", plot_meshes), ("scaling", plot_scaling)]:
+        doc = load(args.results, suite)
+        if doc is not None:
+            draw(doc, args.plots)
+            drawn += 1
+    if drawn == 0:
+        print("plot.py: no result files in " + args.results, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

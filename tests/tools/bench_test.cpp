@@ -1,0 +1,198 @@
+// `meko bench` harness checks: a seconds-long --smoke run writes result files whose schema the
+// plot script and docs rely on, and bad arguments fail with one line. No timing is asserted.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+    int status = -1;
+    std::string output; // stdout and stderr together
+};
+
+Outcome run(const std::string& arguments)
+{
+    const std::string command = std::string("'") + MEKO_CLI + "' " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    Outcome outcome;
+    if (pipe == nullptr) return outcome;
+    std::array<char, 512> buffer{};
+    while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
+        outcome.output += buffer.data();
+    const int status = pclose(pipe);
+    outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return outcome;
+}
+
+nlohmann::json read_json(const fs::path& path)
+{
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+class BenchSmoke : public ::testing::Test {
+protected:
+    static void SetUpTestSuite()
+    {
+        folder = fs::temp_directory_path() / ("meko_bench_test_" + std::to_string(::getpid()));
+        fs::remove_all(folder);
+        smoke = run("bench --smoke --no-plots --out '" + (folder / "results").string() + "' --samples '" +
+                    MEKO_SAMPLES_DIR + "/hulls'");
+    }
+    static void TearDownTestSuite() { fs::remove_all(folder); }
+
+    static nlohmann::json result(const std::string& suite)
+    {
+        return read_json(folder / "results" / (suite + ".json"));
+    }
+
+    static void expect_envelope(const nlohmann::json& doc, const std::string& suite)
+    {
+        EXPECT_EQ(doc.at("format"), "meko-bench");
+        EXPECT_EQ(doc.at("version"), 1);
+        EXPECT_EQ(doc.at("suite"), suite);
+        EXPECT_EQ(doc.at("scale"), "smoke");
+        const auto& machine = doc.at("machine");
+        for (const char* key : {"cpu", "nproc", "build_type", "compiler", "date", "git_commit"}) {
+            EXPECT_TRUE(machine.contains(key)) << suite << ": machine." << key;
+        }
+        EXPECT_GE(machine.at("nproc").get<int>(), 1);
+        EXPECT_TRUE(doc.at("parameters").is_object());
+        ASSERT_TRUE(doc.at("records").is_array());
+        EXPECT_FALSE(doc.at("records").empty()) << suite;
+    }
+
+    static inline fs::path folder;
+    static inline Outcome smoke;
+};
+
+TEST_F(BenchSmoke, RunSucceedsAndPrintsSummaryTable)
+{
+    ASSERT_EQ(smoke.status, 0) << smoke.output;
+    EXPECT_NE(smoke.output.find("suite"), std::string::npos);
+    EXPECT_NE(smoke.output.find("metric"), std::string::npos);
+    EXPECT_NE(smoke.output.find("peers"), std::string::npos);
+}
+
+TEST_F(BenchSmoke, PeersRecordsHaveTheSchemaAndMekoNeverTunnels)
+{
+    const auto doc = result("peers");
+    expect_envelope(doc, "peers");
+    bool saw_meko = false;
+    for (const auto& r : doc["records"]) {
+        for (const char* key :
+             {"engine", "version", "bodies", "particles", "springs", "step_dt", "steps", "simulated_s",
+              "wall_s", "wall_per_simulated_s", "tunneled_particles", "tunneled", "blew_up"}) {
+            EXPECT_TRUE(r.contains(key)) << key;
+        }
+        EXPECT_GT(r["particles"].get<int>(), 0);
+        EXPECT_NEAR(r["simulated_s"].get<double>(), r["steps"].get<double>() * r["step_dt"].get<double>(),
+                    1e-9);
+        if (r["engine"] == "meko") {
+            saw_meko = true;
+            EXPECT_FALSE(r["tunneled"].get<bool>()) << r.dump();
+            EXPECT_FALSE(r["blew_up"].get<bool>()) << r.dump();
+        }
+    }
+    EXPECT_TRUE(saw_meko);
+    for (const auto& engine : doc["parameters"]["peers"]) {
+        bool found = false;
+        for (const auto& r : doc["records"]) found = found || r["engine"] == engine;
+        EXPECT_TRUE(found) << engine;
+    }
+}
+
+TEST_F(BenchSmoke, WorkPrecisionHasEveryIntegratorAndAConvergedReference)
+{
+    const auto doc = result("work-precision");
+    expect_envelope(doc, "work-precision");
+    for (const auto& ref : doc["parameters"]["references"]) {
+        // The reference must change far less under halving than the errors it measures.
+        EXPECT_LT(ref["halving_change_m"].get<double>(), 1e-4) << ref.dump();
+    }
+    for (const char* integrator : {"paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4"}) {
+        bool found = false;
+        for (const auto& r : doc["records"]) {
+            if (r["integrator"] != integrator) continue;
+            found = true;
+            EXPECT_EQ(r["blew_up"].get<bool>(), r["error_m"].is_null());
+        }
+        EXPECT_TRUE(found) << integrator;
+    }
+}
+
+TEST_F(BenchSmoke, StabilityMapsBracketTheLargestStableStep)
+{
+    const auto doc = result("stability");
+    expect_envelope(doc, "stability");
+    for (const auto& r : doc["records"]) {
+        EXPECT_GT(r["largest_stable_dt"].get<double>(), 0.0);
+        EXPECT_GT(r["predicted_stable_dt"].get<double>(), 0.0);
+        // Symplectic Euler's undamped limit is 2 / omega_max, which meshgen predicts.
+        if (r["integrator"] == "symplectic-euler" && r["bound"] == "bracketed") {
+            EXPECT_NEAR(r["ratio_to_predicted"].get<double>(), 1.0, 0.25) << r.dump();
+        }
+    }
+}
+
+TEST_F(BenchSmoke, MeshesAndScalingRecordsHaveTheirFields)
+{
+    const auto meshes = result("meshes");
+    expect_envelope(meshes, "meshes");
+    for (const auto& r : meshes["records"]) {
+        for (const char* key : {"hull", "algorithm", "particles", "springs", "step_s", "area_error",
+                                "perimeter_error", "max_strain", "inverted_triangles"}) {
+            EXPECT_TRUE(r.contains(key)) << key;
+        }
+    }
+    const auto scaling = result("scaling");
+    expect_envelope(scaling, "scaling");
+    for (const auto& r : scaling["records"]) EXPECT_GE(r["particles"].get<int>(), 10);
+}
+
+TEST_F(BenchSmoke, PlotScriptDrawsEveryPlotFromTheResults)
+{
+    ASSERT_EQ(smoke.status, 0) << smoke.output;
+    if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "python3-matplotlib is not installed";
+    }
+    const fs::path plots = folder / "plots";
+    const std::string script = std::string(MEKO_SAMPLES_DIR) + "/../bench/plot.py";
+    const std::string command = "/usr/bin/python3 '" + script + "' --results '" +
+                                (folder / "results").string() + "' --plots '" + plots.string() +
+                                "' >/dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    for (const char* png : {"peers.png", "work-precision-free-oscillation.png", "work-precision-drop.png",
+                            "work-precision-stiff-30hz.png", "stability-stiffness.png",
+                            "stability-algorithms.png", "meshes.png", "scaling.png"}) {
+        EXPECT_GT(fs::file_size(plots / png), 1000u) << png;
+    }
+}
+
+TEST(BenchArguments, UnknownSuiteFailsWithOneLineNamingIt)
+{
+    const Outcome outcome = run("bench --smoke --only nonsense --no-plots --out /nonexistent-meko-dir");
+    EXPECT_NE(outcome.status, 0);
+    EXPECT_NE(outcome.output.find("nonsense"), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find("unknown suite"), std::string::npos) << outcome.output;
+    EXPECT_FALSE(fs::exists("/nonexistent-meko-dir"));
+}
+
+TEST(BenchArguments, MissingSamplesFolderIsRejected)
+{
+    const Outcome outcome = run("bench --smoke --no-plots --samples /nonexistent-meko-samples");
+    EXPECT_NE(outcome.status, 0);
+    EXPECT_NE(outcome.output.find("/nonexistent-meko-samples"), std::string::npos) << outcome.output;
+}
+
+} // namespace

@@ -1,0 +1,123 @@
+#include "bench_meko.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "meko/error.hpp"
+
+namespace meko::bench {
+
+DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
+{
+    WorldDef def;
+    def.gravity = problem.gravity;
+    def.integrator = integrator;
+    def.dt = problem.step_dt;
+    def.contact.settings.friction = problem.friction;
+    def.contact.settings.restitution = problem.restitution;
+    World world(def);
+    for (const auto& line : problem.obstacles) world.add_obstacle(line);
+    for (const Vec2 origin : problem.body_origins) {
+        BodyDef body;
+        body.position = origin;
+        world.add_body(problem.body, body);
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    for (int step = 0; step < problem.steps; ++step) world.advance(problem.step_dt);
+    const auto stop = std::chrono::steady_clock::now();
+    return {world_positions(world), std::chrono::duration<double>(stop - start).count()};
+}
+
+std::vector<Vec2> world_positions(const World& world)
+{
+    std::vector<Vec2> positions(world.particle_count());
+    const auto x = world.positions_x();
+    const auto y = world.positions_y();
+    for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = {x[i], y[i]};
+    return positions;
+}
+
+double rms_distance(const std::vector<Vec2>& a, const std::vector<Vec2>& b)
+{
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) sum += length_squared(a[i] - b[i]);
+    return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+bool world_is_finite(const World& world)
+{
+    const auto finite = [](std::span<const double> values) {
+        return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+    };
+    return finite(world.positions_x()) && finite(world.positions_y()) && finite(world.velocities_x()) &&
+           finite(world.velocities_y());
+}
+
+std::vector<std::filesystem::path> sample_hull_files(const std::filesystem::path& folder)
+{
+    std::vector<std::filesystem::path> files;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+        const std::string name = entry.path().filename().string();
+        if (name.size() > 10 && name.ends_with(".hull.json")) files.push_back(entry.path());
+    }
+    if (error) throw Error(folder.string(), "", "cannot list the sample hulls: " + error.message());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::filesystem::path sample_hull(const std::filesystem::path& folder, std::string_view name)
+{
+    auto path = folder / (std::string(name) + ".hull.json");
+    if (!std::filesystem::is_regular_file(path)) throw Error(path.string(), "", "sample hull not found");
+    return path;
+}
+
+Asset bake_sample(const std::filesystem::path& hull_file, meshgen::Algorithm algorithm)
+{
+    return meshgen::bake(meshgen::read_hull_file(hull_file), algorithm);
+}
+
+Asset deformed_start(const Asset& asset, double stretch)
+{
+    Asset deformed = asset;
+    for (Vec2& p : deformed.positions) p = {p.x * stretch, p.y / stretch};
+    return deformed;
+}
+
+} // namespace meko::bench
+
+namespace meko::bench {
+
+World build_world(const BodyScene& scene)
+{
+    World world(scene.world);
+    for (const auto& line : scene.obstacles) world.add_obstacle(line);
+    for (const BodyDef& body : scene.bodies) world.add_body(scene.asset, body);
+    return world;
+}
+
+std::vector<Vec2> floor_line(double half_width)
+{
+    return {{-half_width, 0.0}, {half_width, 0.0}};
+}
+
+} // namespace meko::bench
+
+namespace meko::bench {
+
+double predicted_stable_dt(const Asset& asset)
+{
+    return asset.metrics.stable_dt > 0.0 ? asset.metrics.stable_dt : conservative_stable_dt(asset);
+}
+
+std::string hull_name(const std::filesystem::path& hull_file)
+{
+    const std::string name = hull_file.filename().string();
+    const std::string suffix = ".hull.json";
+    return name.ends_with(suffix) ? name.substr(0, name.size() - suffix.size()) : name;
+}
+
+} // namespace meko::bench

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "bench_drop_problem.hpp"
+#include "meko/asset.hpp"
+#include "meko/meshgen/meshgen.hpp"
+#include "meko/scene.hpp"
+#include "meko/world.hpp"
+
+namespace meko::bench {
+
+// Runs the drop problem on meko's World with `integrator`, one integrator step per problem step.
+DropRun run_meko_drop(const DropProblem& problem, Integrator integrator);
+
+// Every particle position of a world, in particle order (m).
+std::vector<Vec2> world_positions(const World& world);
+
+// Root-mean-square distance between two equally long position lists (m).
+double rms_distance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
+// True when every particle position and velocity of the world is finite.
+bool world_is_finite(const World& world);
+
+// The sample hull files (*.hull.json) in a folder, sorted by name.
+std::vector<std::filesystem::path> sample_hull_files(const std::filesystem::path& folder);
+
+// The sample hull `<folder>/<name>.hull.json`; throws meko::Error when it is missing.
+std::filesystem::path sample_hull(const std::filesystem::path& folder, std::string_view name);
+
+// Reads and bakes a hull file in process with meko::meshgen::bake.
+Asset bake_sample(const std::filesystem::path& hull_file, meshgen::Algorithm algorithm);
+
+// A copy of `asset` whose particles start deformed (x stretched by `stretch`, y squeezed to keep
+// the area) while its springs keep their rest lengths: a body that oscillates when released.
+Asset deformed_start(const Asset& asset, double stretch);
+
+// Seconds per call of `work`, the minimum of `repeats` timed calls after one warm-up call.
+template <typename Work>
+double min_wall_seconds(int repeats, const Work& work)
+{
+    work();
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < repeats; ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        best =
+            std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+}
+
+} // namespace meko::bench
+
+namespace meko::bench {
+
+// A small scene of one or more copies of a body, from which fresh worlds are built for each run.
+struct BodyScene {
+    Asset asset;                              // the body's mesh
+    std::vector<BodyDef> bodies;              // one placement per copy
+    WorldDef world;                           // gravity, integrator, contact
+    std::vector<std::vector<Vec2>> obstacles; // static polylines
+};
+
+// A fresh world holding the scene.
+World build_world(const BodyScene& scene);
+
+// A floor segment from (-half_width, 0) to (half_width, 0).
+std::vector<Vec2> floor_line(double half_width);
+
+} // namespace meko::bench
+
+namespace meko::bench {
+
+// meshgen's predicted stable step (Asset::metrics.stable_dt), or the conservative bound when the
+// asset carries none (s).
+double predicted_stable_dt(const Asset& asset);
+
+// The stem of a sample hull file name: "star" for ".../star.hull.json".
+std::string hull_name(const std::filesystem::path& hull_file);
+
+} // namespace meko::bench

@@ -1,0 +1,161 @@
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "bench_drop_problem.hpp"
+#include "bench_meko.hpp"
+#include "bench_suites.hpp"
+
+namespace meko::bench {
+
+namespace {
+
+constexpr std::array integrators{Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
+                                 Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+constexpr double energy_growth = 10.0; // blow-up: total energy above this multiple of the start's
+constexpr double search_low = 1e-4;    // bisection range, as multiples of the predicted stable dt
+constexpr double search_high = 8.0;
+constexpr int bisections = 14;
+
+struct StabilityPlan {
+    int steps = 0;                        // steps a stable run must survive
+    std::vector<double> stiffness_scales; // stiffness axis
+    bool every_hull = false;              // algorithm axis over every sample hull, or star only
+};
+
+StabilityPlan plan_for(Scale scale)
+{
+    switch (scale) {
+    case Scale::smoke: return {100, {1.0}, false};
+    case Scale::quick: return {500, {0.1, 1.0, 10.0, 100.0}, false};
+    case Scale::full: return {2000, {0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}, true};
+    }
+    return {};
+}
+
+// Undamped, weightless, slightly deformed body: its energy is constant for an exact integrator.
+BodyScene oscillator(const Asset& asset, double stiffness_scale)
+{
+    BodyScene scene;
+    scene.asset = deformed_start(asset, 1.05);
+    scene.world.gravity = {0.0, 0.0};
+    BodyDef body;
+    body.stiffness_scale = stiffness_scale;
+    body.damping_scale = 0.0;
+    scene.bodies.push_back(body);
+    return scene;
+}
+
+// Blow-up: a non-finite state, or total energy above energy_growth times its start, within `steps`.
+bool survives(const BodyScene& scene, Integrator integrator, double h, int steps)
+{
+    BodyScene own = scene;
+    own.world.integrator = integrator;
+    own.world.dt = h;
+    World world = build_world(own);
+    const double start = world.kinetic_energy() + world.potential_energy();
+    for (int s = 0; s < steps; ++s) {
+        world.advance(h);
+        const double energy = world.kinetic_energy() + world.potential_energy();
+        if (!std::isfinite(energy) || energy > energy_growth * start) return false;
+    }
+    return world_is_finite(world);
+}
+
+// Largest surviving dt by bisection in log space; `bound` says when the range did not bracket it.
+double largest_stable_dt(const BodyScene& scene, Integrator integrator, double predicted, int steps,
+                         std::string& bound)
+{
+    double lo = search_low * predicted;
+    double hi = search_high * predicted;
+    bound = "bracketed";
+    if (!survives(scene, integrator, lo, steps)) {
+        bound = "below_range";
+        return lo;
+    }
+    if (survives(scene, integrator, hi, steps)) {
+        bound = "above_range";
+        return hi;
+    }
+    for (int k = 0; k < bisections; ++k) {
+        const double mid = std::sqrt(lo * hi);
+        (survives(scene, integrator, mid, steps) ? lo : hi) = mid;
+    }
+    return lo;
+}
+
+void measure_all(const BodyScene& scene, double predicted, int steps, nlohmann::json base,
+                 nlohmann::json& records)
+{
+    for (const Integrator integrator : integrators) {
+        std::string bound;
+        const double dt = largest_stable_dt(scene, integrator, predicted, steps, bound);
+        nlohmann::json r = base;
+        r["integrator"] = to_string(integrator);
+        r["predicted_stable_dt"] = predicted;
+        r["largest_stable_dt"] = dt;
+        r["ratio_to_predicted"] = dt / predicted;
+        r["bound"] = bound;
+        records.push_back(r);
+    }
+}
+
+} // namespace
+
+SuiteResult run_stability_suite(const SuiteContext& context)
+{
+    const StabilityPlan plan = plan_for(context.scale);
+    nlohmann::json records = nlohmann::json::array();
+
+    const auto star = sample_hull(context.samples, "star");
+    const Asset greedy = bake_sample(star, meshgen::Algorithm::greedy);
+    for (const double scale : plan.stiffness_scales) {
+        std::cerr << "[bench] stability: stiffness x" << scale << '\n';
+        // omega grows as sqrt(stiffness), so the predicted step shrinks as 1 / sqrt(scale).
+        const double predicted = predicted_stable_dt(greedy) / std::sqrt(scale);
+        measure_all(
+            oscillator(greedy, scale), predicted, plan.steps,
+            {{"axis", "stiffness"}, {"hull", "star"}, {"algorithm", "greedy"}, {"stiffness_scale", scale}},
+            records);
+    }
+
+    const std::vector<std::filesystem::path> hulls =
+        plan.every_hull ? sample_hull_files(context.samples) : std::vector<std::filesystem::path>{star};
+    for (const auto& hull : hulls) {
+        const std::string name = hull_name(hull);
+        for (const meshgen::Algorithm algorithm : meshgen::all_algorithms()) {
+            std::cerr << "[bench] stability: " << name << ", " << meshgen::to_string(algorithm) << '\n';
+            const Asset asset = bake_sample(hull, algorithm);
+            measure_all(oscillator(asset, 1.0), predicted_stable_dt(asset), plan.steps,
+                        {{"axis", "algorithm"},
+                         {"hull", name},
+                         {"algorithm", meshgen::to_string(algorithm)},
+                         {"stiffness_scale", 1.0}},
+                        records);
+        }
+    }
+
+    SuiteResult result;
+    for (const auto& r : records) {
+        if (r["axis"] == "stiffness" && r["stiffness_scale"] == 1.0) {
+            result.summary.push_back(
+                {"stability", "star greedy, " + r["integrator"].get<std::string>(),
+                 "largest stable dt " + format_number(r["largest_stable_dt"].get<double>()) +
+                     " s = " + format_number(r["ratio_to_predicted"].get<double>()) + " x predicted"});
+        }
+    }
+    const nlohmann::json parameters = {
+        {"steps", plan.steps},
+        {"energy_growth_limit", energy_growth},
+        {"blow_up",
+         "a non-finite position or velocity, or kinetic + spring energy above 10x its initial value "
+         "within `steps` steps; undamped, no gravity, start stretched 5% along x"},
+        {"bisections", bisections},
+        {"search_range", {search_low, search_high}},
+    };
+    result.document = result_document("stability", context.scale, parameters, records);
+    return result;
+}
+
+} // namespace meko::bench

@@ -1,0 +1,21 @@
+#include "bench_suites.hpp"
+
+namespace meko::bench {
+
+const std::vector<Suite>& all_suites()
+{
+    static const std::vector<Suite> suites{
+        {"peers", "meko vs Chipmunk2D vs Box2D: N soft bodies dropped on a terrain", &run_peers_suite},
+        {"work-precision", "error at time T against wall time, per integrator and dt",
+         &run_work_precision_suite},
+        {"stability", "largest stable dt per integrator against stiffness and mesh algorithm",
+         &run_stability_suite},
+        {"meshes", "time per step against shape error, per mesh algorithm and sample hull",
+         &run_meshes_suite},
+        {"scaling", "time per step from 10 to 10^6 particles", &run_scaling_suite},
+        {"micro", "Google Benchmark micro-benchmarks (runtime, meshgen), full runs only", &run_micro_suite},
+    };
+    return suites;
+}
+
+} // namespace meko::bench
