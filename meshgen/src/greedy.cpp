@@ -1,0 +1,261 @@
+// The paper's greedy max-min-angle spring mesh (PAPER.md section 5).
+//
+// Candidates are the particle pairs whose spring crosses no existing spring, touches none except
+// at its own end particles and passes through no other particle. They live in the faces of the
+// planar subdivision of the convex hull by the springs: the polygon's interior (internal
+// candidates) and the pockets between the polygon and its convex hull (external candidates).
+// A candidate's minimum angle is the smallest angle, measured in the plane, between it and the
+// springs at its two end particles. At a particle the candidate lies in one angular sector between
+// two consecutive springs, and the nearest spring in either rotational direction bounds that
+// sector, so the angle is measured inside the sector: at a hull particle an internal candidate is
+// measured against the springs on the body's side (the hull springs and internal springs bounding
+// the interior angle), an external candidate against those on the outside (bounding the exterior
+// angle). The best candidate (largest minimum angle, ties to the smallest (i, j)) becomes a spring
+// while its angle is at least the stop angle.
+//
+// Bookkeeping, O(n^2 log n) overall instead of recomputing every candidate each step:
+// - candidates come once from a visibility walk over each face's triangulation;
+// - a new spring splits one face in two; only that face's candidates can cross it, and the ones
+//   that do are exactly those with one end strictly on each side. Only the smaller side's
+//   particles are visited (their candidates either move to the new face or die), so a particle is
+//   visited O(log n) times;
+// - only the candidates at the new spring's two particles change angle; a max-heap with lazy
+//   deletion keeps the best on top.
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <string>
+
+#include "greedy_ear_clipping.hpp"
+#include "greedy_pockets.hpp"
+#include "greedy_spring_fan.hpp"
+#include "greedy_visibility.hpp"
+#include "meko/error.hpp"
+#include "spring_mesh.hpp"
+
+namespace meko::meshgen {
+namespace {
+
+using greedy::SpringFans;
+
+// A possible spring between particles i < j inside one face.
+struct Candidate {
+    std::uint32_t i = 0;
+    std::uint32_t j = 0;
+    std::uint32_t face = 0;
+    double angle_i = 0.0; // smallest angle to the springs at i (degrees)
+    double angle_j = 0.0; // smallest angle to the springs at j (degrees)
+    SpringKind kind = SpringKind::internal;
+    bool alive = true;
+
+    double min_angle() const { return std::min(angle_i, angle_j); }
+};
+
+// A face of the subdivision: a counter-clockwise cycle of particles, inside the polygon or in a pocket.
+struct Face {
+    std::vector<std::uint32_t> cycle;
+    bool interior = true;
+};
+
+// A heap entry: stale once its candidate died or its angle dropped.
+struct Ranked {
+    double angle = 0.0;
+    std::uint32_t i = 0;
+    std::uint32_t j = 0;
+    std::uint32_t id = 0;
+};
+
+// Orders the max-heap: larger angle first, then the smaller (i, j).
+struct RankedLess {
+    bool operator()(const Ranked& a, const Ranked& b) const
+    {
+        if (a.angle != b.angle) return a.angle < b.angle;
+        if (a.i != b.i) return a.i > b.i;
+        return a.j > b.j;
+    }
+};
+
+class GreedyMesher {
+public:
+    explicit GreedyMesher(std::span<const Vec2> hull)
+        : mPositions(hull), mN(static_cast<std::uint32_t>(hull.size())), mFans(hull),
+          mByParticle(hull.size()), mMark(hull.size(), 0)
+    {
+        for (std::uint32_t k = 0; k < mN; ++k) mFans.add_spring(k, (k + 1) % mN);
+        Face interior;
+        for (std::uint32_t k = 0; k < mN; ++k) interior.cycle.push_back(k);
+        add_face(std::move(interior));
+        for (std::vector<std::uint32_t>& pocket : greedy::pockets(hull)) add_face({std::move(pocket), false});
+        std::vector<Ranked> ranked;
+        ranked.reserve(mCandidates.size());
+        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) {
+            Candidate& c = mCandidates[id];
+            c.angle_i = mFans.min_angle_deg(c.i, c.j);
+            c.angle_j = mFans.min_angle_deg(c.j, c.i);
+            ranked.push_back({c.min_angle(), c.i, c.j, id});
+        }
+        mHeap = std::priority_queue<Ranked, std::vector<Ranked>, RankedLess>(RankedLess{}, std::move(ranked));
+    }
+
+    SpringMesh run(double min_angle_deg)
+    {
+        SpringMesh mesh;
+        mesh.positions.assign(mPositions.begin(), mPositions.end());
+        mesh.hull_count = mN;
+        for (std::uint32_t k = 0; k < mN; ++k) mesh.springs.push_back({k, (k + 1) % mN, SpringKind::hull});
+        while (!mHeap.empty()) {
+            const Ranked top = mHeap.top();
+            mHeap.pop();
+            const Candidate& c = mCandidates[top.id];
+            if (!c.alive || c.min_angle() != top.angle) continue;
+            if (top.angle < min_angle_deg) break;
+            mesh.springs.push_back({c.i, c.j, c.kind});
+            add_spring(top.id);
+        }
+        mesh.triangles = fill_triangles();
+        return mesh;
+    }
+
+private:
+    bool hull_neighbours(std::uint32_t a, std::uint32_t b) const
+    {
+        const std::uint32_t d = a > b ? a - b : b - a;
+        return d == 1 || d == mN - 1;
+    }
+
+    void add_face(Face face)
+    {
+        const auto id = static_cast<std::uint32_t>(mFaces.size());
+        const SpringKind kind = face.interior ? SpringKind::internal : SpringKind::external;
+        for (const auto& [i, j] : greedy::visible_pairs(mPositions, face.cycle)) {
+            if (hull_neighbours(i, j)) continue; // already a hull spring
+            const auto cid = static_cast<std::uint32_t>(mCandidates.size());
+            mCandidates.push_back({i, j, id, 0.0, 0.0, kind, true});
+            mByParticle[i].push_back(cid);
+            mByParticle[j].push_back(cid);
+        }
+        mFaces.push_back(std::move(face));
+    }
+
+    void add_spring(std::uint32_t id)
+    {
+        Candidate& chosen = mCandidates[id];
+        chosen.alive = false;
+        split_face(chosen.face, chosen.i, chosen.j);
+        mFans.add_spring(chosen.i, chosen.j);
+        update_angles_at(chosen.i);
+        update_angles_at(chosen.j);
+    }
+
+    // Splits the face by the new spring {i, j}: the smaller side becomes a new face.
+    void split_face(std::uint32_t face_id, std::uint32_t i, std::uint32_t j)
+    {
+        std::vector<std::uint32_t> cycle = std::move(mFaces[face_id].cycle);
+        const auto m = static_cast<std::uint32_t>(cycle.size());
+        const auto pi = static_cast<std::uint32_t>(std::find(cycle.begin(), cycle.end(), i) - cycle.begin());
+        const auto pj = static_cast<std::uint32_t>(std::find(cycle.begin(), cycle.end(), j) - cycle.begin());
+        // A pocket's lid is a candidate on the face's boundary: it splits nothing and crosses nothing.
+        if ((pi + 1) % m == pj || (pj + 1) % m == pi) {
+            mFaces[face_id].cycle = std::move(cycle);
+            return;
+        }
+        // Side from i to j and side from j to i along the cycle, both including i and j.
+        const auto side = [&](std::uint32_t from, std::uint32_t to) {
+            std::vector<std::uint32_t> part;
+            for (std::uint32_t k = from;; k = (k + 1) % m) {
+                part.push_back(cycle[k]);
+                if (k == to) break;
+            }
+            return part;
+        };
+        std::vector<std::uint32_t> first = side(pi, pj);
+        std::vector<std::uint32_t> second = side(pj, pi);
+        if (first.size() > second.size()) std::swap(first, second);
+        const auto small_id = static_cast<std::uint32_t>(mFaces.size());
+        mFaces.push_back({first, mFaces[face_id].interior});
+        mFaces[face_id].cycle = std::move(second);
+        ++mStamp;
+        for (std::size_t k = 1; k + 1 < first.size(); ++k) mMark[first[k]] = mStamp;
+        for (std::size_t k = 1; k + 1 < first.size(); ++k) move_or_cut(first[k], face_id, small_id, i, j);
+    }
+
+    // The candidates of `face` at particle v (strictly on the small side): the ones reaching the
+    // other side strictly cross the new spring {i, j} and die, the others move to the small face.
+    void move_or_cut(std::uint32_t v, std::uint32_t face, std::uint32_t small_face, std::uint32_t i,
+                     std::uint32_t j)
+    {
+        auto& list = mByParticle[v];
+        std::size_t kept = 0;
+        for (const std::uint32_t cid : list) {
+            Candidate& c = mCandidates[cid];
+            if (!c.alive) continue;
+            if (c.face == face) {
+                const std::uint32_t other = c.i == v ? c.j : c.i;
+                if (mMark[other] == mStamp || other == i || other == j) {
+                    c.face = small_face;
+                } else {
+                    c.alive = false;
+                    continue;
+                }
+            }
+            list[kept++] = cid;
+        }
+        list.resize(kept);
+    }
+
+    // A new spring at particle v narrowed one angular sector there: refresh v's candidates.
+    void update_angles_at(std::uint32_t v)
+    {
+        auto& list = mByParticle[v];
+        std::size_t kept = 0;
+        for (const std::uint32_t cid : list) {
+            Candidate& c = mCandidates[cid];
+            if (!c.alive) continue;
+            list[kept++] = cid;
+            const double before = c.min_angle();
+            (c.i == v ? c.angle_i : c.angle_j) = mFans.min_angle_deg(v, c.i == v ? c.j : c.i);
+            if (c.min_angle() != before) mHeap.push({c.min_angle(), c.i, c.j, cid});
+        }
+        list.resize(kept);
+    }
+
+    // The interior faces as fill triangles; faces left with more than 3 particles are ear clipped.
+    std::vector<AssetTriangle> fill_triangles() const
+    {
+        std::vector<AssetTriangle> triangles;
+        for (const Face& face : mFaces) {
+            if (!face.interior) continue;
+            if (face.cycle.size() == 3) {
+                triangles.push_back({face.cycle[0], face.cycle[1], face.cycle[2]});
+                continue;
+            }
+            for (const AssetTriangle& t : greedy::ear_clip(mPositions, face.cycle)) triangles.push_back(t);
+        }
+        return triangles;
+    }
+
+    std::span<const Vec2> mPositions;
+    std::uint32_t mN;
+    SpringFans mFans;
+    std::vector<Face> mFaces;
+    std::vector<Candidate> mCandidates;
+    std::vector<std::vector<std::uint32_t>> mByParticle; // candidate ids at each particle, lazily pruned
+    std::vector<std::uint32_t> mMark;                    // == mStamp: strictly on the small side
+    std::uint32_t mStamp = 0;
+    std::priority_queue<Ranked, std::vector<Ranked>, RankedLess> mHeap;
+};
+
+} // namespace
+
+SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg)
+{
+    if (ccw_hull.size() < 3)
+        throw Error("greedy", "hull", "needs at least 3 particles, got " + std::to_string(ccw_hull.size()));
+    if (!std::isfinite(min_angle_deg) || min_angle_deg < 0.0 || min_angle_deg > 180.0)
+        throw Error("greedy", "min_angle_deg",
+                    "must be between 0 and 180 degrees, got " + std::to_string(min_angle_deg));
+    return GreedyMesher(ccw_hull).run(min_angle_deg);
+}
+
+} // namespace meko::meshgen
