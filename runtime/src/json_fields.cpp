@@ -223,7 +223,12 @@ Vec2 JsonFields::vec2(const nlohmann::ordered_json& value, const std::string& pa
 std::string layout_json(const nlohmann::ordered_json& value)
 {
     std::string out;
-    write_laid_out(out, value, 0);
+    try {
+        write_laid_out(out, value, 0);
+    } catch (const nlohmann::ordered_json::exception& e) {
+        // Only text that is not UTF-8 (e.g. a file name) can fail to encode.
+        throw Error("JSON output", "", "cannot encode: " + without_exception_prefix(e.what()));
+    }
     out += '\n';
     return out;
 }

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <random>
+
 #include "asset_test_support.hpp"
 
 namespace meko::format_test {
@@ -151,6 +153,29 @@ TEST(AssetJson, OptionalFieldsTakeTheirDefaults)
     EXPECT_EQ(a.springs[0].damping, 0.0);
     EXPECT_EQ(a.springs[0].stiffness, 50.0);
     EXPECT_EQ(a.metrics.stable_dt, 0.0);
+}
+
+TEST(AssetJson, SurvivesRandomCorruption)
+{
+    const std::string text = encode_asset_json(square_asset());
+    std::mt19937 random(1213);
+    std::uniform_int_distribution<std::size_t> position(0, text.size() - 1);
+    const std::string alphabet = "{}[]\",:0123456789.-eE \\nul\xFF";
+    std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+    int decoded = 0, rejected = 0;
+    for (int round = 0; round < 1500; ++round) {
+        std::string bytes = text;
+        for (int k = 0; k <= round % 3; ++k) bytes[position(random)] = alphabet[pick(random)];
+        if (round % 9 == 0) bytes.resize(position(random));
+        try {
+            validate_asset(decode_asset_json(bytes, "fuzz"), "fuzz");
+            ++decoded;
+        } catch (const Error&) {
+            ++rejected; // any other exception type escapes and fails the test
+        }
+    }
+    EXPECT_GT(rejected, 0);
+    EXPECT_EQ(decoded + rejected, 1500);
 }
 
 } // namespace

@@ -217,6 +217,11 @@ TEST(SceneFile, EncodingRefusesAnInvalidScene)
     s.dt = 0.01;
     s.obstacles = {{{1.0, 1.0}}};
     EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).field(), "obstacles[0]");
+    s.obstacles.clear();
+    s.bodies.resize(1);
+    s.bodies[0].asset = "bad\xFF.meko"; // not UTF-8, so not representable in JSON text
+    EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).problem().rfind("cannot encode: invalid UTF-8", 0),
+              0u);
 }
 
 TEST(SceneFile, ResolvesAssetPathsAgainstTheSceneFolder)
