@@ -19,12 +19,16 @@
 //   that do are exactly those with one end strictly on each side. Only the smaller side's
 //   particles are visited (their candidates either move to the new face or die), so a particle is
 //   visited O(log n) times;
-// - only the candidates at the new spring's two particles change angle; a max-heap with lazy
-//   deletion keeps the best on top.
+// - only the candidates at the new spring's two particles change angle, and angles only ever
+//   shrink. The max-heap therefore holds an upper bound of every live candidate's angle; a popped
+//   candidate whose end particles got springs since its entry is re-measured and pushed back if
+//   its angle dropped. The top is the true best once its entry is current (every other entry
+//   bounds its candidate from above), so a candidate is re-measured only when it reaches the top,
+//   not every time a spring lands at its particles, which keeps the heap small; entries of
+//   crossed candidates are dropped in bulk.
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <string>
 
 #include "greedy_ear_clipping.hpp"
@@ -44,8 +48,10 @@ struct Candidate {
     std::uint32_t i = 0;
     std::uint32_t j = 0;
     std::uint32_t face = 0;
-    double angle_i = 0.0; // smallest angle to the springs at i (degrees)
-    double angle_j = 0.0; // smallest angle to the springs at j (degrees)
+    double angle_i = 0.0;        // smallest angle to the springs at i (degrees)
+    double angle_j = 0.0;        // smallest angle to the springs at j (degrees)
+    std::uint32_t springs_i = 0; // springs at i when angle_i was measured
+    std::uint32_t springs_j = 0; // springs at j when angle_j was measured
     SpringKind kind = SpringKind::internal;
     bool alive = true;
 
@@ -83,19 +89,24 @@ public:
           mByParticle(hull.size()), mMark(hull.size(), 0)
     {
         for (std::uint32_t k = 0; k < mN; ++k) mFans.add_spring(k, (k + 1) % mN);
-        Face interior;
-        for (std::uint32_t k = 0; k < mN; ++k) interior.cycle.push_back(k);
-        add_face(std::move(interior));
-        for (std::vector<std::uint32_t>& pocket : greedy::pockets(hull)) add_face({std::move(pocket), false});
+        mFaces.push_back({{}, true});
+        for (std::uint32_t k = 0; k < mN; ++k) mFaces[0].cycle.push_back(k);
+        for (std::vector<std::uint32_t>& pocket : greedy::pockets(hull))
+            mFaces.push_back({std::move(pocket), false});
+        add_candidates();
         std::vector<Ranked> ranked;
         ranked.reserve(mCandidates.size());
         for (std::uint32_t id = 0; id < mCandidates.size(); ++id) {
             Candidate& c = mCandidates[id];
             c.angle_i = mFans.min_angle_deg(c.i, c.j);
             c.angle_j = mFans.min_angle_deg(c.j, c.i);
+            c.springs_i = static_cast<std::uint32_t>(mFans.spring_count(c.i));
+            c.springs_j = static_cast<std::uint32_t>(mFans.spring_count(c.j));
             ranked.push_back({c.min_angle(), c.i, c.j, id});
         }
-        mHeap = std::priority_queue<Ranked, std::vector<Ranked>, RankedLess>(RankedLess{}, std::move(ranked));
+        mLive = mCandidates.size();
+        mHeap = std::move(ranked);
+        std::make_heap(mHeap.begin(), mHeap.end(), RankedLess{});
     }
 
     SpringMesh run(double min_angle_deg)
@@ -104,11 +115,18 @@ public:
         mesh.positions.assign(mPositions.begin(), mPositions.end());
         mesh.hull_count = mN;
         for (std::uint32_t k = 0; k < mN; ++k) mesh.springs.push_back({k, (k + 1) % mN, SpringKind::hull});
-        while (!mHeap.empty()) {
-            const Ranked top = mHeap.top();
-            mHeap.pop();
-            const Candidate& c = mCandidates[top.id];
-            if (!c.alive || c.min_angle() != top.angle) continue;
+        while (mLive > 0 && !mHeap.empty()) {
+            drop_dead_entries();
+            std::pop_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+            const Ranked top = mHeap.back();
+            mHeap.pop_back();
+            Candidate& c = mCandidates[top.id];
+            if (!c.alive) continue;
+            if (remeasure(c) != top.angle) {
+                mHeap.push_back({c.min_angle(), c.i, c.j, top.id});
+                std::push_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+                continue;
+            }
             if (top.angle < min_angle_deg) break;
             mesh.springs.push_back({c.i, c.j, c.kind});
             add_spring(top.id);
@@ -124,28 +142,67 @@ private:
         return d == 1 || d == mN - 1;
     }
 
-    void add_face(Face face)
+    // The initial candidates: the pairs that see each other inside a face and are no hull spring.
+    void add_candidates()
     {
-        const auto id = static_cast<std::uint32_t>(mFaces.size());
-        const SpringKind kind = face.interior ? SpringKind::internal : SpringKind::external;
-        for (const auto& [i, j] : greedy::visible_pairs(mPositions, face.cycle)) {
-            if (hull_neighbours(i, j)) continue; // already a hull spring
-            const auto cid = static_cast<std::uint32_t>(mCandidates.size());
-            mCandidates.push_back({i, j, id, 0.0, 0.0, kind, true});
-            mByParticle[i].push_back(cid);
-            mByParticle[j].push_back(cid);
+        std::vector<std::vector<greedy::ParticlePair>> visible;
+        std::size_t total = 0;
+        for (const Face& face : mFaces) {
+            visible.push_back(greedy::visible_pairs(mPositions, face.cycle));
+            total += visible.back().size();
         }
-        mFaces.push_back(std::move(face));
+        mCandidates.reserve(total);
+        std::vector<std::uint32_t> degree(mN, 0);
+        for (const auto& pairs : visible) {
+            for (const auto& [i, j] : pairs) {
+                ++degree[i];
+                ++degree[j];
+            }
+        }
+        for (std::uint32_t k = 0; k < mN; ++k) mByParticle[k].reserve(degree[k]);
+        for (std::uint32_t face = 0; face < visible.size(); ++face) {
+            const SpringKind kind = mFaces[face].interior ? SpringKind::internal : SpringKind::external;
+            for (const auto& [i, j] : visible[face]) {
+                if (hull_neighbours(i, j)) continue; // already a hull spring
+                const auto id = static_cast<std::uint32_t>(mCandidates.size());
+                mCandidates.push_back({i, j, face, 0.0, 0.0, 0, 0, kind, true});
+                mByParticle[i].push_back(id);
+                mByParticle[j].push_back(id);
+            }
+        }
     }
 
     void add_spring(std::uint32_t id)
     {
         Candidate& chosen = mCandidates[id];
         chosen.alive = false;
+        --mLive;
         split_face(chosen.face, chosen.i, chosen.j);
         mFans.add_spring(chosen.i, chosen.j);
-        update_angles_at(chosen.i);
-        update_angles_at(chosen.j);
+    }
+
+    // Every live candidate has exactly one heap entry. Once most entries belong to crossed
+    // candidates, filtering and re-heapifying (linear) is cheaper than popping them one by one.
+    void drop_dead_entries()
+    {
+        if (mHeap.size() < 2 * mLive + 1024) return;
+        std::erase_if(mHeap, [this](const Ranked& r) { return !mCandidates[r.id].alive; });
+        std::make_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+    }
+
+    // Brings the candidate's angles up to date with the springs now at its particles. Taking the
+    // minimum with the old value keeps the angle monotone even where rounding could disagree.
+    double remeasure(Candidate& c) const
+    {
+        if (mFans.spring_count(c.i) != c.springs_i) {
+            c.angle_i = std::min(c.angle_i, mFans.min_angle_deg(c.i, c.j));
+            c.springs_i = static_cast<std::uint32_t>(mFans.spring_count(c.i));
+        }
+        if (mFans.spring_count(c.j) != c.springs_j) {
+            c.angle_j = std::min(c.angle_j, mFans.min_angle_deg(c.j, c.i));
+            c.springs_j = static_cast<std::uint32_t>(mFans.spring_count(c.j));
+        }
+        return c.min_angle();
     }
 
     // Splits the face by the new spring {i, j}: the smaller side becomes a new face.
@@ -196,26 +253,11 @@ private:
                     c.face = small_face;
                 } else {
                     c.alive = false;
+                    --mLive;
                     continue;
                 }
             }
             list[kept++] = cid;
-        }
-        list.resize(kept);
-    }
-
-    // A new spring at particle v narrowed one angular sector there: refresh v's candidates.
-    void update_angles_at(std::uint32_t v)
-    {
-        auto& list = mByParticle[v];
-        std::size_t kept = 0;
-        for (const std::uint32_t cid : list) {
-            Candidate& c = mCandidates[cid];
-            if (!c.alive) continue;
-            list[kept++] = cid;
-            const double before = c.min_angle();
-            (c.i == v ? c.angle_i : c.angle_j) = mFans.min_angle_deg(v, c.i == v ? c.j : c.i);
-            if (c.min_angle() != before) mHeap.push({c.min_angle(), c.i, c.j, cid});
         }
         list.resize(kept);
     }
@@ -243,7 +285,8 @@ private:
     std::vector<std::vector<std::uint32_t>> mByParticle; // candidate ids at each particle, lazily pruned
     std::vector<std::uint32_t> mMark;                    // == mStamp: strictly on the small side
     std::uint32_t mStamp = 0;
-    std::priority_queue<Ranked, std::vector<Ranked>, RankedLess> mHeap;
+    std::size_t mLive = 0;     // candidates neither chosen nor crossed yet
+    std::vector<Ranked> mHeap; // max-heap by RankedLess
 };
 
 } // namespace

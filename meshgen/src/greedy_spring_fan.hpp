@@ -27,6 +27,9 @@ public:
     // splits the angular sector between consecutive springs it lies in. Needs one spring at `at`.
     double min_angle_deg(std::uint32_t at, std::uint32_t towards) const;
 
+    // Number of springs at a particle: changes exactly when its angles can.
+    std::size_t spring_count(std::uint32_t at) const { return mFans[at].size(); }
+
 private:
     std::span<const Vec2> mPositions;
     std::vector<std::vector<std::uint32_t>> mFans;
