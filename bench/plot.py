@@ -123,25 +123,39 @@ def plot_stability(doc, folder):
             if r["algorithm"] not in algorithms:
                 algorithms.append(r["algorithm"])
         hulls = sorted({r["hull"] for r in algo})
-        fig, ax = plt.subplots(figsize=(8, 4.5))
-        width = 0.8 / (len(INTEGRATORS) + 1)
+        fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))
+        width = 0.8 / len(INTEGRATORS)
+        ticks = [i + 0.4 - width / 2 for i in range(len(algorithms))]
+        shown = "star" if "star" in hulls else hulls[0]
         for k, integrator in enumerate(INTEGRATORS):
-            # Median over hulls of measured / predicted, per algorithm.
-            ys = []
+            xs = [i + k * width for i in range(len(algorithms))]
+            dts, ratios = [], []
             for a in algorithms:
-                vals = sorted(r["ratio_to_predicted"] for r in algo if r["algorithm"] == a and r["integrator"] == integrator)
-                ys.append(vals[len(vals) // 2] if vals else math.nan)
-            ax.bar([i + k * width for i in range(len(algorithms))], ys, width, label=integrator)
-        ax.axhline(1.0, color="k", linestyle="--", linewidth=1, label="meshgen stable_dt")
-        ax.set_yscale("log")
-        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(algorithms))])
-        ax.set_xticklabels(algorithms)
-        ax.set_title("Largest stable dt / meshgen's predicted stable_dt, per mesh algorithm\n"
-                     "(median over %d hull%s: %s)" % (len(hulls), "s" if len(hulls) > 1 else "", ", ".join(hulls)),
-                     fontsize=9)
-        ax.set_ylabel("measured / predicted")
-        ax.grid(True, axis="y", which="both", alpha=0.3)
-        ax.legend(fontsize=7, ncol=2)
+                rows = [r for r in algo if r["algorithm"] == a and r["integrator"] == integrator]
+                own = [r["largest_stable_dt"] for r in rows if r["hull"] == shown]
+                dts.append(own[0] if own else math.nan)
+                # Median over hulls of measured / predicted.
+                vals = sorted(r["ratio_to_predicted"] for r in rows)
+                ratios.append(vals[len(vals) // 2] if vals else math.nan)
+            left.bar(xs, dts, width, label=integrator, color="C%d" % k)
+            right.bar(xs, ratios, width, label=integrator, color="C%d" % k)
+        for i, a in enumerate(algorithms):
+            pred = [r["predicted_stable_dt"] for r in algo if r["algorithm"] == a and r["hull"] == shown]
+            if pred:
+                left.plot([i - width / 2, i + 0.8 - width / 2], [pred[0]] * 2, "k-", linewidth=2,
+                          label="meshgen stable_dt" if i == 0 else None)
+        right.axhline(1.0, color="k", linestyle="--", linewidth=1, label="meshgen stable_dt")
+        for ax in (left, right):
+            ax.set_yscale("log")
+            ax.set_xticks(ticks)
+            ax.set_xticklabels(algorithms, fontsize=8)
+            ax.grid(True, axis="y", which="both", alpha=0.3)
+        left.set_title("Largest stable dt per mesh algorithm (%s)" % shown, fontsize=9)
+        left.set_ylabel("largest stable dt (s)")
+        right.set_title("Measured / predicted, median over %d hull%s" % (len(hulls), "s" if len(hulls) > 1 else ""),
+                        fontsize=9)
+        right.set_ylabel("measured / meshgen stable_dt")
+        left.legend(fontsize=7, ncol=2, loc="lower left")
         save(fig, doc, folder, "stability-algorithms.png")
 
 

@@ -55,8 +55,8 @@ std::vector<const bench::Suite*> chosen_suites(const BenchOptions& options, benc
         const bool named =
             std::find(options.only.begin(), options.only.end(), suite.name) != options.only.end();
         // The Google Benchmark binaries take minutes: a full run includes them, others only on request.
-        const bool wanted =
-            options.only.empty() ? (suite.name != "micro" || scale == bench::Scale::full) : named;
+        const bool micro = suite.name == "micro" || suite.name == "meshgen-micro";
+        const bool wanted = options.only.empty() ? (!micro || scale == bench::Scale::full) : named;
         if (wanted) chosen.push_back(&suite);
     }
     return chosen;

@@ -13,7 +13,10 @@ const std::vector<Suite>& all_suites()
         {"meshes", "time per step against shape error, per mesh algorithm and sample hull",
          &run_meshes_suite},
         {"scaling", "time per step from 10 to 10^6 particles", &run_scaling_suite},
-        {"micro", "Google Benchmark micro-benchmarks (runtime, meshgen), full runs only", &run_micro_suite},
+        {"micro", "runtime micro-benchmarks (meko_bench_runtime, Google Benchmark), full runs only",
+         &run_micro_suite},
+        {"meshgen-micro", "meshgen micro-benchmarks (meko_bench_meshgen, Google Benchmark), full runs only",
+         &run_meshgen_micro_suite},
     };
     return suites;
 }

@@ -165,9 +165,12 @@ SuiteResult run_work_precision_suite(const SuiteContext& context)
                 best_name = to_string(integrator);
             }
         }
-        std::string value = best_name + " in " + format_number(best * 1e3) + " ms";
-        value += std::isfinite(paper) ? ", paper-euler " + format_number(paper / best) + "x slower"
-                                      : ", paper-euler never reaches it";
+        std::string value = "no integrator reaches it in this sweep";
+        if (std::isfinite(best)) {
+            value = best_name + " in " + format_number(best * 1e3) + " ms";
+            value += std::isfinite(paper) ? ", paper-euler " + format_number(paper / best) + "x slower"
+                                          : ", paper-euler never reaches it";
+        }
         result.summary.push_back({"work-precision", wp.name + ": cheapest to 1 mm RMS at T=1 s", value});
     }
     nlohmann::json parameters = {{"end_time_s", end_time},
