@@ -9,6 +9,7 @@
 #include <map>
 #include <thread>
 
+#include "bake_preview.hpp"
 #include "commands.hpp"
 #include "meko/asset_io.hpp"
 #include "meko/error.hpp"
@@ -30,7 +31,7 @@ struct BakeSettings {
     unsigned jobs = 0;
     std::string report;
     MeshOverrides overrides;
-    // ---- --preview (render engineer): the flag's settings go here. ----
+    bool preview = false; // also write <name>.<algorithm>.png, a picture of each mesh
 };
 
 // One hull to bake: where it came from and, when it could be read, its contents.
@@ -131,7 +132,11 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
             write_asset(asset, out, format);
             result.outputs.push_back(out.string());
         }
-        // ---- --preview (render engineer): write the PNG preview of `asset` here. ----
+        if (settings.preview) {
+            const fs::path png = fs::path(settings.output_dir) / (hull.name + "." + result.algorithm + ".png");
+            write_mesh_preview(asset, png);
+            result.outputs.push_back(png.string());
+        }
         result.metrics = asset.metrics;
         result.ok = true;
     } catch (const std::exception& e) {
@@ -238,7 +243,8 @@ void add_bake_command(CLI::App& app, int& exit_code)
     sub->add_option("-j,--jobs", settings->jobs, "worker threads, 0 = one per core");
     sub->add_option("--report", settings->report, "write a report: FILE.json, FILE.csv or FILE.md");
     add_mesh_flags(*sub, settings->overrides);
-    // ---- --preview (render engineer): register the flag here. ----
+    sub->add_flag("--preview", settings->preview,
+                  "also write <name>.<algorithm>.png: the mesh's fill triangles and springs by kind");
     sub->callback([settings, &exit_code] { exit_code = bake(*settings); });
 }
 

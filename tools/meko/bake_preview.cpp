@@ -1,0 +1,42 @@
+#include "bake_preview.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "meko/raster/camera.hpp"
+#include "meko/raster/draw.hpp"
+#include "meko/raster/png.hpp"
+#include "meko/render_geometry.hpp"
+
+namespace meko::cli {
+
+void write_mesh_preview(const Asset& asset, const std::filesystem::path& png)
+{
+    constexpr int long_side = 512;
+    constexpr double margin = 16.0;
+    const auto bounds = raster::bounds_of(asset.positions);
+    const Vec2 span = bounds[1] - bounds[0];
+    // The picture takes the mesh's aspect ratio, so that it fills the image.
+    const double aspect = span.x > 0.0 && span.y > 0.0 ? span.y / span.x : 1.0;
+    const int width =
+        aspect <= 1.0 ? long_side : std::max(64, static_cast<int>(std::lround(long_side / aspect)));
+    const int height =
+        aspect <= 1.0 ? std::max(64, static_cast<int>(std::lround(long_side * aspect))) : long_side;
+
+    RenderGeometryBuilder geometry;
+    geometry.add_body(asset, 1.0, ShapeKeeping::none);
+    raster::Image image(width, height);
+    raster::Painter painter(image, raster::fit_camera(bounds[0], bounds[1], width, height, margin));
+    raster::DrawStyle style;
+    style.fill_outline = false;
+    style.fill_triangles = true;
+    style.outline_width = 0.0; // hull springs are drawn with the springs
+    style.spring_width = 1.5;
+    style.spring_colors[0] = {20, 40, 80, 255};
+    style.particle_radius = 2.5;
+    painter.clear(style);
+    painter.draw_geometry(geometry.geometry(), style);
+    raster::write_png(png, image);
+}
+
+} // namespace meko::cli

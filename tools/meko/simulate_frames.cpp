@@ -1,0 +1,90 @@
+#include "simulate_frames.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <vector>
+
+#include "meko/error.hpp"
+#include "meko/raster/png.hpp"
+
+namespace meko::cli {
+namespace {
+
+constexpr int min_side = 16;
+constexpr int max_side = 8192;
+
+void parse_size(const std::string& text, int& width, int& height)
+{
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < min_side ||
+        height < min_side || width > max_side || height > max_side)
+        throw Error("--size", "", "expected WxH with sides in [16, 8192], got '" + text + "'");
+}
+
+// The scene rectangle a run shows: obstacles and the bodies where they start, with some room above.
+std::array<Vec2, 2> run_bounds(const Scene& scene, const RenderGeometry& geometry)
+{
+    std::vector<Vec2> points = geometry.particles;
+    for (const auto& polyline : scene.obstacles)
+        points.insert(points.end(), polyline.begin(), polyline.end());
+    return raster::bounds_of(points);
+}
+
+} // namespace
+
+void add_frame_options(CLI::App& sub, FrameOptions& options)
+{
+    sub.add_option("--frames", options.dir, "write PNG frames (frame_NNNNNN.png) into this folder");
+    sub.add_option("--frame-every", options.every, "with --frames: write every N-th frame (default 1)");
+    sub.add_option("--size", options.size, "with --frames: image size WxH in pixels (default 800x450)");
+}
+
+FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const World& world)
+    : mOptions(options), mScene(&scene)
+{
+    if (mOptions.every < 1)
+        throw Error("--frame-every", "", "must be >= 1, got " + std::to_string(mOptions.every));
+    parse_size(mOptions.size, mWidth, mHeight);
+    if (!mOptions.dir) return;
+    const std::filesystem::path dir(*mOptions.dir);
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (!std::filesystem::is_directory(dir))
+        throw Error(dir.string(), "--frames", "cannot create the folder");
+    mGeometry.add_world(world);
+    const auto bounds = run_bounds(scene, mGeometry.geometry());
+    mCamera = raster::fit_camera(bounds[0], bounds[1], mWidth, mHeight, 12.0);
+    mImage = raster::Image(mWidth, mHeight);
+}
+
+void FrameWriter::write(const World& world, long long frame)
+{
+    if (!mOptions.dir || frame % mOptions.every != 0) return;
+    mGeometry.update(world);
+    raster::Painter painter(mImage, mCamera);
+    painter.clear(mStyle);
+    painter.draw_obstacles(mScene->obstacles, mStyle);
+    painter.draw_geometry(mGeometry.geometry(), mStyle);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06lld.png", frame);
+    raster::write_png(std::filesystem::path(*mOptions.dir) / name, mImage);
+}
+
+nlohmann::json drawn_outlines(const World& world)
+{
+    RenderGeometryBuilder builder;
+    builder.add_world(world);
+    const RenderGeometry& g = builder.geometry();
+    nlohmann::json outlines = nlohmann::json::array();
+    for (const BodyRenderRange& body : g.bodies) {
+        nlohmann::json points = nlohmann::json::array();
+        for (std::uint32_t k = 0; k < body.outline_point_count; ++k) {
+            const Vec2 p = g.outline[body.first_outline_point + k];
+            points.push_back(nlohmann::json::array({p.x, p.y}));
+        }
+        outlines.push_back(std::move(points));
+    }
+    return outlines;
+}
+
+} // namespace meko::cli
