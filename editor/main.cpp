@@ -1,7 +1,73 @@
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
+
+#include <cstdio>
 
 #include "main_window.hpp"
+#include "meko/world.hpp"
+#include "mesh_pane.hpp"
+#include "preview.hpp"
+
+namespace {
+
+// Longest wait for the panes' meshes before a screenshot gives up (ms).
+constexpr qint64 screenshotTimeoutMs = 300000;
+
+// Prints prompts instead of showing dialogs: a screenshot run must never block on a question.
+QMessageBox::StandardButton printPrompt(const QString&, const QString& text,
+                                        QMessageBox::StandardButtons buttons)
+{
+    std::fprintf(stderr, "meko-editor: %s\n", qPrintable(text));
+    for (auto answer : {QMessageBox::Ok, QMessageBox::Discard, QMessageBox::No})
+        if (buttons & answer) return answer;
+    return QMessageBox::Cancel;
+}
+
+bool setAlgorithms(meko::editor::MainWindow& window, const QString& list)
+{
+    const QStringList names = list.split(',', Qt::SkipEmptyParts);
+    if (names.isEmpty()) return false;
+    while (window.panes().size() < names.size()) window.addPane(meko::meshgen::Algorithm::greedy);
+    while (window.panes().size() > names.size()) window.removeLastPane();
+    for (int k = 0; k < names.size(); ++k) {
+        const auto algorithm = meko::meshgen::parse_algorithm(names[k].trimmed().toStdString());
+        if (!algorithm) {
+            std::fprintf(stderr, "meko-editor: --algorithms: unknown algorithm '%s'\n", qPrintable(names[k]));
+            return false;
+        }
+        window.panes()[k]->setAlgorithm(*algorithm);
+    }
+    return true;
+}
+
+int takeScreenshot(meko::editor::MainWindow& window, const QString& out, double simulateSeconds)
+{
+    window.show();
+    QElapsedTimer clock;
+    clock.start();
+    QApplication::processEvents();
+    while (!window.meshesReady()) {
+        if (clock.elapsed() > screenshotTimeoutMs) {
+            std::fprintf(stderr, "meko-editor: --screenshot: meshes not ready after %lld s\n",
+                         static_cast<long long>(screenshotTimeoutMs / 1000));
+            return 1;
+        }
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    }
+    if (simulateSeconds > 0.0 && window.preview()->world()) {
+        const double dt = window.preview()->world()->def().dt;
+        for (double t = 0.0; t < simulateSeconds; t += dt) window.preview()->stepOnce();
+    }
+    QApplication::processEvents();
+    if (!window.grab().save(out)) {
+        std::fprintf(stderr, "meko-editor: %s: cannot write the screenshot\n", qPrintable(out));
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -11,17 +77,35 @@ int main(int argc, char** argv)
     QCommandLineParser parser;
     parser.setApplicationDescription("Draw soft-body hulls, compare spring meshes, preview and export.");
     parser.addHelpOption();
-    QCommandLineOption screenshot("screenshot", "Lay out the window, save it to OUT.png and exit.",
+    QCommandLineOption screenshot("screenshot", "Lay out the window with FILE, save it to OUT.png and exit.",
                                   "OUT.png");
+    QCommandLineOption algorithms("algorithms", "Comma-separated pane algorithms, e.g. greedy,cdt.", "LIST");
+    QCommandLineOption simulate("simulate", "With --screenshot: run the preview this long first.", "SECONDS");
     parser.addOption(screenshot);
+    parser.addOption(algorithms);
+    parser.addOption(simulate);
     parser.addPositionalArgument("file", "A .hull.json file to open.", "[FILE]");
     parser.process(app);
+    const QStringList files = parser.positionalArguments();
+    const bool shooting = parser.isSet(screenshot);
 
     meko::editor::MainWindow window;
-    if (parser.isSet(screenshot)) {
-        window.show();
-        QApplication::processEvents();
-        return window.grab().save(parser.value(screenshot)) ? 0 : 1;
+    if (shooting) window.setPrompter(printPrompt);
+    if (parser.isSet(algorithms) && !setAlgorithms(window, parser.value(algorithms))) return 1;
+    if (!shooting) {
+        window.restoreWindowState();
+        window.recoverAutosave();
+    }
+    if (!files.isEmpty() && !window.openFile(files.front()) && shooting) return 1;
+    if (shooting) {
+        bool ok = true;
+        const double seconds = parser.isSet(simulate) ? parser.value(simulate).toDouble(&ok) : 0.0;
+        if (!ok || seconds < 0.0) {
+            std::fprintf(stderr, "meko-editor: --simulate: '%s' is not a non-negative number of seconds\n",
+                         qPrintable(parser.value(simulate)));
+            return 1;
+        }
+        return takeScreenshot(window, parser.value(screenshot), seconds);
     }
     window.show();
     return QApplication::exec();

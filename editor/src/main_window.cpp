@@ -1,16 +1,464 @@
 #include "main_window.hpp"
 
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QSettings>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+
+#include <exception>
+
+#include "canvas.hpp"
+#include "document.hpp"
+#include "material_panel.hpp"
+#include "mesh_pane.hpp"
+#include "mesh_view.hpp"
+#include "preview.hpp"
+#include "project_file.hpp"
 
 namespace meko::editor {
+namespace {
+
+constexpr int maxRecentFiles = 8;
+constexpr int defaultAutosaveMs = 30000;
+
+QMessageBox::StandardButton askWithDialog(QWidget* parent, const QString& title, const QString& text,
+                                          QMessageBox::StandardButtons buttons)
+{
+    return QMessageBox::question(parent, title, text, buttons);
+}
+
+QString localFile(const QMimeData* mime)
+{
+    for (const QUrl& url : mime->urls())
+        if (url.isLocalFile() && isProjectFile(url.toLocalFile())) return url.toLocalFile();
+    return {};
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
-    setWindowTitle("meko editor");
-    auto* label = new QLabel("meko-editor: the hull canvas and mesh panes are not built yet.", this);
-    label->setAlignment(Qt::AlignCenter);
-    setCentralWidget(label);
-    resize(1280, 800);
+    mPrompter = [this](const QString& title, const QString& text, QMessageBox::StandardButtons buttons) {
+        return askWithDialog(this, title, text, buttons);
+    };
+    setObjectName("MainWindow");
+    setAcceptDrops(true);
+    mDocument = new Document(this);
+    mCanvas = new Canvas(mDocument);
+
+    mPaneSplitter = new QSplitter(Qt::Horizontal);
+    auto* central = new QSplitter(Qt::Horizontal);
+    central->addWidget(mCanvas);
+    central->addWidget(mPaneSplitter);
+    central->setStretchFactor(0, 2);
+    central->setStretchFactor(1, 5);
+    setCentralWidget(central);
+
+    createDocks();
+    createActions();
+    addPane(meshgen::Algorithm::greedy);
+    addPane(meshgen::Algorithm::cdt);
+
+    mValidationLabel = new QLabel;
+    mCursorLabel = new QLabel;
+    statusBar()->addWidget(mValidationLabel, 1);
+    statusBar()->addPermanentWidget(mCursorLabel);
+    connect(mCanvas, &Canvas::cursorMoved, this, [this](double x, double y) {
+        mCursorLabel->setText(QStringLiteral("x %1  y %2").arg(x, 0, 'f', 3).arg(y, 0, 'f', 3));
+    });
+    connect(mDocument, &Document::hullChanged, this, &MainWindow::updateStatus);
+    connect(mDocument, &Document::dirtyChanged, this, &MainWindow::updateTitle);
+    connect(mDocument, &Document::filePathChanged, this, &MainWindow::updateTitle);
+
+    mAutosaveTimer.setInterval(defaultAutosaveMs);
+    connect(&mAutosaveTimer, &QTimer::timeout, this, &MainWindow::writeAutosave);
+    mAutosaveTimer.start();
+
+    resize(1600, 1000);
+    updateTitle();
+    updateStatus();
+}
+
+MainWindow::~MainWindow()
+{
+    // Child widgets outlive this body; the document must not signal into a half-destroyed window.
+    mDocument->blockSignals(true);
+}
+
+void MainWindow::createDocks()
+{
+    auto* historyDock = new QDockWidget(tr("History"), this);
+    historyDock->setObjectName("HistoryDock");
+    mHistory = new QUndoView(mDocument->undoStack());
+    mHistory->setEmptyLabel(tr("<empty>"));
+    historyDock->setWidget(mHistory);
+    addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+
+    auto* materialDock = new QDockWidget(tr("Material"), this);
+    materialDock->setObjectName("MaterialDock");
+    materialDock->setWidget(new MaterialPanel(mDocument));
+    addDockWidget(Qt::LeftDockWidgetArea, materialDock);
+
+    auto* previewDock = new QDockWidget(tr("Preview"), this);
+    previewDock->setObjectName("PreviewDock");
+    mPreview = new Preview;
+    previewDock->setWidget(mPreview);
+    addDockWidget(Qt::BottomDockWidgetArea, previewDock);
+    resizeDocks({previewDock}, {260}, Qt::Vertical);
+    resizeDocks({historyDock}, {230}, Qt::Horizontal);
+}
+
+void MainWindow::createActions()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newProject);
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+    mRecentMenu = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addAction(tr("&Export First Pane…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+        if (!mPanes.isEmpty()) exportDialog(mPanes.front());
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    rebuildRecentMenu();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = mDocument->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = mDocument->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Delete Vertex"), mCanvas, &Canvas::deleteSelectedVertex);
+    edit->addAction(tr("&Close / Open Hull"), mCanvas, &Canvas::toggleClosed);
+
+    mViewMenu = menuBar()->addMenu(tr("&View"));
+    mViewMenu->addAction(tr("&Fit to View"), QKeySequence(tr("Ctrl+0")), mCanvas, &Canvas::fitToView);
+    QAction* snap = mViewMenu->addAction(tr("&Snap to Grid"));
+    snap->setCheckable(true);
+    snap->setChecked(mCanvas->snapToGrid());
+    snap->setObjectName("snapAction");
+    connect(snap, &QAction::toggled, mCanvas, &Canvas::setSnapToGrid);
+    QAction* grid = mViewMenu->addAction(tr("Show &Grid"));
+    grid->setCheckable(true);
+    grid->setChecked(mCanvas->showGrid());
+    grid->setObjectName("gridAction");
+    connect(grid, &QAction::toggled, mCanvas, &Canvas::setShowGrid);
+    mViewMenu->addSeparator();
+    mViewMenu->addAction(tr("&Add Pane"), this, [this] { addPane(meshgen::Algorithm::refined); });
+    mViewMenu->addAction(tr("&Remove Pane"), this, &MainWindow::removeLastPane);
+    mViewMenu->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) mViewMenu->addAction(dock->toggleViewAction());
+
+    QMenu* simulate = menuBar()->addMenu(tr("&Simulate"));
+    simulate->addAction(tr("&Play"), QKeySequence(tr("Ctrl+P")), mPreview, &Preview::play);
+    simulate->addAction(tr("P&ause"), mPreview, &Preview::pause);
+    simulate->addAction(tr("&Step"), mPreview, &Preview::stepOnce);
+    simulate->addAction(tr("&Reset"), mPreview, &Preview::reset);
+
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName("MainToolBar");
+    tools->addAction(undo);
+    tools->addAction(redo);
+    tools->addSeparator();
+    tools->addAction(snap);
+    tools->addAction(grid);
+}
+
+MeshPane* MainWindow::addPane(meshgen::Algorithm algorithm)
+{
+    auto* pane = new MeshPane(mDocument, algorithm);
+    mPanes.append(pane);
+    mPaneSplitter->addWidget(pane);
+    connect(pane, &MeshPane::meshUpdated, this, &MainWindow::refreshPreview);
+    connect(pane, &MeshPane::exportRequested, this, &MainWindow::exportDialog);
+    return pane;
+}
+
+void MainWindow::removeLastPane()
+{
+    if (mPanes.size() <= 1) return;
+    MeshPane* pane = mPanes.takeLast();
+    delete pane;
+    refreshPreview();
+}
+
+bool MainWindow::meshesReady() const
+{
+    for (const MeshPane* pane : mPanes)
+        if (pane->isGenerating()) return false;
+    return true;
+}
+
+void MainWindow::refreshPreview()
+{
+    std::vector<Asset> assets;
+    for (const MeshPane* pane : mPanes)
+        if (pane->result().asset) assets.push_back(*pane->result().asset);
+    mPreview->setBodies(std::move(assets));
+}
+
+void MainWindow::updateTitle()
+{
+    const QString path = mDocument->filePath();
+    const QString name = path.isEmpty() ? tr("untitled") : QFileInfo(path).fileName();
+    setWindowTitle(QStringLiteral("%1[*] — meko editor").arg(name));
+    setWindowModified(mDocument->isDirty());
+}
+
+void MainWindow::updateStatus()
+{
+    const HullCheck& check = mDocument->validation();
+    if (check.ok()) {
+        mValidationLabel->setStyleSheet(QString());
+        mValidationLabel->setText(tr("hull: %1 vertices, valid").arg(mDocument->points().size()));
+    } else {
+        const bool problem = !check.badEdges.empty() || mDocument->isClosed();
+        mValidationLabel->setStyleSheet(problem ? QStringLiteral("color: #c02020") : QString());
+        mValidationLabel->setText(check.reason);
+    }
+}
+
+void MainWindow::error(const QString& text)
+{
+    statusBar()->showMessage(text, 10000);
+    mPrompter(tr("meko editor"), text, QMessageBox::Ok);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!mDocument->isDirty()) return true;
+    const auto answer = mPrompter(tr("Unsaved changes"), tr("The project has unsaved changes. Save them?"),
+                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newProject()
+{
+    if (!maybeSave()) return;
+    meshgen::HullSource empty;
+    mDocument->reset(empty, false, QString());
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    if (!maybeSave()) return false;
+    try {
+        const meshgen::HullSource source = readProject(path);
+        mDocument->reset(source, true, path);
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+        return false;
+    }
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::openDialog()
+{
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open hull"), QString(), tr("Hull files (*.hull.json)"));
+    if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::saveTo(const QString& path)
+{
+    if (!mDocument->isMeshable()) {
+        error(tr("%1: cannot save: %2").arg(path, mDocument->validation().reason));
+        return false;
+    }
+    meshgen::HullSource source = mDocument->toSource();
+    if (source.name.empty()) source.name = projectNameFromPath(path).toStdString();
+    try {
+        writeProject(source, path);
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+        return false;
+    }
+    mDocument->markSaved(path);
+    QFile::remove(autosavePath());
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (mDocument->filePath().isEmpty()) return saveAs();
+    return saveTo(mDocument->filePath());
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save hull"), mDocument->filePath(),
+                                                tr("Hull files (*.hull.json)"));
+    if (path.isEmpty()) return false;
+    if (!isProjectFile(path)) path += QStringLiteral(".hull.json");
+    return saveTo(path);
+}
+
+bool MainWindow::exportPane(int index, const QString& path)
+{
+    if (index < 0 || index >= mPanes.size() || !mPanes[index]->result().asset) {
+        error(tr("%1: nothing to export: pane %2 has no mesh").arg(path).arg(index + 1));
+        return false;
+    }
+    try {
+        exportAsset(*mPanes[index]->result().asset, path);
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::exportDialog(MeshPane* pane)
+{
+    const int index = static_cast<int>(mPanes.indexOf(pane));
+    const QString base = mDocument->filePath().isEmpty() ? QStringLiteral("untitled")
+                                                         : projectNameFromPath(mDocument->filePath());
+    const QString suggestion =
+        QStringLiteral("%1-%2.meko").arg(base, QString::fromUtf8(meshgen::to_string(pane->algorithm())));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export baked asset"), suggestion,
+                                                      tr("Baked assets (*.meko *.meko.json)"));
+    if (!path.isEmpty()) exportPane(index, path);
+}
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QSettings settings;
+    QStringList recent = settings.value("recentFiles").toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > maxRecentFiles) recent.removeLast();
+    settings.setValue("recentFiles", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    mRecentMenu->clear();
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    for (const QString& path : recent)
+        mRecentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openFile(path); })
+            ->setToolTip(path);
+    mRecentMenu->setEnabled(!recent.isEmpty());
+}
+
+QString MainWindow::autosavePath()
+{
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return QDir(dir).filePath(QStringLiteral("autosave.hull.json"));
+}
+
+void MainWindow::setAutosaveInterval(int milliseconds)
+{
+    mAutosaveTimer.setInterval(milliseconds);
+}
+
+void MainWindow::writeAutosave()
+{
+    // Only a meshable hull can be written as a hull file: while it is broken the last good copy stays.
+    if (!mDocument->isDirty() || !mDocument->isMeshable()) return;
+    const QString path = autosavePath();
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    try {
+        meshgen::HullSource source = mDocument->toSource();
+        if (source.name.empty()) source.name = "untitled";
+        writeProject(source, path);
+        QSettings().setValue("autosave/original", mDocument->filePath());
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 10000);
+    }
+}
+
+bool MainWindow::recoverAutosave()
+{
+    const QString path = autosavePath();
+    if (!QFileInfo::exists(path)) return false;
+    const auto answer =
+        mPrompter(tr("Recover"), tr("meko editor did not exit cleanly. Recover the unsaved project?"),
+                  QMessageBox::Yes | QMessageBox::No);
+    if (answer != QMessageBox::Yes) {
+        QFile::remove(path);
+        return false;
+    }
+    try {
+        const meshgen::HullSource source = readProject(path);
+        mDocument->reset(source, true, QSettings().value("autosave/original").toString());
+        mDocument->markRecovered();
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Recovered the autosaved project"), 5000);
+    return true;
+}
+
+void MainWindow::restoreWindowState()
+{
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    if (auto* snap = findChild<QAction*>("snapAction"))
+        snap->setChecked(settings.value("view/snap", true).toBool());
+    if (auto* grid = findChild<QAction*>("gridAction"))
+        grid->setChecked(settings.value("view/grid", true).toBool());
+}
+
+void MainWindow::saveWindowState()
+{
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    settings.setValue("view/snap", mCanvas->snapToGrid());
+    settings.setValue("view/grid", mCanvas->showGrid());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveWindowState();
+    // A clean exit: nothing to recover next time.
+    QFile::remove(autosavePath());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!localFile(event->mimeData()).isEmpty()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = localFile(event->mimeData());
+    if (path.isEmpty()) return;
+    event->acceptProposedAction();
+    openFile(path);
 }
 
 } // namespace meko::editor

@@ -1,15 +1,105 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QMessageBox>
+#include <QTimer>
+
+#include <functional>
+
+#include "meko/meshgen/meshgen.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QSplitter;
+class QUndoView;
 
 namespace meko::editor {
 
-// The editor's main window.
+class Canvas;
+class Document;
+class MeshPane;
+class Preview;
+
+// The editor's main window: the hull canvas, the mesh comparison panes, the undo history, the
+// material, the live preview, and the file handling (projects, export, recent files, drag and
+// drop, autosave and recovery, unsaved-changes prompts, window state).
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
+    // Asks the user a question: returns the button chosen among `buttons`. Replaceable for tests.
+    using Prompter = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                                               QMessageBox::StandardButtons buttons)>;
+
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document* document() const { return mDocument; }
+    Canvas* canvas() const { return mCanvas; }
+    Preview* preview() const { return mPreview; }
+    const QList<MeshPane*>& panes() const { return mPanes; }
+    void setPrompter(Prompter prompter) { mPrompter = std::move(prompter); }
+
+    // Opens a .hull.json project (after asking about unsaved changes); false on error or cancel.
+    bool openFile(const QString& path);
+    // Saves to `path` (and remembers it); false with a message when the hull cannot be saved.
+    bool saveTo(const QString& path);
+    // Exports pane `index`'s mesh to `path` (.meko or .meko.json); false with a message on error.
+    bool exportPane(int index, const QString& path);
+    // Adds a comparison pane with `algorithm`; removes the last one (at least one stays).
+    MeshPane* addPane(meshgen::Algorithm algorithm);
+    void removeLastPane();
+    // True when no pane has a mesh generation running or queued.
+    bool meshesReady() const;
+    // Asks whether to save unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    // Where the autosave copy lives, and how often it is written.
+    static QString autosavePath();
+    void setAutosaveInterval(int milliseconds);
+    // Writes the autosave copy now when there are unsaved, savable changes.
+    void writeAutosave();
+    // Offers to recover an autosave copy left by a crash; true when one was loaded.
+    bool recoverAutosave();
+    // Restores the window geometry, dock layout and view options saved on the last exit.
+    void restoreWindowState();
+
+public slots:
+    void newProject();
+    bool save();
+    bool saveAs();
+    void openDialog();
+    void exportDialog(MeshPane* pane);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void updateTitle();
+    void updateStatus();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void refreshPreview();
+    void saveWindowState();
+    void error(const QString& text);
+
+    Document* mDocument = nullptr;
+    Canvas* mCanvas = nullptr;
+    QSplitter* mPaneSplitter = nullptr;
+    QList<MeshPane*> mPanes;
+    Preview* mPreview = nullptr;
+    QUndoView* mHistory = nullptr;
+    QMenu* mRecentMenu = nullptr;
+    QMenu* mViewMenu = nullptr;
+    QLabel* mValidationLabel = nullptr;
+    QLabel* mCursorLabel = nullptr;
+    QTimer mAutosaveTimer;
+    Prompter mPrompter;
 };
 
 } // namespace meko::editor

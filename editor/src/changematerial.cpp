@@ -1,0 +1,37 @@
+#include "changematerial.hpp"
+
+#include "document.hpp"
+
+namespace meko::editor {
+
+bool sameMaterial(const meshgen::Material& a, const meshgen::Material& b)
+{
+    auto same = [](const meshgen::SpringCoefficients& x, const meshgen::SpringCoefficients& y) {
+        return x.stiffness == y.stiffness && x.damping == y.damping;
+    };
+    return a.mode == b.mode && same(a.hull, b.hull) && same(a.internal, b.internal) &&
+           a.particle_mass == b.particle_mass && a.stiffness == b.stiffness &&
+           a.damping_ratio == b.damping_ratio && a.density == b.density &&
+           a.external_factor == b.external_factor && a.stretch_limit == b.stretch_limit &&
+           a.stretch_stiffness_factor == b.stretch_stiffness_factor &&
+           a.stretch_damping_factor == b.stretch_damping_factor;
+}
+
+ChangeMaterial::ChangeMaterial(Document* document, const meshgen::Material& material)
+    : QUndoCommand(QObject::tr("Change material")), mDocument(document), mOld(document->material()),
+      mNew(material)
+{
+    setObsolete(sameMaterial(mOld, mNew));
+}
+
+void ChangeMaterial::redo()
+{
+    mDocument->setMaterial(mNew);
+}
+
+void ChangeMaterial::undo()
+{
+    mDocument->setMaterial(mOld);
+}
+
+} // namespace meko::editor

@@ -1,0 +1,91 @@
+#include "material_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+
+#include "changematerial.hpp"
+#include "document.hpp"
+
+namespace meko::editor {
+
+MaterialPanel::MaterialPanel(Document* document, QWidget* parent) : QWidget(parent), mDocument(document)
+{
+    auto* form = new QFormLayout(this);
+    form->setContentsMargins(6, 6, 6, 6);
+    mMode = new QComboBox;
+    mMode->addItem(tr("raw"), static_cast<int>(meshgen::CoefficientMode::raw));
+    mMode->addItem(tr("calibrated"), static_cast<int>(meshgen::CoefficientMode::calibrated));
+    form->addRow(tr("coefficients"), mMode);
+    using M = meshgen::Material;
+    addField(form, tr("hull stiffness (N/m)"), 0.0, 1e9, 1, [](M& m) -> double& { return m.hull.stiffness; });
+    addField(form, tr("hull damping (N·s/m)"), 0.0, 1e9, 2, [](M& m) -> double& { return m.hull.damping; });
+    addField(form, tr("internal stiffness"), 0.0, 1e9, 1,
+             [](M& m) -> double& { return m.internal.stiffness; });
+    addField(form, tr("internal damping"), 0.0, 1e9, 2, [](M& m) -> double& { return m.internal.damping; });
+    addField(form, tr("particle mass (kg)"), 1e-6, 1e6, 3, [](M& m) -> double& { return m.particle_mass; });
+    addField(form, tr("material stiffness"), 0.0, 1e9, 1, [](M& m) -> double& { return m.stiffness; });
+    addField(form, tr("damping ratio"), 0.0, 10.0, 3, [](M& m) -> double& { return m.damping_ratio; });
+    addField(form, tr("density (kg/m²)"), 1e-6, 1e6, 3, [](M& m) -> double& { return m.density; });
+    addField(form, tr("external factor"), 0.0, 10.0, 3, [](M& m) -> double& { return m.external_factor; });
+    mStretch = new QCheckBox(tr("stretch limit"));
+    form->addRow(QString(), mStretch);
+    addField(form, tr("stretch stiffness ×"), 0.0, 1e6, 2,
+             [](M& m) -> double& { return m.stretch_stiffness_factor; });
+    addField(form, tr("stretch damping ×"), 0.0, 1e6, 2,
+             [](M& m) -> double& { return m.stretch_damping_factor; });
+
+    connect(mMode, &QComboBox::currentIndexChanged, this, [this] {
+        meshgen::Material m = mDocument->material();
+        m.mode = static_cast<meshgen::CoefficientMode>(mMode->currentData().toInt());
+        push(m);
+    });
+    connect(mStretch, &QCheckBox::toggled, this, [this](bool on) {
+        meshgen::Material m = mDocument->material();
+        m.stretch_limit = on;
+        push(m);
+    });
+    connect(mDocument, &Document::materialChanged, this, &MaterialPanel::sync);
+    sync();
+}
+
+void MaterialPanel::addField(QFormLayout* form, const QString& label, double low, double high, int decimals,
+                             std::function<double&(meshgen::Material&)> value)
+{
+    auto* box = new QDoubleSpinBox;
+    box->setRange(low, high);
+    box->setDecimals(decimals);
+    box->setKeyboardTracking(false);
+    form->addRow(label, box);
+    mFields.push_back({box, value});
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, value](double v) {
+        meshgen::Material m = mDocument->material();
+        value(m) = v;
+        push(m);
+    });
+}
+
+void MaterialPanel::sync()
+{
+    meshgen::Material m = mDocument->material();
+    {
+        const QSignalBlocker blocker(mMode);
+        mMode->setCurrentIndex(mMode->findData(static_cast<int>(m.mode)));
+    }
+    {
+        const QSignalBlocker blocker(mStretch);
+        mStretch->setChecked(m.stretch_limit);
+    }
+    for (const Field& field : mFields) {
+        const QSignalBlocker blocker(field.box);
+        field.box->setValue(field.value(m));
+    }
+}
+
+void MaterialPanel::push(const meshgen::Material& material)
+{
+    mDocument->undoStack()->push(new ChangeMaterial(mDocument, material));
+}
+
+} // namespace meko::editor

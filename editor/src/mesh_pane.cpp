@@ -1,0 +1,362 @@
+#include "mesh_pane.hpp"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <QtConcurrent>
+
+#include <algorithm>
+
+#include "angle_histogram.hpp"
+#include "changeoptions.hpp"
+#include "document.hpp"
+#include "mesh_view.hpp"
+
+namespace meko::editor {
+namespace {
+
+QDoubleSpinBox* angleBox(double low, double high)
+{
+    auto* box = new QDoubleSpinBox;
+    box->setRange(low, high);
+    box->setDecimals(1);
+    box->setSingleStep(1.0);
+    box->setSuffix(QStringLiteral("°"));
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+QDoubleSpinBox* lengthBox()
+{
+    auto* box = new QDoubleSpinBox;
+    box->setRange(0.0, 1e6);
+    box->setDecimals(3);
+    box->setSingleStep(0.05);
+    box->setSpecialValueText(QObject::tr("off"));
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+QLabel* caption(const QString& text)
+{
+    auto* label = new QLabel(text);
+    label->setStyleSheet(QStringLiteral("color: #555"));
+    return label;
+}
+
+QString number(double value, int decimals)
+{
+    return QString::number(value, 'f', decimals);
+}
+
+} // namespace
+
+MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* parent)
+    : QFrame(parent), mDocument(document), mAlgorithm(algorithm)
+{
+    setFrameShape(QFrame::StyledPanel);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+
+    auto* controls = new QHBoxLayout;
+    mAlgorithmBox = new QComboBox;
+    for (meshgen::Algorithm a : meshgen::all_algorithms())
+        mAlgorithmBox->addItem(QString::fromUtf8(meshgen::to_string(a)), static_cast<int>(a));
+    mAlgorithmBox->setCurrentIndex(mAlgorithmBox->findData(static_cast<int>(algorithm)));
+    controls->addWidget(mAlgorithmBox);
+
+    mMinAngle = angleBox(0.0, 60.0);
+    mMinAngle->setToolTip(tr("greedy: stop when the best candidate's minimum angle is below this"));
+    mRefineAngle = angleBox(0.0, 33.0);
+    mRefineAngle->setToolTip(tr("refined: Delaunay refinement angle bound"));
+    mMaxEdge = lengthBox();
+    mMaxEdge->setToolTip(tr("refined: longest allowed edge"));
+    mLloyd = new QSpinBox;
+    mLloyd->setRange(0, 100);
+    mLloyd->setKeyboardTracking(false);
+    mLloyd->setToolTip(tr("refined: Lloyd smoothing iterations"));
+    mSpacing = lengthBox();
+    mSpacing->setToolTip(tr("resample the hull to this particle spacing first"));
+
+    auto* minAngleLabel = caption(tr("min"));
+    mGreedyWidgets = {minAngleLabel, mMinAngle};
+    controls->addWidget(minAngleLabel);
+    controls->addWidget(mMinAngle);
+    auto* refineLabel = caption(tr("angle"));
+    auto* edgeLabel = caption(tr("edge"));
+    auto* lloydLabel = caption(tr("lloyd"));
+    mRefinedWidgets = {refineLabel, mRefineAngle, edgeLabel, mMaxEdge, lloydLabel, mLloyd};
+    for (QWidget* w : mRefinedWidgets) controls->addWidget(w);
+    controls->addWidget(caption(tr("spacing")));
+    controls->addWidget(mSpacing);
+    controls->addStretch(1);
+
+    mFloppyButton = new QToolButton;
+    mFloppyButton->setText(tr("Floppy"));
+    mFloppyButton->setToolTip(tr("Animate the mesh's zero-energy deformation (floppy mode)"));
+    mFloppyButton->setCheckable(true);
+    mFloppyButton->setEnabled(false);
+    controls->addWidget(mFloppyButton);
+    auto* exportButton = new QToolButton;
+    exportButton->setText(tr("Export…"));
+    exportButton->setToolTip(tr("Export this pane's mesh as a baked asset"));
+    controls->addWidget(exportButton);
+    layout->addLayout(controls);
+
+    mStatus = new QLabel;
+    mStatus->setStyleSheet(QStringLiteral("color: #555"));
+    layout->addWidget(mStatus);
+
+    auto* splitter = new QSplitter(Qt::Vertical);
+    mView = new MeshView;
+    splitter->addWidget(mView);
+
+    auto* details = new QWidget;
+    auto* detailsLayout = new QHBoxLayout(details);
+    detailsLayout->setContentsMargins(0, 0, 0, 0);
+    mMetrics = new QTableWidget(0, 2);
+    mMetrics->horizontalHeader()->setVisible(false);
+    mMetrics->verticalHeader()->setVisible(false);
+    mMetrics->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    mMetrics->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    mMetrics->verticalHeader()->setDefaultSectionSize(18);
+    mMetrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mMetrics->setSelectionMode(QAbstractItemView::NoSelection);
+    mMetrics->setMinimumWidth(190);
+    detailsLayout->addWidget(mMetrics, 1);
+
+    mChart = new QChart;
+    mChart->legend()->hide();
+    mChart->setTitle(tr("triangle angles"));
+    mChart->setMargins(QMargins(2, 2, 2, 2));
+    mBars = new QBarSet(tr("angles"));
+    mBars->setColor(QColor(70, 120, 180));
+    auto* series = new QBarSeries;
+    series->append(mBars);
+    series->setBarWidth(0.9);
+    mChart->addSeries(series);
+    auto* categories = new QBarCategoryAxis;
+    for (int bin = 0; bin < angleBinCount; ++bin)
+        categories->append(bin % 3 == 0 ? QString::number(bin * angleBinDegrees)
+                                        : QString(bin / 3 + 1, QChar(0x200b)) + QString::number(bin));
+    categories->setLabelsFont(QFont(font().family(), 7));
+    mChart->addAxis(categories, Qt::AlignBottom);
+    series->attachAxis(categories);
+    auto* counts = new QValueAxis;
+    counts->setLabelFormat(QStringLiteral("%d"));
+    counts->setLabelsFont(QFont(font().family(), 7));
+    mChart->addAxis(counts, Qt::AlignLeft);
+    series->attachAxis(counts);
+    auto* chartView = new QChartView(mChart);
+    chartView->setRenderHint(QPainter::Antialiasing);
+    chartView->setMinimumWidth(200);
+    detailsLayout->addWidget(chartView, 1);
+    splitter->addWidget(details);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+    layout->addWidget(splitter, 1);
+
+    connect(&mWatcher, &QFutureWatcher<MeshResult>::finished, this, [this] {
+        mJobActive = false;
+        MeshResult result = mWatcher.result();
+        if (mPending) {
+            // Something changed while this ran: the result is stale, start over.
+            startJob();
+            return;
+        }
+        applyResult(std::move(result));
+    });
+    connect(mAlgorithmBox, &QComboBox::currentIndexChanged, this,
+            [this] { setAlgorithm(static_cast<meshgen::Algorithm>(mAlgorithmBox->currentData().toInt())); });
+    using Options = meshgen::MeshOptions;
+    connect(mMinAngle, &QDoubleSpinBox::valueChanged, this,
+            [this](double v) { parameterEdited([v](Options& o) { o.min_angle_deg = v; }); });
+    connect(mRefineAngle, &QDoubleSpinBox::valueChanged, this,
+            [this](double v) { parameterEdited([v](Options& o) { o.refine_min_angle_deg = v; }); });
+    connect(mMaxEdge, &QDoubleSpinBox::valueChanged, this,
+            [this](double v) { parameterEdited([v](Options& o) { o.refine_max_edge = v; }); });
+    connect(mLloyd, &QSpinBox::valueChanged, this,
+            [this](int v) { parameterEdited([v](Options& o) { o.lloyd_iterations = v; }); });
+    connect(mSpacing, &QDoubleSpinBox::valueChanged, this,
+            [this](double v) { parameterEdited([v](Options& o) { o.resample_spacing = v; }); });
+    connect(mFloppyButton, &QToolButton::toggled, this, &MeshPane::setAnimateFloppy);
+    connect(exportButton, &QToolButton::clicked, this, [this] { emit exportRequested(this); });
+    connect(mDocument, &Document::hullChanged, this, &MeshPane::requestMesh);
+    connect(mDocument, &Document::materialChanged, this, &MeshPane::requestMesh);
+    connect(mDocument, &Document::optionsChanged, this, [this] {
+        syncParameters();
+        requestMesh();
+    });
+
+    syncParameters();
+    updateParameterVisibility();
+    showMetrics();
+    requestMesh();
+}
+
+MeshPane::~MeshPane()
+{
+    // The worker holds only its own copy of the hull, but the watcher must not outlive the pane.
+    mWatcher.waitForFinished();
+}
+
+void MeshPane::setAlgorithm(meshgen::Algorithm algorithm)
+{
+    if (algorithm == mAlgorithm) return;
+    mAlgorithm = algorithm;
+    const QSignalBlocker blocker(mAlgorithmBox);
+    mAlgorithmBox->setCurrentIndex(mAlgorithmBox->findData(static_cast<int>(algorithm)));
+    updateParameterVisibility();
+    requestMesh();
+}
+
+bool MeshPane::isGenerating() const
+{
+    return mPending || mJobActive;
+}
+
+void MeshPane::requestMesh()
+{
+    mPending = true;
+    if (!mJobActive) startJob();
+}
+
+void MeshPane::startJob()
+{
+    mPending = false;
+    if (!mDocument->isMeshable()) {
+        MeshResult result;
+        result.error = mDocument->validation().reason;
+        applyResult(std::move(result));
+        return;
+    }
+    mStatus->setText(tr("generating…"));
+    mJobActive = true;
+    mWatcher.setFuture(QtConcurrent::run(generateMesh, mDocument->toSource(), mAlgorithm));
+}
+
+void MeshPane::applyResult(MeshResult result)
+{
+    mResult = std::move(result);
+    ++mApplied;
+    const bool floppy = !mResult.rigidity.mode.empty();
+    mView->setFloppyMode(mResult.rigidity.mode);
+    mFloppyButton->setEnabled(floppy);
+    if (!floppy) {
+        const QSignalBlocker blocker(mFloppyButton);
+        mFloppyButton->setChecked(false);
+    }
+    mView->setAnimating(floppy && mFloppyButton->isChecked());
+    QString label;
+    if (mResult.asset) {
+        const QualityMetrics& m = mResult.asset->metrics;
+        label = tr("%1: %2 particles, %3 springs, %4 floppy")
+                    .arg(QString::fromUtf8(meshgen::to_string(mAlgorithm)))
+                    .arg(mResult.asset->positions.size())
+                    .arg(mResult.asset->springs.size())
+                    .arg(m.floppy_modes);
+        mStatus->setText(m.floppy_modes > 0
+                             ? tr("%1 floppy mode(s): press Floppy to see one").arg(m.floppy_modes)
+                             : tr("rigid"));
+    } else {
+        mStatus->setText(mResult.error);
+    }
+    mView->setAsset(mResult.asset, mResult.asset ? label : mResult.error);
+    showMetrics();
+    showHistogram();
+    emit meshUpdated();
+}
+
+void MeshPane::setAnimateFloppy(bool animate)
+{
+    if (mFloppyButton->isChecked() != animate) {
+        const QSignalBlocker blocker(mFloppyButton);
+        mFloppyButton->setChecked(animate);
+    }
+    mView->setAnimating(animate);
+}
+
+void MeshPane::showMetrics()
+{
+    const QualityMetrics m = mResult.asset ? mResult.asset->metrics : QualityMetrics{};
+    const bool have = mResult.asset.has_value();
+    const QList<QPair<QString, QString>> rows = {
+        {tr("hull particles"), QString::number(m.hull_particles)},
+        {tr("added particles"), QString::number(m.added_particles)},
+        {tr("hull springs"), QString::number(m.hull_springs)},
+        {tr("internal springs"), QString::number(m.internal_springs)},
+        {tr("external springs"), QString::number(m.external_springs)},
+        {tr("triangles"), QString::number(m.triangles)},
+        {tr("floppy modes"), QString::number(m.floppy_modes)},
+        {tr("min spring angle"), number(m.min_spring_angle_deg, 1) + "°"},
+        {tr("max spring angle"), number(m.max_spring_angle_deg, 1) + "°"},
+        {tr("min triangle angle"), number(m.min_triangle_angle_deg, 1) + "°"},
+        {tr("max triangle angle"), number(m.max_triangle_angle_deg, 1) + "°"},
+        {tr("p5 min angle"), number(m.p5_min_angle_deg, 1) + "°"},
+        {tr("worst radius/edge"), number(m.worst_radius_edge, 3)},
+        {tr("stable dt"), number(m.stable_dt * 1000.0, 3) + " ms"},
+        {tr("build"), number(m.build_ms, 1) + " ms"},
+    };
+    mMetrics->setRowCount(static_cast<int>(rows.size()));
+    for (int r = 0; r < rows.size(); ++r) {
+        mMetrics->setItem(r, 0, new QTableWidgetItem(rows[r].first));
+        auto* value = new QTableWidgetItem(have ? rows[r].second : QStringLiteral("–"));
+        value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        mMetrics->setItem(r, 1, value);
+    }
+}
+
+void MeshPane::showHistogram()
+{
+    const auto bins = angleHistogram(mResult.triangleAngles);
+    QList<qreal> values;
+    for (int count : bins) values << count;
+    mBars->remove(0, mBars->count());
+    mBars->append(values);
+    const int highest = *std::max_element(bins.begin(), bins.end());
+    auto* counts = qobject_cast<QValueAxis*>(mChart->axes(Qt::Vertical).value(0));
+    if (counts) {
+        counts->setRange(0, std::max(1, highest));
+        counts->setTickCount(std::min(6, std::max(2, highest + 1)));
+    }
+}
+
+void MeshPane::syncParameters()
+{
+    const meshgen::MeshOptions& o = mDocument->options();
+    const QSignalBlocker b1(mMinAngle), b2(mRefineAngle), b3(mMaxEdge), b4(mLloyd), b5(mSpacing);
+    mMinAngle->setValue(o.min_angle_deg);
+    mRefineAngle->setValue(o.refine_min_angle_deg);
+    mMaxEdge->setValue(o.refine_max_edge);
+    mLloyd->setValue(o.lloyd_iterations);
+    mSpacing->setValue(o.resample_spacing);
+}
+
+void MeshPane::parameterEdited(const std::function<void(meshgen::MeshOptions&)>& edit)
+{
+    // Only the edited field changes: the other boxes show rounded values of the document's.
+    meshgen::MeshOptions options = mDocument->options();
+    edit(options);
+    mDocument->undoStack()->push(new ChangeOptions(mDocument, options));
+}
+
+void MeshPane::updateParameterVisibility()
+{
+    for (QWidget* w : mGreedyWidgets) w->setVisible(mAlgorithm == meshgen::Algorithm::greedy);
+    for (QWidget* w : mRefinedWidgets) w->setVisible(mAlgorithm == meshgen::Algorithm::refined);
+}
+
+} // namespace meko::editor

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <QFrame>
+#include <QFutureWatcher>
+
+#include <functional>
+
+#include "meko/meshgen/meshgen.hpp"
+#include "mesh_job.hpp"
+
+class QChart;
+class QBarSet;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSpinBox;
+class QTableWidget;
+class QToolButton;
+
+namespace meko::editor {
+
+class Document;
+class MeshView;
+
+// One mesh comparison pane: an algorithm and its parameters, the mesh drawn with springs by kind,
+// the metrics of `meko compare` and a histogram of fill-triangle angles. The mesh is regenerated
+// on a worker thread whenever the hull, the material or a parameter changes; a result that
+// arrives after a newer request is discarded.
+class MeshPane : public QFrame {
+    Q_OBJECT
+
+public:
+    MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* parent = nullptr);
+    ~MeshPane() override;
+
+    meshgen::Algorithm algorithm() const { return mAlgorithm; }
+    void setAlgorithm(meshgen::Algorithm algorithm);
+    // True while a generation is running or queued.
+    bool isGenerating() const;
+    // The latest applied result (no asset when the hull is not meshable or baking failed).
+    const MeshResult& result() const { return mResult; }
+    MeshView* view() const { return mView; }
+    QTableWidget* metricsTable() const { return mMetrics; }
+    // Number of generations applied so far (stale ones are not counted).
+    int appliedCount() const { return mApplied; }
+
+public slots:
+    // Queues a regeneration from the document's current state.
+    void requestMesh();
+    // Starts or stops animating the mesh's floppy mode.
+    void setAnimateFloppy(bool animate);
+
+signals:
+    // A new result was applied.
+    void meshUpdated();
+    // The user asked to export this pane's mesh.
+    void exportRequested(MeshPane* pane);
+
+private:
+    void startJob();
+    void applyResult(MeshResult result);
+    void showMetrics();
+    void showHistogram();
+    void syncParameters();
+    void parameterEdited(const std::function<void(meshgen::MeshOptions&)>& edit);
+    void updateParameterVisibility();
+
+    Document* mDocument;
+    meshgen::Algorithm mAlgorithm;
+    QFutureWatcher<MeshResult> mWatcher;
+    bool mPending = false;   // a regeneration was asked for since the running job started
+    bool mJobActive = false; // a job was started and its finished signal has not arrived yet
+    int mApplied = 0;
+    MeshResult mResult;
+
+    QComboBox* mAlgorithmBox = nullptr;
+    QDoubleSpinBox* mMinAngle = nullptr;
+    QDoubleSpinBox* mRefineAngle = nullptr;
+    QDoubleSpinBox* mMaxEdge = nullptr;
+    QSpinBox* mLloyd = nullptr;
+    QDoubleSpinBox* mSpacing = nullptr;
+    QList<QWidget*> mGreedyWidgets;
+    QList<QWidget*> mRefinedWidgets;
+    QToolButton* mFloppyButton = nullptr;
+    QLabel* mStatus = nullptr;
+    MeshView* mView = nullptr;
+    QTableWidget* mMetrics = nullptr;
+    QChart* mChart = nullptr;
+    QBarSet* mBars = nullptr;
+};
+
+} // namespace meko::editor

@@ -1,0 +1,52 @@
+#include "project_file.hpp"
+
+#include <QFileInfo>
+
+#include <filesystem>
+
+namespace meko::editor {
+namespace {
+
+const QString hullSuffix = QStringLiteral(".hull.json");
+
+std::filesystem::path toPath(const QString& path)
+{
+    return std::filesystem::path(path.toStdString());
+}
+
+} // namespace
+
+QString projectNameFromPath(const QString& path)
+{
+    QString name = QFileInfo(path).fileName();
+    if (name.endsWith(hullSuffix, Qt::CaseInsensitive)) return name.chopped(hullSuffix.size());
+    return QFileInfo(path).completeBaseName();
+}
+
+meshgen::HullSource readProject(const QString& path)
+{
+    return meshgen::read_hull_file(toPath(path));
+}
+
+void writeProject(const meshgen::HullSource& source, const QString& path)
+{
+    write_file_atomically(toPath(path), meshgen::encode_hull_json(source));
+}
+
+AssetFormat assetFormatForPath(const QString& path)
+{
+    return path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive) ? AssetFormat::json
+                                                                       : AssetFormat::binary;
+}
+
+void exportAsset(const Asset& asset, const QString& path)
+{
+    write_asset(asset, toPath(path), assetFormatForPath(path));
+}
+
+bool isProjectFile(const QString& path)
+{
+    return path.endsWith(hullSuffix, Qt::CaseInsensitive);
+}
+
+} // namespace meko::editor
