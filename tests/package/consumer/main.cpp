@@ -1,6 +1,10 @@
-// Writes a one-triangle asset, reads it back with the installed runtime and checks it.
+// Writes a one-triangle asset in both forms, reads them back with the installed runtime, and
+// decodes a scene that places it.
 #include <cstdio>
+#include <string>
+
 #include <meko/asset_io.hpp>
+#include <meko/scene.hpp>
 
 int main(int argc, char** argv)
 {
@@ -27,9 +31,15 @@ int main(int argc, char** argv)
     try {
         meko::write_asset(asset, argv[1], meko::AssetFormat::binary);
         const meko::Asset back = meko::read_asset(argv[1]);
-        std::printf("%s: %zu particles, %zu springs\n", back.name.c_str(), back.positions.size(),
-                    back.springs.size());
-        return back.springs.size() == 3 ? 0 : 1;
+        const std::string json_path = std::string(argv[1]) + ".json";
+        meko::write_asset(back, json_path, meko::AssetFormat::json);
+        const meko::Asset from_json = meko::read_asset(json_path);
+        const meko::Scene scene = meko::decode_scene_json(
+            R"({"format": "meko-scene", "version": 1, "bodies": [{"asset": "triangle.meko", "position": [0, 2]}]})",
+            "inline scene");
+        std::printf("%s: %zu particles, %zu springs; scene with %zu body\n", back.name.c_str(),
+                    back.positions.size(), from_json.springs.size(), scene.bodies.size());
+        return back.springs.size() == 3 && from_json.springs.size() == 3 && scene.bodies.size() == 1 ? 0 : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "consumer: %s\n", e.what());
         return 1;
