@@ -4,6 +4,7 @@
 #include <numbers>
 #include <set>
 
+#include "meko/error.hpp"
 #include "meko/meshgen/meshgen.hpp"
 #include "sample_hulls.hpp"
 
@@ -64,8 +65,8 @@ TEST_P(EverySample, IsRigidAndCoversTheHull)
 
 INSTANTIATE_TEST_SUITE_P(Cgal, EverySample,
                          ::testing::Values(Algorithm::cdt, Algorithm::cdt_hull, Algorithm::refined),
-                         [](const auto& info) {
-                             std::string name = to_string(info.param);
+                         [](const auto& param_info) {
+                             std::string name = to_string(param_info.param);
                              std::erase(name, '-');
                              return name;
                          });

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iomanip>
 #include <sstream>
 
 #include "meko/asset_io.hpp"
@@ -90,6 +91,13 @@ std::string csv_report(const std::vector<BakeResult>& results)
     return out.str();
 }
 
+std::string rounded(double value)
+{
+    std::ostringstream s;
+    s << std::setprecision(4) << value;
+    return s.str();
+}
+
 std::string markdown_cell(const std::string& text)
 {
     std::string escaped;
@@ -97,19 +105,28 @@ std::string markdown_cell(const std::string& text)
     return escaped;
 }
 
+// The Markdown form is for reading: output paths are left out and numbers are rounded.
 std::string markdown_report(const std::vector<BakeResult>& results)
 {
     std::ostringstream out;
-    auto line = [&](const std::vector<std::string>& row) {
-        out << '|';
-        for (const std::string& cell : row) out << ' ' << markdown_cell(cell) << " |";
-        out << '\n';
-    };
-    line(columns);
-    out << '|';
-    for (std::size_t c = 0; c < columns.size(); ++c) out << " --- |";
-    out << '\n';
-    for (const BakeResult& r : results) line(cells(r));
+    out << "| input | algorithm | ok | particles | springs (hull/internal/external) | triangles | min angle "
+           "(deg) | "
+           "max angle (deg) | floppy modes | stable dt (s) | build (ms) | error |\n";
+    out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    for (const BakeResult& r : results) {
+        const QualityMetrics& m = r.metrics;
+        out << "| " << markdown_cell(r.input) << " | " << r.algorithm << " | " << (r.ok ? "yes" : "no")
+            << " | ";
+        if (r.ok) {
+            out << m.hull_particles + m.added_particles << " | " << m.hull_springs << "/"
+                << m.internal_springs << "/" << m.external_springs << " | " << m.triangles << " | "
+                << rounded(m.min_spring_angle_deg) << " | " << rounded(m.max_spring_angle_deg) << " | "
+                << m.floppy_modes << " | " << rounded(m.stable_dt) << " | " << rounded(m.build_ms)
+                << " | |\n";
+        } else {
+            out << " | | | | | | | | " << markdown_cell(r.error) << " |\n";
+        }
+    }
     return out.str();
 }
 
