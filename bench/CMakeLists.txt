@@ -34,8 +34,8 @@ else()
 endif()
 
 # --- meshgen: every mesh algorithm on hulls of 10 to 1,000 vertices (results: bench/results/meshgen.json) ---
-if(TARGET meko_meshgen)
-  find_package(benchmark REQUIRED)
+find_package(benchmark QUIET)
+if(TARGET meko_meshgen AND benchmark_FOUND)
   add_executable(meko_bench_meshgen meshgen_bench.cpp)
   target_link_libraries(meko_bench_meshgen PRIVATE meko::meshgen benchmark::benchmark meko::warnings)
 endif()

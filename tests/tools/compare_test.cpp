@@ -47,8 +47,11 @@ TEST(CompareCli, PrintsEveryAlgorithmSideBySide)
         EXPECT_EQ(words[5], "0"); // refined
     }
     EXPECT_TRUE(found);
-    for (const std::string& line : lines)
-        if (line.rfind("external springs", 0) == 0) EXPECT_EQ(words_of(line)[4], "0"); // cdt has none
+    for (const std::string& line : lines) {
+        if (line.rfind("external springs", 0) == 0) {
+            EXPECT_EQ(words_of(line)[3], "0"); // cdt has none
+        }
+    }
 }
 
 TEST(CompareCli, RejectsAnInvalidHull)
