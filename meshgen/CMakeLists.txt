@@ -14,7 +14,10 @@ target_link_libraries(meko_meshgen PUBLIC meko::runtime
                                    PRIVATE CGAL::CGAL Eigen3::Eigen Spectra::Spectra nlohmann_json::nlohmann_json meko::warnings)
 # Eigen at -O0 is tens of times slower; the metrics' linear algebra stays optimised in Debug builds
 # so that the test suite (which measures every sample) runs in seconds.
-# Optimised, GCC's -Wnull-dereference fires inside Eigen's sparse storage (a false positive on an
-# inlined system header), so it is silenced for these two files only.
+# Optimised, GCC's -Wnull-dereference fires inside CGAL's Compact_container and Eigen's sparse
+# storage (false positives on inlined third-party headers), so it is silenced for the files that
+# include them.
+set_source_files_properties(src/cdt_mesh.cpp src/refined_mesh.cpp src/hull_validation.cpp
+                            PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
 set_source_files_properties(src/rigidity.cpp src/stable_step.cpp
                             PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>;-Wno-null-dereference")
