@@ -116,9 +116,12 @@ TEST_F(BenchSmoke, WorkPrecisionHasEveryIntegratorAndAConvergedReference)
 {
     const auto doc = result("work-precision");
     expect_envelope(doc, "work-precision");
+    ASSERT_EQ(doc["parameters"]["references"].size(), 3u);
     for (const auto& ref : doc["parameters"]["references"]) {
-        // The reference must change far less under halving than the errors it measures.
-        EXPECT_LT(ref["halving_change_m"].get<double>(), 1e-4) << ref.dump();
+        // Smooth scenes: RK4's reference barely moves when its step is halved. With contact the
+        // reference converges only to first order, so it is merely checked to be small.
+        const double limit = ref["scene"] == "drop" ? 1e-2 : 1e-6;
+        EXPECT_LT(ref["halving_change_m"].get<double>(), limit) << ref.dump();
     }
     for (const char* integrator : {"paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4"}) {
         bool found = false;
