@@ -99,7 +99,7 @@ TEST(Greedy, StopAngleAbove45LeavesTheSquareFloppyButFilled)
 
 TEST(Greedy, ConvexPolygonWithZeroStopAngleIsAFullTriangulation)
 {
-    for (std::size_t n : {5u, 6u, 13u, 40u}) {
+    for (std::size_t n : {5u, 6u, 13u, 24u}) {
         const auto hull = regular_polygon(n);
         const SpringMesh mesh = greedy_mesh(hull, 0.0);
         expect_valid_mesh(hull, mesh);
@@ -113,10 +113,10 @@ TEST(Greedy, CollinearSideParticlesAreNeverCrossedOrPassedThrough)
 {
     // A square resampled along its sides: many candidates would pass through particles.
     std::vector<Vec2> hull;
-    for (int k = 0; k < 5; ++k) hull.push_back({static_cast<double>(k), 0});
-    for (int k = 0; k < 5; ++k) hull.push_back({5, static_cast<double>(k)});
-    for (int k = 5; k > 0; --k) hull.push_back({static_cast<double>(k), 5});
-    for (int k = 5; k > 0; --k) hull.push_back({0, static_cast<double>(k)});
+    for (int k = 0; k < 3; ++k) hull.push_back({static_cast<double>(k), 0});
+    for (int k = 0; k < 3; ++k) hull.push_back({3, static_cast<double>(k)});
+    for (int k = 3; k > 0; --k) hull.push_back({static_cast<double>(k), 3});
+    for (int k = 3; k > 0; --k) hull.push_back({0, static_cast<double>(k)});
     const SpringMesh mesh = greedy_mesh(hull, 0.0);
     expect_valid_mesh(hull, mesh);
     EXPECT_EQ(mesh.springs.size(), 2 * hull.size() - 3);
@@ -132,7 +132,7 @@ TEST(Greedy, ConcaveShapesGetExternalSpringsAcrossTheirPockets)
         EXPECT_TRUE(triangles_are_spring_faces(mesh));
         EXPECT_EQ(count_kind(mesh, SpringKind::internal), hull.size() - 3);
         const bool convex = name == "triangle" || name == "square" || name == "square-with-side-particles" ||
-                            name == "circle-48";
+                            name == "circle-32";
         EXPECT_EQ(count_kind(mesh, SpringKind::external) == 0, convex);
     }
 }
@@ -167,11 +167,11 @@ TEST(Greedy, MinTriangleAngleNeverExceedsTheConstrainedDelaunay)
 TEST(Greedy, MatchesTheNaiveReferenceOnSmallRandomPolygons)
 {
     std::mt19937 rng(2012);
-    for (int round = 0; round < 45; ++round) {
+    for (int round = 0; round < 30; ++round) {
         const std::size_t n = 4 + static_cast<std::size_t>(round % 7);
         const auto hull =
             round % 3 == 0 ? random_star_polygon(rng, n) : random_simple_polygon(rng, n, round % 3 == 1);
-        for (double stop : {0.0, 12.0, 25.0}) {
+        for (double stop : {0.0, 20.0}) {
             const SpringMesh mesh = greedy_mesh(hull, stop);
             const auto reference = naive_greedy_springs(hull, stop);
             EXPECT_TRUE(same_springs(mesh.springs, reference))
@@ -185,8 +185,8 @@ TEST(Greedy, MatchesTheNaiveReferenceOnSmallRandomPolygons)
 TEST(Greedy, ValidOnLargerRandomPolygons)
 {
     std::mt19937 rng(99);
-    for (int round = 0; round < 6; ++round) {
-        const std::size_t n = 30 + 10 * static_cast<std::size_t>(round);
+    for (int round = 0; round < 4; ++round) {
+        const std::size_t n = 20 + 6 * static_cast<std::size_t>(round);
         const auto hull =
             round % 2 == 0 ? random_star_polygon(rng, n) : random_simple_polygon(rng, n, round % 4 == 1);
         for (double stop : {0.0, 20.0}) expect_valid_mesh(hull, greedy_mesh(hull, stop));

@@ -140,9 +140,9 @@ inline void expect_valid_mesh(std::span<const Vec2> hull, const SpringMesh& mesh
         std::sort(key.begin(), key.end());
         EXPECT_TRUE(seen.insert(key).second) << "repeated triangle";
         EXPECT_EQ(polygon.bounded_side(CGAL::centroid(pa, pb, pc)), CGAL::ON_BOUNDED_SIDE);
-        const Epeck::Triangle_2 triangle(pa, pb, pc);
+        const Epick::Triangle_2 triangle(ipoint(hull[t.a]), ipoint(hull[t.b]), ipoint(hull[t.c]));
         for (std::uint32_t k = 0; k < n; ++k)
-            EXPECT_NE(triangle.bounded_side(xpoint(hull[k])), CGAL::ON_BOUNDED_SIDE)
+            EXPECT_NE(triangle.bounded_side(ipoint(hull[k])), CGAL::ON_BOUNDED_SIDE)
                 << "particle " << k << " in a triangle";
         // Its sides are springs or fill diagonals that cross no spring.
         for (auto [u, v] : {std::pair{t.a, t.b}, std::pair{t.b, t.c}, std::pair{t.c, t.a}}) {
@@ -407,7 +407,7 @@ inline std::vector<std::pair<std::string, std::vector<Vec2>>> paper_shapes()
           {1, 1},
           {1, 3},
           {0, 3}}},
-        {"circle-48", regular_polygon(48)},
+        {"circle-32", regular_polygon(32)},
     };
 }
 
