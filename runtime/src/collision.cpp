@@ -88,8 +88,8 @@ Vec2 pushed_off(const Obstacles& obstacles, const ContactModel& model, const Hit
     return cur;
 }
 
-// Removes the velocity into each segment the particle rests against (inelastic: resting speeds are
-// below the restitution threshold by definition), with Coulomb friction.
+// Gives a particle left next to a segment the same velocity response as a bounce (restitution above
+// the threshold, Coulomb friction), so its velocity no longer points into the segment.
 Vec2 settle_velocity(const Obstacles& obstacles, const ContactModel& model, Vec2 p, Vec2 v)
 {
     const auto segments = obstacles.segments();
@@ -113,11 +113,13 @@ Vec2 settle_velocity(const Obstacles& obstacles, const ContactModel& model, Vec2
             along > 0.0 && along < 1.0 ? (orientation(s.a, s.b, p) > 0 ? left : -left) : away / distance;
         const double vn = dot(v, n);
         if (vn >= 0.0) continue;
+        const double restitution = -vn >= model.restitution_threshold ? model.settings.restitution : 0.0;
         const Vec2 vt = v - n * vn;
         const double vt_len = length(vt);
+        const double normal_change = -(1.0 + restitution) * vn;
         const double tangential =
-            vt_len > 0.0 ? std::max(0.0, 1.0 - model.settings.friction * -vn / vt_len) : 0.0;
-        v = vt * tangential;
+            vt_len > 0.0 ? std::max(0.0, 1.0 - model.settings.friction * normal_change / vt_len) : 0.0;
+        v = vt * tangential - n * (restitution * vn);
     }
     return v;
 }

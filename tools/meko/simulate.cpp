@@ -1,16 +1,178 @@
 #include <CLI/CLI.hpp>
-#include <iostream>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
+#include "meko/asset_io.hpp"
+#include "meko/error.hpp"
+#include "meko/scene.hpp"
+#include "meko/scene_loader.hpp"
+#include "meko/world.hpp"
+
+// `meko simulate`: runs a scene headless for a number of fixed steps (frames) and writes the final
+// state as JSON, optionally one JSON line of metrics per frame. See docs/simulate.md.
 
 namespace meko::cli {
+namespace {
+
+struct SimulateSettings {
+    std::string scene;
+    std::optional<long long> steps;
+    std::optional<double> seconds;
+    std::optional<double> dt;
+    std::optional<int> substeps;
+    std::optional<std::string> integrator;
+    std::string out;
+    std::optional<std::string> trace;
+};
+
+const char* integrator_names = "paper-euler, euler, symplectic-euler, verlet, rk2, rk4";
+
+// The scene with the command line's overrides applied and checked.
+Scene scene_with_overrides(const SimulateSettings& s)
+{
+    Scene scene = read_scene(s.scene);
+    if (s.integrator) {
+        const auto parsed = parse_integrator(*s.integrator);
+        if (!parsed)
+            throw Error("--integrator", "",
+                        "unknown integrator '" + *s.integrator + "' (known: " + integrator_names + ")");
+        scene.integrator = *parsed;
+    }
+    if (s.dt) {
+        if (!(*s.dt > 0.0) || !std::isfinite(*s.dt)) throw Error("--dt", "", "must be a finite number > 0");
+        scene.dt = *s.dt;
+    }
+    if (s.substeps) {
+        if (*s.substeps < 1) throw Error("--substeps", "", "must be >= 1");
+        scene.substeps = *s.substeps;
+    }
+    return scene;
+}
+
+// Frames to run: --steps, or --seconds rounded up to whole steps of dt, or one second by default.
+long long frame_count(const SimulateSettings& s, double dt)
+{
+    if (s.steps && s.seconds) throw Error("--steps", "", "give either --steps or --seconds, not both");
+    if (s.steps) {
+        if (*s.steps < 0) throw Error("--steps", "", "must be >= 0");
+        return *s.steps;
+    }
+    const double seconds = s.seconds.value_or(1.0);
+    if (!(seconds >= 0.0) || !std::isfinite(seconds))
+        throw Error("--seconds", "", "must be a finite number >= 0");
+    // The tolerance keeps T = n * dt from rounding up to n + 1 steps.
+    return static_cast<long long>(std::ceil(seconds / dt - 1e-9));
+}
+
+nlohmann::ordered_json point(Vec2 p)
+{
+    return nlohmann::ordered_json::array({p.x, p.y});
+}
+
+nlohmann::ordered_json body_state(const World& world, BodyId id, const SceneBody& scene_body)
+{
+    const Body& b = world.body(id);
+    nlohmann::ordered_json particles = nlohmann::ordered_json::array();
+    nlohmann::ordered_json velocities = nlohmann::ordered_json::array();
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
+        particles.push_back(point(world.position(p)));
+        velocities.push_back(point(world.velocity(p)));
+    }
+    nlohmann::ordered_json body = nlohmann::ordered_json::object();
+    body["asset"] = scene_body.asset.generic_string();
+    body["particles"] = std::move(particles);
+    body["velocities"] = std::move(velocities);
+    body["center_of_mass"] = point(world.center_of_mass(id));
+    body["area"] = world.hull_area(id);
+    body["rest_area"] = b.rest_area;
+    body["perimeter"] = world.hull_perimeter(id);
+    body["rest_perimeter"] = b.rest_perimeter;
+    return body;
+}
+
+nlohmann::ordered_json final_state(const World& world, const Scene& scene, long long frames)
+{
+    nlohmann::ordered_json state = nlohmann::ordered_json::object();
+    state["time"] = world.time();
+    state["steps"] = frames;
+    state["integrator"] = to_string(scene.integrator);
+    state["kinetic_energy"] = world.kinetic_energy();
+    state["potential_energy"] = world.potential_energy();
+    nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
+    for (std::uint32_t k = 0; k < world.bodies().size(); ++k)
+        bodies.push_back(body_state(world, BodyId{k}, scene.bodies[k]));
+    state["bodies"] = std::move(bodies);
+    return state;
+}
+
+std::string trace_line(const World& world, long long frame)
+{
+    nlohmann::ordered_json line = nlohmann::ordered_json::object();
+    line["step"] = frame;
+    line["time"] = world.time();
+    const double kinetic = world.kinetic_energy();
+    const double potential = world.potential_energy();
+    line["kinetic_energy"] = kinetic;
+    line["potential_energy"] = potential;
+    line["total_energy"] = kinetic + potential;
+    line["contacts"] = world.last_contacts();
+    nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
+    for (std::uint32_t k = 0; k < world.bodies().size(); ++k) {
+        const BodyId id{k};
+        const Box box = world.bounding_box(id);
+        bodies.push_back({{"center_of_mass", point(world.center_of_mass(id))},
+                          {"area", world.hull_area(id)},
+                          {"perimeter", world.hull_perimeter(id)},
+                          {"min", point(box.min)},
+                          {"max", point(box.max)}});
+    }
+    line["bodies"] = std::move(bodies);
+    return line.dump() + '\n';
+}
+
+void run_simulate(const SimulateSettings& s)
+{
+    const Scene scene = scene_with_overrides(s);
+    const long long frames = frame_count(s, scene.dt);
+    World world = load_world(scene);
+    std::string trace;
+    for (long long frame = 1; frame <= frames; ++frame) {
+        // Headless there is no wall clock: in variable mode every frame lasts dt.
+        if (scene.stepping == TimeStepping::variable) {
+            world.update(scene.dt);
+        } else {
+            world.step();
+        }
+        if (s.trace) trace += trace_line(world, frame);
+    }
+    write_file_atomically(s.out, final_state(world, scene, frames).dump(2) + '\n');
+    if (s.trace) write_file_atomically(*s.trace, trace);
+}
+
+} // namespace
 
 void add_simulate_command(CLI::App& app, int& exit_code)
 {
-    auto* sub = app.add_subcommand("simulate", "(not built yet)");
-    sub->callback([&exit_code] {
-        std::cerr << "meko simulate: not built yet\n";
-        exit_code = 2;
+    auto settings = std::make_shared<SimulateSettings>();
+    auto* sub = app.add_subcommand(
+        "simulate", "Run a scene headless and write its final state (and a per-frame trace) as JSON.");
+    sub->add_option("scene", settings->scene, "scene file (.scene.json)")->required();
+    sub->add_option("--steps", settings->steps, "fixed steps (frames) to run");
+    sub->add_option("--seconds", settings->seconds,
+                    "simulated seconds to run, rounded up to whole steps (default 1)");
+    sub->add_option("--dt", settings->dt, "fixed step in seconds (overrides the scene)");
+    sub->add_option("--substeps", settings->substeps,
+                    "integrator steps per fixed step (overrides the scene)");
+    sub->add_option("--integrator", settings->integrator,
+                    std::string("integrator (overrides the scene): ") + integrator_names);
+    sub->add_option("--out", settings->out, "final state JSON file (written atomically)")->required();
+    sub->add_option("--trace", settings->trace, "JSON Lines file with one line of metrics per frame");
+    sub->callback([settings, &exit_code] {
+        run_simulate(*settings);
+        exit_code = 0;
     });
 }
 

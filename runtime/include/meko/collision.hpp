@@ -13,9 +13,9 @@ struct ContactModel {
     double restitution_threshold = 0.25; // normal speeds below this (m/s) do not bounce, so resting
                                          // contact does not jitter
     double offset = 1e-7;                // how far a reflected particle is kept off the segment (m)
-    double resting_distance = 1e-5;      // a particle this close to a segment (m) loses its velocity
-                                         // into it, so resting contact holds with every integrator
-    int max_bounces = 16;                // bound on the paper's recursion at corners
+    double resting_distance = 1e-5;      // a particle this close to a segment (m) moving into it gets
+                                    // the bounce response, so resting contact holds with every integrator
+    int max_bounces = 16; // bound on the paper's recursion at corners
 };
 
 // Exact sign of the orientation of c relative to the directed line a->b for double inputs:
@@ -43,8 +43,8 @@ struct ParticleMove {
 // the end of the step, before contact) against the obstacles: reflects the end point and the
 // velocity off the first segment hit, repeats for corners up to max_bounces, and finally keeps the
 // particle at `from` if the straight path from `from` to the result would touch a segment.
-// A particle left within resting_distance of a segment then loses the velocity component into it
-// (with friction), so integrators that update velocity after position rest without alternating.
+// A particle left within resting_distance of a segment with a velocity into it then gets the same
+// velocity response, so integrators that update velocity after position rest without alternating.
 // Guarantee: path_is_clear(obstacles, from, result.position) or result.position == from.
 ParticleMove resolve_particle_move(const Obstacles& obstacles, const ContactModel& model, Vec2 from, Vec2 to,
                                    Vec2 velocity);
