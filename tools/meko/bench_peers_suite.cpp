@@ -29,7 +29,7 @@ PeerPlan plan_for(Scale scale)
     switch (scale) {
     case Scale::smoke: return {{1, 2}, 0.25};
     case Scale::quick: return {{1, 10, 100}, 3.0};
-    case Scale::full: return {{1, 3, 10, 30, 100, 300, 1000, 3000}, 3.0};
+    case Scale::full: return {{1, 3, 10, 30, 100, 300, 1000}, 3.0};
     }
     return {};
 }
