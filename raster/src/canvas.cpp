@@ -44,8 +44,9 @@ void Canvas::add_cells(int row, double xa, double xb, double dy)
         return;
     }
     if (left >= width) return;
-    int first = static_cast<int>(std::floor(left));
-    const int last = std::min(static_cast<int>(std::floor(right)), width - 1);
+    // Clamped before the casts: a spike far outside the image must not overflow an int.
+    int first = left < 0.0 ? -1 : static_cast<int>(std::floor(left));
+    const int last = static_cast<int>(std::floor(std::min(right, width - 1.0)));
     if (first < 0) {
         add(0, dy * (0.0 - left) / span); // the part left of the image covers pixel 0 fully
         first = 0;
@@ -67,8 +68,9 @@ void Canvas::add_edge(Vec2 from, Vec2 to)
     const double direction = from.y < to.y ? 1.0 : -1.0;
     if (from.y > to.y) std::swap(from, to);
     const double dxdy = (to.x - from.x) / (to.y - from.y);
-    const int row_first = std::max(0, static_cast<int>(std::floor(from.y)));
-    const int row_last = std::min(mImage->height() - 1, static_cast<int>(std::ceil(to.y)) - 1);
+    const double rows = mImage->height();
+    const int row_first = static_cast<int>(std::floor(std::clamp(from.y, 0.0, rows)));
+    const int row_last = static_cast<int>(std::ceil(std::clamp(to.y, 0.0, rows))) - 1;
     for (int row = row_first; row <= row_last; ++row) {
         const double ya = std::max(from.y, static_cast<double>(row));
         const double yb = std::min(to.y, row + 1.0);

@@ -103,6 +103,18 @@ TEST(Canvas, ShapesCutByTheBordersStillFill)
     for (const Rgba p : image.pixels()) EXPECT_EQ(p.r, 255);
 }
 
+TEST(Canvas, HugeCoordinatesAreClippedNotOverflowed)
+{
+    Image image(8, 8, Rgba{0, 0, 0, 255});
+    meko::raster::Canvas canvas(image);
+    const std::vector<Vec2> huge{{-1e300, -1e300}, {1e300, -1e300}, {0.0, 1e300}};
+    canvas.fill_polygon(huge, Rgba{255, 255, 255, 255});
+    for (const Rgba p : image.pixels()) EXPECT_EQ(p.r, 255);
+    const std::vector<Vec2> far{{1e200, 3.0}, {2e200, 3.0}, {2e200, 5.0}};
+    canvas.fill_polygon(far, Rgba{255, 0, 0, 255});
+    for (const Rgba p : image.pixels()) EXPECT_EQ(p.g, 255);
+}
+
 TEST(Canvas, StrokeHasItsWidth)
 {
     Image image(40, 20, Rgba{0, 0, 0, 255});
