@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+// Runs the real `meko simulate` binary on the sample scenes and checks its outputs and exit codes.
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+class Simulate : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        dir =
+            fs::temp_directory_path() /
+            ("meko_simulate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    // Runs `meko simulate ARGS`; returns the exit code, stderr in `err`.
+    int simulate(const std::string& args)
+    {
+        const std::string command = std::string("\"") + MEKO_CLI + "\" simulate " + args + " 2> \"" +
+                                    (dir / "stderr.txt").string() + "\"";
+        const int status = std::system(command.c_str());
+        err = read_text(dir / "stderr.txt");
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    static std::string sample(const std::string& name)
+    {
+        return "\"" + (fs::path(MEKO_SAMPLES_DIR) / "scenes" / name).string() + "\"";
+    }
+    std::string out(const std::string& name) const { return "\"" + (dir / name).string() + "\""; }
+
+    fs::path dir;
+    std::string err;
+};
+
+TEST_F(Simulate, WritesTheDocumentedState)
+{
+    ASSERT_EQ(simulate(sample("drop.scene.json") + " --steps 240 --out " + out("state.json") + " --trace " +
+                       out("trace.jsonl")),
+              0)
+        << err;
+    const auto state = nlohmann::json::parse(read_text(dir / "state.json"));
+    EXPECT_EQ(state["steps"], 240);
+    EXPECT_NEAR(state["time"].get<double>(), 2.0, 1e-9);
+    EXPECT_EQ(state["integrator"], "symplectic-euler");
+    EXPECT_TRUE(state["kinetic_energy"].is_number());
+    EXPECT_TRUE(state["potential_energy"].is_number());
+    ASSERT_EQ(state["bodies"].size(), 1u);
+    const auto& body = state["bodies"][0];
+    ASSERT_GT(body["particles"].size(), 3u);
+    EXPECT_EQ(body["particles"].size(), body["velocities"].size());
+    for (const auto& p : body["particles"]) EXPECT_GT(p[1].get<double>(), 0.0); // above the floor
+    for (const char* key : {"area", "rest_area", "perimeter", "rest_perimeter"})
+        EXPECT_GT(body[key].get<double>(), 0.0);
+
+    std::ifstream trace(dir / "trace.jsonl");
+    std::string line;
+    int lines = 0;
+    while (std::getline(trace, line)) {
+        const auto metrics = nlohmann::json::parse(line);
+        EXPECT_EQ(metrics["step"], ++lines);
+        EXPECT_TRUE(metrics.contains("kinetic_energy"));
+        EXPECT_EQ(metrics["bodies"].size(), 1u);
+    }
+    EXPECT_EQ(lines, 240);
+}
+
+TEST_F(Simulate, SameSceneTwiceGivesByteIdenticalStates)
+{
+    for (const char* integrator : {"symplectic-euler", "rk4"}) {
+        const std::string args = sample("terrain.scene.json") + " --seconds 1.5 --integrator " + integrator;
+        ASSERT_EQ(simulate(args + " --out " + out("a.json")), 0) << err;
+        ASSERT_EQ(simulate(args + " --out " + out("b.json")), 0) << err;
+        const std::string a = read_text(dir / "a.json");
+        EXPECT_FALSE(a.empty());
+        EXPECT_EQ(a, read_text(dir / "b.json")) << integrator;
+        EXPECT_EQ(nlohmann::json::parse(a)["integrator"], integrator);
+    }
+}
+
+TEST_F(Simulate, OverridesStepSettings)
+{
+    ASSERT_EQ(
+        simulate(sample("drop.scene.json") + " --seconds 0.5 --dt 0.01 --substeps 2 --out " + out("s.json")),
+        0)
+        << err;
+    const auto state = nlohmann::json::parse(read_text(dir / "s.json"));
+    EXPECT_EQ(state["steps"], 50);
+    EXPECT_NEAR(state["time"].get<double>(), 0.5, 1e-12);
+}
+
+TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
+{
+    const struct {
+        std::string args;
+        std::string named;
+    } cases[] = {
+        {"\"" + (dir / "missing.scene.json").string() + "\"", "missing.scene.json"},
+        {sample("drop.scene.json") + " --integrator rk3", "rk3"},
+        {sample("drop.scene.json") + " --dt -1", "--dt"},
+        {sample("drop.scene.json") + " --substeps 0", "--substeps"},
+        {sample("drop.scene.json") + " --steps 5 --seconds 1", "--steps"},
+    };
+    for (const auto& c : cases) {
+        EXPECT_NE(simulate(c.args + " --out " + out("state.json")), 0) << c.args;
+        EXPECT_NE(err.find(c.named), std::string::npos) << err;
+        EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+        EXPECT_FALSE(fs::exists(dir / "state.json")) << c.args;
+    }
+}
+
+TEST_F(Simulate, BadSceneFieldIsNamedAndAnOldOutputSurvives)
+{
+    std::ofstream(dir / "bad.scene.json")
+        << R"({"format": "meko-scene", "version": 1, "dt": -0.5, "bodies": []})";
+    std::ofstream(dir / "state.json") << "previous";
+    EXPECT_NE(simulate("\"" + (dir / "bad.scene.json").string() + "\" --out " + out("state.json")), 0);
+    EXPECT_NE(err.find("dt"), std::string::npos) << err;
+    EXPECT_NE(err.find("bad.scene.json"), std::string::npos) << err;
+    EXPECT_EQ(read_text(dir / "state.json"), "previous");
+}
+
+TEST_F(Simulate, MissingAssetIsNamed)
+{
+    std::ofstream(dir / "lost.scene.json")
+        << R"({"format": "meko-scene", "version": 1, "bodies": [{"asset": "gone.meko", "position": [0, 1]}]})";
+    EXPECT_NE(simulate("\"" + (dir / "lost.scene.json").string() + "\" --out " + out("state.json")), 0);
+    EXPECT_NE(err.find("gone.meko"), std::string::npos) << err;
+}
+
+} // namespace
