@@ -53,7 +53,7 @@ void Canvas::setView(double scale, QPointF origin)
 {
     mScale = scale;
     mOrigin = origin;
-    mFitPending = false;
+    mAutoFit = false;
     update();
 }
 
@@ -92,11 +92,8 @@ void Canvas::setShowGrid(bool show)
 
 void Canvas::fitToView()
 {
-    if (width() <= 0 || height() <= 0) {
-        mFitPending = true;
-        return;
-    }
-    mFitPending = false;
+    mAutoFit = true;
+    if (width() <= 0 || height() <= 0) return;
     const auto& points = mDocument->points();
     double minX = -1.0, maxX = 1.0, minY = -1.0, maxY = 1.0;
     if (!points.empty()) {
@@ -123,7 +120,7 @@ void Canvas::zoomBy(double factor, QPointF anchor)
     const Vec2 fixed = toScene(anchor);
     mScale = std::clamp(mScale * factor, 1e-3, 1e7);
     mOrigin = QPointF(anchor.x() - fixed.x * mScale, anchor.y() + fixed.y * mScale);
-    mFitPending = false;
+    mAutoFit = false;
     update();
 }
 
@@ -234,7 +231,7 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
     if (mPanning) {
         mOrigin += pixel - mPanLast;
         mPanLast = pixel;
-        mFitPending = false;
+        mAutoFit = false;
         update();
         return;
     }
@@ -284,7 +281,7 @@ void Canvas::keyPressEvent(QKeyEvent* event)
 void Canvas::resizeEvent(QResizeEvent* event)
 {
     QWidget::resizeEvent(event);
-    if (mFitPending) fitToView();
+    if (mAutoFit) fitToView();
 }
 
 void Canvas::paintEvent(QPaintEvent*)

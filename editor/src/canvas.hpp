@@ -44,7 +44,8 @@ public:
 public slots:
     void setSnapToGrid(bool snap);
     void setShowGrid(bool show);
-    // Frames the whole hull (or the unit square when empty) with a margin.
+    // Frames the whole hull (or the unit square when empty) with a margin, and keeps it framed
+    // while the widget is resized until the user zooms or pans.
     void fitToView();
     // Zooms by `factor`, keeping the scene point under `anchor` (widget pixels) in place.
     void zoomBy(double factor, QPointF anchor);
@@ -81,7 +82,7 @@ private:
     QPointF mOrigin{240.0, 240.0};
     bool mSnap = true;
     bool mShowGrid = true;
-    bool mFitPending = true;
+    bool mAutoFit = true; // refit on resize until the user zooms or pans
     int mSelected = -1;
     int mDragVertex = -1;
     int mDragNumber = 0;

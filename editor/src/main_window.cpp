@@ -67,6 +67,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     central->addWidget(mPaneSplitter);
     central->setStretchFactor(0, 2);
     central->setStretchFactor(1, 5);
+    central->setSizes({420, 950});
     setCentralWidget(central);
 
     createDocks();
@@ -238,7 +239,6 @@ void MainWindow::updateStatus()
 
 void MainWindow::error(const QString& text)
 {
-    statusBar()->showMessage(text, 10000);
     mPrompter(tr("meko editor"), text, QMessageBox::Ok);
 }
 
@@ -269,7 +269,6 @@ bool MainWindow::openFile(const QString& path)
         return false;
     }
     addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
     return true;
 }
 
@@ -297,7 +296,6 @@ bool MainWindow::saveTo(const QString& path)
     mDocument->markSaved(path);
     QFile::remove(autosavePath());
     addRecentFile(path);
-    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
     return true;
 }
 
@@ -328,7 +326,6 @@ bool MainWindow::exportPane(int index, const QString& path)
         error(QString::fromStdString(e.what()));
         return false;
     }
-    statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
     return true;
 }
 
@@ -389,7 +386,7 @@ void MainWindow::writeAutosave()
         writeProject(source, path);
         QSettings().setValue("autosave/original", mDocument->filePath());
     } catch (const std::exception& e) {
-        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 10000);
+        mValidationLabel->setText(tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
     }
 }
 
@@ -412,7 +409,6 @@ bool MainWindow::recoverAutosave()
         error(QString::fromStdString(e.what()));
         return false;
     }
-    statusBar()->showMessage(tr("Recovered the autosaved project"), 5000);
     return true;
 }
 

@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineSeries>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -136,11 +137,13 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     mMetrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mMetrics->setSelectionMode(QAbstractItemView::NoSelection);
     mMetrics->setMinimumWidth(190);
+    mMetrics->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    mMetrics->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     detailsLayout->addWidget(mMetrics, 1);
 
     mChart = new QChart;
     mChart->legend()->hide();
-    mChart->setTitle(tr("triangle angles"));
+    mChart->setTitle(tr("triangle angles (degrees)"));
     mChart->setMargins(QMargins(2, 2, 2, 2));
     mBars = new QBarSet(tr("angles"));
     mBars->setColor(QColor(70, 120, 180));
@@ -148,18 +151,29 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     series->append(mBars);
     series->setBarWidth(0.9);
     mChart->addSeries(series);
-    auto* categories = new QBarCategoryAxis;
-    for (int bin = 0; bin < angleBinCount; ++bin)
-        categories->append(bin % 3 == 0 ? QString::number(bin * angleBinDegrees)
-                                        : QString(bin / 3 + 1, QChar(0x200b)) + QString::number(bin));
-    categories->setLabelsFont(QFont(font().family(), 7));
-    mChart->addAxis(categories, Qt::AlignBottom);
-    series->attachAxis(categories);
+    // Bars sit on a hidden category axis; a value axis over the same width labels the degrees.
+    auto* bins = new QBarCategoryAxis;
+    for (int bin = 0; bin < angleBinCount; ++bin) bins->append(QString::number(bin * angleBinDegrees));
+    bins->setVisible(false);
+    mChart->addAxis(bins, Qt::AlignBottom);
+    series->attachAxis(bins);
+    auto* degrees = new QValueAxis;
+    degrees->setRange(0, 180);
+    degrees->setTickCount(4);
+    degrees->setLabelFormat(QStringLiteral("%d"));
+    degrees->setLabelsFont(QFont(font().family(), 7));
+    degrees->setGridLineVisible(false);
+    mChart->addAxis(degrees, Qt::AlignBottom);
     auto* counts = new QValueAxis;
     counts->setLabelFormat(QStringLiteral("%d"));
     counts->setLabelsFont(QFont(font().family(), 7));
     mChart->addAxis(counts, Qt::AlignLeft);
     series->attachAxis(counts);
+    // An empty series keeps the degree axis attached (axes without a series are not laid out).
+    auto* scale = new QLineSeries;
+    mChart->addSeries(scale);
+    scale->attachAxis(degrees);
+    scale->attachAxis(counts);
     auto* chartView = new QChartView(mChart);
     chartView->setRenderHint(QPainter::Antialiasing);
     chartView->setMinimumWidth(200);
@@ -311,6 +325,7 @@ void MeshPane::showMetrics()
         {tr("build"), number(m.build_ms, 1) + " ms"},
     };
     mMetrics->setRowCount(static_cast<int>(rows.size()));
+    mMetrics->setMinimumHeight(mMetrics->verticalHeader()->defaultSectionSize() * mMetrics->rowCount() + 4);
     for (int r = 0; r < rows.size(); ++r) {
         mMetrics->setItem(r, 0, new QTableWidgetItem(rows[r].first));
         auto* value = new QTableWidgetItem(have ? rows[r].second : QStringLiteral("–"));
