@@ -10,6 +10,7 @@
 #include "meko/scene.hpp"
 #include "meko/scene_loader.hpp"
 #include "meko/world.hpp"
+#include "simulate_frames.hpp"
 
 // `meko simulate`: runs a scene headless for a number of fixed steps (frames) and writes the final
 // state as JSON, optionally one JSON line of metrics per frame. See docs/simulate.md.
@@ -26,6 +27,7 @@ struct SimulateSettings {
     std::optional<std::string> integrator;
     std::string out;
     std::optional<std::string> trace;
+    FrameOptions frames; // --frames DIR [--frame-every N] [--size WxH]
 };
 
 const char* integrator_names = "paper-euler, euler, symplectic-euler, verlet, rk2, rk4";
@@ -104,6 +106,8 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for (std::uint32_t k = 0; k < world.bodies().size(); ++k)
         bodies.push_back(body_state(world, BodyId{k}, scene.bodies[k]));
+    const nlohmann::json outlines = drawn_outlines(world); // what is drawn, shape keeping applied
+    for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k]["outline"] = outlines[k];
     state["bodies"] = std::move(bodies);
     return state;
 }
@@ -138,6 +142,8 @@ void run_simulate(const SimulateSettings& s)
     const Scene scene = scene_with_overrides(s);
     const long long frames = frame_count(s, scene.dt);
     World world = load_world(scene);
+    FrameWriter frame_writer(s.frames, scene, world);
+    frame_writer.write(world, 0);
     std::string trace;
     for (long long frame = 1; frame <= frames; ++frame) {
         // Headless there is no wall clock: in variable mode every frame lasts dt.
@@ -147,6 +153,7 @@ void run_simulate(const SimulateSettings& s)
             world.step();
         }
         if (s.trace) trace += trace_line(world, frame);
+        frame_writer.write(world, frame);
     }
     write_file_atomically(s.out, final_state(world, scene, frames).dump(2) + '\n');
     if (s.trace) write_file_atomically(*s.trace, trace);
@@ -170,6 +177,7 @@ void add_simulate_command(CLI::App& app, int& exit_code)
                     std::string("integrator (overrides the scene): ") + integrator_names);
     sub->add_option("--out", settings->out, "final state JSON file (written atomically)")->required();
     sub->add_option("--trace", settings->trace, "JSON Lines file with one line of metrics per frame");
+    add_frame_options(*sub, settings->frames);
     sub->callback([settings, &exit_code] {
         run_simulate(*settings);
         exit_code = 0;
