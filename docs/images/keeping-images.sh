@@ -1,14 +1,17 @@
 #!/bin/sh
 # Makes docs/images/keeping-{none,perimeter,area}.png (docs/shape-keeping.md): the same soft blob
-# dropped on the ground with each ShapeKeeping, drawn by the OpenGL sample viewer (under Xvfb with
-# Mesa's software renderer) at the frame just after impact.
-# usage: docs/images/keeping-images.sh [MEKO_VIEWER] [FRAME]  (defaults: build/debug/bin/meko-viewer, 20)
+# dropped on the ground with each ShapeKeeping, drawn by `meko simulate --frames` (the software
+# rasteriser) at the step just after impact.
+# usage: docs/images/keeping-images.sh [MEKO] [STEP]   (defaults: build/debug/bin/meko, 84)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
-viewer=${1:-build/debug/bin/meko-viewer}
-frame=${2:-20}
+meko=${1:-build/debug/bin/meko}
+step=${2:-84}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 for keeping in none perimeter area; do
-    LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1024x768x24" "$viewer" "$here/keeping-$keeping.scene.json" \
-        --size 480x300 --frames "$frame" --screenshot "$here/keeping-$keeping.png"
+    "$meko" simulate "$here/keeping-$keeping.scene.json" --steps "$step" --out "$tmp/$keeping.json" \
+        --frames "$tmp/$keeping" --frame-every "$step" --size 480x300
+    cp "$tmp/$keeping/frame_$(printf %06d "$step").png" "$here/keeping-$keeping.png"
 done
 echo "wrote $here/keeping-none.png, keeping-perimeter.png, keeping-area.png"
