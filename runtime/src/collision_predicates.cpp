@@ -14,39 +14,43 @@ namespace {
 // (3 + 16 eps) eps with eps = 2^-53: the bound of Shewchuk's orient2d stage A.
 constexpr double orientation_error_bound = 3.3306690738754716e-16;
 
-void two_sum(double a, double b, double& sum, double& error)
+template <class T>
+void two_sum(T a, T b, T& sum, T& error)
 {
     sum = a + b;
-    const double b_virtual = sum - a;
-    const double a_virtual = sum - b_virtual;
+    const T b_virtual = sum - a;
+    const T a_virtual = sum - b_virtual;
     error = (a - a_virtual) + (b - b_virtual);
 }
 
-void two_diff(double a, double b, double& diff, double& error)
+template <class T>
+void two_diff(T a, T b, T& diff, T& error)
 {
     diff = a - b;
-    const double b_virtual = a - diff;
-    const double a_virtual = diff + b_virtual;
+    const T b_virtual = a - diff;
+    const T a_virtual = diff + b_virtual;
     error = (a - a_virtual) + (b_virtual - b);
 }
 
-void two_product(double a, double b, double& product, double& error)
+template <class T>
+void two_product(T a, T b, T& product, T& error)
 {
     product = a * b;
     error = std::fma(a, b, -product);
 }
 
-// Sum of up to 16 doubles as a non-overlapping expansion (Shewchuk's Grow-Expansion); the sign of the
-// sum is the sign of its largest non-zero component, which is the last one.
-int sign_of_exact_sum(const double* terms, int count)
+// Sign of a sum of up to 16 numbers, summed into a non-overlapping expansion (Shewchuk's
+// Grow-Expansion); the sign of the sum is the sign of its largest non-zero component, the last one.
+template <class T>
+int sign_of_exact_sum(const T* terms, int count)
 {
-    double expansion[17] = {};
+    T expansion[17] = {};
     int size = 0;
     for (int t = 0; t < count; ++t) {
-        double q = terms[t];
+        T q = terms[t];
         for (int k = 0; k < size; ++k) {
-            double sum = 0.0;
-            double error = 0.0;
+            T sum = 0;
+            T error = 0;
             two_sum(q, expansion[k], sum, error);
             expansion[k] = error;
             q = sum;
@@ -54,21 +58,22 @@ int sign_of_exact_sum(const double* terms, int count)
         expansion[size++] = q;
     }
     for (int k = size - 1; k >= 0; --k) {
-        if (expansion[k] > 0.0) return 1;
-        if (expansion[k] < 0.0) return -1;
+        if (expansion[k] > 0) return 1;
+        if (expansion[k] < 0) return -1;
     }
     return 0;
 }
 
-int exact_orientation(Vec2 a, Vec2 b, Vec2 c)
+template <class T>
+int exact_orientation_in(T ax, T ay, T bx, T by, T cx, T cy)
 {
-    double acx[2], acy[2], bcx[2], bcy[2];
-    two_diff(a.x, c.x, acx[1], acx[0]);
-    two_diff(a.y, c.y, acy[1], acy[0]);
-    two_diff(b.x, c.x, bcx[1], bcx[0]);
-    two_diff(b.y, c.y, bcy[1], bcy[0]);
+    T acx[2], acy[2], bcx[2], bcy[2];
+    two_diff(ax, cx, acx[1], acx[0]);
+    two_diff(ay, cy, acy[1], acy[0]);
+    two_diff(bx, cx, bcx[1], bcx[0]);
+    two_diff(by, cy, bcy[1], bcy[0]);
     // det = acx * bcy - acy * bcx, each factor an exact two-term sum.
-    double terms[16];
+    T terms[16];
     int n = 0;
     for (int i = 0; i < 2; ++i) {
         for (int j = 0; j < 2; ++j) {
@@ -79,6 +84,20 @@ int exact_orientation(Vec2 a, Vec2 b, Vec2 c)
         }
     }
     return sign_of_exact_sum(terms, n);
+}
+
+// Error terms of products are exact only while they do not underflow: with a coordinate below
+// 2^-400 the expansion runs in long double, whose wider exponent range holds them (x86-64).
+int exact_orientation(Vec2 a, Vec2 b, Vec2 c)
+{
+    constexpr double tiny = 0x1p-400;
+    bool has_tiny = false;
+    for (double v : {a.x, a.y, b.x, b.y, c.x, c.y}) has_tiny = has_tiny || (v != 0.0 && std::abs(v) < tiny);
+    if (has_tiny) {
+        using L = long double;
+        return exact_orientation_in<L>(a.x, a.y, b.x, b.y, c.x, c.y);
+    }
+    return exact_orientation_in(a.x, a.y, b.x, b.y, c.x, c.y);
 }
 
 bool boxes_overlap(Vec2 p, Vec2 q, Vec2 a, Vec2 b)
@@ -94,9 +113,13 @@ int orientation(Vec2 a, Vec2 b, Vec2 c)
     const double left = (a.x - c.x) * (b.y - c.y);
     const double right = (a.y - c.y) * (b.x - c.x);
     const double det = left - right;
-    const double bound = orientation_error_bound * (std::abs(left) + std::abs(right));
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
+    const double magnitude = std::abs(left) + std::abs(right);
+    const double bound = orientation_error_bound * magnitude;
+    // The filter's bound assumes no underflow: products this small go to the exact path.
+    if (magnitude > 0x1p-900) {
+        if (det > bound) return 1;
+        if (-det > bound) return -1;
+    }
     return exact_orientation(a, b, c);
 }
 
