@@ -82,6 +82,7 @@ struct RankedLess {
     }
 };
 
+// One run of the greedy construction over a hull: faces, candidates, spring fans and the heap.
 class GreedyMesher {
 public:
     explicit GreedyMesher(std::span<const Vec2> hull)

@@ -327,10 +327,12 @@ inline std::vector<Vec2> random_simple_polygon(std::mt19937& rng, std::size_t n,
                                 : Vec2{coord(rng), coord(rng)};
             if (used.insert({q.x, q.y}).second) p.push_back(q);
         }
-        for (int pass = 0; pass < 2000; ++pass) {
+        // Each pass reverses the path between every crossing pair of edges it meets (a 2-opt move
+        // shortens the tour, so this ends); a bounded number of passes, then start afresh.
+        for (std::size_t pass = 0; pass < 4 * n; ++pass) {
             bool changed = false;
-            for (std::size_t a = 0; a < n && !changed; ++a) {
-                for (std::size_t b = a + 2; b < n && !changed; ++b) {
+            for (std::size_t a = 0; a < n; ++a) {
+                for (std::size_t b = a + 2; b < n; ++b) {
                     if (a == 0 && b == n - 1) continue;
                     const Epick::Segment_2 s(ipoint(p[a]), ipoint(p[a + 1]));
                     const Epick::Segment_2 t(ipoint(p[b]), ipoint(p[(b + 1) % n]));
