@@ -14,6 +14,11 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
+// GCC pairs the replaced operator new[] with operator delete[] and, seeing free() there, warns of
+// a mismatch that is not one: both sides use malloc and free.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size)
 {
     ++allocations;
@@ -40,6 +45,7 @@ void operator delete[](void* p, std::size_t) noexcept
 {
     std::free(p);
 }
+#pragma GCC diagnostic pop
 
 namespace meko {
 namespace {
