@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "meko/parabola.hpp"
 
@@ -106,7 +108,20 @@ INSTANTIATE_TEST_SUITE_P(TinyToExtreme, ParabolaBends,
                                            Bend{1.001e-6, 1.0}, Bend{1e-5, 0.25}, Bend{1e-3, 1.0},
                                            Bend{0.01, 2.0}, Bend{0.0104, 1.0}, Bend{0.1, 1.0},
                                            Bend{0.5, 1e-3}, Bend{1.0, 1.0}, Bend{3.0, 1.0}, Bend{10.0, 5.0},
-                                           Bend{1e3, 1.0}, Bend{1e6, 1e-2}, Bend{1e9, 1e-6}));
+                                           Bend{1e3, 1.0}, Bend{1e6, 1e-2}, Bend{1e9, 1e-6}),
+                         [](const ::testing::TestParamInfo<Bend>& param_info) {
+                             // Readable test names, e.g. excess_1em12_chord_3em03.
+                             char text[64];
+                             std::snprintf(text, sizeof text, "excess_%.3g_chord_%.3g", info.param.excess,
+                                           info.param.chord);
+                             std::string name(text);
+                             for (char& c : name) {
+                                 if (c == '-') c = 'm';
+                                 if (c == '+') c = 'p';
+                                 if (c == '.') c = 'd';
+                             }
+                             return name;
+                         });
 
 TEST(Parabola, StraightWhenNotShortened)
 {
