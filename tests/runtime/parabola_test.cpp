@@ -112,8 +112,8 @@ INSTANTIATE_TEST_SUITE_P(TinyToExtreme, ParabolaBends,
                          [](const ::testing::TestParamInfo<Bend>& param_info) {
                              // Readable test names, e.g. excess_1em12_chord_3em03.
                              char text[64];
-                             std::snprintf(text, sizeof text, "excess_%.3g_chord_%.3g", info.param.excess,
-                                           info.param.chord);
+                             std::snprintf(text, sizeof text, "excess_%.3g_chord_%.3g",
+                                           param_info.param.excess, param_info.param.chord);
                              std::string name(text);
                              for (char& c : name) {
                                  if (c == '-') c = 'm';
