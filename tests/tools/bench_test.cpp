@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -40,43 +41,33 @@ nlohmann::json read_json(const fs::path& path)
     return nlohmann::json::parse(in);
 }
 
-class BenchSmoke : public ::testing::Test {
-protected:
-    static void SetUpTestSuite()
-    {
-        folder = fs::temp_directory_path() / ("meko_bench_test_" + std::to_string(::getpid()));
-        fs::remove_all(folder);
-        smoke = run("bench --smoke --no-plots --out '" + (folder / "results").string() + "' --samples '" +
-                    MEKO_SAMPLES_DIR + "/hulls'");
+// One smoke run shared by every check below (ctest runs each TEST in its own process, so the
+// checks live in one TEST to run the CLI once).
+fs::path folder;
+Outcome smoke;
+
+nlohmann::json result(const std::string& suite)
+{
+    return read_json(folder / "results" / (suite + ".json"));
+}
+
+void expect_envelope(const nlohmann::json& doc, const std::string& suite)
+{
+    EXPECT_EQ(doc.at("format"), "meko-bench");
+    EXPECT_EQ(doc.at("version"), 1);
+    EXPECT_EQ(doc.at("suite"), suite);
+    EXPECT_EQ(doc.at("scale"), "smoke");
+    const auto& machine = doc.at("machine");
+    for (const char* key : {"cpu", "nproc", "build_type", "compiler", "date", "git_commit"}) {
+        EXPECT_TRUE(machine.contains(key)) << suite << ": machine." << key;
     }
-    static void TearDownTestSuite() { fs::remove_all(folder); }
+    EXPECT_GE(machine.at("nproc").get<int>(), 1);
+    EXPECT_TRUE(doc.at("parameters").is_object());
+    ASSERT_TRUE(doc.at("records").is_array());
+    EXPECT_FALSE(doc.at("records").empty()) << suite;
+}
 
-    static nlohmann::json result(const std::string& suite)
-    {
-        return read_json(folder / "results" / (suite + ".json"));
-    }
-
-    static void expect_envelope(const nlohmann::json& doc, const std::string& suite)
-    {
-        EXPECT_EQ(doc.at("format"), "meko-bench");
-        EXPECT_EQ(doc.at("version"), 1);
-        EXPECT_EQ(doc.at("suite"), suite);
-        EXPECT_EQ(doc.at("scale"), "smoke");
-        const auto& machine = doc.at("machine");
-        for (const char* key : {"cpu", "nproc", "build_type", "compiler", "date", "git_commit"}) {
-            EXPECT_TRUE(machine.contains(key)) << suite << ": machine." << key;
-        }
-        EXPECT_GE(machine.at("nproc").get<int>(), 1);
-        EXPECT_TRUE(doc.at("parameters").is_object());
-        ASSERT_TRUE(doc.at("records").is_array());
-        EXPECT_FALSE(doc.at("records").empty()) << suite;
-    }
-
-    static inline fs::path folder;
-    static inline Outcome smoke;
-};
-
-TEST_F(BenchSmoke, RunSucceedsAndPrintsSummaryTable)
+void check_run_succeeds_and_prints_summary_table()
 {
     ASSERT_EQ(smoke.status, 0) << smoke.output;
     EXPECT_NE(smoke.output.find("suite"), std::string::npos);
@@ -84,7 +75,7 @@ TEST_F(BenchSmoke, RunSucceedsAndPrintsSummaryTable)
     EXPECT_NE(smoke.output.find("peers"), std::string::npos);
 }
 
-TEST_F(BenchSmoke, PeersRecordsHaveTheSchemaAndMekoNeverTunnels)
+void check_peers_schema_and_meko_never_tunnels()
 {
     const auto doc = result("peers");
     expect_envelope(doc, "peers");
@@ -112,7 +103,7 @@ TEST_F(BenchSmoke, PeersRecordsHaveTheSchemaAndMekoNeverTunnels)
     }
 }
 
-TEST_F(BenchSmoke, WorkPrecisionHasEveryIntegratorAndAConvergedReference)
+void check_work_precision_integrators_and_reference()
 {
     const auto doc = result("work-precision");
     expect_envelope(doc, "work-precision");
@@ -134,7 +125,7 @@ TEST_F(BenchSmoke, WorkPrecisionHasEveryIntegratorAndAConvergedReference)
     }
 }
 
-TEST_F(BenchSmoke, StabilityMapsBracketTheLargestStableStep)
+void check_stability_brackets_largest_stable_step()
 {
     const auto doc = result("stability");
     expect_envelope(doc, "stability");
@@ -148,7 +139,7 @@ TEST_F(BenchSmoke, StabilityMapsBracketTheLargestStableStep)
     }
 }
 
-TEST_F(BenchSmoke, MeshesAndScalingRecordsHaveTheirFields)
+void check_meshes_and_scaling_fields()
 {
     const auto meshes = result("meshes");
     expect_envelope(meshes, "meshes");
@@ -163,11 +154,12 @@ TEST_F(BenchSmoke, MeshesAndScalingRecordsHaveTheirFields)
     for (const auto& r : scaling["records"]) EXPECT_GE(r["particles"].get<int>(), 10);
 }
 
-TEST_F(BenchSmoke, PlotScriptDrawsEveryPlotFromTheResults)
+void check_plot_script_draws_every_plot()
 {
     ASSERT_EQ(smoke.status, 0) << smoke.output;
     if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
-        GTEST_SKIP() << "python3-matplotlib is not installed";
+        std::cout << "python3-matplotlib is not installed: plots not checked\n";
+        return;
     }
     const fs::path plots = folder / "plots";
     const std::string script = std::string(MEKO_SAMPLES_DIR) + "/../bench/plot.py";
@@ -180,6 +172,21 @@ TEST_F(BenchSmoke, PlotScriptDrawsEveryPlotFromTheResults)
                             "stability-algorithms.png", "meshes.png", "scaling.png"}) {
         EXPECT_GT(fs::file_size(plots / png), 1000u) << png;
     }
+}
+
+TEST(BenchSmoke, SmokeRunWritesEveryResultWithItsSchemaAndPlots)
+{
+    folder = fs::temp_directory_path() / ("meko_bench_test_" + std::to_string(::getpid()));
+    fs::remove_all(folder);
+    smoke = run("bench --smoke --no-plots --out '" + (folder / "results").string() + "' --samples '" +
+                MEKO_SAMPLES_DIR + "/hulls'");
+    check_run_succeeds_and_prints_summary_table();
+    check_peers_schema_and_meko_never_tunnels();
+    check_work_precision_integrators_and_reference();
+    check_stability_brackets_largest_stable_step();
+    check_meshes_and_scaling_fields();
+    check_plot_script_draws_every_plot();
+    fs::remove_all(folder);
 }
 
 TEST(BenchArguments, UnknownSuiteFailsWithOneLineNamingIt)
