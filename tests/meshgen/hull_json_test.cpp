@@ -196,17 +196,17 @@ TEST(NormalisedHull, TurnsClockwiseCounterClockwiseKeepingVertexZero)
 
 TEST(ResampledHull, SubdividesLongEdgesKeepingCorners)
 {
-    const std::vector<Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    const std::vector<Vec2> out = resampled_hull(square, 0.3, "p");
+    const std::vector<Vec2> unit_square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const std::vector<Vec2> out = resampled_hull(unit_square, 0.3, "p");
     ASSERT_EQ(out.size(), 16u); // ceil(1 / 0.3) = 4 parts per edge
-    EXPECT_EQ(out[0], square[0]);
-    EXPECT_EQ(out[4], square[1]);
-    EXPECT_EQ(out[8], square[2]);
+    EXPECT_EQ(out[0], unit_square[0]);
+    EXPECT_EQ(out[4], unit_square[1]);
+    EXPECT_EQ(out[8], unit_square[2]);
     for (std::size_t k = 0; k < out.size(); ++k)
         EXPECT_LE(length(out[(k + 1) % out.size()] - out[k]), 0.3 + 1e-12);
     EXPECT_NO_THROW(normalised_hull(out, "p"));
-    EXPECT_THROW(resampled_hull(square, 1e-9, "p"), Error);
-    EXPECT_THROW(resampled_hull(square, 0.0, "p"), Error);
+    EXPECT_THROW(resampled_hull(unit_square, 1e-9, "p"), Error);
+    EXPECT_THROW(resampled_hull(unit_square, 0.0, "p"), Error);
 }
 
 TEST(HullJson, SamplesAllDecode)
