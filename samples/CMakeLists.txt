@@ -20,5 +20,7 @@ if(MEKO_BUILD_TESTS)
            COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/viewer/gui_test.sh" $<TARGET_FILE:meko-viewer>
                    $<TARGET_FILE:meko-viewer-check> "${CMAKE_CURRENT_SOURCE_DIR}/scenes/terrain.scene.json"
                    "${CMAKE_CURRENT_BINARY_DIR}/viewer-screenshot.png")
-  set_tests_properties(viewer.screenshot PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # Leak checking is off for this test only: Mesa's GLX driver keeps small allocations until exit.
+  set_tests_properties(viewer.screenshot PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
+                                                    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
