@@ -133,7 +133,8 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
             result.outputs.push_back(out.string());
         }
         if (settings.preview) {
-            const fs::path png = fs::path(settings.output_dir) / (hull.name + "." + result.algorithm + ".png");
+            const fs::path png =
+                fs::path(settings.output_dir) / (hull.name + "." + result.algorithm + ".png");
             write_mesh_preview(asset, png);
             result.outputs.push_back(png.string());
         }
