@@ -103,23 +103,10 @@ void print_text(const Asset& asset)
     metrics.print(std::cout);
 }
 
-nlohmann::json metrics_json(const QualityMetrics& m)
+// The metrics object exactly as the asset's .meko.json form writes it (one mapping, in the runtime).
+nlohmann::json metrics_json(const Asset& asset)
 {
-    return {{"hull_particles", m.hull_particles},
-            {"added_particles", m.added_particles},
-            {"hull_springs", m.hull_springs},
-            {"internal_springs", m.internal_springs},
-            {"external_springs", m.external_springs},
-            {"triangles", m.triangles},
-            {"floppy_modes", m.floppy_modes},
-            {"min_spring_angle_deg", m.min_spring_angle_deg},
-            {"max_spring_angle_deg", m.max_spring_angle_deg},
-            {"min_triangle_angle_deg", m.min_triangle_angle_deg},
-            {"max_triangle_angle_deg", m.max_triangle_angle_deg},
-            {"p5_min_angle_deg", m.p5_min_angle_deg},
-            {"worst_radius_edge", m.worst_radius_edge},
-            {"stable_dt", m.stable_dt},
-            {"build_ms", m.build_ms}};
+    return nlohmann::json::parse(encode_asset_json(asset)).at("metrics");
 }
 
 void print_json(const Asset& asset)
@@ -146,7 +133,7 @@ void print_json(const Asset& asset)
                                 {"total_mass", total_mass(asset)},
                                 {"springs", springs},
                                 {"triangles", asset.triangles.size()},
-                                {"metrics", metrics_json(asset.metrics)}};
+                                {"metrics", metrics_json(asset)}};
     std::cout << out.dump(2) << '\n';
 }
 
