@@ -86,6 +86,8 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     body.triangle_count = static_cast<std::uint32_t>(asset.triangles.size());
     body.stretch_limit = def.stretch_limit.value_or((asset.features & feature::stretch_limit) != 0);
     body.shape_keeping = def.shape_keeping;
+    body.category = def.category;
+    body.mask = def.mask;
 
     // Rest positions relative to the centre of mass, scaled, rotated, then placed.
     const Vec2 com = center_of_mass_of(asset);

@@ -10,27 +10,10 @@ void World::integrate_step(double h)
     std::copy(mX.begin(), mX.end(), mX0.begin());
     std::copy(mY.begin(), mY.end(), mY0.begin());
     integrate(h);
-    resolve_contacts();
+    resolve_obstacle_contacts();
+    if (mBodyContact) resolve_body_contacts();
     mTime += h;
     ++mStepCount;
-}
-
-// Contacts use the straight displacement of the whole step, from the start position to the
-// integrator's result, whatever the integrator (PAPER.md section 2).
-void World::resolve_contacts()
-{
-    mLastContacts = 0;
-    if (mObstacles.empty()) return;
-    const std::size_t n = mX.size();
-    for (std::size_t p = 0; p < n; ++p) {
-        const ParticleMove move = resolve_particle_move(mObstacles, mDef.contact, {mX0[p], mY0[p]},
-                                                        {mX[p], mY[p]}, {mVX[p], mVY[p]});
-        mX[p] = move.position.x;
-        mY[p] = move.position.y;
-        mVX[p] = move.velocity.x;
-        mVY[p] = move.velocity.y;
-        if (move.bounces > 0) ++mLastContacts;
-    }
 }
 
 void World::clear_external_forces()

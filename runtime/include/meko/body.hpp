@@ -24,6 +24,8 @@ struct BodyDef {
     std::optional<bool> stretch_limit;               // overrides the asset's stretch_limit feature flag
     double stiffness_scale = 1.0;                    // multiplies every spring stiffness, > 0
     double damping_scale = 1.0;                      // multiplies every spring damping, >= 0
+    std::uint32_t category = default_category;       // collision filter bits: what this body is
+    std::uint32_t mask = default_mask;               // collision filter bits: what it touches
 };
 
 // A body's definition with every field at its default.
@@ -49,6 +51,8 @@ struct Body {
     double mass = 0.0;                               // total mass (kg)
     double rest_area = 0.0;                          // hull polygon area at rest, after scaling (m^2)
     double rest_perimeter = 0.0;                     // hull polygon perimeter at rest, after scaling (m)
+    std::uint32_t category = default_category;       // collision filter bits (see BodyDef)
+    std::uint32_t mask = default_mask;
 };
 
 // Axis-aligned bounding box (m).

@@ -35,7 +35,14 @@ struct ContactSettings {
     double restitution =
         0.0;               // normal velocity kept after a bounce, in [0, 1]; 1 = the paper's elastic bounce
     double friction = 0.5; // Coulomb-like tangential velocity loss on contact, in [0, 1]
+    bool bodies = true;    // bodies collide with each other (hull particles against hull edges)
+    bool self = false;     // a body's hull particles also collide with its own hull edges
 };
+
+// Box2D-style collision filter bits: bodies A and B touch when
+// (A.category & B.mask) != 0 and (B.category & A.mask) != 0.
+constexpr std::uint32_t default_category = 1u;
+constexpr std::uint32_t default_mask = 0xffffffffu;
 
 // One body placed in a scene.
 struct SceneBody {
@@ -48,6 +55,8 @@ struct SceneBody {
     std::optional<bool> stretch_limit; // overrides the asset's stretch_limit flag
     double stiffness_scale = 1.0;      // multiplies every spring stiffness, > 0
     double damping_scale = 1.0;        // multiplies every spring damping, >= 0
+    std::uint32_t category = default_category; // collision filter: what this body is
+    std::uint32_t mask = default_mask;         // collision filter: what it touches
 };
 
 // A scene: gravity, static obstacles, bodies and time-stepping settings.

@@ -67,6 +67,9 @@ public:
     std::uint64_t step_count() const { return mStepCount; }
     // Particles reflected off an obstacle during the last integrator step.
     std::uint32_t last_contacts() const { return mLastContacts; }
+    // Body-against-body contacts (a hull particle against another body's hull edge, or an obstacle
+    // corner against a hull edge) resolved during the last integrator step.
+    std::uint32_t last_body_contacts() const { return mLastBodyContacts; }
     // Time left in the fixed-step accumulator (s).
     double accumulator() const { return mAccumulator; }
 
@@ -144,7 +147,8 @@ private:
                                     const double* vy);
     void integrate_step(double h);
     void integrate(double h);
-    void resolve_contacts();
+    void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
+    void resolve_body_contacts();     // world_body_contacts.cpp
     void resize_scratch();
     void clear_external_forces();
 
@@ -175,6 +179,8 @@ private:
     double mAccumulator = 0.0;
     std::uint64_t mStepCount = 0;
     std::uint32_t mLastContacts = 0;
+    std::uint32_t mLastBodyContacts = 0;
+    bool mBodyContact = false; // body contact enabled and something can touch (set in add_body)
 };
 
 } // namespace meko
