@@ -128,38 +128,89 @@ void BM_StepPerIntegrator(benchmark::State& state)
 }
 BENCHMARK(BM_StepPerIntegrator)->DenseRange(0, 5);
 
-// Contact resolution of one moving particle against `segments` random short obstacle segments.
+// A terrain polyline of `segments` equal-width pieces over x in [-50, 50] (m), heights from a
+// few sine waves: the same extent and shape at every segment count.
+std::vector<meko::Vec2> collision_terrain(int segments)
+{
+    std::vector<meko::Vec2> points;
+    for (int k = 0; k <= segments; ++k) {
+        const double x = -50.0 + 100.0 * k / segments;
+        points.push_back({x, 2.0 * std::sin(x / 7.0) + 0.5 * std::sin(x / 1.3) + 0.1 * std::sin(x * 3.1)});
+    }
+    return points;
+}
+
+// Height of a polyline over x (linear between its points).
+double terrain_height(const std::vector<meko::Vec2>& points, double x)
+{
+    std::size_t k = 1;
+    while (k + 1 < points.size() && points[k].x < x) ++k;
+    const meko::Vec2 a = points[k - 1], b = points[k];
+    return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+}
+
+// Contact resolution of one particle falling onto a terrain of `segments` segments (range(0)):
+// 1,024 particles spread over the whole terrain, 0 to 10 cm above it, falling at up to 6 m/s, so
+// about half of the moves hit it. With the broad phase the cost hardly depends on the
+// number of segments.
 void BM_CollisionPerParticle(benchmark::State& state)
 {
     const auto segments = static_cast<int>(state.range(0));
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
-    std::uniform_real_distribution<double> offset(-1.0, 1.0);
+    const std::vector<meko::Vec2> terrain = collision_terrain(segments);
     meko::Obstacles obstacles;
-    for (int s = 0; s < segments; ++s) {
-        const meko::Vec2 a{coordinate(random), coordinate(random)};
-        const std::vector<meko::Vec2> line{a, a + meko::Vec2{offset(random), offset(random)}};
-        obstacles.add_polyline(line);
-    }
+    obstacles.add_polyline(terrain);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> along(-49.9, 49.9);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<meko::Vec2> from(1024);
     std::vector<meko::Vec2> velocity(1024);
     for (std::size_t k = 0; k < from.size(); ++k) {
-        from[k] = {coordinate(random), coordinate(random)};
-        velocity[k] = {20.0 * offset(random), 20.0 * offset(random)};
+        const double x = along(random);
+        from[k] = {x, terrain_height(terrain, x) + 0.1 * unit(random)};
+        velocity[k] = {4.0 * unit(random) - 2.0, -6.0 * unit(random)};
     }
     const meko::ContactModel model;
     const double h = 1.0 / 60.0;
     std::size_t k = 0;
+    long hits = 0;
     for (auto _ : state) {
         const meko::ParticleMove move =
-            meko::resolve_particle_move(obstacles, model, from[k], from[k] + h * velocity[k], velocity[k]);
+            meko::resolve_particle_move(obstacles, model, from[k], from[k] + h * velocity[k], velocity[k],
+                                        from[k] + meko::Vec2{0.0, 0.5});
+        hits += move.bounces > 0;
         benchmark::DoNotOptimize(move);
         k = (k + 1) % from.size();
     }
     state.SetItemsProcessed(state.iterations());
     state.counters["segments"] = segments;
+    state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_CollisionPerParticle)->RangeMultiplier(4)->Range(1, 4096);
+BENCHMARK(BM_CollisionPerParticle)->Arg(1)->Arg(10)->Arg(2000)->Arg(4096);
+
+// A world step with 16 bodies (6 x 6 grids) resting on a flat 20 m floor cut into `segments`
+// (range(0)) collinear pieces: the whole-step cost of detailed terrain, which should barely grow
+// from 10 to 2,000 segments.
+void BM_CollisionFloorStep(benchmark::State& state)
+{
+    const auto segments = static_cast<int>(state.range(0));
+    meko::WorldDef def;
+    def.dt = 1.0 / 120.0;
+    meko::World world(def);
+    std::vector<meko::Vec2> floor;
+    for (int k = 0; k <= segments; ++k) floor.push_back({-10.0 + 20.0 * k / segments, 0.0});
+    world.add_obstacle(floor);
+    const meko::Asset asset = grid_asset(6, true);
+    for (int b = 0; b < 16; ++b) {
+        meko::BodyDef body;
+        body.position = {-9.0 + 1.2 * b, 0.25};
+        world.add_body(asset, body);
+    }
+    for (int s = 0; s < 240; ++s) world.step(); // settle on the floor
+    for (auto _ : state) world.step();
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.particle_count()));
+    state.counters["segments"] = segments;
+}
+BENCHMARK(BM_CollisionFloorStep)->Arg(10)->Arg(2000);
 
 // Decoding a binary .meko image of an n x n grid body (validation included), in MB/s.
 void BM_AssetLoadBinary(benchmark::State& state)

@@ -141,15 +141,48 @@ bool point_on_segment(Vec2 p, Vec2 a, Vec2 b)
     return boxes_overlap(p, p, a, b) && orientation(a, b, p) == 0;
 }
 
-bool path_is_clear(const Obstacles& obstacles, Vec2 from, Vec2 to)
+bool enters_segment(const Segment& s, Vec2 p, Vec2 to, Vec2 reference)
 {
-    for (const Segment& s : obstacles.segments()) {
-        if (!segments_touch(from, to, s.a, s.b)) continue;
-        // Leaving a segment the particle sits on touches it only at the start.
-        if (point_on_segment(from, s.a, s.b) && orientation(s.a, s.b, to) != 0) continue;
-        return false;
+    if (to == p) return false;
+    const bool at_a = p == s.a;
+    const bool at_b = p == s.b;
+    const Vec2 end = at_a ? s.a : s.b;
+    const Vec2 other = at_a ? s.b : s.a;
+    const int to_side = orientation(s.a, s.b, to);
+    if (to_side == 0) {
+        if (!at_a && !at_b) return true; // along the line from inside the segment: over it
+        // Collinear, so the signs of the differences on an axis the segment spans (exact) say
+        // whether `to` lies past the end point or toward the other end.
+        const bool use_x = other.x != end.x;
+        const double ahead = use_x ? to.x - end.x : to.y - end.y;
+        const double inward = use_x ? other.x - end.x : other.y - end.y;
+        return (ahead > 0.0) == (inward > 0.0);
     }
-    return true;
+    const int side = orientation(s.a, s.b, reference);
+    if (side == 0 || to_side == side) return false;
+    if (!at_a && !at_b) return true; // across the segment from inside it
+    // From an end point to the far side: the start moved infinitesimally toward the reference
+    // crosses the segment exactly when `to` lies on the other end's side of the line through the
+    // end point and the reference (or on that line, through the end point itself).
+    const int o = orientation(end, reference, to);
+    return o == 0 || o == orientation(end, reference, other);
+}
+
+bool path_is_clear(const Obstacles& obstacles, Vec2 from, Vec2 to, Vec2 reference)
+{
+    const auto segments = obstacles.segments();
+    bool clear = true;
+    obstacles.visit_near({std::min(from.x, to.x), std::min(from.y, to.y)},
+                         {std::max(from.x, to.x), std::max(from.y, to.y)}, [&](std::uint32_t k) {
+                             const Segment& s = segments[k];
+                             if (!segments_touch(from, to, s.a, s.b)) return true;
+                             // Leaving a segment the particle sits on touches it only at the start.
+                             if (point_on_segment(from, s.a, s.b) && !enters_segment(s, from, to, reference))
+                                 return true;
+                             clear = false;
+                             return false;
+                         });
+    return clear;
 }
 
 } // namespace meko

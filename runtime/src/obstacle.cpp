@@ -23,7 +23,60 @@ std::size_t Obstacles::add_polyline(std::span<const Vec2> points)
         mBoxes.insert(mBoxes.end(),
                       {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)});
     }
+    build_grid();
     return first;
+}
+
+// Cells about as large as a typical segment (the median of the boxes' longer sides), so a short
+// move looks at one to four cells holding a few segments each; at most 4 cells per segment (plus
+// a few), so long thin layouts and outliers cannot blow up memory.
+void Obstacles::build_grid()
+{
+    const std::size_t n = mSegments.size();
+    mCellStart.clear();
+    mCellSegments.clear();
+    mColumns = mRows = 0;
+    if (n == 0) return;
+    mLo = {mBoxes[0], mBoxes[1]};
+    mHi = {mBoxes[2], mBoxes[3]};
+    std::vector<double> extents(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double* box = &mBoxes[4 * k];
+        mLo = {std::min(mLo.x, box[0]), std::min(mLo.y, box[1])};
+        mHi = {std::max(mHi.x, box[2]), std::max(mHi.y, box[3])};
+        extents[k] = std::max(box[2] - box[0], box[3] - box[1]);
+    }
+    std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(n / 2), extents.end());
+    const double width = mHi.x - mLo.x;
+    const double height = mHi.y - mLo.y;
+    // The cell must not be so small that (v - origin) / cell overflows the cell counts below.
+    double cell = std::max({extents[n / 2], std::max(width, height) * 1e-6, 1e-300});
+    const double max_cells = 4.0 * static_cast<double>(n) + 16.0;
+    const auto count = [](double extent, double size) { return std::max(1.0, std::ceil(extent / size)); };
+    while (count(width, cell) * count(height, cell) > max_cells) cell *= 1.25;
+    mCellSize = cell;
+    mInverseCell = 1.0 / cell;
+    mColumns = static_cast<std::uint32_t>(count(width, cell));
+    mRows = static_cast<std::uint32_t>(count(height, cell));
+
+    // Counting sort of (cell, segment) pairs into compressed rows; segments stay in index order
+    // within a cell.
+    const std::size_t cells = static_cast<std::size_t>(mColumns) * mRows;
+    mCellStart.assign(cells + 1, 0);
+    const auto for_each_cell = [this](std::size_t k, auto&& f) {
+        const double* box = &mBoxes[4 * k];
+        const std::uint32_t c0 = column(box[0]), c1 = column(box[2]);
+        const std::uint32_t r0 = row(box[1]), r1 = row(box[3]);
+        for (std::uint32_t r = r0; r <= r1; ++r)
+            for (std::uint32_t c = c0; c <= c1; ++c) f(static_cast<std::size_t>(r) * mColumns + c);
+    };
+    for (std::size_t k = 0; k < n; ++k) for_each_cell(k, [this](std::size_t c) { ++mCellStart[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) mCellStart[c + 1] += mCellStart[c];
+    mCellSegments.resize(mCellStart[cells]);
+    std::vector<std::uint32_t> fill(mCellStart.begin(), mCellStart.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        for_each_cell(k, [&](std::size_t c) { mCellSegments[fill[c]++] = static_cast<std::uint32_t>(k); });
+    }
 }
 
 } // namespace meko

@@ -32,6 +32,9 @@ Obstacles floor_obstacle()
     return obstacles;
 }
 
+// A reference point above the floor (the side particles starting on it belong to).
+constexpr Vec2 above{0.0, 0.5};
+
 ContactModel model(double restitution, double friction)
 {
     ContactModel m;
@@ -82,7 +85,7 @@ TEST(Collision, ElasticBounceReflectsEndPointAndVelocity)
 {
     const Obstacles floor = floor_obstacle();
     const ParticleMove move =
-        resolve_particle_move(floor, model(1.0, 0.0), {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0});
+        resolve_particle_move(floor, model(1.0, 0.0), {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0}, above);
     EXPECT_EQ(move.bounces, 1);
     EXPECT_NEAR(move.position.x, 0.8, 1e-12);
     EXPECT_NEAR(move.position.y, 1.0, 1e-6);
@@ -95,7 +98,7 @@ TEST(Collision, InelasticContactStopsOnTheSurface)
 {
     const Obstacles floor = floor_obstacle();
     const ContactModel m = model(0.0, 0.0);
-    const ParticleMove move = resolve_particle_move(floor, m, {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0});
+    const ParticleMove move = resolve_particle_move(floor, m, {0.3, 1.0}, {0.8, -1.0}, {0.5, -2.0}, above);
     EXPECT_NEAR(move.position.x, 0.8, 1e-12);
     EXPECT_GT(move.position.y, 0.0);
     EXPECT_LE(move.position.y, 2.0 * m.offset);
@@ -107,13 +110,13 @@ TEST(Collision, FrictionRemovesTangentialSpeedInProportionToTheNormalChange)
 {
     const Obstacles floor = floor_obstacle();
     const ParticleMove move =
-        resolve_particle_move(floor, model(0.0, 0.5), {0.0, 1.0}, {3.0, -1.0}, {3.0, -2.0});
+        resolve_particle_move(floor, model(0.0, 0.5), {0.0, 1.0}, {3.0, -1.0}, {3.0, -2.0}, above);
     EXPECT_NEAR(move.velocity.x, 3.0 - 0.5 * 2.0, 1e-12);
     EXPECT_DOUBLE_EQ(move.velocity.y, 0.0);
     // Hit at x = 1.5, then the remaining 1.5 of tangential travel is scaled by 2/3.
     EXPECT_NEAR(move.position.x, 1.5 + 1.5 * (2.0 / 3.0), 1e-9);
     const ParticleMove stuck =
-        resolve_particle_move(floor, model(0.0, 1.0), {0.0, 1.0}, {0.5, -1.0}, {0.5, -2.0});
+        resolve_particle_move(floor, model(0.0, 1.0), {0.0, 1.0}, {0.5, -1.0}, {0.5, -2.0}, above);
     EXPECT_DOUBLE_EQ(stuck.velocity.x, 0.0);
 }
 
@@ -122,9 +125,9 @@ TEST(Collision, SlowContactsDoNotBounce)
     const Obstacles floor = floor_obstacle();
     ContactModel m = model(1.0, 0.0);
     m.restitution_threshold = 0.25;
-    const ParticleMove slow = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.2});
+    const ParticleMove slow = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.2}, above);
     EXPECT_DOUBLE_EQ(slow.velocity.y, 0.0);
-    const ParticleMove fast = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.3});
+    const ParticleMove fast = resolve_particle_move(floor, m, {0.0, 1e-3}, {0.0, -1e-3}, {0.0, -0.3}, above);
     EXPECT_DOUBLE_EQ(fast.velocity.y, 0.3);
 }
 
@@ -136,26 +139,89 @@ TEST(Collision, CornerHitsRecurseAndStayInside)
     for (const Vec2 to : {Vec2{0.0, -5.0}, Vec2{0.3, -2.0}, Vec2{-0.01, -100.0}, Vec2{0.0, 0.0}}) {
         const Vec2 from{0.0, 0.5};
         const ParticleMove move =
-            resolve_particle_move(valley, model(1.0, 0.0), from, to, (to - from) * 60.0);
+            resolve_particle_move(valley, model(1.0, 0.0), from, to, (to - from) * 60.0, from);
         EXPECT_GT(move.position.y, std::abs(move.position.x)) << to.x << " " << to.y; // inside the V
-        EXPECT_TRUE(path_is_clear(valley, from, move.position));
+        EXPECT_TRUE(path_is_clear(valley, from, move.position, from));
     }
 }
 
-TEST(Collision, ParticleStartingOnASegmentLeavesToTheSideItCameFrom)
+TEST(Collision, ParticleStartingOnASegmentKeepsTheReferenceSide)
 {
     const Obstacles floor = floor_obstacle();
-    const ParticleMove move =
-        resolve_particle_move(floor, model(0.0, 0.0), {0.5, 0.0}, {0.6, -0.1}, {6.0, -6.0});
-    EXPECT_GT(move.position.y, 0.0);
-    EXPECT_TRUE(path_is_clear(floor, {0.5, 0.0}, move.position));
-    // Exactly at an end point shared by two segments.
-    Obstacles corner;
-    const Vec2 l[] = {{-1.0, 0.0}, {0.0, 0.0}, {0.0, 1.0}};
-    corner.add_polyline(l);
-    const ParticleMove at_corner =
-        resolve_particle_move(corner, model(0.5, 0.3), {0.0, 0.0}, {-0.5, -0.5}, {-1, -1});
-    EXPECT_TRUE(at_corner.position == Vec2{} || path_is_clear(corner, {0.0, 0.0}, at_corner.position));
+    const Vec2 start{0.5, 0.0};
+    // Into the floor from above: bounced back up.
+    const ParticleMove down =
+        resolve_particle_move(floor, model(0.0, 0.0), start, {0.6, -0.1}, {6.0, -6.0}, above);
+    EXPECT_EQ(down.bounces, 1);
+    EXPECT_GT(down.position.y, 0.0);
+    EXPECT_DOUBLE_EQ(down.velocity.y, 0.0);
+    EXPECT_TRUE(path_is_clear(floor, start, down.position, above));
+    // Away from the floor: free (the old rule bounced this one through the floor).
+    const ParticleMove up =
+        resolve_particle_move(floor, model(0.0, 0.0), start, {0.6, 0.1}, {6.0, 6.0}, above);
+    EXPECT_EQ(up.bounces, 0);
+    EXPECT_EQ(up.position, (Vec2{0.6, 0.1}));
+    // Along the floor: lifted off by the offset and moved on (it used to freeze).
+    const ParticleMove along =
+        resolve_particle_move(floor, model(0.0, 0.0), start, {0.6, 0.0}, {6.0, 0.0}, above);
+    EXPECT_GT(along.position.y, 0.0);
+    EXPECT_NEAR(along.position.x, 0.6, 1e-12);
+    EXPECT_DOUBLE_EQ(along.velocity.x, 6.0);
+    // A body below the floor: the same particle moving down is free, moving up bounces down.
+    const Vec2 below{0.0, -0.5};
+    EXPECT_EQ(resolve_particle_move(floor, model(0.0, 0.0), start, {0.6, -0.1}, {6.0, -6.0}, below).position,
+              (Vec2{0.6, -0.1}));
+    EXPECT_LT(resolve_particle_move(floor, model(0.0, 0.0), start, {0.6, 0.1}, {6.0, 6.0}, below).position.y,
+              0.0);
+}
+
+TEST(Collision, EntersSegmentDecidesFromTheReferenceSide)
+{
+    const Segment s{{0.0, 0.0}, {1.0, 0.0}};
+    const Vec2 up{0.5, 1.0};
+    EXPECT_FALSE(enters_segment(s, {0.5, 0.0}, {0.7, 0.3}, up));
+    EXPECT_TRUE(enters_segment(s, {0.5, 0.0}, {0.7, -0.3}, up));
+    EXPECT_TRUE(enters_segment(s, {0.5, 0.0}, {0.7, 0.0}, up));  // along, over the segment
+    EXPECT_TRUE(enters_segment(s, {0.5, 0.0}, {2.0, 0.0}, up));  // along, past its end
+    EXPECT_FALSE(enters_segment(s, {0.5, 0.0}, {0.5, 0.0}, up)); // no move
+    // From the end point b = (1, 0): past the end along the line is free, back along it is not.
+    EXPECT_FALSE(enters_segment(s, {1.0, 0.0}, {2.0, 0.0}, up));
+    EXPECT_TRUE(enters_segment(s, {1.0, 0.0}, {0.5, 0.0}, up));
+    // Below the line from b: free when the start nudged toward the reference misses the segment.
+    EXPECT_FALSE(enters_segment(s, {1.0, 0.0}, {2.0, -1.0}, up));
+    EXPECT_TRUE(enters_segment(s, {1.0, 0.0}, {0.9, -1.0}, up));
+    // The line through b and the reference, (1, 0) - (0.5, 1), decides: (1.5, -1) is on it.
+    EXPECT_TRUE(enters_segment(s, {1.0, 0.0}, {1.5, -1.0}, up));
+    EXPECT_FALSE(enters_segment(s, {1.0, 0.0}, {1.6, -1.0}, up));
+    EXPECT_TRUE(enters_segment(s, {1.0, 0.0}, {1.4, -1.0}, up));
+    // A reference on the segment's line: only moves along the line over the segment enter it.
+    const Vec2 on_line{3.0, 0.0};
+    EXPECT_FALSE(enters_segment(s, {0.5, 0.0}, {0.7, -0.3}, on_line));
+    EXPECT_FALSE(enters_segment(s, {0.5, 0.0}, {0.7, 0.3}, on_line));
+    EXPECT_TRUE(enters_segment(s, {0.5, 0.0}, {0.7, 0.0}, on_line));
+}
+
+TEST(Collision, ParticleAtTheBottomOfAValleyStaysInIt)
+{
+    // Exactly at the shared corner of a V, its body above: straight down or down the wrong side
+    // of either slope is blocked (judging each segment by its own normal would let it out).
+    Obstacles valley;
+    const Vec2 v[] = {{-1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
+    valley.add_polyline(v);
+    const Vec2 corner{0.0, 0.0};
+    const Vec2 centre{0.0, 0.5};
+    for (const Vec2 to :
+         {Vec2{0.0, -0.1}, Vec2{0.05, -0.1}, Vec2{-0.05, -0.1}, Vec2{0.3, 0.1}, Vec2{-0.3, 0.1}}) {
+        const ParticleMove move =
+            resolve_particle_move(valley, model(0.3, 0.2), corner, to, (to - corner) * 60.0, centre);
+        EXPECT_TRUE(move.position == corner || move.position.y > std::abs(move.position.x))
+            << to.x << " " << to.y;
+        EXPECT_TRUE(path_is_clear(valley, corner, move.position, centre));
+    }
+    // Up into the V: free.
+    EXPECT_EQ(
+        resolve_particle_move(valley, model(0.3, 0.2), corner, {0.1, 0.3}, {6.0, 18.0}, centre).position,
+        (Vec2{0.1, 0.3}));
 }
 
 TEST(Collision, BouncesAreBoundedInANarrowCorridor)
@@ -168,7 +234,7 @@ TEST(Collision, BouncesAreBoundedInANarrowCorridor)
     ContactModel m = model(1.0, 0.0);
     m.offset = 1e-8;
     const Vec2 from{0.0, 5e-4};
-    const ParticleMove move = resolve_particle_move(corridor, m, from, {1.0, 1e4}, {60.0, 6e5});
+    const ParticleMove move = resolve_particle_move(corridor, m, from, {1.0, 1e4}, {60.0, 6e5}, from);
     EXPECT_EQ(move.bounces, m.max_bounces);
     EXPECT_GT(move.position.y, 0.0);
     EXPECT_LT(move.position.y, 1e-3);
@@ -178,7 +244,7 @@ TEST(Collision, NonFiniteTargetsStopTheParticle)
 {
     const Obstacles floor = floor_obstacle();
     const ParticleMove move =
-        resolve_particle_move(floor, model(0.0, 0.0), {0.0, 1.0}, {NAN, 0.0}, {1.0, 1.0});
+        resolve_particle_move(floor, model(0.0, 0.0), {0.0, 1.0}, {NAN, 0.0}, {1.0, 1.0}, above);
     EXPECT_EQ(move.position, (Vec2{0.0, 1.0}));
     EXPECT_EQ(move.velocity, (Vec2{0.0, 0.0}));
 }

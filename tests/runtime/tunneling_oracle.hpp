@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -38,9 +39,22 @@ inline bool on_segment(Vec2 p, const Segment& s)
     return PredicateKernel::Segment_2(point(s.a), point(s.b)).has_on(point(p));
 }
 
-// True when moving straight from `from` to `to` crosses or touches the obstacle segment [a, b],
-// except a particle leaving a segment it starts on (which only touches it at `from`).
-inline bool path_violates(Vec2 from, Vec2 to, const Segment& s)
+// The start moved toward `reference` by an exact 2^-16384 of the way: far below any distance
+// between double coordinates, so it stands for "infinitesimally toward the reference".
+inline Kernel::Point_2 lifted_toward(Vec2 from, Vec2 reference)
+{
+    static const Kernel::FT epsilon = [] {
+        Kernel::FT e(0.5);
+        for (int k = 0; k < 14; ++k) e = e * e;
+        return e;
+    }();
+    const Kernel::Point_2 p = exact(from);
+    return p + (exact(reference) - p) * epsilon;
+}
+
+// The start-on-segment exemption alone (the oracle before the side rule): a particle on s may
+// leave it in any direction that touches s only at the start, even to the far side.
+inline bool path_violates_ignoring_side(Vec2 from, Vec2 to, const Segment& s)
 {
     if (from == to) return false;
     const double lo_x = std::min(s.a.x, s.b.x), hi_x = std::max(s.a.x, s.b.x);
@@ -59,13 +73,31 @@ inline bool path_violates(Vec2 from, Vec2 to, const Segment& s)
     return !(hit && *hit == exact(from));
 }
 
+// True when moving straight from `from` to `to` crosses or touches the obstacle segment [a, b].
+// A particle starting on s belongs to the side of s that `reference` is on: it may leave s only
+// if the path touches s at `from` alone and the path from the start lifted infinitesimally toward
+// the reference does not touch s (the far side is reachable only past an end point). When the
+// reference is on s's line any move touching s only at `from` is allowed.
+inline bool path_violates(Vec2 from, Vec2 to, const Segment& s, Vec2 reference)
+{
+    if (path_violates_ignoring_side(from, to, s)) return true;
+    if (from == to || !on_segment(from, s)) return false;
+    const auto side = CGAL::orientation(point(s.a), point(s.b), point(reference));
+    if (side == CGAL::COLLINEAR) return false;
+    if (CGAL::orientation(point(s.a), point(s.b), point(to)) != -side) return false; // not the far side
+    return CGAL::do_intersect(Kernel::Segment_2(lifted_toward(from, reference), exact(to)),
+                              Kernel::Segment_2(exact(s.a), exact(s.b)));
+}
+
 // Outcome of a batch of random trajectories.
 struct TunnelingReport {
-    long moves = 0;             // particle moves checked
-    long bounces = 0;           // reflections performed
-    long violations = 0;        // moves the oracle rejects
-    long starts_on_segment = 0; // moves that start exactly on an obstacle segment
-    std::string first;          // description of the first violation
+    long moves = 0;               // particle moves checked
+    long bounces = 0;             // reflections performed
+    long violations = 0;          // moves the oracle rejects
+    long starts_on_segment = 0;   // moves that start exactly on an obstacle segment
+    long starts_on_corner = 0;    // of those, exactly at a segment's end point
+    long old_rule_violations = 0; // moves path_violates_ignoring_side rejects
+    std::string first;            // description of the first violation
 };
 
 // Obstacles on a 1/8 grid (exact end points, shared corners, collinear pieces), thin walls and a
@@ -132,7 +164,79 @@ inline Vec2 random_target(std::mt19937_64& rng, const Obstacles& obstacles, Vec2
     }
 }
 
+// The point deciding the side of a particle that starts exactly on a segment (a body's centre):
+// usually a free point, sometimes a grid point (often on a segment's line) or the start itself
+// (no side known).
+inline Vec2 random_reference(std::mt19937_64& rng, Vec2 from)
+{
+    std::uniform_real_distribution<double> real(-1.5, 1.5);
+    std::uniform_int_distribution<int> grid(-12, 12);
+    switch (rng() % 8) {
+    case 0: return {grid(rng) / 8.0, grid(rng) / 8.0};
+    case 1: return from;
+    default: return {real(rng), real(rng)};
+    }
+}
+
+// A start exactly on a segment: an end point (shared corners included), the midpoint or a
+// quarter point (exact for the grid segments).
+inline Vec2 random_start_on_segment(std::mt19937_64& rng, const Obstacles& obstacles)
+{
+    const auto& segments = obstacles.segments();
+    for (;;) {
+        const Segment& s = segments[rng() % segments.size()];
+        Vec2 p;
+        switch (rng() % 4) {
+        case 0: p = s.a; break;
+        case 1: p = s.b; break;
+        case 2: p = (s.a + s.b) * 0.5; break;
+        default: p = s.a + (s.b - s.a) * 0.25; break;
+        }
+        if (on_segment(p, s)) return p;
+    }
+}
+
+// Checks one move against every segment; records the first violation.
+inline void check_move(TunnelingReport& report, const Obstacles& obstacles, Vec2 from, Vec2 to,
+                       Vec2 reference, const ParticleMove& move, long trajectory, int index)
+{
+    ++report.moves;
+    for (const Segment& s : obstacles.segments()) {
+        if (on_segment(from, s)) {
+            ++report.starts_on_segment;
+            if (from == s.a || from == s.b) ++report.starts_on_corner;
+            break;
+        }
+    }
+    report.bounces += move.bounces;
+    bool bad = !std::isfinite(move.position.x) || !std::isfinite(move.position.y);
+    bool old_bad = bad;
+    for (const Segment& s : obstacles.segments()) {
+        bad = bad || path_violates(from, move.position, s, reference);
+        old_bad = old_bad || path_violates_ignoring_side(from, move.position, s);
+    }
+    report.old_rule_violations += old_bad;
+    if (bad && report.violations++ == 0) {
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "trajectory %ld move %d: (%.17g, %.17g) -> (%.17g, %.17g) reference (%.17g, %.17g) "
+                      "ended at (%.17g, %.17g)",
+                      trajectory, index, from.x, from.y, to.x, to.y, reference.x, reference.y,
+                      move.position.x, move.position.y);
+        report.first = line;
+    }
+}
+
+inline ContactModel trajectory_model(long t)
+{
+    ContactModel model;
+    model.settings.restitution = (t % 3 == 0) ? 1.0 : (t % 3 == 1 ? 0.0 : 0.5);
+    model.settings.friction = (t % 2 == 0) ? 0.0 : 0.7;
+    return model;
+}
+
 // Runs `trajectories` chains of a few moves each; a chain continues from where the last move ended.
+// Each chain has a reference point (its body's centre) deciding the side of starts on segments.
 // With resolve = false particles ignore obstacles, which shows that the oracle does catch crossings.
 inline TunnelingReport run_random_trajectories(std::uint64_t seed, long trajectories,
                                                int moves_per_trajectory, int obstacle_sets,
@@ -144,38 +248,42 @@ inline TunnelingReport run_random_trajectories(std::uint64_t seed, long trajecto
     for (int k = 0; k < obstacle_sets; ++k) worlds.push_back(random_obstacles(rng));
     for (long t = 0; t < trajectories; ++t) {
         const Obstacles& obstacles = worlds[static_cast<std::size_t>(t % obstacle_sets)];
-        ContactModel model;
-        model.settings.restitution = (t % 3 == 0) ? 1.0 : (t % 3 == 1 ? 0.0 : 0.5);
-        model.settings.friction = (t % 2 == 0) ? 0.0 : 0.7;
+        const ContactModel model = trajectory_model(t);
         Vec2 from = random_start(rng, obstacles);
+        const Vec2 reference = random_reference(rng, from);
         for (int m = 0; m < moves_per_trajectory; ++m) {
             const Vec2 to = random_target(rng, obstacles, from);
             const double dt = 1.0 / 60.0;
             const ParticleMove move =
-                resolve ? resolve_particle_move(obstacles, model, from, to, (to - from) / dt)
+                resolve ? resolve_particle_move(obstacles, model, from, to, (to - from) / dt, reference)
                         : ParticleMove{to, (to - from) / dt, 0};
-            ++report.moves;
-            for (const Segment& s : obstacles.segments()) {
-                if (on_segment(from, s)) {
-                    ++report.starts_on_segment;
-                    break;
-                }
-            }
-            report.bounces += move.bounces;
-            bool bad = !std::isfinite(move.position.x) || !std::isfinite(move.position.y);
-            for (const Segment& s : obstacles.segments()) bad = bad || path_violates(from, move.position, s);
-            if (bad) {
-                if (report.violations++ == 0) {
-                    char line[256];
-                    std::snprintf(
-                        line, sizeof line,
-                        "trajectory %ld move %d: (%.17g, %.17g) -> (%.17g, %.17g) ended at (%.17g, %.17g)", t,
-                        m, from.x, from.y, to.x, to.y, move.position.x, move.position.y);
-                    report.first = line;
-                }
-            }
+            check_move(report, obstacles, from, to, reference, move, t, m);
             from = move.position;
         }
+    }
+    return report;
+}
+
+// `moves` single moves that all start exactly on a segment (at corners a good part of the time),
+// each with its own reference point, in every direction and at every speed.
+inline TunnelingReport run_on_segment_starts(std::uint64_t seed, long moves, int obstacle_sets,
+                                             bool resolve = true)
+{
+    std::mt19937_64 rng(seed);
+    TunnelingReport report;
+    std::vector<Obstacles> worlds;
+    for (int k = 0; k < obstacle_sets; ++k) worlds.push_back(random_obstacles(rng));
+    for (long t = 0; t < moves; ++t) {
+        const Obstacles& obstacles = worlds[static_cast<std::size_t>(t % obstacle_sets)];
+        const ContactModel model = trajectory_model(t);
+        const Vec2 from = random_start_on_segment(rng, obstacles);
+        const Vec2 reference = random_reference(rng, from);
+        const Vec2 to = random_target(rng, obstacles, from);
+        const double dt = 1.0 / 60.0;
+        const ParticleMove move =
+            resolve ? resolve_particle_move(obstacles, model, from, to, (to - from) / dt, reference)
+                    : ParticleMove{to, (to - from) / dt, 0};
+        check_move(report, obstacles, from, to, reference, move, t, 0);
     }
     return report;
 }

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -14,7 +16,8 @@ struct Segment {
     Vec2 b; // second end point
 };
 
-// The static geometry of a world: polylines of segments, stored flat with their bounding boxes.
+// The static geometry of a world: polylines of segments, stored flat with their bounding boxes,
+// and a uniform grid over them (the broad phase), rebuilt whenever a polyline is added.
 class Obstacles {
 public:
     // Adds a polyline of >= 2 points as consecutive segments; returns the index of its first segment.
@@ -29,9 +32,73 @@ public:
     // True when there is no segment.
     bool empty() const { return mSegments.empty(); }
 
+    // Calls visit(k) once for every segment k whose bounding box overlaps the closed box [lo, hi]
+    // (cell by cell, so not in index order); stops early when visit returns false. Reads only:
+    // safe to call from several threads at once. A box with a NaN coordinate overlaps nothing.
+    template <class Visit>
+    void visit_near(Vec2 lo, Vec2 hi, Visit&& visit) const;
+    // True when some segment's bounding box overlaps the closed box [lo, hi].
+    bool touches_box(Vec2 lo, Vec2 hi) const
+    {
+        bool found = false;
+        visit_near(lo, hi, [&found](std::uint32_t) { return !(found = true); });
+        return found;
+    }
+    // Grid shape, for tests and benchmarks: columns, rows and cell size (m).
+    std::uint32_t grid_columns() const { return mColumns; }
+    std::uint32_t grid_rows() const { return mRows; }
+    double grid_cell_size() const { return mCellSize; }
+
 private:
+    void build_grid();
+    std::uint32_t column(double x) const { return cell_of(x, mLo.x, mColumns); }
+    std::uint32_t row(double y) const { return cell_of(y, mLo.y, mRows); }
+    std::uint32_t cell_of(double v, double origin, std::uint32_t count) const
+    {
+        // Monotonic in v, so a box and a segment whose boxes overlap share a cell.
+        const double f = std::floor((v - origin) * mInverseCell);
+        if (!(f > 0.0)) return 0;
+        if (f >= static_cast<double>(count - 1)) return count - 1;
+        return static_cast<std::uint32_t>(f);
+    }
+
     std::vector<Segment> mSegments;
     std::vector<double> mBoxes; // 4 per segment
+
+    // Uniform grid over the box of all segments, compressed rows: the segments overlapping cell
+    // c (index row * columns + column) are mCellSegments[mCellStart[c] .. mCellStart[c + 1]).
+    Vec2 mLo, mHi; // box of all segments
+    double mCellSize = 1.0;
+    double mInverseCell = 1.0;
+    std::uint32_t mColumns = 0;
+    std::uint32_t mRows = 0;
+    std::vector<std::uint32_t> mCellStart;
+    std::vector<std::uint32_t> mCellSegments;
 };
+
+template <class Visit>
+void Obstacles::visit_near(Vec2 lo, Vec2 hi, Visit&& visit) const
+{
+    if (!(lo.x <= mHi.x && hi.x >= mLo.x && lo.y <= mHi.y && hi.y >= mLo.y) || mColumns == 0) return;
+    const std::uint32_t c0 = column(lo.x), c1 = column(hi.x);
+    const std::uint32_t r0 = row(lo.y), r1 = row(hi.y);
+    const bool single = c0 == c1 && r0 == r1;
+    for (std::uint32_t r = r0; r <= r1; ++r) {
+        for (std::uint32_t c = c0; c <= c1; ++c) {
+            const std::size_t cell = static_cast<std::size_t>(r) * mColumns + c;
+            for (std::uint32_t i = mCellStart[cell]; i < mCellStart[cell + 1]; ++i) {
+                const std::uint32_t k = mCellSegments[i];
+                const double* box = &mBoxes[4 * static_cast<std::size_t>(k)];
+                if (box[0] > hi.x || box[2] < lo.x || box[1] > hi.y || box[3] < lo.y) continue;
+                // A segment in several of the visited cells is reported in the first one only.
+                if (!single) {
+                    const std::uint32_t first_c = column(box[0]), first_r = row(box[1]);
+                    if (c != (first_c > c0 ? first_c : c0) || r != (first_r > r0 ? first_r : r0)) continue;
+                }
+                if (!visit(k)) return;
+            }
+        }
+    }
+}
 
 } // namespace meko
