@@ -111,7 +111,7 @@ private:
         f.expect_object(v, at);
         f.reject_unknown_keys(v,
                               {"asset", "position", "velocity", "rotation", "scale", "shape_keeping",
-                               "stretch_limit", "stiffness_scale", "damping_scale"},
+                               "stretch_limit", "stiffness_scale", "damping_scale", "category", "mask"},
                               at);
         SceneBody body;
         const std::string asset = f.string(f.require(v, "asset", at), member_path(at, "asset"));
@@ -135,6 +135,8 @@ private:
             body.stiffness_scale = positive(*m, member_path(at, "stiffness_scale"));
         if (const Json* m = f.find(v, "damping_scale"))
             body.damping_scale = non_negative(*m, member_path(at, "damping_scale"));
+        if (const Json* m = f.find(v, "category")) body.category = f.u32(*m, member_path(at, "category"));
+        if (const Json* m = f.find(v, "mask")) body.mask = f.u32(*m, member_path(at, "mask"));
         return body;
     }
 
@@ -160,11 +162,13 @@ private:
     ContactSettings read_contact(const Json& v) const
     {
         f.expect_object(v, "contact");
-        f.reject_unknown_keys(v, {"restitution", "friction"}, "contact");
+        f.reject_unknown_keys(v, {"restitution", "friction", "bodies", "self"}, "contact");
         ContactSettings contact;
         if (const Json* m = f.find(v, "restitution"))
             contact.restitution = unit_interval(*m, "contact.restitution");
         if (const Json* m = f.find(v, "friction")) contact.friction = unit_interval(*m, "contact.friction");
+        if (const Json* m = f.find(v, "bodies")) contact.bodies = f.boolean(*m, "contact.bodies");
+        if (const Json* m = f.find(v, "self")) contact.self = f.boolean(*m, "contact.self");
         return contact;
     }
 
@@ -187,6 +191,8 @@ Json body_json(const SceneBody& b)
     if (b.stretch_limit) body["stretch_limit"] = *b.stretch_limit;
     body["stiffness_scale"] = b.stiffness_scale;
     body["damping_scale"] = b.damping_scale;
+    body["category"] = b.category;
+    body["mask"] = b.mask;
     return body;
 }
 
@@ -200,17 +206,20 @@ Json scene_json(const Scene& scene)
     }
     Json bodies = Json::array();
     for (const SceneBody& b : scene.bodies) bodies.push_back(body_json(b));
-    return Json{
-        {"format", format_name},
-        {"version", scene_version},
-        {"gravity", vec2_json(scene.gravity)},
-        {"integrator", to_string(scene.integrator)},
-        {"stepping", to_string(scene.stepping)},
-        {"dt", scene.dt},
-        {"substeps", scene.substeps},
-        {"contact", {{"restitution", scene.contact.restitution}, {"friction", scene.contact.friction}}},
-        {"obstacles", obstacles},
-        {"bodies", bodies}};
+    const Json contact{{"restitution", scene.contact.restitution},
+                       {"friction", scene.contact.friction},
+                       {"bodies", scene.contact.bodies},
+                       {"self", scene.contact.self}};
+    return Json{{"format", format_name},
+                {"version", scene_version},
+                {"gravity", vec2_json(scene.gravity)},
+                {"integrator", to_string(scene.integrator)},
+                {"stepping", to_string(scene.stepping)},
+                {"dt", scene.dt},
+                {"substeps", scene.substeps},
+                {"contact", contact},
+                {"obstacles", obstacles},
+                {"bodies", bodies}};
 }
 
 } // namespace

@@ -29,6 +29,8 @@ BodyDef body_def_from_scene(const SceneBody& body)
     def.stretch_limit = body.stretch_limit;
     def.stiffness_scale = body.stiffness_scale;
     def.damping_scale = body.damping_scale;
+    def.category = body.category;
+    def.mask = body.mask;
     return def;
 }
 

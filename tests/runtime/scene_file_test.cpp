@@ -20,6 +20,8 @@ void expect_same_scene(const Scene& a, const Scene& b)
     EXPECT_EQ(a.substeps, b.substeps);
     EXPECT_EQ(a.contact.restitution, b.contact.restitution);
     EXPECT_EQ(a.contact.friction, b.contact.friction);
+    EXPECT_EQ(a.contact.bodies, b.contact.bodies);
+    EXPECT_EQ(a.contact.self, b.contact.self);
     ASSERT_EQ(a.bodies.size(), b.bodies.size());
     for (std::size_t k = 0; k < a.bodies.size(); ++k) {
         const SceneBody &x = a.bodies[k], &y = b.bodies[k];
@@ -32,6 +34,8 @@ void expect_same_scene(const Scene& a, const Scene& b)
         EXPECT_EQ(x.stretch_limit, y.stretch_limit);
         EXPECT_EQ(x.stiffness_scale, y.stiffness_scale);
         EXPECT_EQ(x.damping_scale, y.damping_scale);
+        EXPECT_EQ(x.category, y.category);
+        EXPECT_EQ(x.mask, y.mask);
     }
 }
 
@@ -47,6 +51,8 @@ TEST(SceneFile, LoadsTheDocumentedExample)
     EXPECT_EQ(s.substeps, 4);
     EXPECT_EQ(s.contact.restitution, 0.2);
     EXPECT_EQ(s.contact.friction, 0.5);
+    EXPECT_TRUE(s.contact.bodies);
+    EXPECT_FALSE(s.contact.self);
     ASSERT_EQ(s.obstacles.size(), 3u);
     EXPECT_EQ(s.obstacles[2], (std::vector<Vec2>{{3.0, 2.0}, {6.0, 1.0}, {9.0, 2.5}}));
     ASSERT_EQ(s.bodies.size(), 2u);
@@ -55,12 +61,16 @@ TEST(SceneFile, LoadsTheDocumentedExample)
     EXPECT_EQ(s.bodies[0].rotation, 0.3);
     EXPECT_EQ(s.bodies[0].shape_keeping, ShapeKeeping::area);
     EXPECT_EQ(s.bodies[0].stretch_limit, std::nullopt);
+    EXPECT_EQ(s.bodies[0].category, 1u);
+    EXPECT_EQ(s.bodies[0].mask, 0xffffffffu);
     EXPECT_EQ(s.bodies[1].position, (Vec2{4.0, 5.0}));
     EXPECT_EQ(s.bodies[1].scale, 0.5);
     EXPECT_EQ(s.bodies[1].shape_keeping, ShapeKeeping::perimeter);
     EXPECT_EQ(s.bodies[1].stretch_limit, false);
     EXPECT_EQ(s.bodies[1].stiffness_scale, 2.0);
     EXPECT_EQ(s.bodies[1].damping_scale, 0.5);
+    EXPECT_EQ(s.bodies[1].category, 2u);
+    EXPECT_EQ(s.bodies[1].mask, 5u);
     // Asset paths are relative to the scene file, and both forms of the golden asset load.
     for (const SceneBody& body : s.bodies)
         expect_same_asset(read_asset(resolve_asset_path(s, body)), square_asset());
@@ -85,6 +95,13 @@ TEST(SceneFile, OmittedFieldsTakeTheHeaderDefaults)
     EXPECT_EQ(s.substeps, 1);
     EXPECT_EQ(s.contact.friction, 0.5);
     EXPECT_EQ(s.bodies[0].scale, 1.0);
+    // Bodies collide with each other but not with themselves, and every body touches every other.
+    EXPECT_TRUE(s.contact.bodies);
+    EXPECT_FALSE(s.contact.self);
+    EXPECT_EQ(s.bodies[0].category, default_category);
+    EXPECT_EQ(s.bodies[0].mask, default_mask);
+    EXPECT_EQ(default_category, 1u);
+    EXPECT_EQ(default_mask, 0xffffffffu);
     // An empty scene is allowed: obstacles alone, bodies to be added later (e.g. in the editor).
     EXPECT_TRUE(
         decode_scene_json(R"({"format": "meko-scene", "version": 1, "bodies": []})", "e").bodies.empty());
@@ -99,7 +116,7 @@ TEST(SceneFile, RoundTripsEveryField)
     s.stepping = TimeStepping::variable;
     s.dt = 1.0 / 60.0;
     s.substeps = 8;
-    s.contact = {1.0, 0.0};
+    s.contact = {1.0, 0.0, false, true};
     for (int k = 0; k < 3; ++k) {
         SceneBody b;
         b.asset = "bodies/b" + std::to_string(k) + ".meko";
@@ -111,9 +128,33 @@ TEST(SceneFile, RoundTripsEveryField)
         if (k > 0) b.stretch_limit = k == 2;
         b.stiffness_scale = 0.5 + k;
         b.damping_scale = 0.0;
+        b.category = k == 0 ? 0u : 1u << (15 * k + 1); // 0 (touches nothing), bit 16, bit 31
+        b.mask = k == 1 ? 0xffffffffu : 0x8000000fu * static_cast<std::uint32_t>(k);
         s.bodies.push_back(b);
     }
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
+}
+
+TEST(SceneFile, ContactSwitchesAndFilterBitsAreRead)
+{
+    const Scene s = decode_scene_json(
+        R"({"format": "meko-scene", "version": 1, "contact": {"bodies": false, "self": true}, "bodies": [)"
+        R"({"asset": "a.meko", "category": 0, "mask": 0}, {"asset": "b.meko", "category": 4294967295, "mask": 6}]})",
+        "f");
+    EXPECT_FALSE(s.contact.bodies);
+    EXPECT_TRUE(s.contact.self);
+    EXPECT_EQ(s.contact.friction, 0.5); // the other contact keys keep their defaults
+    ASSERT_EQ(s.bodies.size(), 2u);
+    EXPECT_EQ(s.bodies[0].category, 0u);
+    EXPECT_EQ(s.bodies[0].mask, 0u);
+    EXPECT_EQ(s.bodies[1].category, 0xffffffffu);
+    EXPECT_EQ(s.bodies[1].mask, 6u);
+    // Encoding writes both switches and both filters of every body, so the file says what it does.
+    const std::string text = encode_scene_json(s);
+    EXPECT_NE(text.find(R"("bodies": false)"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("self": true)"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("category": 4294967295, "mask": 6)"), std::string::npos) << text;
+    expect_same_scene(decode_scene_json(text, "rt"), s);
 }
 
 TEST(SceneFile, NamesRoundTrip)
@@ -198,6 +239,22 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
          "bodies[0].stiffness_scale: must be > 0, got -1"},
         {scene_text("", R"({"asset": "a.meko", "damping_scale": -0.5})"),
          "bodies[0].damping_scale: must be >= 0, got -0.5"},
+        {scene_text(R"("contact": {"bodies": 1})"), "contact.bodies: expected true or false, got a number"},
+        {scene_text(R"("contact": {"self": "no"})"), "contact.self: expected true or false, got a string"},
+        {scene_text("", R"({"asset": "a.meko", "category": -1})"),
+         "bodies[0].category: must be in [0, 4294967295], got -1"},
+        {scene_text("", R"({"asset": "a.meko", "category": 4294967296})"),
+         "bodies[0].category: must be in [0, 4294967295], got 4294967296"},
+        {scene_text("", R"({"asset": "a.meko", "category": 1.5})"),
+         "bodies[0].category: expected an integer, got 1.5"},
+        {scene_text("", R"({"asset": "a.meko", "mask": 2.0})"),
+         "bodies[0].mask: expected an integer, got 2.0"},
+        {scene_text("", R"({"asset": "a.meko", "mask": -4})"),
+         "bodies[0].mask: must be in [0, 4294967295], got -4"},
+        {scene_text("", R"({"asset": "a.meko", "mask": 18446744073709551615})"),
+         "bodies[0].mask: must be in [0, 4294967295], got 18446744073709551615"},
+        {scene_text("", R"({"asset": "a.meko", "mask": "0xff"})"),
+         "bodies[0].mask: expected an integer, got a string"},
         {scene_text(R"("gravity": [0, 1e400])"), "invalid JSON: number overflow parsing '1e400'"},
     };
     std::map<std::string, std::string> seen;

@@ -39,7 +39,7 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     scene.integrator = Integrator::rk4;
     scene.dt = 0.01;
     scene.substeps = 3;
-    scene.contact = {0.4, 0.2};
+    scene.contact = {0.4, 0.2, false, true};
     scene.obstacles = {{{-5.0, 0.0}, {5.0, 0.0}}, {{-5.0, 5.0}, {-5.0, 0.0}, {-6.0, -1.0}}};
     SceneBody a;
     a.asset = "assets/square.meko";
@@ -53,6 +53,8 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     SceneBody b = a;
     b.position = {-1.0, 4.0};
     b.stretch_limit = false;
+    b.category = 0x4u;
+    b.mask = 0x3u;
     scene.bodies = {a, b};
     write_file_atomically(dir / "drop.scene.json", encode_scene_json(scene));
 
@@ -62,6 +64,8 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_EQ(world.def().substeps, 3);
     EXPECT_DOUBLE_EQ(world.def().gravity.y, -3.0);
     EXPECT_DOUBLE_EQ(world.def().contact.settings.restitution, 0.4);
+    EXPECT_FALSE(world.def().contact.settings.bodies);
+    EXPECT_TRUE(world.def().contact.settings.self);
     EXPECT_EQ(world.obstacles().size(), 3u);
     ASSERT_EQ(world.bodies().size(), 2u);
     const Vec2 com = world.center_of_mass(BodyId{0});
@@ -80,6 +84,26 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_TRUE(world.body(BodyId{0}).stretch_limit);
     EXPECT_FALSE(world.body(BodyId{1}).stretch_limit);
     EXPECT_NEAR(world.center_of_mass(BodyId{1}).y, 4.0, 1e-12);
+    EXPECT_EQ(world.body(BodyId{0}).category, default_category);
+    EXPECT_EQ(world.body(BodyId{0}).mask, default_mask);
+    EXPECT_EQ(world.body(BodyId{1}).category, 0x4u);
+    EXPECT_EQ(world.body(BodyId{1}).mask, 0x3u);
+}
+
+TEST_F(SceneLoading, BodyDefsCarryTheCollisionFilter)
+{
+    SceneBody body;
+    body.category = 0x80000000u;
+    body.mask = 0x7fffffffu;
+    const BodyDef def = body_def_from_scene(body);
+    EXPECT_EQ(def.category, 0x80000000u);
+    EXPECT_EQ(def.mask, 0x7fffffffu);
+    EXPECT_EQ(body_def_from_scene(SceneBody{}).category, default_body_def().category);
+    EXPECT_EQ(body_def_from_scene(SceneBody{}).mask, default_body_def().mask);
+    Scene scene;
+    EXPECT_TRUE(world_def_from_scene(scene).contact.settings.bodies); // on unless the scene says off
+    scene.contact.bodies = false;
+    EXPECT_FALSE(world_def_from_scene(scene).contact.settings.bodies);
 }
 
 TEST_F(SceneLoading, MissingAssetNamesTheFile)
