@@ -81,7 +81,9 @@ int main(int argc, char** argv)
                                   "OUT.png");
     QCommandLineOption algorithms("algorithms", "Comma-separated pane algorithms, e.g. greedy,cdt.", "LIST");
     QCommandLineOption simulate("simulate", "With --screenshot: run the preview this long first.", "SECONDS");
+    QCommandLineOption copies("copies", "Copies of each body stacked in the preview (default 1).", "N");
     parser.addOption(screenshot);
+    parser.addOption(copies);
     parser.addOption(algorithms);
     parser.addOption(simulate);
     parser.addPositionalArgument("file", "A .hull.json file to open.", "[FILE]");
@@ -95,6 +97,16 @@ int main(int argc, char** argv)
     if (!shooting) {
         window.restoreWindowState();
         window.recoverAutosave();
+    }
+    if (parser.isSet(copies)) {
+        bool ok = false;
+        const int n = parser.value(copies).toInt(&ok);
+        if (!ok || n < 1 || n > meko::editor::Preview::maxCopies) {
+            std::fprintf(stderr, "meko-editor: --copies: '%s' is not a whole number in [1, %d]\n",
+                         qPrintable(parser.value(copies)), meko::editor::Preview::maxCopies);
+            return 1;
+        }
+        window.preview()->setCopies(n);
     }
     if (!files.isEmpty() && !window.openFile(files.front()) && shooting) return 1;
     if (shooting) {

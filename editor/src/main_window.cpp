@@ -173,6 +173,8 @@ void MainWindow::createActions()
     simulate->addAction(tr("P&ause"), mPreview, &Preview::pause);
     simulate->addAction(tr("&Step"), mPreview, &Preview::stepOnce);
     simulate->addAction(tr("&Reset"), mPreview, &Preview::reset);
+    simulate->addAction(tr("&Drop Another"), QKeySequence(tr("Ctrl+D")), mPreview, &Preview::dropAnother)
+        ->setObjectName("dropAnotherAction");
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName("MainToolBar");

@@ -1,13 +1,16 @@
 #include "preview.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "meko/world.hpp"
@@ -61,6 +64,20 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     stepButton->setText(tr("Step"));
     auto* resetButton = new QToolButton;
     resetButton->setText(tr("Reset"));
+    auto* dropButton = new QToolButton;
+    dropButton->setText(tr("Drop another"));
+    dropButton->setObjectName("dropAnotherButton");
+    dropButton->setToolTip(tr("Drop one more copy of each body onto the pile"));
+    mCopiesBox = new QSpinBox;
+    mCopiesBox->setObjectName("copiesBox");
+    mCopiesBox->setRange(1, maxCopies);
+    mCopiesBox->setValue(mCopies);
+    mCopiesBox->setKeyboardTracking(false);
+    mCopiesBox->setToolTip(tr("Copies of each body, stacked at the start"));
+    mBodyContactBox = new QCheckBox(tr("body contact"));
+    mBodyContactBox->setObjectName("bodyContactBox");
+    mBodyContactBox->setChecked(mBodyContact);
+    mBodyContactBox->setToolTip(tr("Bodies collide with each other"));
     mIntegratorBox = new QComboBox;
     for (Integrator i : integrators)
         mIntegratorBox->addItem(QString::fromUtf8(to_string(i)), static_cast<int>(i));
@@ -73,7 +90,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mDtBox->setKeyboardTracking(false);
     mStiffnessBox = scaleBox(mStiffnessScale);
     mDampingBox = scaleBox(mDampingScale);
-    for (QWidget* w : std::initializer_list<QWidget*>{mPlayButton, stepButton, resetButton})
+    for (QWidget* w : std::initializer_list<QWidget*>{mPlayButton, stepButton, resetButton, dropButton})
         controls->addWidget(w);
     controls->addSpacing(12);
     controls->addWidget(new QLabel(tr("integrator")));
@@ -84,6 +101,9 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     controls->addWidget(mStiffnessBox);
     controls->addWidget(new QLabel(tr("damping")));
     controls->addWidget(mDampingBox);
+    controls->addWidget(new QLabel(tr("copies")));
+    controls->addWidget(mCopiesBox);
+    controls->addWidget(mBodyContactBox);
     controls->addStretch(1);
     mStatus = new QLabel;
     controls->addWidget(mStatus);
@@ -96,6 +116,9 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     connect(mPlayButton, &QToolButton::toggled, this, [this](bool on) { on ? play() : pause(); });
     connect(stepButton, &QToolButton::clicked, this, &Preview::stepOnce);
     connect(resetButton, &QToolButton::clicked, this, &Preview::reset);
+    connect(dropButton, &QToolButton::clicked, this, &Preview::dropAnother);
+    connect(mCopiesBox, &QSpinBox::valueChanged, this, &Preview::readControls);
+    connect(mBodyContactBox, &QCheckBox::toggled, this, &Preview::readControls);
     connect(mIntegratorBox, &QComboBox::currentIndexChanged, this, &Preview::readControls);
     for (QDoubleSpinBox* box : {mDtBox, mStiffnessBox, mDampingBox})
         connect(box, &QDoubleSpinBox::valueChanged, this, &Preview::readControls);
@@ -130,12 +153,24 @@ void Preview::setDampingScale(double scale)
     mDampingBox->setValue(scale);
 }
 
+void Preview::setCopies(int copies)
+{
+    mCopiesBox->setValue(copies);
+}
+
+void Preview::setBodyContact(bool on)
+{
+    mBodyContactBox->setChecked(on);
+}
+
 void Preview::readControls()
 {
     mIntegrator = static_cast<Integrator>(mIntegratorBox->currentData().toInt());
     mDt = mDtBox->value() / 1000.0;
     mStiffnessScale = mStiffnessBox->value();
     mDampingScale = mDampingBox->value();
+    mCopies = mCopiesBox->value();
+    mBodyContact = mBodyContactBox->isChecked();
     // World settings are fixed at creation: a new setting means a new world.
     reset();
 }
@@ -161,8 +196,8 @@ void Preview::stepOnce()
     pause();
     if (!mWorld) return;
     mWorld->step();
-    mScene->update();
-    mStatus->setText(tr("t = %1 s").arg(mWorld->time(), 0, 'f', 3));
+    followBodies(mWorld->def().dt);
+    showTime(3);
     emit worldChanged();
 }
 
@@ -171,9 +206,48 @@ void Preview::tick()
     // Real time, but a stalled frame (a breakpoint, a busy machine) must not become one huge step.
     const double frame = std::min(static_cast<double>(mFrameClock.restart()) / 1000.0, 0.05);
     mWorld->update(frame);
-    mScene->update();
-    mStatus->setText(tr("t = %1 s").arg(mWorld->time(), 0, 'f', 2));
+    followBodies(frame);
+    showTime(2);
     emit worldChanged();
+}
+
+void Preview::followBodies(double seconds)
+{
+    // Scene y points up: the rectangle's top() is its lowest y, bottom() its highest.
+    double left = mMinFrame.left(), right = mMinFrame.right();
+    double low = mMinFrame.top(), high = mMinFrame.bottom();
+    const World& world = *mWorld;
+    const double margin = 0.2 * mSize;
+    for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
+        const Box box = world.bounding_box(BodyId{b});
+        if (!std::isfinite(box.min.x) || !std::isfinite(box.min.y) || !std::isfinite(box.max.x) ||
+            !std::isfinite(box.max.y))
+            continue;
+        left = std::min(left, box.min.x - margin);
+        right = std::max(right, box.max.x + margin);
+        low = std::min(low, box.min.y - margin);
+        high = std::max(high, box.max.y + margin);
+    }
+    // Grows at once to keep every body in view; shrinks smoothly (time constant followSeconds) as
+    // the pile settles, so the view never jumps.
+    const double keep = std::exp(-seconds / followSeconds);
+    auto follow = [keep](double now, double target, bool grows) {
+        return grows ? target : target + (now - target) * keep;
+    };
+    const double newLeft = follow(mFrame.left(), left, left < mFrame.left());
+    const double newRight = follow(mFrame.right(), right, right > mFrame.right());
+    const double newLow = follow(mFrame.top(), low, low < mFrame.top());
+    const double newHigh = follow(mFrame.bottom(), high, high > mFrame.bottom());
+    mFrame = QRectF(newLeft, newLow, newRight - newLeft, newHigh - newLow);
+    mScene->setWorld(mWorld.get(), mFrame, QString());
+}
+
+void Preview::showTime(int decimals)
+{
+    const QString time = tr("t = %1 s").arg(mWorld->time(), 0, 'f', decimals);
+    mStatus->setText(mWorld->def().contact.settings.bodies
+                         ? tr("%1, %2 body contacts").arg(time).arg(mWorld->last_body_contacts())
+                         : time);
 }
 
 void Preview::reset()
@@ -181,53 +255,106 @@ void Preview::reset()
     const bool playing = isPlaying();
     mTimer.stop();
     mWorld.reset();
-    std::vector<const Asset*> bodies;
+    mColumns.clear();
+    mColumnX.clear();
+    mFrame = QRectF();
+    mMinFrame = QRectF();
     for (const Asset& a : mAssets)
-        if (!a.positions.empty()) bodies.push_back(&a);
-    if (bodies.empty()) {
+        if (!a.positions.empty()) mColumns.push_back(&a);
+    if (mColumns.empty()) {
         mScene->setWorld(nullptr, {}, tr("Generate a mesh to preview it."));
         mStatus->clear();
         emit worldChanged();
         return;
     }
-    double size = 0.0;
-    for (const Asset* a : bodies) {
+    mSize = 0.0;
+    for (const Asset* a : mColumns) {
         const Extent e = extentOf(*a);
-        size = std::max({size, e.high.x - e.low.x, e.high.y - e.low.y});
+        mSize = std::max({mSize, e.high.x - e.low.x, e.high.y - e.low.y});
     }
-    const double gap = 0.5 * size;
-    const double drop = dropHeightFactor * size;
+    const double gap = 0.5 * mSize;
+    const double drop = dropHeightFactor * mSize;
     try {
         WorldDef def = default_world_def();
         def.integrator = mIntegrator;
         def.dt = mDt;
+        // The copies in a column land on each other: body contact is the point of the pile.
+        def.contact.settings.bodies = mBodyContact;
         mWorld = std::make_unique<World>(def);
         double x = 0.0;
-        double top = 0.0;
-        for (const Asset* a : bodies) {
+        for (const Asset* a : mColumns) {
             const Extent e = extentOf(*a);
-            BodyDef body = default_body_def();
-            // Rest positions are centred on the centre of mass: shift so the lowest point is at `drop`.
-            body.position = {x - e.low.x, drop - e.low.y};
-            body.stiffness_scale = mStiffnessScale;
-            body.damping_scale = mDampingScale;
-            mWorld->add_body(*a, body);
-            top = std::max(top, drop + e.high.y - e.low.y);
+            // Rest positions are centred on the centre of mass: shift so the lowest point is at x.
+            mColumnX.push_back(x - e.low.x);
             x += e.high.x - e.low.x + gap;
         }
+        // Copy by copy, left to right, so that body k is in column k % columns.
+        std::vector<double> bottom(mColumns.size(), drop);
+        double top = 0.0;
+        for (int copy = 0; copy < mCopies; ++copy) {
+            for (std::size_t c = 0; c < mColumns.size(); ++c) {
+                const double high = addCopy(c, bottom[c]);
+                bottom[c] = high + stackGapFactor * mSize;
+                top = std::max(top, high);
+            }
+        }
         const double width = x - gap;
-        const Vec2 ground[] = {{-gap - 10.0 * size, 0.0}, {width + gap + 10.0 * size, 0.0}};
+        const Vec2 ground[] = {{-gap - 10.0 * mSize, 0.0}, {width + gap + 10.0 * mSize, 0.0}};
         mWorld->add_obstacle(ground);
-        const QRectF frame(-gap, -0.1 * size, width + 2.0 * gap, top + 0.3 * size);
-        mScene->setWorld(mWorld.get(), frame, QString());
+        // The frame of one copy per column, and the frame of every copy at its drop position.
+        double single = 0.0;
+        for (const Asset* a : mColumns)
+            single = std::max(single, drop + extentOf(*a).high.y - extentOf(*a).low.y);
+        mMinFrame = QRectF(-gap, -0.1 * mSize, width + 2.0 * gap, single + 0.3 * mSize);
+        mFrame = QRectF(-gap, -0.1 * mSize, width + 2.0 * gap, top + 0.3 * mSize);
+        mScene->setWorld(mWorld.get(), mFrame, QString());
         mStatus->setText(tr("t = 0 s"));
     } catch (const std::exception& error) {
         mWorld.reset();
+        mFrame = QRectF();
         mScene->setWorld(nullptr, {}, QString::fromStdString(error.what()));
         mStatus->clear();
     }
     emit worldChanged();
     if (playing) play();
+}
+
+double Preview::addCopy(std::size_t column, double bottom)
+{
+    const Asset& asset = *mColumns[column];
+    const Extent e = extentOf(asset);
+    BodyDef body = default_body_def();
+    body.position = {mColumnX[column], bottom - e.low.y};
+    body.stiffness_scale = mStiffnessScale;
+    body.damping_scale = mDampingScale;
+    mWorld->add_body(asset, body);
+    return bottom + e.high.y - e.low.y;
+}
+
+void Preview::dropAnother()
+{
+    if (!mWorld || mColumns.empty() || mCopies >= maxCopies) return;
+    const std::size_t columns = mColumns.size();
+    // The highest particle of each column now: the new copy starts a gap above it.
+    std::vector<double> high(columns, 0.0);
+    const World& world = *mWorld;
+    for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
+        const Body& body = world.body(BodyId{b});
+        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
+            if (std::isfinite(world.positions_y()[p]))
+                high[b % columns] = std::max(high[b % columns], world.positions_y()[p]);
+    }
+    try {
+        for (std::size_t c = 0; c < columns; ++c) addCopy(c, std::max(high[c], 0.0) + stackGapFactor * mSize);
+        followBodies(0.0); // the view grows at once to frame the new copies
+    } catch (const std::exception& error) {
+        mStatus->setText(QString::fromStdString(error.what()));
+        return;
+    }
+    mCopies += 1;
+    const QSignalBlocker blocker(mCopiesBox);
+    mCopiesBox->setValue(mCopies);
+    emit worldChanged();
 }
 
 } // namespace meko::editor

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QRectF>
 #include <QTimer>
 #include <QWidget>
 
@@ -10,9 +11,11 @@
 #include "meko/asset.hpp"
 #include "meko/scene.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QSpinBox;
 class QToolButton;
 
 namespace meko {
@@ -23,8 +26,10 @@ namespace meko::editor {
 
 class PreviewScene;
 
-// Live preview: drops each pane's body onto a ground line in the runtime World, side by side,
-// with integrator, time step, stiffness and damping controls and play / pause / step / reset.
+// Live preview: drops each pane's body onto a ground line in the runtime World, side by side, one
+// column per pane with `copies` bodies stacked in it that land on each other (body contact on),
+// with integrator, time step, stiffness, damping, copies and body-contact controls and
+// play / pause / step / drop another / reset.
 class Preview : public QWidget {
     Q_OBJECT
 
@@ -43,9 +48,22 @@ public:
     void setTimeStep(double seconds);
     void setStiffnessScale(double scale);
     void setDampingScale(double scale);
+    // Bodies stacked in each pane's column (>= 1); rebuilds the world (a reset).
+    void setCopies(int copies);
+    int copies() const { return mCopies; }
+    // Bodies collide with each other (WorldDef contact.settings.bodies); rebuilds the world.
+    void setBodyContact(bool on);
+    bool bodyContact() const { return mBodyContact; }
+    // The scene rectangle the view frames (m): the ground, the drop positions and every body.
+    QRectF frame() const { return mFrame; }
 
     // Height of the bodies' lowest rest point above the ground when dropped (m per body size).
     static constexpr double dropHeightFactor = 0.6;
+    // Vertical gap between stacked copies at their drop positions (m per body size).
+    static constexpr double stackGapFactor = 0.25;
+    static constexpr int maxCopies = 50;
+    // Time constant (simulated s) of the view shrinking onto the bodies as they settle.
+    static constexpr double followSeconds = 0.5;
 
 public slots:
     void play();
@@ -54,6 +72,9 @@ public slots:
     void stepOnce();
     // Puts every body back at its drop position.
     void reset();
+    // Drops one more copy of each pane's body into the running world, above the highest particle of
+    // its column so that it lands on the others; one more copy after a reset.
+    void dropAnother();
 
 signals:
     // The world advanced or was rebuilt.
@@ -62,6 +83,12 @@ signals:
 private:
     void tick();
     void readControls();
+    void showTime(int decimals);
+    // Frames every body: grows at once, shrinks smoothly towards mMinFrame over `seconds`.
+    void followBodies(double seconds);
+    // Adds a copy of column `column`'s body with its lowest point at height `bottom` (m); returns the
+    // height of its highest point.
+    double addCopy(std::size_t column, double bottom);
 
     std::vector<Asset> mAssets;
     std::unique_ptr<World> mWorld;
@@ -69,6 +96,14 @@ private:
     double mDt = 1.0 / 240.0;
     double mStiffnessScale = 1.0;
     double mDampingScale = 1.0;
+    int mCopies = 1;
+    bool mBodyContact = true;
+    // Per column (pane body): its asset, the x of its centre of mass, and its size.
+    std::vector<const Asset*> mColumns;
+    std::vector<double> mColumnX;
+    double mSize = 0.0;
+    QRectF mFrame;
+    QRectF mMinFrame; // the ground and one copy per column at its drop position
     QTimer mTimer;
     QElapsedTimer mFrameClock;
 
@@ -76,6 +111,8 @@ private:
     QDoubleSpinBox* mDtBox = nullptr;
     QDoubleSpinBox* mStiffnessBox = nullptr;
     QDoubleSpinBox* mDampingBox = nullptr;
+    QSpinBox* mCopiesBox = nullptr;
+    QCheckBox* mBodyContactBox = nullptr;
     QToolButton* mPlayButton = nullptr;
     QLabel* mStatus = nullptr;
     PreviewScene* mScene = nullptr;

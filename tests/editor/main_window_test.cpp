@@ -1,5 +1,6 @@
 // The whole editor driven as a user would: draw a hull on the canvas, drag, undo and redo,
 // generate both meshes, export them, save, reopen, recover an autosave, drop a file, preview.
+#include <QAction>
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
@@ -291,6 +292,14 @@ private slots:
         for (double y : world.positions_y()) QVERIFY(y >= 0.0);
         preview->reset();
         QVERIFY(preview->world()->time() == 0.0);
+        // Simulate > Drop Another drops one more copy of each pane's body onto the pile.
+        auto* drop = mWindow->findChild<QAction*>("dropAnotherAction");
+        QVERIFY(drop);
+        drop->trigger();
+        drop->trigger();
+        QCOMPARE(preview->world()->bodies().size(), std::size_t{6});
+        QCOMPARE(preview->copies(), 3);
+        QVERIFY(preview->world()->def().contact.settings.bodies);
     }
 };
 
