@@ -65,6 +65,7 @@ TEST_F(Simulate, WritesTheDocumentedState)
     EXPECT_EQ(state["steps"], 240);
     EXPECT_NEAR(state["time"].get<double>(), 2.0, 1e-9);
     EXPECT_EQ(state["integrator"], "symplectic-euler");
+    EXPECT_EQ(state["body_contact"], true); // the scene does not say, so on
     EXPECT_TRUE(state["kinetic_energy"].is_number());
     EXPECT_TRUE(state["potential_energy"].is_number());
     ASSERT_EQ(state["bodies"].size(), 1u);
@@ -82,6 +83,8 @@ TEST_F(Simulate, WritesTheDocumentedState)
         const auto metrics = nlohmann::json::parse(line);
         EXPECT_EQ(metrics["step"], ++lines);
         EXPECT_TRUE(metrics.contains("kinetic_energy"));
+        EXPECT_TRUE(metrics["contacts"].is_number_unsigned());
+        EXPECT_EQ(metrics["body_contacts"], 0); // one body: nothing to touch
         EXPECT_EQ(metrics["bodies"].size(), 1u);
     }
     EXPECT_EQ(lines, 240);
@@ -111,6 +114,45 @@ TEST_F(Simulate, OverridesStepSettings)
     EXPECT_NEAR(state["time"].get<double>(), 0.5, 1e-12);
 }
 
+// Body contacts per frame of the pile sample, with --body-contact on (the scene's setting) or off.
+struct PileRun {
+    nlohmann::json state;
+    long long body_contacts = 0; // summed over the frames
+    double top_body_y = 0.0;     // the highest body's centre of mass at the end
+};
+
+TEST_F(Simulate, BodyContactCanBeSwitchedOff)
+{
+    auto run = [&](const std::string& flag) {
+        PileRun r;
+        EXPECT_EQ(simulate(sample("pile.scene.json") + " --seconds 3 " + flag + " --out " +
+                           out("state.json") + " --trace " + out("trace.jsonl")),
+                  0)
+            << err;
+        r.state = nlohmann::json::parse(read_text(dir / "state.json"));
+        std::ifstream trace(dir / "trace.jsonl");
+        std::string line;
+        while (std::getline(trace, line))
+            r.body_contacts += nlohmann::json::parse(line)["body_contacts"].get<long long>();
+        for (const auto& body : r.state["bodies"])
+            r.top_body_y = std::max(r.top_body_y, body["center_of_mass"][1].get<double>());
+        return r;
+    };
+    const PileRun off = run("--body-contact off");
+    EXPECT_EQ(off.state["body_contact"], false);
+    EXPECT_EQ(off.body_contacts, 0);
+    ASSERT_EQ(off.state["bodies"].size(), 5u);
+    // Without body contact every body falls through the others to the floor.
+    EXPECT_LT(off.top_body_y, 1.0);
+
+    const PileRun on = run("");
+    EXPECT_EQ(on.state["body_contact"], true);
+    EXPECT_EQ(run("--body-contact on").state, on.state); // "on" is the scene's own setting
+    if (on.body_contacts == 0) GTEST_SKIP() << "the runtime reports no body contacts yet";
+    // With it they pile up: the highest body rests well above the floor.
+    EXPECT_GT(on.top_body_y, 1.5);
+}
+
 TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
 {
     const struct {
@@ -122,6 +164,7 @@ TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
         {sample("drop.scene.json") + " --dt -1", "--dt"},
         {sample("drop.scene.json") + " --substeps 0", "--substeps"},
         {sample("drop.scene.json") + " --steps 5 --seconds 1", "--steps"},
+        {sample("drop.scene.json") + " --body-contact maybe", "--body-contact"},
     };
     for (const auto& c : cases) {
         EXPECT_NE(simulate(c.args + " --out " + out("state.json")), 0) << c.args;

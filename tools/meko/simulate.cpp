@@ -25,6 +25,7 @@ struct SimulateSettings {
     std::optional<double> dt;
     std::optional<int> substeps;
     std::optional<std::string> integrator;
+    std::optional<std::string> body_contact; // "on" or "off"
     std::string out;
     std::optional<std::string> trace;
     FrameOptions frames; // --frames DIR [--frame-every N] [--size WxH]
@@ -50,6 +51,11 @@ Scene scene_with_overrides(const SimulateSettings& s)
     if (s.substeps) {
         if (*s.substeps < 1) throw Error("--substeps", "", "must be >= 1");
         scene.substeps = *s.substeps;
+    }
+    if (s.body_contact) {
+        if (*s.body_contact != "on" && *s.body_contact != "off")
+            throw Error("--body-contact", "", "expected on or off, got '" + *s.body_contact + "'");
+        scene.contact.bodies = *s.body_contact == "on";
     }
     return scene;
 }
@@ -101,6 +107,7 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     state["time"] = world.time();
     state["steps"] = frames;
     state["integrator"] = to_string(scene.integrator);
+    state["body_contact"] = scene.contact.bodies;
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
@@ -123,6 +130,7 @@ std::string trace_line(const World& world, long long frame)
     line["potential_energy"] = potential;
     line["total_energy"] = kinetic + potential;
     line["contacts"] = world.last_contacts();
+    line["body_contacts"] = world.last_body_contacts();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for (std::uint32_t k = 0; k < world.bodies().size(); ++k) {
         const BodyId id{k};
@@ -175,6 +183,8 @@ void add_simulate_command(CLI::App& app, int& exit_code)
                     "integrator steps per fixed step (overrides the scene)");
     sub->add_option("--integrator", settings->integrator,
                     std::string("integrator (overrides the scene): ") + integrator_names);
+    sub->add_option("--body-contact", settings->body_contact,
+                    "on or off: bodies collide with each other (overrides the scene's contact.bodies)");
     sub->add_option("--out", settings->out, "final state JSON file (written atomically)")->required();
     sub->add_option("--trace", settings->trace, "JSON Lines file with one line of metrics per frame");
     add_frame_options(*sub, settings->frames);
