@@ -135,5 +135,23 @@ TEST_F(SceneLoading, LoadsTheDocumentedExampleScene)
     for (std::size_t p = 0; p < world.particle_count(); ++p) EXPECT_GT(world.positions_y()[p], 0.0);
 }
 
+TEST_F(SceneLoading, EverySampleSceneLoads)
+{
+    int scenes = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(MEKO_SAMPLES_DIR) / "scenes")) {
+        if (entry.path().string().find(".scene.json") == std::string::npos) continue;
+        const Scene scene = read_scene(entry.path());
+        const World world = load_world(scene);
+        EXPECT_EQ(world.bodies().size(), scene.bodies.size()) << entry.path();
+        ++scenes;
+    }
+    EXPECT_GE(scenes, 4);
+    // The pile sample drops its bodies on each other: body contact on, every pair may touch.
+    const Scene pile = read_scene(fs::path(MEKO_SAMPLES_DIR) / "scenes" / "pile.scene.json");
+    EXPECT_TRUE(pile.contact.bodies);
+    EXPECT_GE(pile.bodies.size(), 4u);
+    for (const SceneBody& body : pile.bodies) EXPECT_EQ(body.category & body.mask, body.category);
+}
+
 } // namespace
 } // namespace meko
