@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -140,13 +141,36 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     }
 
     mBodies.push_back(body);
+    mBodyBoxes.resize(mBodies.size());
+    mBodyStartCentres.resize(mBodies.size());
+    mBodyOrder.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
+    mPinned.resize(mX.size(), 0);
+    // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.
+    mEdgeContacts.reserve(2 * mHull.size());
+    const ContactSettings& contact = mDef.contact.settings;
+    mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
+    mObstacleCorners = !mCorners.empty();
     resize_scratch();
     return BodyId{static_cast<std::uint32_t>(mBodies.size() - 1)};
 }
 
 std::size_t World::add_obstacle(std::span<const Vec2> polyline)
 {
-    return mObstacles.add_polyline(polyline);
+    const std::size_t first = mObstacles.add_polyline(polyline);
+    // Corners that can poke into a body between its particles: every end point, except joints
+    // where the polyline goes straight on.
+    for (std::size_t k = 0; k < polyline.size(); ++k) {
+        const bool inner = k > 0 && k + 1 < polyline.size();
+        if (inner && orientation(polyline[k - 1], polyline[k], polyline[k + 1]) == 0 &&
+            dot(polyline[k] - polyline[k - 1], polyline[k + 1] - polyline[k]) > 0.0)
+            continue;
+        mCorners.push_back(polyline[k]);
+    }
+    std::sort(mCorners.begin(), mCorners.end(),
+              [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    mCorners.erase(std::unique(mCorners.begin(), mCorners.end()), mCorners.end());
+    mObstacleCorners = !mCorners.empty() && !mBodies.empty();
+    return first;
 }
 
 void World::resize_scratch()

@@ -1,10 +1,349 @@
+#include <algorithm>
+#include <cmath>
+
+#include "edge_contact.hpp"
 #include "meko/world.hpp"
 
+// Body contact: hull particles of one body against the hull edges of another (and of itself with
+// self-contact), and obstacle corners against hull edges. Each step, after the obstacle contacts:
+//   1. swept boxes of every body's hull; sweep and prune on x finds the pairs whose boxes overlap;
+//   2. per pair, each hull particle is tested against the other body's edges continuously (the
+//      particle and the edge both move linearly over the step); a particle that entered no edge but
+//      ends inside the other hull (resting contact, spawned overlaps) takes the nearest edge;
+//   3. positions are projected out of the edges (Gauss-Seidel, shared by inverse mass and the
+//      barycentric weight along the edge, so linear momentum is untouched); a particle whose move
+//      would touch an obstacle stays put, so the no-tunneling guarantee holds;
+//   4. sequential impulses with accumulated clamping remove approaching normal speed (restitution
+//      above the threshold) and apply Coulomb friction; every impulse acts on the particle and the
+//      edge's two particles with zero sum, so linear momentum is conserved.
+
 namespace meko {
+namespace {
+
+constexpr int position_iterations = 4;
+constexpr int velocity_iterations = 6;
+constexpr double contact_skin = 1e-6;   // separation a projected particle is left at (m)
+constexpr double tie_distance2 = 1e-24; // squared distances this close count as equal (m^2)
+
+bool boxes_overlap(const Box& a, const Box& b)
+{
+    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
+}
+
+bool box_contains(const Box& box, Vec2 p)
+{
+    return p.x >= box.min.x && p.x <= box.max.x && p.y >= box.min.y && p.y <= box.max.y;
+}
+
+Box path_box(Vec2 p0, Vec2 p1)
+{
+    return {{std::min(p0.x, p1.x), std::min(p0.y, p1.y)}, {std::max(p0.x, p1.x), std::max(p0.y, p1.y)}};
+}
+
+bool filters_match(const Body& a, const Body& b)
+{
+    return (a.category & b.mask) != 0 && (b.category & a.mask) != 0;
+}
+
+// The edge a contact found: earliest entry, else nearest edge of a hull the point ends inside.
+struct EdgeChoice {
+    std::uint32_t edge = 0; // index into the hull loop
+    bool entered = false;   // found by the continuous test
+    double tau = 2.0;       // entry time of the edge chosen so far
+    double distance2 = 0.0; // squared distance to the nearest edge at the end of the step
+    bool inside = false;    // crossing-number parity of the end point against the hull
+    bool has_nearest = false;
+    double against = 0.0; // how much the point moved against the nearest edge's outward normal
+};
+
+// A moving point (start p0, end p1) against the hull loop `hull` of `count` particles.
+template <class StartOf, class EndOf>
+bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t count, std::uint32_t skip,
+                 bool may_be_inside, StartOf start, EndOf end, EdgeChoice& choice)
+{
+    const Box moved = path_box(p0, p1);
+    for (std::uint32_t h = 0; h < count; ++h) {
+        const std::uint32_t i = hull[h];
+        const std::uint32_t j = hull[h + 1 == count ? 0 : h + 1];
+        if (i == skip || j == skip) continue; // a particle's own edges (self-contact)
+        const Vec2 a0 = start(i), a1 = end(i), b0 = start(j), b1 = end(j);
+        if (may_be_inside) {
+            if ((a1.y > p1.y) != (b1.y > p1.y) && p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
+                choice.inside = !choice.inside;
+            const double s = edge_contact::closest_parameter(p1, a1, b1);
+            const double d2 = length_squared(p1 - (a1 + (b1 - a1) * s));
+            // Nearest edge; at a tie (the point at a vertex) the edge it moved against most.
+            const double against = dot(edge_contact::outward_normal(a1, b1), p1 - p0);
+            const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2;
+            if (!choice.entered &&
+                (!choice.has_nearest || (tie ? against < choice.against : d2 < choice.distance2))) {
+                choice.edge = h;
+                choice.distance2 = d2;
+                choice.against = against;
+                choice.has_nearest = true;
+            }
+        }
+        const Box edge_box{{std::min({a0.x, a1.x, b0.x, b1.x}), std::min({a0.y, a1.y, b0.y, b1.y})},
+                           {std::max({a0.x, a1.x, b0.x, b1.x}), std::max({a0.y, a1.y, b0.y, b1.y})}};
+        if (!boxes_overlap(moved, edge_box)) continue;
+        double tau = 0.0;
+        if (edge_contact::enters(p0, p1, a0, a1, b0, b1, tau) && tau < choice.tau) {
+            choice.edge = h;
+            choice.entered = true;
+            choice.tau = tau;
+        }
+    }
+    return choice.entered || (may_be_inside && choice.inside);
+}
+
+} // namespace
+
+void World::update_body_boxes()
+{
+    for (std::size_t k = 0; k < mBodies.size(); ++k) {
+        const Body& body = mBodies[k];
+        Box box{{mX0[mHull[body.first_hull]], mY0[mHull[body.first_hull]]},
+                {mX0[mHull[body.first_hull]], mY0[mHull[body.first_hull]]}};
+        for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
+            const std::uint32_t p = mHull[h];
+            box.min.x = std::min({box.min.x, mX0[p], mX[p]});
+            box.min.y = std::min({box.min.y, mY0[p], mY[p]});
+            box.max.x = std::max({box.max.x, mX0[p], mX[p]});
+            box.max.y = std::max({box.max.y, mY0[p], mY[p]});
+        }
+        mBodyBoxes[k] = {{box.min.x - contact_skin, box.min.y - contact_skin},
+                         {box.max.x + contact_skin, box.max.y + contact_skin}};
+        if (mObstacles.empty()) continue;
+        // The side reference of the obstacle test: the centre of mass at the start of the step.
+        Vec2 centre;
+        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
+            centre += Vec2{mX0[p], mY0[p]} * mMass[p];
+        mBodyStartCentres[k] = centre / body.mass;
+    }
+}
+
+// Insertion sort by box min x: nearly sorted from the last step, so close to linear.
+void World::sort_bodies_by_box()
+{
+    for (std::size_t k = 1; k < mBodyOrder.size(); ++k) {
+        const std::uint32_t body = mBodyOrder[k];
+        const double key = mBodyBoxes[body].min.x;
+        std::size_t j = k;
+        while (j > 0 && mBodyBoxes[mBodyOrder[j - 1]].min.x > key) {
+            mBodyOrder[j] = mBodyOrder[j - 1];
+            --j;
+        }
+        mBodyOrder[j] = body;
+    }
+}
+
+void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other)
+{
+    const Body& body = mBodies[other];
+    const std::uint32_t* hull = &mHull[body.first_hull];
+    const Vec2 p0{mX0[particle], mY0[particle]};
+    const Vec2 p1{mX[particle], mY[particle]};
+    const bool self = own == other;
+    const bool may_be_inside = !self && box_contains(mBodyBoxes[other], p1);
+    EdgeChoice choice;
+    const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
+    const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
+    const std::uint32_t skip = self ? particle : no_particle;
+    if (!choose_edge(p0, p1, hull, body.hull_count, skip, may_be_inside, start, end, choice)) return;
+    EdgeContact contact;
+    contact.particle = particle;
+    contact.particle_body = own;
+    contact.edge_body = other;
+    contact.a = hull[choice.edge];
+    contact.b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+    mEdgeContacts.push_back(contact);
+}
+
+void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second)
+{
+    const Body& a = mBodies[first];
+    if (first == second) {
+        for (std::uint32_t h = a.first_hull; h < a.first_hull + a.hull_count; ++h)
+            detect_particle_contacts(mHull[h], first, first);
+        return;
+    }
+    const Body& b = mBodies[second];
+    const std::uint32_t pairs[2][2] = {{first, second}, {second, first}};
+    for (const auto& [from, to] : pairs) {
+        const Body& body = from == first ? a : b;
+        const Box& target = mBodyBoxes[to];
+        for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
+            const std::uint32_t p = mHull[h];
+            if (!boxes_overlap(path_box({mX0[p], mY0[p]}, {mX[p], mY[p]}), target)) continue;
+            detect_particle_contacts(p, from, to);
+        }
+    }
+}
+
+void World::detect_corner_contacts(std::uint32_t index)
+{
+    const Body& body = mBodies[index];
+    const Box& box = mBodyBoxes[index];
+    const std::uint32_t* hull = &mHull[body.first_hull];
+    const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
+                                        [](Vec2 c, double x) { return c.x < x; });
+    const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
+    const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
+    for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
+        if (c->y < box.min.y || c->y > box.max.y) continue;
+        EdgeChoice choice;
+        if (!choose_edge(*c, *c, hull, body.hull_count, no_particle, true, start, end, choice)) continue;
+        EdgeContact contact;
+        contact.particle = no_particle;
+        contact.corner = *c;
+        contact.edge_body = index;
+        contact.a = hull[choice.edge];
+        contact.b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+        mEdgeContacts.push_back(contact);
+    }
+}
+
+// Moves a particle for contact unless the straight path from its start of step would then touch an
+// obstacle; a refused particle is pinned for the rest of this step's solve.
+void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
+{
+    const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
+    if (!mObstacles.empty() &&
+        !path_is_clear(mObstacles, {mX0[particle], mY0[particle]}, moved, mBodyStartCentres[body])) {
+        mPinned[particle] = 1;
+        return;
+    }
+    mX[particle] = moved.x;
+    mY[particle] = moved.y;
+}
+
+void World::solve_edge_contact_positions()
+{
+    const double friction = mDef.contact.settings.friction;
+    const std::size_t count = mEdgeContacts.size();
+    for (int iteration = 0; iteration < position_iterations; ++iteration) {
+        // Forward, then backward: symmetric Gauss-Seidel, so the order of contacts biases no direction.
+        for (std::size_t k = 0; k < count; ++k) {
+            const EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
+            const bool corner = c.particle == no_particle;
+            const Vec2 p = corner ? c.corner : position(c.particle);
+            const Vec2 a = position(c.a);
+            const Vec2 b = position(c.b);
+            const Vec2 n = edge_contact::outward_normal(a, b);
+            const double s = edge_contact::closest_parameter(p, a, b);
+            const double depth = contact_skin - dot(p - (a + (b - a) * s), n);
+            if (!(depth > 0.0)) continue;
+            const double wp = corner || mPinned[c.particle] ? 0.0 : mInvMass[c.particle];
+            const double wa = mPinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
+            const double wb = mPinned[c.b] ? 0.0 : s * mInvMass[c.b];
+            const double w = wp + (1.0 - s) * wa + s * wb;
+            if (!(w > 0.0)) continue;
+            // Normal: out of the edge. Tangential (static friction, Coulomb-bounded): undo the
+            // particle's slide along the edge during this step, so projecting onto a tilted edge
+            // does not make resting bodies creep.
+            const Vec2 t = perp(n);
+            const Vec2 p0 = corner ? c.corner : Vec2{mX0[c.particle], mY0[c.particle]};
+            const Vec2 a0{mX0[c.a], mY0[c.a]};
+            const Vec2 b0{mX0[c.b], mY0[c.b]};
+            const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
+            const double limit = friction * depth;
+            const Vec2 change = n * depth - t * std::clamp(slide, -limit, limit);
+            const Vec2 l = change / w;
+            if (wp > 0.0) move_contact_particle(c.particle, c.particle_body, l * wp);
+            if (wa > 0.0) move_contact_particle(c.a, c.edge_body, l * -wa);
+            if (wb > 0.0) move_contact_particle(c.b, c.edge_body, l * -wb);
+        }
+    }
+}
+
+void World::solve_edge_contact_velocities()
+{
+    const ContactModel& model = mDef.contact;
+    const auto velocity_of = [this](std::uint32_t i) { return Vec2{mVX[i], mVY[i]}; };
+    const auto relative_velocity = [&](const EdgeContact& c) {
+        const Vec2 vp = c.particle == no_particle ? Vec2{} : velocity_of(c.particle);
+        return vp - (velocity_of(c.a) * (1.0 - c.s) + velocity_of(c.b) * c.s);
+    };
+    const auto apply = [this](const EdgeContact& c, Vec2 impulse) {
+        if (c.particle != no_particle) {
+            mVX[c.particle] += impulse.x * mInvMass[c.particle];
+            mVY[c.particle] += impulse.y * mInvMass[c.particle];
+        }
+        const double ka = (1.0 - c.s) * mInvMass[c.a];
+        const double kb = c.s * mInvMass[c.b];
+        mVX[c.a] -= impulse.x * ka;
+        mVY[c.a] -= impulse.y * ka;
+        mVX[c.b] -= impulse.x * kb;
+        mVY[c.b] -= impulse.y * kb;
+    };
+    for (EdgeContact& c : mEdgeContacts) {
+        const Vec2 p = c.particle == no_particle ? c.corner : position(c.particle);
+        const Vec2 a = position(c.a);
+        const Vec2 b = position(c.b);
+        c.s = edge_contact::closest_parameter(p, a, b);
+        c.normal = edge_contact::outward_normal(a, b);
+        const double wp = c.particle == no_particle ? 0.0 : mInvMass[c.particle];
+        const double w = wp + (1.0 - c.s) * (1.0 - c.s) * mInvMass[c.a] + c.s * c.s * mInvMass[c.b];
+        c.mass = w > 0.0 ? 1.0 / w : 0.0;
+        const double vn = dot(relative_velocity(c), c.normal);
+        c.target = -vn >= model.restitution_threshold ? -model.settings.restitution * vn : 0.0;
+        c.normal_impulse = 0.0;
+        c.tangent_impulse = 0.0;
+    }
+    const double friction = model.settings.friction;
+    const std::size_t count = mEdgeContacts.size();
+    for (int iteration = 0; iteration < velocity_iterations; ++iteration) {
+        for (std::size_t k = 0; k < count; ++k) {
+            EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
+            const double vn = dot(relative_velocity(c), c.normal);
+            const double total = std::max(c.normal_impulse + (c.target - vn) * c.mass, 0.0);
+            apply(c, c.normal * (total - c.normal_impulse));
+            c.normal_impulse = total;
+            const Vec2 tangent = perp(c.normal);
+            const double vt = dot(relative_velocity(c), tangent);
+            const double limit = friction * c.normal_impulse;
+            const double tangential = std::clamp(c.tangent_impulse - vt * c.mass, -limit, limit);
+            apply(c, tangent * (tangential - c.tangent_impulse));
+            c.tangent_impulse = tangential;
+        }
+    }
+}
 
 void World::resolve_body_contacts()
 {
     mLastBodyContacts = 0;
+    if (!mBodyContact && !mObstacleCorners) return;
+    mEdgeContacts.clear();
+    update_body_boxes();
+    if (mBodyContact) {
+        sort_bodies_by_box();
+        const bool self = mDef.contact.settings.self;
+        for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
+            const std::uint32_t a = mBodyOrder[i];
+            const Box& box = mBodyBoxes[a];
+            if (self) detect_pair_contacts(a, a);
+            for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
+                const std::uint32_t b = mBodyOrder[j];
+                const Box& other = mBodyBoxes[b];
+                if (other.min.x > box.max.x) break;
+                if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
+                if (!filters_match(mBodies[a], mBodies[b])) continue;
+                detect_pair_contacts(std::min(a, b), std::max(a, b));
+            }
+        }
+    }
+    if (mObstacleCorners) {
+        for (std::uint32_t k = 0; k < mBodies.size(); ++k) detect_corner_contacts(k);
+    }
+    mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
+    if (mEdgeContacts.empty()) return;
+    solve_edge_contact_positions();
+    solve_edge_contact_velocities();
+    for (const EdgeContact& c : mEdgeContacts) {
+        if (c.particle != no_particle) mPinned[c.particle] = 0;
+        mPinned[c.a] = 0;
+        mPinned[c.b] = 0;
+    }
 }
 
 } // namespace meko

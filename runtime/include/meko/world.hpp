@@ -181,6 +181,36 @@ private:
     std::uint32_t mLastContacts = 0;
     std::uint32_t mLastBodyContacts = 0;
     bool mBodyContact = false; // body contact enabled and something can touch (set in add_body)
+
+    // Body contact state (world_body_contacts.cpp), sized when bodies and obstacles are added.
+    // One contact: a hull particle (or an obstacle corner) against a hull edge a -> b of a body.
+    struct EdgeContact {
+        std::uint32_t particle = 0; // world particle index, or no_particle for an obstacle corner
+        std::uint32_t a = 0, b = 0; // the edge's particles, in the other body's hull order
+        std::uint32_t particle_body = 0, edge_body = 0; // bodies of the particle and of the edge
+        Vec2 corner;                // the obstacle corner (particle == no_particle)
+        Vec2 normal;                // outward normal of the edge at the velocity solve
+        double s = 0.0;             // where along the edge (0 at a, 1 at b)
+        double mass = 0.0;          // effective mass of the contact along the normal (kg)
+        double target = 0.0;        // normal relative speed wanted after the solve (restitution)
+        double normal_impulse = 0.0, tangent_impulse = 0.0; // accumulated (N s)
+    };
+    static constexpr std::uint32_t no_particle = 0xffffffffu;
+    void detect_pair_contacts(std::uint32_t a, std::uint32_t b);
+    void detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other);
+    void detect_corner_contacts(std::uint32_t body);
+    void solve_edge_contact_positions();
+    void solve_edge_contact_velocities();
+    void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
+    void update_body_boxes();
+    void sort_bodies_by_box();
+    std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
+    std::vector<Vec2> mBodyStartCentres;    // centre of mass at the start of the step (with obstacles)
+    std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
+    std::vector<EdgeContact> mEdgeContacts; // this step's contacts
+    std::vector<std::uint8_t> mPinned;      // particle may not move for contact (an obstacle blocks it)
+    std::vector<Vec2> mCorners;             // obstacle segment end points, sorted by x
+    bool mObstacleCorners = false;          // obstacles have corners that bodies may meet
 };
 
 } // namespace meko
