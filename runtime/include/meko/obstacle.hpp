@@ -55,8 +55,9 @@ private:
     std::uint32_t row(double y) const { return cell_of(y, mLo.y, mRows); }
     std::uint32_t cell_of(double v, double origin, std::uint32_t count) const
     {
-        // Monotonic in v, so a box and a segment whose boxes overlap share a cell.
-        const double f = std::floor((v - origin) * mInverseCell);
+        // Monotonic in v, so a box and a segment whose boxes overlap share a cell (truncation is
+        // the floor once f is known to be positive).
+        const double f = (v - origin) * mInverseCell;
         if (!(f > 0.0)) return 0;
         if (f >= static_cast<double>(count - 1)) return count - 1;
         return static_cast<std::uint32_t>(f);
