@@ -6,7 +6,7 @@
 
 namespace meko {
 
-// Parameters of the contact response against static segments (PAPER.md section 2 plus
+// Parameters of the contact response against static segments (the paper's section 2 plus
 // restitution, friction and the robustness margins).
 struct ContactModel {
     ContactSettings settings;            // restitution and friction
