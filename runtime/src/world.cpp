@@ -67,6 +67,8 @@ Vec2 center_of_mass_of(const Asset& asset)
 World::World(const WorldDef& def) : mDef(def)
 {
     check_world_def(def);
+    // Body contact keeps resting particles within this distance; never below its projection skin.
+    mContactReach = std::max(def.contact.resting_distance, 1e-6);
 }
 
 BodyId World::add_body(const Asset& asset, const BodyDef& def)

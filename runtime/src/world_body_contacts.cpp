@@ -30,11 +30,6 @@ bool boxes_overlap(const Box& a, const Box& b)
     return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
 }
 
-bool box_contains(const Box& box, Vec2 p)
-{
-    return p.x >= box.min.x && p.x <= box.max.x && p.y >= box.min.y && p.y <= box.max.y;
-}
-
 Box path_box(Vec2 p0, Vec2 p1)
 {
     return {{std::min(p0.x, p1.x), std::min(p0.y, p1.y)}, {std::max(p0.x, p1.x), std::max(p0.y, p1.y)}};
@@ -57,9 +52,11 @@ struct EdgeChoice {
 };
 
 // A moving point (start p0, end p1) against the hull loop `hull` of `count` particles.
+// `self`: the hull is the point's own (no inside test, its own edges skipped); `reach`: a point
+// ending this close outside an edge is a resting contact (its approach speed is removed).
 template <class StartOf, class EndOf>
 bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t count, std::uint32_t skip,
-                 bool may_be_inside, StartOf start, EndOf end, EdgeChoice& choice)
+                 bool self, double reach, StartOf start, EndOf end, EdgeChoice& choice)
 {
     const Box moved = path_box(p0, p1);
     for (std::uint32_t h = 0; h < count; ++h) {
@@ -67,8 +64,9 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
         const std::uint32_t j = hull[h + 1 == count ? 0 : h + 1];
         if (i == skip || j == skip) continue; // a particle's own edges (self-contact)
         const Vec2 a0 = start(i), a1 = end(i), b0 = start(j), b1 = end(j);
-        if (may_be_inside) {
-            if ((a1.y > p1.y) != (b1.y > p1.y) && p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
+        {
+            if (!self && (a1.y > p1.y) != (b1.y > p1.y) &&
+                p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
                 choice.inside = !choice.inside;
             const double s = edge_contact::closest_parameter(p1, a1, b1);
             const double d2 = length_squared(p1 - (a1 + (b1 - a1) * s));
@@ -93,7 +91,8 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
             choice.tau = tau;
         }
     }
-    return choice.entered || (may_be_inside && choice.inside);
+    return choice.entered || (!self && choice.inside) ||
+           (choice.has_nearest && choice.distance2 <= reach * reach);
 }
 
 } // namespace
@@ -111,8 +110,8 @@ void World::update_body_boxes()
             box.max.x = std::max({box.max.x, mX0[p], mX[p]});
             box.max.y = std::max({box.max.y, mY0[p], mY[p]});
         }
-        mBodyBoxes[k] = {{box.min.x - contact_skin, box.min.y - contact_skin},
-                         {box.max.x + contact_skin, box.max.y + contact_skin}};
+        const double margin = mContactReach;
+        mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
         if (mObstacles.empty()) continue;
         // The side reference of the obstacle test: the centre of mass at the start of the step.
         Vec2 centre;
@@ -144,12 +143,12 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const Vec2 p0{mX0[particle], mY0[particle]};
     const Vec2 p1{mX[particle], mY[particle]};
     const bool self = own == other;
-    const bool may_be_inside = !self && box_contains(mBodyBoxes[other], p1);
+    if (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other])) return;
     EdgeChoice choice;
     const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
     const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, hull, body.hull_count, skip, may_be_inside, start, end, choice)) return;
+    if (!choose_edge(p0, p1, hull, body.hull_count, skip, self, mContactReach, start, end, choice)) return;
     EdgeContact contact;
     contact.particle = particle;
     contact.particle_body = own;
@@ -192,7 +191,9 @@ void World::detect_corner_contacts(std::uint32_t index)
     for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, hull, body.hull_count, no_particle, true, start, end, choice)) continue;
+        if (!choose_edge(*c, *c, hull, body.hull_count, no_particle, false, mContactReach, start, end,
+                         choice))
+            continue;
         EdgeContact contact;
         contact.particle = no_particle;
         contact.corner = *c;

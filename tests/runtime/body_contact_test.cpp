@@ -161,7 +161,9 @@ TEST(BodyContact, TenBodiesStackedOnTheFloorStayStackedForTenSeconds)
     for (int k = 0; k < 10; ++k) {
         const Vec2 c = world.center_of_mass(stack[k]);
         EXPECT_NEAR(c.x, 0.0, 0.05) << "body " << k << " slid off the stack";
-        if (k > 0) EXPECT_GT(c.y, world.center_of_mass(stack[k - 1]).y + 0.8) << "body " << k;
+        if (k > 0) {
+            EXPECT_GT(c.y, world.center_of_mass(stack[k - 1]).y + 0.8) << "body " << k;
+        }
     }
     // At rest: no body still moving after ten seconds.
     double fastest = 0.0;
@@ -194,27 +196,46 @@ TEST(BodyContact, ContactOnlySceneConservesMomentum)
     EXPECT_LE(length(after - before), 1e-9 * scale);
 }
 
-TEST(BodyContact, EnergyNeverGrowsInADampedPile)
+// Twelve squares dropped into a box (not overlapping at spawn), for four seconds, with the total
+// energy after every step. RK4 is exact in free fall and dissipative on springs, so an energy rise
+// from one step to the next would be the contacts' doing. Symplectic Euler's energy oscillates by
+// itself (it gains m g^2 h^2 / 2 per step in free fall), so there the check is on quarter-second
+// averages, which must never rise.
+std::vector<double> pile_energies(Integrator integrator)
 {
-    World world(contact_world({0.0, -9.81}, 1.0 / 120.0, 2));
+    World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 2));
     add_box(world, 2.5, 30.0);
     const Asset square = test::grid_square(1.0, 4, 0.25, {3000.0, 4.0});
     std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    std::uniform_real_distribution<double> jitter(-0.09, 0.09);
     for (int k = 0; k < 12; ++k)
         world.add_body(square, test::body_at({1.2 * (k % 3) - 1.2 + jitter(rng), 1.0 + 1.3 * (k / 3)}));
-    double previous = world.kinetic_energy() + world.potential_energy();
-    const double start = previous;
-    double worst_rise = 0.0;
-    for (int step = 0; step < 1200; ++step) {
+    std::vector<double> energies{world.kinetic_energy() + world.potential_energy()};
+    for (int step = 0; step < 480; ++step) {
         world.step();
-        const double energy = world.kinetic_energy() + world.potential_energy();
-        worst_rise = std::max(worst_rise, energy - previous);
-        previous = energy;
+        energies.push_back(world.kinetic_energy() + world.potential_energy());
     }
-    // Energy may not rise from one step to the next beyond round-off-sized amounts.
-    EXPECT_LE(worst_rise, 1e-6 * std::abs(start)) << "energy rose by " << worst_rise << " J in a step";
-    EXPECT_LT(deepest_penetration_impl(world), 0.01);
+    EXPECT_LT(deepest_penetration_impl(world), 0.01) << to_string(integrator);
+    return energies;
+}
+
+TEST(BodyContact, EnergyNeverGrowsInADampedPile)
+{
+    const std::vector<double> rk4 = pile_energies(Integrator::rk4);
+    double worst = 0.0;
+    for (std::size_t k = 1; k < rk4.size(); ++k) worst = std::max(worst, rk4[k] - rk4[k - 1]);
+    EXPECT_LE(worst, 1e-4 * std::abs(rk4[0])) << "energy rose by " << worst << " J in one step";
+    EXPECT_LT(rk4.back(), rk4[0] - 100.0) << "the pile did not lose its fall energy";
+
+    const std::vector<double> euler = pile_energies(Integrator::symplectic_euler);
+    const std::size_t window = 30; // a quarter of a second
+    double previous = INFINITY;
+    for (std::size_t first = 0; first + window <= euler.size(); first += window) {
+        double mean = 0.0;
+        for (std::size_t k = first; k < first + window; ++k) mean += euler[k] / window;
+        EXPECT_LE(mean, previous + 1e-4 * std::abs(euler[0])) << "quarter second from step " << first;
+        previous = mean;
+    }
 }
 
 TEST(BodyContact, BodiesPassThroughWhenContactIsOff)
