@@ -191,8 +191,7 @@ private slots:
             bodyContacts += world.last_body_contacts();
         }
         for (double y : world.positions_y()) QVERIFY(y >= 0.0);
-        if (bodyContacts == 0)
-            QSKIP("the runtime reports no body contacts yet (World::resolve_body_contacts)");
+        QVERIFY(bodyContacts > 0);
         // A pile, not three squares in one place: the top one rests on the others.
         const double size = 1.0; // square.hull.json is 1 m wide
         QVERIFY2(deepestOverlap(world) < 0.05 * size, qPrintable(QString::number(deepestOverlap(world))));

@@ -148,7 +148,7 @@ TEST_F(Simulate, BodyContactCanBeSwitchedOff)
     const PileRun on = run("");
     EXPECT_EQ(on.state["body_contact"], true);
     EXPECT_EQ(run("--body-contact on").state, on.state); // "on" is the scene's own setting
-    if (on.body_contacts == 0) GTEST_SKIP() << "the runtime reports no body contacts yet";
+    EXPECT_GT(on.body_contacts, 0);
     // With it they pile up: the highest body rests well above the floor.
     EXPECT_GT(on.top_body_y, 1.5);
 }
