@@ -14,5 +14,15 @@ TEST(TunnelingSlow, MillionsOfRandomMovesNeverCrossAnObstacle)
     }
 }
 
+// 10^6 moves that all start exactly on a segment (half of them at end points) with their own
+// reference points: none ends on the far side, on the segment or across it.
+TEST(TunnelingSlow, MillionMovesStartingOnASegmentKeepTheReferenceSide)
+{
+    for (std::uint64_t seed : {4u, 5u}) {
+        const test::TunnelingReport report = test::run_on_segment_starts(seed, 500000, 512);
+        EXPECT_EQ(report.violations, 0) << "seed " << seed << ": " << report.first;
+    }
+}
+
 } // namespace
 } // namespace meko

@@ -19,7 +19,7 @@ TEST(Tunneling, HundredThousandRandomTrajectoriesNeverCrossAnObstacle)
     EXPECT_EQ(report.violations, 0) << report.first;
 }
 
-// Every move starts exactly on a segment, a quarter of them at an end point (many shared by two
+// Every move starts exactly on a segment, half of them at an end point (many shared by two
 // segments): none ends on the far side from its reference point, on the segment, or across it.
 TEST(Tunneling, MovesStartingOnASegmentStayOnTheReferenceSide)
 {
