@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "meko/asset_io.hpp"
 #include "meko/world.hpp"
 #include "test_assets.hpp"
 
@@ -290,6 +292,40 @@ TEST(BodyContact, ObstacleSpikeDoesNotPierceABodyBetweenParticles)
                   CGAL::ON_BOUNDED_SIDE)
             << "the spike tip is inside the body at step " << step;
     }
+}
+
+// The sample horseshoe with its two arms pushed together (100 m/s^2) for a second: with self-contact its hull
+// stays a simple polygon; without, the arms pass through each other.
+bool horseshoe_hull_stays_simple(bool self)
+{
+    WorldDef def = contact_world({0.0, 0.0}, 1.0 / 120.0, 4);
+    def.contact.settings.self = self;
+    World world(def);
+    const BodyId body =
+        world.add_body(read_asset(std::string(MEKO_SAMPLES_DIR) + "/assets/horseshoe.greedy.meko"));
+    std::vector<std::uint32_t> left, right;
+    for (std::uint32_t p = 0; p < world.particle_count(); ++p) {
+        const Vec2 at = world.position(p);
+        if (at.y < -0.2 && at.x < -0.3) left.push_back(p);
+        if (at.y < -0.2 && at.x > 0.3) right.push_back(p);
+    }
+    EXPECT_FALSE(left.empty());
+    EXPECT_FALSE(right.empty());
+    bool simple = true;
+    for (int step = 0; step < 120 && simple; ++step) {
+        for (std::uint32_t p : left) world.apply_force(p, {100.0 * world.masses()[p], 0.0});
+        for (std::uint32_t p : right) world.apply_force(p, {-100.0 * world.masses()[p], 0.0});
+        world.step();
+        const auto polygon = hull_polygon(world, body);
+        simple = CGAL::is_simple_2(polygon.begin(), polygon.end(), Epick());
+    }
+    return simple;
+}
+
+TEST(BodyContact, SelfContactKeepsAHorseshoeFromClosingThroughItself)
+{
+    EXPECT_TRUE(horseshoe_hull_stays_simple(true));
+    EXPECT_FALSE(horseshoe_hull_stays_simple(false)) << "the arms were meant to be pushed through each other";
 }
 
 TEST(BodyContact, ResultsAreBitIdenticalRunToRun)
