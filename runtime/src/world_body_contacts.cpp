@@ -51,36 +51,42 @@ struct EdgeChoice {
     double against = 0.0; // how much the point moved against the nearest edge's outward normal
 };
 
-// A moving point (start p0, end p1) against the hull loop `hull` of `count` particles.
-// `self`: the hull is the point's own (no inside test, its own edges skipped); `reach`: a point
-// ending this close outside an edge is a resting contact (its approach speed is removed).
+// Keeps edge h as the nearest so far if it is nearer (at a tie, the point at a vertex, the edge the
+// point moved against most).
+void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec2 a1, Vec2 b1)
+{
+    const double s = edge_contact::closest_parameter(p1, a1, b1);
+    const double d2 = length_squared(p1 - (a1 + (b1 - a1) * s));
+    const double against = dot(edge_contact::outward_normal(a1, b1), p1 - p0);
+    const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2;
+    if (choice.has_nearest && !(tie ? against < choice.against : d2 < choice.distance2)) return;
+    choice.edge = h;
+    choice.distance2 = d2;
+    choice.against = against;
+    choice.has_nearest = true;
+}
+
+// A moving point (start p0, end p1) against the hull loop `hull` of `count` particles: the edge it
+// entered first during the step (continuous test), else the nearest edge if it ends within `reach`
+// of one (resting contact) or inside the hull. `self`: the hull is the point's own (no inside
+// test; `skip`, the point itself, leaves out its own two edges). Only edges whose swept box comes
+// within reach of the point's path get the detailed tests; a point found inside with no edge near
+// takes the nearest edge of the whole hull.
 template <class StartOf, class EndOf>
 bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t count, std::uint32_t skip,
                  bool self, double reach, StartOf start, EndOf end, EdgeChoice& choice)
 {
-    const Box moved = path_box(p0, p1);
+    const Box path = path_box(p0, p1);
+    const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
     for (std::uint32_t h = 0; h < count; ++h) {
         const std::uint32_t i = hull[h];
         const std::uint32_t j = hull[h + 1 == count ? 0 : h + 1];
         if (i == skip || j == skip) continue; // a particle's own edges (self-contact)
-        const Vec2 a0 = start(i), a1 = end(i), b0 = start(j), b1 = end(j);
-        {
-            if (!self && (a1.y > p1.y) != (b1.y > p1.y) &&
-                p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
-                choice.inside = !choice.inside;
-            const double s = edge_contact::closest_parameter(p1, a1, b1);
-            const double d2 = length_squared(p1 - (a1 + (b1 - a1) * s));
-            // Nearest edge; at a tie (the point at a vertex) the edge it moved against most.
-            const double against = dot(edge_contact::outward_normal(a1, b1), p1 - p0);
-            const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2;
-            if (!choice.entered &&
-                (!choice.has_nearest || (tie ? against < choice.against : d2 < choice.distance2))) {
-                choice.edge = h;
-                choice.distance2 = d2;
-                choice.against = against;
-                choice.has_nearest = true;
-            }
-        }
+        const Vec2 a1 = end(i), b1 = end(j);
+        if (!self && (a1.y > p1.y) != (b1.y > p1.y) &&
+            p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
+            choice.inside = !choice.inside;
+        const Vec2 a0 = start(i), b0 = start(j);
         const Box edge_box{{std::min({a0.x, a1.x, b0.x, b1.x}), std::min({a0.y, a1.y, b0.y, b1.y})},
                            {std::max({a0.x, a1.x, b0.x, b1.x}), std::max({a0.y, a1.y, b0.y, b1.y})}};
         if (!boxes_overlap(moved, edge_box)) continue;
@@ -90,12 +96,31 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
             choice.entered = true;
             choice.tau = tau;
         }
+        if (!choice.entered) consider_nearest(choice, h, p0, p1, a1, b1);
     }
-    return choice.entered || (!self && choice.inside) ||
-           (choice.has_nearest && choice.distance2 <= reach * reach);
+    if (choice.entered) return true;
+    if (choice.has_nearest && choice.distance2 <= reach * reach) return true;
+    if (self || !choice.inside) return false;
+    choice.has_nearest = false;
+    for (std::uint32_t h = 0; h < count; ++h)
+        consider_nearest(choice, h, p0, p1, end(hull[h]), end(hull[h + 1 == count ? 0 : h + 1]));
+    return true;
 }
 
 } // namespace
+
+// The side reference of the obstacle test for particles that contact moves: each body's centre of
+// mass at the start of the step (as the obstacle pass uses).
+void World::update_start_centres()
+{
+    for (std::size_t k = 0; k < mBodies.size(); ++k) {
+        const Body& body = mBodies[k];
+        Vec2 centre;
+        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
+            centre += Vec2{mX0[p], mY0[p]} * mMass[p];
+        mBodyStartCentres[k] = centre / body.mass;
+    }
+}
 
 void World::update_body_boxes()
 {
@@ -112,12 +137,6 @@ void World::update_body_boxes()
         }
         const double margin = mContactReach;
         mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
-        if (mObstacles.empty()) continue;
-        // The side reference of the obstacle test: the centre of mass at the start of the step.
-        Vec2 centre;
-        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
-            centre += Vec2{mX0[p], mY0[p]} * mMass[p];
-        mBodyStartCentres[k] = centre / body.mass;
     }
 }
 
@@ -338,6 +357,7 @@ void World::resolve_body_contacts()
     }
     mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
     if (mEdgeContacts.empty()) return;
+    if (!mObstacles.empty()) update_start_centres();
     solve_edge_contact_positions();
     solve_edge_contact_velocities();
     for (const EdgeContact& c : mEdgeContacts) {

@@ -203,6 +203,7 @@ private:
     void solve_edge_contact_velocities();
     void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
     void update_body_boxes();
+    void update_start_centres();
     void sort_bodies_by_box();
     std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
     std::vector<Vec2> mBodyStartCentres;    // centre of mass at the start of the step (with obstacles)
