@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -62,6 +63,18 @@ std::vector<const bench::Suite*> chosen_suites(const BenchOptions& options, benc
     return chosen;
 }
 
+// The 1, 5 and 15 minute load averages from /proc/loadavg (null when it cannot be read): how busy
+// the machine was, recorded in every result file next to its timings.
+nlohmann::json load_average()
+{
+    std::ifstream in("/proc/loadavg");
+    double one = 0.0;
+    double five = 0.0;
+    double fifteen = 0.0;
+    if (!(in >> one >> five >> fifteen)) return nullptr;
+    return nlohmann::json::array({one, five, fifteen});
+}
+
 void print_summary(const std::vector<bench::SummaryRow>& rows)
 {
     std::size_t suite_width = 5;
@@ -119,8 +132,12 @@ void run_bench(const BenchOptions& options, const std::filesystem::path& bin)
     std::vector<bench::SummaryRow> summary;
     for (const bench::Suite* suite : chosen_suites(options, scale)) {
         std::cerr << "[bench] " << suite->name << " (" << bench::to_string(scale) << ")\n";
+        const nlohmann::json load_before = load_average();
         bench::SuiteResult result = suite->run(context);
         if (!result.document.is_null()) {
+            // The load around the suite's run: timings are only comparable from quiet runs.
+            result.document["machine"]["load_average_start"] = load_before;
+            result.document["machine"]["load_average_end"] = load_average();
             std::cout << "wrote " << bench::write_result(out, result.document).string() << '\n';
         }
         summary.insert(summary.end(), result.summary.begin(), result.summary.end());

@@ -9,8 +9,9 @@
 namespace meko::bench {
 
 // N copies of one soft body dropped onto a bumpy segment terrain between two walls: the scene that
-// meko and the peer engines simulate in the peer benchmark. Bodies collide with the terrain only
-// (meko has no body-body contact, so the peers are configured the same way).
+// meko and the peer engines simulate in the peer benchmark. Bodies collide with the terrain and,
+// with `body_contact`, with each other (never a body with itself): meko's body contact, and in the
+// peers a collision filter that lets the circles of different bodies touch.
 struct DropProblem {
     Asset body;                               // shared mesh, rest positions about the centre of mass (m)
     std::vector<Vec2> body_origins;           // starting centre of mass of each copy (m)
@@ -22,6 +23,7 @@ struct DropProblem {
     double friction = 0.5;                    // contact friction coefficient
     double restitution = 0.0;                 // contact restitution
     double particle_radius = 0.05;            // peers only: radius of the circle per particle (m)
+    bool body_contact = true;                 // bodies collide with each other, not with themselves
 };
 
 // Final state of one engine run, in body order then particle order.

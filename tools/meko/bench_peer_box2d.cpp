@@ -7,6 +7,8 @@
 #include <chrono>
 #include <numbers>
 #include <string>
+
+#include "meko/error.hpp"
 #endif
 
 namespace meko::bench {
@@ -45,7 +47,9 @@ void add_terrain(b2World& world, const DropProblem& problem)
     }
 }
 
-void add_body(b2World& world, const DropProblem& problem, Vec2 origin, std::vector<b2Body*>& all)
+// `group`: the body's negative group index (Box2D never collides fixtures of the same negative
+// group), from -1 down.
+void add_body(b2World& world, const DropProblem& problem, Vec2 origin, int16 group, std::vector<b2Body*>& all)
 {
     const Asset& asset = problem.body;
     const std::size_t first = all.size();
@@ -64,7 +68,10 @@ void add_body(b2World& world, const DropProblem& problem, Vec2 origin, std::vect
         fixture.friction = static_cast<float>(problem.friction);
         fixture.restitution = static_cast<float>(problem.restitution);
         fixture.filter.categoryBits = particle_category;
-        fixture.filter.maskBits = terrain_category;
+        // With body contact the circles of different bodies collide; one body's never do.
+        fixture.filter.maskBits =
+            problem.body_contact ? terrain_category | particle_category : terrain_category;
+        fixture.filter.groupIndex = group;
         body->CreateFixture(&fixture);
         all.push_back(body);
     }
@@ -88,7 +95,9 @@ DropRun run_box2d(const DropProblem& problem)
     world.SetAllowSleeping(false);
     add_terrain(world, problem);
     std::vector<b2Body*> particles;
-    for (const Vec2 origin : problem.body_origins) add_body(world, problem, origin, particles);
+    if (problem.body_origins.size() > 32767) throw Error("box2d", "", "more bodies than Box2D group indices");
+    int16 group = 0;
+    for (const Vec2 origin : problem.body_origins) add_body(world, problem, origin, --group, particles);
 
     const auto dt = static_cast<float>(problem.step_dt);
     const auto start = std::chrono::steady_clock::now();

@@ -76,7 +76,8 @@ void add_terrain(ChipmunkScene& scene, const DropProblem& problem)
     }
 }
 
-void add_body(ChipmunkScene& scene, const DropProblem& problem, Vec2 origin)
+// `group`: the body's own collision group (its circles never touch each other), from 1.
+void add_body(ChipmunkScene& scene, const DropProblem& problem, Vec2 origin, cpGroup group)
 {
     const Asset& asset = problem.body;
     std::vector<cpBody*> particles;
@@ -88,7 +89,11 @@ void add_body(ChipmunkScene& scene, const DropProblem& problem, Vec2 origin)
         cpShape* circle = scene.add(cpCircleShapeNew(body, problem.particle_radius, cpvzero));
         cpShapeSetFriction(circle, problem.friction);
         cpShapeSetElasticity(circle, problem.restitution);
-        cpShapeSetFilter(circle, cpShapeFilterNew(CP_NO_GROUP, particle_category, terrain_category));
+        // Circles of one body share a group (Chipmunk never collides shapes of the same group);
+        // with body contact they also collide with the circles of every other body.
+        const cpBitmask touches =
+            problem.body_contact ? terrain_category | particle_category : terrain_category;
+        cpShapeSetFilter(circle, cpShapeFilterNew(group, particle_category, touches));
         particles.push_back(body);
     }
     for (const AssetSpring& s : asset.springs) {
@@ -102,7 +107,8 @@ DropRun run_chipmunk(const DropProblem& problem)
     ChipmunkScene scene;
     cpSpaceSetGravity(scene.space(), cpv(problem.gravity.x, problem.gravity.y));
     add_terrain(scene, problem);
-    for (const Vec2 origin : problem.body_origins) add_body(scene, problem, origin);
+    cpGroup group = 0;
+    for (const Vec2 origin : problem.body_origins) add_body(scene, problem, origin, ++group);
 
     const auto start = std::chrono::steady_clock::now();
     for (int step = 0; step < problem.steps; ++step) cpSpaceStep(scene.space(), problem.step_dt);

@@ -111,7 +111,8 @@ SuiteResult run_peers_suite(const SuiteContext& context)
     nlohmann::json records = nlohmann::json::array();
     const std::vector<Engine> list = engines();
     for (const int bodies : plan.body_counts) {
-        const DropProblem problem = make_drop_problem(body, bodies, plan.seconds, step_dt);
+        DropProblem problem = make_drop_problem(body, bodies, plan.seconds, step_dt);
+        problem.body_contact = true;
         for (const Engine& engine : list) {
             std::cerr << "[bench] peers: " << engine.name << ", " << bodies << " bodies\n";
             records.push_back(measure(engine, problem, context.scale));
@@ -130,6 +131,10 @@ SuiteResult run_peers_suite(const SuiteContext& context)
         {"step_dt", step_dt},
         {"predicted_stable_dt", stable},
         {"seconds", plan.seconds},
+        // Bodies collide with each other in every engine (meko's body contact; circles of different
+        // bodies in the peers), never with themselves.
+        {"body_contact", true},
+        {"particle_radius_m", make_drop_problem(body, 1, plan.seconds, step_dt).particle_radius},
         {"peers", nlohmann::json::array()},
     };
     for (const Engine& engine : list) parameters["peers"].push_back(engine.name);
