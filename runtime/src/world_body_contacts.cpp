@@ -107,6 +107,19 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
     return true;
 }
 
+// How far projection may move a contact apart this step. A point that entered the edge during the
+// step, or rests against it, goes all the way out; one that was already deep inside (bodies
+// spawned overlapping, or crushed into each other) a fifth of its depth per step, so untangling a
+// heap does not pump energy into the springs.
+double correction_budget(const EdgeChoice& choice, Vec2 p, Vec2 a, Vec2 b)
+{
+    constexpr double deep_share = 0.2;
+    if (choice.entered) return INFINITY;
+    const double depth = -dot(p - (a + (b - a) * edge_contact::closest_parameter(p, a, b)),
+                              edge_contact::outward_normal(a, b));
+    return depth <= 10.0 * contact_skin ? INFINITY : deep_share * depth;
+}
+
 } // namespace
 
 // The side reference of the obstacle test for particles that contact moves: each body's centre of
@@ -169,6 +182,8 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const std::uint32_t skip = self ? particle : no_particle;
     if (!choose_edge(p0, p1, hull, body.hull_count, skip, self, mContactReach, start, end, choice)) return;
     EdgeContact contact;
+    contact.budget = correction_budget(choice, p1, end(hull[choice.edge]),
+                                       end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
     contact.particle = particle;
     contact.particle_body = own;
     contact.edge_body = other;
@@ -214,6 +229,8 @@ void World::detect_corner_contacts(std::uint32_t index)
                          choice))
             continue;
         EdgeContact contact;
+        contact.budget = correction_budget(choice, *c, end(hull[choice.edge]),
+                                           end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
         contact.particle = no_particle;
         contact.corner = *c;
         contact.edge_body = index;
@@ -244,15 +261,16 @@ void World::solve_edge_contact_positions()
     for (int iteration = 0; iteration < position_iterations; ++iteration) {
         // Forward, then backward: symmetric Gauss-Seidel, so the order of contacts biases no direction.
         for (std::size_t k = 0; k < count; ++k) {
-            const EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
+            EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
             const bool corner = c.particle == no_particle;
             const Vec2 p = corner ? c.corner : position(c.particle);
             const Vec2 a = position(c.a);
             const Vec2 b = position(c.b);
             const Vec2 n = edge_contact::outward_normal(a, b);
             const double s = edge_contact::closest_parameter(p, a, b);
-            const double depth = contact_skin - dot(p - (a + (b - a) * s), n);
+            const double depth = std::min(contact_skin - dot(p - (a + (b - a) * s), n), c.budget);
             if (!(depth > 0.0)) continue;
+            c.budget -= depth;
             const double wp = corner || mPinned[c.particle] ? 0.0 : mInvMass[c.particle];
             const double wa = mPinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
             const double wb = mPinned[c.b] ? 0.0 : s * mInvMass[c.b];

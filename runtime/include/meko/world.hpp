@@ -191,6 +191,7 @@ private:
         Vec2 corner;                // the obstacle corner (particle == no_particle)
         Vec2 normal;                // outward normal of the edge at the velocity solve
         double s = 0.0;             // where along the edge (0 at a, 1 at b)
+        double budget = 0.0;        // how far projection may still separate it this step (m)
         double mass = 0.0;          // effective mass of the contact along the normal (kg)
         double target = 0.0;        // normal relative speed wanted after the solve (restitution)
         double normal_impulse = 0.0, tangent_impulse = 0.0; // accumulated (N s)
