@@ -71,5 +71,23 @@ TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
     }
 }
 
+TEST(StepAllocation, BodiesLandingOnEachOtherNeverAllocate)
+{
+    World world(test::world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 120.0, 4));
+    const Vec2 box[] = {{-2.0, 10.0}, {-2.0, 0.0}, {0.0, -0.2}, {2.0, 0.0}, {2.0, 10.0}};
+    world.add_obstacle(box);
+    for (int k = 0; k < 6; ++k)
+        world.add_body(test::grid_square(1.0, 4, 0.1, {4000.0, 5.0}),
+                       test::body_at({0.6 * (k % 2) - 0.3, 0.7 + 1.1 * k}));
+    const long before = allocations.load();
+    std::uint64_t contacts = 0;
+    for (int s = 0; s < 600; ++s) {
+        world.step();
+        contacts += world.last_body_contacts();
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_GT(contacts, 1000u) << "the bodies were meant to land on each other";
+}
+
 } // namespace
 } // namespace meko
