@@ -122,19 +122,6 @@ double correction_budget(const EdgeChoice& choice, Vec2 p, Vec2 a, Vec2 b)
 
 } // namespace
 
-// The side reference of the obstacle test for particles that contact moves: each body's centre of
-// mass at the start of the step (as the obstacle pass uses).
-void World::update_start_centres()
-{
-    for (std::size_t k = 0; k < mBodies.size(); ++k) {
-        const Body& body = mBodies[k];
-        Vec2 centre;
-        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
-            centre += Vec2{mX0[p], mY0[p]} * mMass[p];
-        mBodyStartCentres[k] = centre / body.mass;
-    }
-}
-
 void World::update_body_boxes()
 {
     for (std::size_t k = 0; k < mBodies.size(); ++k) {
@@ -229,8 +216,9 @@ void World::detect_corner_contacts(std::uint32_t index)
                          choice))
             continue;
         EdgeContact contact;
-        contact.budget = correction_budget(choice, *c, end(hull[choice.edge]),
-                                           end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
+        contact.budget =
+            correction_budget(choice, *c, end(hull[choice.edge]),
+                              end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
         contact.particle = no_particle;
         contact.corner = *c;
         contact.edge_body = index;
@@ -241,7 +229,9 @@ void World::detect_corner_contacts(std::uint32_t index)
 }
 
 // Moves a particle for contact unless the straight path from its start of step would then touch an
-// obstacle; a refused particle is pinned for the rest of this step's solve.
+// obstacle; a refused particle is pinned for the rest of this step's solve. The side reference is
+// the one the obstacle pass used this step (it matters only for a start exactly on a segment, and
+// then that pass has computed it).
 void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
 {
     const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
@@ -375,7 +365,6 @@ void World::resolve_body_contacts()
     }
     mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
     if (mEdgeContacts.empty()) return;
-    if (!mObstacles.empty()) update_start_centres();
     solve_edge_contact_positions();
     solve_edge_contact_velocities();
     for (const EdgeContact& c : mEdgeContacts) {

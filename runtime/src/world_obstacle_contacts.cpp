@@ -17,7 +17,8 @@ void World::resolve_obstacle_contacts()
     if (mObstacles.empty()) return;
     const double reach = mDef.contact.resting_distance;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    for (const Body& body : mBodies) {
+    for (std::size_t index = 0; index < mBodies.size(); ++index) {
+        const Body& body = mBodies[index];
         const std::uint32_t first = body.first_particle;
         const std::uint32_t end = first + body.particle_count;
         Vec2 lo{inf, inf};
@@ -37,6 +38,7 @@ void World::resolve_obstacle_contacts()
             continue;
         // The side a particle starting exactly on a segment keeps: its body's centre at the start.
         const Vec2 reference = mass > 0.0 ? weighted / mass : Vec2{mX0[first], mY0[first]};
+        mBodyStartCentres[index] = reference; // body contact judges its moves from the same side
         for (std::uint32_t p = first; p < end; ++p) {
             const ParticleMove move = resolve_particle_move(mObstacles, mDef.contact, {mX0[p], mY0[p]},
                                                             {mX[p], mY[p]}, {mVX[p], mVY[p]}, reference);

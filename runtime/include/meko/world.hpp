@@ -204,10 +204,9 @@ private:
     void solve_edge_contact_velocities();
     void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
     void update_body_boxes();
-    void update_start_centres();
     void sort_bodies_by_box();
     std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
-    std::vector<Vec2> mBodyStartCentres;    // centre of mass at the start of the step (with obstacles)
+    std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
     std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
     std::vector<EdgeContact> mEdgeContacts; // this step's contacts
     std::vector<std::uint8_t> mPinned;      // particle may not move for contact (an obstacle blocks it)
