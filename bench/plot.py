@@ -29,8 +29,12 @@ def load(folder, suite):
 
 def caption(doc):
     m = doc["machine"]
-    return "%s, %s cores, %s build, %s, commit %s, %s run" % (
+    text = "%s, %s cores, %s build, %s, commit %s, %s run" % (
         m["cpu"], m["nproc"], m["build_type"], m["date"][:10], m["git_commit"][:8], doc["scale"])
+    load = m.get("load_average_start")
+    if load:
+        text += ", load average %.2g at start" % load[0]
+    return text
 
 
 def save(fig, doc, folder, name):
@@ -207,6 +211,63 @@ def plot_scaling(doc, folder):
     save(fig, doc, folder, "scaling.png")
 
 
+def plot_pile(doc, folder):
+    records = doc["records"]
+    scenes = [s for s in ("pile", "momentum", "one-body") if any(r["scene"] == s for r in records)]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4.2))
+    width = 0.38
+    for k, contact in enumerate((True, False)):
+        label = "body contact " + ("on" if contact else "off")
+        xs, times, depths = [], [], []
+        for i, scene in enumerate(scenes):
+            for r in records:
+                if r["scene"] == scene and r["body_contact"] == contact:
+                    xs.append(i + (k - 0.5) * width)
+                    times.append(r["ns_per_particle_step"])
+                    depths.append(100.0 * r["max_penetration_fraction"])
+        left.bar(xs, times, width, label=label)
+        right.bar(xs, depths, width, label=label)
+    labels = []
+    for scene in scenes:
+        bodies = next(r["bodies"] for r in records if r["scene"] == scene)
+        labels.append("%s\n%d bodies" % (scene, bodies))
+    for ax in (left, right):
+        ax.set_xticks(range(len(scenes)))
+        ax.set_xticklabels(labels, fontsize=8)
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(fontsize=8)
+    left.set_ylabel("wall ns per particle-step")
+    left.set_title("Cost per particle-step", fontsize=9)
+    right.set_ylabel("deepest penetration, % of body size")
+    right.set_title("Deepest hull particle inside another body", fontsize=9)
+    save(fig, doc, folder, "pile.png")
+
+
+def plot_terrain(doc, folder):
+    records = sorted(doc["records"], key=lambda r: r["floor_segments"])
+    p = doc["parameters"]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    xs = [r["floor_segments"] for r in records]
+    ax.semilogx(xs, [r["step_ms"] for r in records], marker="o", label="meko, %d bodies" % p["bodies"])
+    reference = [r for r in records if r["floor_segments"] == p["reference_segments"]]
+    if reference:
+        limit = p["target_ratio"] * reference[0]["step_ms"]
+        ax.axhline(limit, color="gray", linestyle=":", linewidth=1)
+        ax.text(xs[0], limit * 1.02, "%.3gx the %d-segment floor" % (p["target_ratio"], p["reference_segments"]),
+                color="gray", fontsize=7)
+    for r in records:
+        ax.annotate("%d corners" % r["obstacle_corners"], (r["floor_segments"], r["step_ms"]),
+                    textcoords="offset points", xytext=(4, -10), fontsize=7)
+    ax.set_ylim(bottom=0)
+    ax.set_title("Bodies dropped on floors of the same shape, more and more segments\n"
+                 "(meko simulate's path: scene file, load_world, World::step)", fontsize=9)
+    ax.set_xlabel("floor segments")
+    ax.set_ylabel("wall ms per frame step")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, doc, folder, "terrain.png")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", required=True, help="folder of meko bench JSON results")
@@ -215,7 +276,8 @@ def main():
     os.makedirs(args.plots, exist_ok=True)
     drawn = 0
     for suite, draw in [("peers", plot_peers), ("work-precision", plot_work_precision),
-                        ("stability", plot_stability), ("meshes", plot_meshes), ("scaling", plot_scaling)]:
+                        ("stability", plot_stability), ("meshes", plot_meshes), ("scaling", plot_scaling),
+                        ("pile", plot_pile), ("terrain", plot_terrain)]:
         doc = load(args.results, suite)
         if doc is not None:
             draw(doc, args.plots)

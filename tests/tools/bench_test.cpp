@@ -62,6 +62,11 @@ void expect_envelope(const nlohmann::json& doc, const std::string& suite)
         EXPECT_TRUE(machine.contains(key)) << suite << ": machine." << key;
     }
     EXPECT_GE(machine.at("nproc").get<int>(), 1);
+    // The load around the run, from /proc/loadavg: three numbers (or null where it cannot be read).
+    for (const char* key : {"load_average_start", "load_average_end"}) {
+        ASSERT_TRUE(machine.contains(key)) << suite << ": machine." << key;
+        EXPECT_TRUE(machine.at(key).is_null() || machine.at(key).size() == 3u) << suite << ": " << key;
+    }
     EXPECT_TRUE(doc.at("parameters").is_object());
     ASSERT_TRUE(doc.at("records").is_array());
     EXPECT_FALSE(doc.at("records").empty()) << suite;
@@ -73,6 +78,8 @@ void check_run_succeeds_and_prints_summary_table()
     EXPECT_NE(smoke.output.find("suite"), std::string::npos);
     EXPECT_NE(smoke.output.find("metric"), std::string::npos);
     EXPECT_NE(smoke.output.find("peers"), std::string::npos);
+    EXPECT_NE(smoke.output.find("pile"), std::string::npos);
+    EXPECT_NE(smoke.output.find("terrain"), std::string::npos);
 }
 
 void check_peers_schema_and_meko_never_tunnels()
@@ -96,6 +103,8 @@ void check_peers_schema_and_meko_never_tunnels()
         }
     }
     EXPECT_TRUE(saw_meko);
+    // Bodies collide with each other in every engine.
+    EXPECT_EQ(doc["parameters"].value("body_contact", false), true);
     for (const auto& engine : doc["parameters"]["peers"]) {
         bool found = false;
         for (const auto& r : doc["records"]) found = found || r["engine"] == engine;
@@ -154,6 +163,70 @@ void check_meshes_and_scaling_fields()
     for (const auto& r : scaling["records"]) EXPECT_GE(r["particles"].get<int>(), 10);
 }
 
+void check_pile_scenes_penetration_and_momentum()
+{
+    const auto doc = result("pile");
+    expect_envelope(doc, "pile");
+    for (const char* key : {"pile_bodies", "substeps", "step_dt", "body_size_m", "momentum_bodies"}) {
+        EXPECT_TRUE(doc["parameters"].contains(key)) << key;
+    }
+    int seen = 0;
+    for (const auto& r : doc["records"]) {
+        for (const char* key :
+             {"scene", "body_contact", "bodies", "particles", "springs", "step_dt", "steps", "simulated_s",
+              "wall_s", "step_ms", "ns_per_particle_step", "max_penetration_m", "max_penetration_fraction",
+              "momentum_drift", "max_body_contacts", "escaped_particles", "blew_up"}) {
+            EXPECT_TRUE(r.contains(key)) << key << " in " << r.dump();
+        }
+        const std::string scene = r["scene"];
+        EXPECT_TRUE(scene == "pile" || scene == "momentum" || scene == "one-body") << scene;
+        EXPECT_GT(r["steps"].get<int>(), 0);
+        EXPECT_GE(r["wall_s"].get<double>(), 0.0);
+        EXPECT_GE(r["max_penetration_m"].get<double>(), 0.0);
+        EXPECT_FALSE(r["blew_up"].get<bool>()) << r.dump();
+        EXPECT_EQ(r["momentum_drift"].is_null(), scene != "momentum") << r.dump();
+        EXPECT_EQ(r["escaped_particles"].is_null(), scene == "momentum") << r.dump();
+        if (scene == "momentum") {
+            // Springs and body contact exchange momentum in equal and opposite parts: round-off only.
+            EXPECT_LT(r["momentum_drift"].get<double>(), 1e-9) << r.dump();
+        } else {
+            EXPECT_EQ(r["escaped_particles"].get<int>(), 0) << r.dump();
+        }
+        if (scene == "one-body") EXPECT_EQ(r["bodies"].get<int>(), 1);
+        ++seen;
+    }
+    EXPECT_EQ(seen, 6); // three scenes, body contact on and off
+}
+
+void check_terrain_floors_and_ratio()
+{
+    const auto doc = result("terrain");
+    expect_envelope(doc, "terrain");
+    EXPECT_EQ(doc["parameters"].value("reference_segments", 0), 10);
+    bool saw_10 = false;
+    bool saw_2000 = false;
+    for (const auto& r : doc["records"]) {
+        for (const char* key :
+             {"floor_segments", "shape", "obstacle_segments", "obstacle_corners", "bodies", "particles",
+              "substeps", "steps", "load_s", "wall_s", "step_ms", "integrator_step_ms",
+              "ratio_to_10_segments", "tunneled_particles", "blew_up"}) {
+            EXPECT_TRUE(r.contains(key)) << key << " in " << r.dump();
+        }
+        const int segments = r["floor_segments"].get<int>();
+        EXPECT_EQ(r["obstacle_segments"].get<int>(), segments + 2); // the floor between two walls
+        EXPECT_GT(r["step_ms"].get<double>(), 0.0);
+        EXPECT_EQ(r["tunneled_particles"].get<int>(), 0) << r.dump();
+        EXPECT_FALSE(r["blew_up"].get<bool>()) << r.dump();
+        if (segments == 10) {
+            saw_10 = true;
+            EXPECT_DOUBLE_EQ(r["ratio_to_10_segments"].get<double>(), 1.0);
+        }
+        saw_2000 = saw_2000 || segments == 2000;
+    }
+    EXPECT_TRUE(saw_10);
+    EXPECT_TRUE(saw_2000);
+}
+
 void check_plot_script_draws_every_plot()
 {
     ASSERT_EQ(smoke.status, 0) << smoke.output;
@@ -167,9 +240,10 @@ void check_plot_script_draws_every_plot()
                                 (folder / "results").string() + "' --plots '" + plots.string() +
                                 "' >/dev/null";
     ASSERT_EQ(std::system(command.c_str()), 0);
-    for (const char* png : {"peers.png", "work-precision-free-oscillation.png", "work-precision-drop.png",
-                            "work-precision-stiff-30hz.png", "stability-stiffness.png",
-                            "stability-algorithms.png", "meshes.png", "scaling.png"}) {
+    for (const char* png :
+         {"peers.png", "work-precision-free-oscillation.png", "work-precision-drop.png",
+          "work-precision-stiff-30hz.png", "stability-stiffness.png", "stability-algorithms.png",
+          "meshes.png", "scaling.png", "pile.png", "terrain.png"}) {
         EXPECT_GT(fs::file_size(plots / png), 1000u) << png;
     }
 }
@@ -185,6 +259,8 @@ TEST(BenchSmoke, SmokeRunWritesEveryResultWithItsSchemaAndPlots)
     check_work_precision_integrators_and_reference();
     check_stability_brackets_largest_stable_step();
     check_meshes_and_scaling_fields();
+    check_pile_scenes_penetration_and_momentum();
+    check_terrain_floors_and_ratio();
     check_plot_script_draws_every_plot();
     fs::remove_all(folder);
 }

@@ -161,7 +161,8 @@ void add_bench_command(CLI::App& app, int& exit_code)
     sub->add_flag("--no-plots", options->no_plots, "write the JSON results only");
     std::string names;
     for (const auto& s : bench::all_suites()) names += "\n  " + s.name + ": " + s.description;
-    sub->add_option("--only", options->only, "run only these suites:" + names);
+    sub->add_option("--only", options->only, "run only these suites (separated by spaces or commas):" + names)
+        ->delimiter(',');
     sub->add_option("--samples", options->samples, "folder of sample hulls")->capture_default_str();
     sub->add_option("--python", options->python, "Python with matplotlib")->capture_default_str();
     sub->add_option("--plot-script", options->plot_script, "the plot script")->capture_default_str();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "meko/error.hpp"
 
@@ -92,6 +94,87 @@ Asset deformed_start(const Asset& asset, double stretch)
 } // namespace meko::bench
 
 namespace meko::bench {
+
+namespace {
+
+// Even-odd test of p against the closed polygon through `hull`'s particles.
+bool inside_polygon(const World& world, std::span<const std::uint32_t> hull, Vec2 p)
+{
+    bool inside = false;
+    for (std::size_t k = 0, prev = hull.size() - 1; k < hull.size(); prev = k++) {
+        const Vec2 a = world.position(hull[prev]);
+        const Vec2 b = world.position(hull[k]);
+        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+            inside = !inside;
+    }
+    return inside;
+}
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b)
+{
+    const Vec2 ab = b - a;
+    const double len2 = length_squared(ab);
+    const double t = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return length(p - (a + ab * t));
+}
+
+double distance_to_polygon(const World& world, std::span<const std::uint32_t> hull, Vec2 p)
+{
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0, prev = hull.size() - 1; k < hull.size(); prev = k++) {
+        nearest =
+            std::min(nearest, distance_to_segment(p, world.position(hull[prev]), world.position(hull[k])));
+    }
+    return nearest;
+}
+
+bool inside_box(const Box& box, Vec2 p)
+{
+    return p.x >= box.min.x && p.x <= box.max.x && p.y >= box.min.y && p.y <= box.max.y;
+}
+
+} // namespace
+
+double deepest_penetration(const World& world)
+{
+    const auto count = static_cast<std::uint32_t>(world.bodies().size());
+    std::vector<Box> boxes(count);
+    for (std::uint32_t k = 0; k < count; ++k) boxes[k] = world.bounding_box(BodyId{k});
+    double deepest = 0.0;
+    for (std::uint32_t a = 0; a < count; ++a) {
+        for (std::uint32_t b = 0; b < count; ++b) {
+            const Box& ba = boxes[a];
+            const Box& bb = boxes[b];
+            if (a == b || ba.min.x > bb.max.x || bb.min.x > ba.max.x || ba.min.y > bb.max.y ||
+                bb.min.y > ba.max.y)
+                continue;
+            const auto polygon = world.hull(BodyId{b});
+            if (polygon.size() < 3) continue;
+            for (const std::uint32_t particle : world.hull(BodyId{a})) {
+                const Vec2 p = world.position(particle);
+                if (!inside_box(bb, p) || !inside_polygon(world, polygon, p)) continue;
+                deepest = std::max(deepest, distance_to_polygon(world, polygon, p));
+            }
+        }
+    }
+    return deepest;
+}
+
+Vec2 total_momentum(const World& world)
+{
+    Vec2 sum;
+    const auto m = world.masses();
+    for (std::uint32_t i = 0; i < world.particle_count(); ++i) sum += world.velocity(i) * m[i];
+    return sum;
+}
+
+double momentum_scale(const World& world)
+{
+    double sum = 0.0;
+    const auto m = world.masses();
+    for (std::uint32_t i = 0; i < world.particle_count(); ++i) sum += m[i] * length(world.velocity(i));
+    return sum;
+}
 
 World build_world(const BodyScene& scene)
 {

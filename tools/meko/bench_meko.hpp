@@ -59,6 +59,23 @@ double min_wall_seconds(int repeats, const Work& work)
 
 namespace meko::bench {
 
+// Body contact measurements, judged from the outside (the world's particle positions and hulls).
+
+// Deepest penetration (m): over every hull particle of every body that lies inside another body's
+// current hull polygon (even-odd rule), the largest distance from it to that polygon's nearest edge.
+// 0 when no particle is inside another body.
+double deepest_penetration(const World& world);
+
+// Total momentum sum(m v) of every particle (kg m/s).
+Vec2 total_momentum(const World& world);
+
+// sum(m |v|) over every particle (kg m/s): the scale momentum drift is measured against.
+double momentum_scale(const World& world);
+
+} // namespace meko::bench
+
+namespace meko::bench {
+
 // A small scene of one or more copies of a body, from which fresh worlds are built for each run.
 struct BodyScene {
     Asset asset;                              // the body's mesh

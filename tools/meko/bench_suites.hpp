@@ -35,12 +35,15 @@ struct Suite {
 const std::vector<Suite>& all_suites();
 
 // The suites: meko vs Chipmunk2D vs Box2D; work-precision diagrams; stability maps; mesh
-// algorithms; scaling with particle count; the runtime and meshgen Google Benchmark binaries.
+// algorithms; scaling with particle count; a pile of bodies with body contact; floors of few and
+// many segments; the runtime and meshgen Google Benchmark binaries.
 SuiteResult run_peers_suite(const SuiteContext& context);
 SuiteResult run_work_precision_suite(const SuiteContext& context);
 SuiteResult run_stability_suite(const SuiteContext& context);
 SuiteResult run_meshes_suite(const SuiteContext& context);
 SuiteResult run_scaling_suite(const SuiteContext& context);
+SuiteResult run_pile_suite(const SuiteContext& context);
+SuiteResult run_terrain_suite(const SuiteContext& context);
 SuiteResult run_micro_suite(const SuiteContext& context);
 SuiteResult run_meshgen_micro_suite(const SuiteContext& context);
 
