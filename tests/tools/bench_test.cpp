@@ -192,7 +192,9 @@ void check_pile_scenes_penetration_and_momentum()
         } else {
             EXPECT_EQ(r["escaped_particles"].get<int>(), 0) << r.dump();
         }
-        if (scene == "one-body") EXPECT_EQ(r["bodies"].get<int>(), 1);
+        if (scene == "one-body") {
+            EXPECT_EQ(r["bodies"].get<int>(), 1);
+        }
         ++seen;
     }
     EXPECT_EQ(seen, 6); // three scenes, body contact on and off
@@ -248,7 +250,8 @@ void check_plot_script_draws_every_plot()
     }
 }
 
-TEST(BenchSmoke, SmokeRunWritesEveryResultWithItsSchemaAndPlots)
+// Suite names in lower case, after the command, so that `ctest -R bench` selects these tests.
+TEST(bench_smoke, SmokeRunWritesEveryResultWithItsSchemaAndPlots)
 {
     folder = fs::temp_directory_path() / ("meko_bench_test_" + std::to_string(::getpid()));
     fs::remove_all(folder);
@@ -265,7 +268,7 @@ TEST(BenchSmoke, SmokeRunWritesEveryResultWithItsSchemaAndPlots)
     fs::remove_all(folder);
 }
 
-TEST(BenchArguments, UnknownSuiteFailsWithOneLineNamingIt)
+TEST(bench_arguments, UnknownSuiteFailsWithOneLineNamingIt)
 {
     const Outcome outcome = run("bench --smoke --only nonsense --no-plots --out /nonexistent-meko-dir");
     EXPECT_NE(outcome.status, 0);
@@ -274,7 +277,7 @@ TEST(BenchArguments, UnknownSuiteFailsWithOneLineNamingIt)
     EXPECT_FALSE(fs::exists("/nonexistent-meko-dir"));
 }
 
-TEST(BenchArguments, MissingSamplesFolderIsRejected)
+TEST(bench_arguments, MissingSamplesFolderIsRejected)
 {
     const Outcome outcome = run("bench --smoke --no-plots --samples /nonexistent-meko-samples");
     EXPECT_NE(outcome.status, 0);
