@@ -66,9 +66,11 @@ def plot_peers(doc, folder):
     ax.axhline(1.0, color="gray", linestyle=":", linewidth=1)
     ax.text(1, 1.05, "real time", color="gray", fontsize=7)
     p = doc["parameters"]
-    ax.set_title("Soft bodies (%s, %d particles, %d springs each) dropped on a terrain\n"
+    contact = "colliding with each other" if p.get("body_contact") else "terrain contact only"
+    ax.set_title("Soft bodies (%s, %d particles, %d springs each) dropped on a terrain, %s\n"
                  "step %.3g ms; T = tunneled, B = blew up" % (
-                     p["hull"], p["body_particles"], p["body_springs"], 1e3 * p["step_dt"]), fontsize=9)
+                     p["hull"], p["body_particles"], p["body_springs"], contact, 1e3 * p["step_dt"]),
+                 fontsize=9)
     ax.set_xlabel("bodies")
     ax.set_ylabel("wall seconds per simulated second")
     ax.grid(True, which="both", alpha=0.3)

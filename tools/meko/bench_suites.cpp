@@ -5,7 +5,9 @@ namespace meko::bench {
 const std::vector<Suite>& all_suites()
 {
     static const std::vector<Suite> suites{
-        {"peers", "meko vs Chipmunk2D vs Box2D: N soft bodies dropped on a terrain", &run_peers_suite},
+        {"peers",
+         "meko vs Chipmunk2D vs Box2D: N soft bodies dropped on a terrain, colliding with each other",
+         &run_peers_suite},
         {"work-precision", "error at time T against wall time, per integrator and dt",
          &run_work_precision_suite},
         {"stability", "largest stable dt per integrator against stiffness and mesh algorithm",
