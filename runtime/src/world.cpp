@@ -160,12 +160,17 @@ std::size_t World::add_obstacle(std::span<const Vec2> polyline)
 {
     const std::size_t first = mObstacles.add_polyline(polyline);
     // Corners that can poke into a body between its particles: every end point, except joints
-    // where the polyline goes straight on.
+    // where the polyline goes straight on (within a nanometre: a straight floor cut into pieces at
+    // rounded coordinates has thousands of such joints, and none can poke into anything).
+    constexpr double straight_tolerance = 1e-9; // m
     for (std::size_t k = 0; k < polyline.size(); ++k) {
-        const bool inner = k > 0 && k + 1 < polyline.size();
-        if (inner && orientation(polyline[k - 1], polyline[k], polyline[k + 1]) == 0 &&
-            dot(polyline[k] - polyline[k - 1], polyline[k + 1] - polyline[k]) > 0.0)
-            continue;
+        if (k > 0 && k + 1 < polyline.size()) {
+            const Vec2 chord = polyline[k + 1] - polyline[k - 1];
+            const double off_chord = std::abs(cross(chord, polyline[k] - polyline[k - 1])) / length(chord);
+            if (dot(polyline[k] - polyline[k - 1], polyline[k + 1] - polyline[k]) > 0.0 &&
+                off_chord <= straight_tolerance)
+                continue;
+        }
         mCorners.push_back(polyline[k]);
     }
     std::sort(mCorners.begin(), mCorners.end(),
