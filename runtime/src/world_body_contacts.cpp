@@ -49,20 +49,29 @@ struct EdgeChoice {
     bool inside = false;    // crossing-number parity of the end point against the hull
     bool has_nearest = false;
     double against = 0.0; // how much the point moved against the nearest edge's outward normal
+    bool inner = false;   // the point is on the nearest edge's inner side
 };
 
-// Keeps edge h as the nearest so far if it is nearer (at a tie, the point at a vertex, the edge the
-// point moved against most).
+// Keeps edge h as the nearest so far if it is nearer. At a tie (the point nearest to a vertex) the
+// edge whose inner side the point is on wins (inside a body near a concave vertex, only that edge
+// can push it out), then the edge the point moved against most.
 void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec2 a1, Vec2 b1)
 {
     const double s = edge_contact::closest_parameter(p1, a1, b1);
-    const double d2 = length_squared(p1 - (a1 + (b1 - a1) * s));
-    const double against = dot(edge_contact::outward_normal(a1, b1), p1 - p0);
-    const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2;
-    if (choice.has_nearest && !(tie ? against < choice.against : d2 < choice.distance2)) return;
+    const Vec2 closest = s <= 0.0 ? a1 : (s >= 1.0 ? b1 : a1 + (b1 - a1) * s); // a vertex exactly
+    const double d2 = length_squared(p1 - closest);
+    const Vec2 n = edge_contact::outward_normal(a1, b1);
+    const bool inner = dot(p1 - closest, n) < 0.0;
+    const double against = dot(n, p1 - p0);
+    if (choice.has_nearest) {
+        const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2 + 1e-12 * d2;
+        if (!tie && d2 >= choice.distance2) return;
+        if (tie && (inner != choice.inner ? !inner : against >= choice.against)) return;
+    }
     choice.edge = h;
     choice.distance2 = d2;
     choice.against = against;
+    choice.inner = inner;
     choice.has_nearest = true;
 }
 
@@ -108,16 +117,23 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
 }
 
 // How far projection may move a contact apart this step. A point that entered the edge during the
-// step, or rests against it, goes all the way out; one that was already deep inside (bodies
-// spawned overlapping, or crushed into each other) a fifth of its depth per step, so untangling a
-// heap does not pump energy into the springs.
-double correction_budget(const EdgeChoice& choice, Vec2 p, Vec2 a, Vec2 b)
+// step goes all the way out; otherwise the depth it gained during the step is removed in full and
+// the depth it already had at the start (bodies spawned overlapping, or crushed into each other) a
+// fifth per step, so untangling a heap does not pump energy into the springs, while a body resting
+// under load never sinks step by step. Contacts found at (or just outside) the surface have no
+// limit: the solve's other corrections may push them in.
+double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Vec2 p1, Vec2 a1, Vec2 b1)
 {
     constexpr double deep_share = 0.2;
     if (choice.entered) return INFINITY;
-    const double depth = -dot(p - (a + (b - a) * edge_contact::closest_parameter(p, a, b)),
-                              edge_contact::outward_normal(a, b));
-    return depth <= 10.0 * contact_skin ? INFINITY : deep_share * depth;
+    const auto depth = [](Vec2 p, Vec2 a, Vec2 b) {
+        return -dot(p - (a + (b - a) * edge_contact::closest_parameter(p, a, b)),
+                    edge_contact::outward_normal(a, b));
+    };
+    const double after = depth(p1, a1, b1);
+    if (after <= 10.0 * contact_skin) return INFINITY; // resting: other corrections may push it in
+    const double before = std::max(depth(p0, a0, b0), 0.0);
+    return std::max(after - before, 0.0) + deep_share * before + contact_skin;
 }
 
 } // namespace
@@ -169,13 +185,14 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const std::uint32_t skip = self ? particle : no_particle;
     if (!choose_edge(p0, p1, hull, body.hull_count, skip, self, mContactReach, start, end, choice)) return;
     EdgeContact contact;
-    contact.budget = correction_budget(choice, p1, end(hull[choice.edge]),
-                                       end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
+    const std::uint32_t a = hull[choice.edge];
+    const std::uint32_t b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+    contact.budget = correction_budget(choice, p0, start(a), start(b), p1, end(a), end(b));
     contact.particle = particle;
     contact.particle_body = own;
     contact.edge_body = other;
-    contact.a = hull[choice.edge];
-    contact.b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+    contact.a = a;
+    contact.b = b;
     mEdgeContacts.push_back(contact);
 }
 
@@ -215,15 +232,15 @@ void World::detect_corner_contacts(std::uint32_t index)
         if (!choose_edge(*c, *c, hull, body.hull_count, no_particle, false, mContactReach, start, end,
                          choice))
             continue;
+        const std::uint32_t a = hull[choice.edge];
+        const std::uint32_t b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
         EdgeContact contact;
-        contact.budget =
-            correction_budget(choice, *c, end(hull[choice.edge]),
-                              end(hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1]));
+        contact.budget = correction_budget(choice, *c, start(a), start(b), *c, end(a), end(b));
         contact.particle = no_particle;
         contact.corner = *c;
         contact.edge_body = index;
-        contact.a = hull[choice.edge];
-        contact.b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+        contact.a = a;
+        contact.b = b;
         mEdgeContacts.push_back(contact);
     }
 }

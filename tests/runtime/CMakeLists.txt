@@ -6,3 +6,9 @@ meko_add_module_tests(runtime LIBS meko::runtime nlohmann_json::nlohmann_json CG
 # Counting allocations replaces the global operator new, so that test gets an executable of its own.
 meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
                     "${CMAKE_CURRENT_SOURCE_DIR}/allocation/step_allocation_test.cpp" LIBS meko::runtime)
+
+# GCC 12 at -O1 (the ci preset) reports a -Wmaybe-uninitialized false positive inside CGAL's
+# Epic_converter (a default-constructed Segment_2 it returns with `false`), reached through the
+# exact tunneling oracle.
+set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling_slow_test.cpp
+                            PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
