@@ -133,7 +133,10 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
     const double after = depth(p1, a1, b1);
     if (after <= 10.0 * contact_skin) return INFINITY; // resting: other corrections may push it in
     const double before = std::max(depth(p0, a0, b0), 0.0);
-    return std::max(after - before, 0.0) + deep_share * before + contact_skin;
+    // Never more than half the edge's length in one step: in a heap of bodies crushed into each
+    // other, long pushes against the springs are what would feed energy in.
+    const double gained = std::max(after - before, 0.0) + deep_share * before + contact_skin;
+    return std::min(gained, 0.5 * length(b1 - a1) + contact_skin);
 }
 
 } // namespace
@@ -153,6 +156,15 @@ void World::update_body_boxes()
         }
         const double margin = mContactReach;
         mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
+        // A hull turned inside out (a body crushed flat and through itself) has its edge normals
+        // pointing in: its edges push nothing out until it comes back.
+        double twice_area = 0.0;
+        for (std::uint32_t h = 0; h < body.hull_count; ++h) {
+            const std::uint32_t i = mHull[body.first_hull + h];
+            const std::uint32_t j = mHull[body.first_hull + (h + 1 == body.hull_count ? 0 : h + 1)];
+            twice_area += mX[i] * mY[j] - mX[j] * mY[i];
+        }
+        mBodyInverted[k] = !(twice_area > 0.0);
     }
 }
 
@@ -178,7 +190,7 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const Vec2 p0{mX0[particle], mY0[particle]};
     const Vec2 p1{mX[particle], mY[particle]};
     const bool self = own == other;
-    if (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other])) return;
+    if (mBodyInverted[other] || (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other]))) return;
     EdgeChoice choice;
     const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
     const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
@@ -222,6 +234,7 @@ void World::detect_corner_contacts(std::uint32_t index)
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
     const std::uint32_t* hull = &mHull[body.first_hull];
+    if (mBodyInverted[index]) return;
     const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
     const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
