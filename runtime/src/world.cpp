@@ -144,7 +144,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
 
     mBodies.push_back(body);
     mBodyBoxes.resize(mBodies.size());
-    mBodyInverted.resize(mBodies.size(), 0);
+    mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
     mBodyOrder.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
     mPinned.resize(mX.size(), 0);

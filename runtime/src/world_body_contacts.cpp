@@ -52,6 +52,21 @@ struct EdgeChoice {
     bool inner = false;   // the point is on the nearest edge's inner side
 };
 
+// A body's hull loop as contact walks it: edges run with the body's inside on their left, so a
+// body whose hull is mirrored (turned over, a valid state of a spring network) is walked backwards.
+struct HullLoop {
+    const std::uint32_t* hull = nullptr;
+    std::uint32_t count = 0;
+    bool mirrored = false;
+
+    void edge(std::uint32_t h, std::uint32_t& a, std::uint32_t& b) const
+    {
+        a = hull[h];
+        b = hull[h + 1 == count ? 0 : h + 1];
+        if (mirrored) std::swap(a, b);
+    }
+};
+
 // Keeps edge h as the nearest so far if it is nearer. At a tie (the point nearest to a vertex) the
 // edge whose inner side the point is on wins (inside a body near a concave vertex, only that edge
 // can push it out), then the edge the point moved against most.
@@ -82,14 +97,16 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
 // within reach of the point's path get the detailed tests; a point found inside with no edge near
 // takes the nearest edge of the whole hull.
 template <class StartOf, class EndOf>
-bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t count, std::uint32_t skip,
-                 bool self, double reach, StartOf start, EndOf end, EdgeChoice& choice)
+bool choose_edge(Vec2 p0, Vec2 p1, const HullLoop& loop, std::uint32_t skip, bool self, double reach,
+                 StartOf start, EndOf end, EdgeChoice& choice)
 {
+    const std::uint32_t count = loop.count;
     const Box path = path_box(p0, p1);
     const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
     for (std::uint32_t h = 0; h < count; ++h) {
-        const std::uint32_t i = hull[h];
-        const std::uint32_t j = hull[h + 1 == count ? 0 : h + 1];
+        std::uint32_t i = 0;
+        std::uint32_t j = 0;
+        loop.edge(h, i, j);
         if (i == skip || j == skip) continue; // a particle's own edges (self-contact)
         const Vec2 a1 = end(i), b1 = end(j);
         if (!self && (a1.y > p1.y) != (b1.y > p1.y) &&
@@ -111,8 +128,12 @@ bool choose_edge(Vec2 p0, Vec2 p1, const std::uint32_t* hull, std::uint32_t coun
     if (choice.has_nearest && choice.distance2 <= reach * reach) return true;
     if (self || !choice.inside) return false;
     choice.has_nearest = false;
-    for (std::uint32_t h = 0; h < count; ++h)
-        consider_nearest(choice, h, p0, p1, end(hull[h]), end(hull[h + 1 == count ? 0 : h + 1]));
+    for (std::uint32_t h = 0; h < count; ++h) {
+        std::uint32_t i = 0;
+        std::uint32_t j = 0;
+        loop.edge(h, i, j);
+        consider_nearest(choice, h, p0, p1, end(i), end(j));
+    }
     return true;
 }
 
@@ -156,15 +177,17 @@ void World::update_body_boxes()
         }
         const double margin = mContactReach;
         mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
-        // A hull turned inside out (a body crushed flat and through itself) has its edge normals
-        // pointing in: its edges push nothing out until it comes back.
+        // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has
+        // turned over (its mirror image has the same spring lengths, so it can stay so), or neither
+        // when it is crushed nearly flat, and then its edges push nothing out until it recovers.
         double twice_area = 0.0;
         for (std::uint32_t h = 0; h < body.hull_count; ++h) {
             const std::uint32_t i = mHull[body.first_hull + h];
             const std::uint32_t j = mHull[body.first_hull + (h + 1 == body.hull_count ? 0 : h + 1)];
             twice_area += mX[i] * mY[j] - mX[j] * mY[i];
         }
-        mBodyInverted[k] = !(twice_area > 0.0);
+        const double flat = 0.1 * 2.0 * body.rest_area;
+        mBodyTurn[k] = twice_area > flat ? 1 : (twice_area < -flat ? -1 : 0);
     }
 }
 
@@ -190,15 +213,17 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const Vec2 p0{mX0[particle], mY0[particle]};
     const Vec2 p1{mX[particle], mY[particle]};
     const bool self = own == other;
-    if (mBodyInverted[other] || (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other]))) return;
+    if (mBodyTurn[other] == 0 || (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other]))) return;
+    const HullLoop loop{hull, body.hull_count, mBodyTurn[other] < 0};
     EdgeChoice choice;
     const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
     const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, hull, body.hull_count, skip, self, mContactReach, start, end, choice)) return;
+    if (!choose_edge(p0, p1, loop, skip, self, mContactReach, start, end, choice)) return;
     EdgeContact contact;
-    const std::uint32_t a = hull[choice.edge];
-    const std::uint32_t b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+    std::uint32_t a = 0;
+    std::uint32_t b = 0;
+    loop.edge(choice.edge, a, b);
     contact.budget = correction_budget(choice, p0, start(a), start(b), p1, end(a), end(b));
     contact.particle = particle;
     contact.particle_body = own;
@@ -234,7 +259,8 @@ void World::detect_corner_contacts(std::uint32_t index)
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
     const std::uint32_t* hull = &mHull[body.first_hull];
-    if (mBodyInverted[index]) return;
+    if (mBodyTurn[index] == 0) return;
+    const HullLoop loop{hull, body.hull_count, mBodyTurn[index] < 0};
     const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
     const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
@@ -242,11 +268,10 @@ void World::detect_corner_contacts(std::uint32_t index)
     for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, hull, body.hull_count, no_particle, false, mContactReach, start, end,
-                         choice))
-            continue;
-        const std::uint32_t a = hull[choice.edge];
-        const std::uint32_t b = hull[choice.edge + 1 == body.hull_count ? 0 : choice.edge + 1];
+        if (!choose_edge(*c, *c, loop, no_particle, false, mContactReach, start, end, choice)) continue;
+        std::uint32_t a = 0;
+        std::uint32_t b = 0;
+        loop.edge(choice.edge, a, b);
         EdgeContact contact;
         contact.budget = correction_budget(choice, *c, start(a), start(b), *c, end(a), end(b));
         contact.particle = no_particle;

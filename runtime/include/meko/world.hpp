@@ -205,15 +205,15 @@ private:
     void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
     void update_body_boxes();
     void sort_bodies_by_box();
-    std::vector<Box> mBodyBoxes;             // swept box of each body's hull over the step
-    std::vector<std::uint8_t> mBodyInverted; // hull turned inside out at the end of the step
-    std::vector<Vec2> mBodyStartCentres;     // centre at the step's start, for bodies near obstacles
-    std::vector<std::uint32_t> mBodyOrder;   // bodies sorted by box min x (sweep and prune)
-    std::vector<EdgeContact> mEdgeContacts;  // this step's contacts
-    std::vector<std::uint8_t> mPinned;       // particle may not move for contact (an obstacle blocks it)
-    std::vector<Vec2> mCorners;              // obstacle segment end points, sorted by x
-    bool mObstacleCorners = false;           // obstacles have corners that bodies may meet
-    double mContactReach = 0.0;              // resting-contact distance of body contact (m)
+    std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
+    std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
+    std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
+    std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
+    std::vector<EdgeContact> mEdgeContacts; // this step's contacts
+    std::vector<std::uint8_t> mPinned;      // particle may not move for contact (an obstacle blocks it)
+    std::vector<Vec2> mCorners;             // obstacle segment end points, sorted by x
+    bool mObstacleCorners = false;          // obstacles have corners that bodies may meet
+    double mContactReach = 0.0;             // resting-contact distance of body contact (m)
 };
 
 } // namespace meko
