@@ -21,7 +21,7 @@ double World::hull_area(BodyId id) const
     double twice = 0.0;
     const auto loop = hull(id);
     for (std::size_t h = 0; h < loop.size(); ++h) {
-        twice += cross(position(loop[h]), position(loop[(h + 1) % loop.size()]));
+        twice += cross(position(loop[h]), position(loop[h + 1 == loop.size() ? 0 : h + 1]));
     }
     return 0.5 * twice;
 }

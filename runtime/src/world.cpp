@@ -152,7 +152,6 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mEdgeContacts.reserve(2 * mHull.size());
     const ContactSettings& contact = mDef.contact.settings;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
-    mObstacleCorners = !mCorners.empty();
     resize_scratch();
     return BodyId{static_cast<std::uint32_t>(mBodies.size() - 1)};
 }
@@ -177,7 +176,6 @@ std::size_t World::add_obstacle(std::span<const Vec2> polyline)
     std::sort(mCorners.begin(), mCorners.end(),
               [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     mCorners.erase(std::unique(mCorners.begin(), mCorners.end()), mCorners.end());
-    mObstacleCorners = !mCorners.empty() && !mBodies.empty();
     return first;
 }
 

@@ -180,14 +180,9 @@ void World::update_body_boxes()
         // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has
         // turned over (its mirror image has the same spring lengths, so it can stay so), or neither
         // when it is crushed nearly flat, and then its edges push nothing out until it recovers.
-        double twice_area = 0.0;
-        for (std::uint32_t h = 0; h < body.hull_count; ++h) {
-            const std::uint32_t i = mHull[body.first_hull + h];
-            const std::uint32_t j = mHull[body.first_hull + (h + 1 == body.hull_count ? 0 : h + 1)];
-            twice_area += mX[i] * mY[j] - mX[j] * mY[i];
-        }
-        const double flat = 0.1 * 2.0 * body.rest_area;
-        mBodyTurn[k] = twice_area > flat ? 1 : (twice_area < -flat ? -1 : 0);
+        const double area = hull_area(BodyId{static_cast<std::uint32_t>(k)});
+        const double flat = 0.1 * body.rest_area;
+        mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
     }
 }
 
@@ -395,7 +390,6 @@ void World::solve_edge_contact_velocities()
 void World::resolve_body_contacts()
 {
     mLastBodyContacts = 0;
-    if (!mBodyContact && !mObstacleCorners) return;
     mEdgeContacts.clear();
     update_body_boxes();
     if (mBodyContact) {
@@ -415,7 +409,7 @@ void World::resolve_body_contacts()
             }
         }
     }
-    if (mObstacleCorners) {
+    if (!mCorners.empty()) {
         for (std::uint32_t k = 0; k < mBodies.size(); ++k) detect_corner_contacts(k);
     }
     mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());

@@ -11,7 +11,7 @@ void World::integrate_step(double h)
     std::copy(mY.begin(), mY.end(), mY0.begin());
     integrate(h);
     resolve_obstacle_contacts();
-    if (mBodyContact || mObstacleCorners) resolve_body_contacts();
+    if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
     mTime += h;
     ++mStepCount;
 }

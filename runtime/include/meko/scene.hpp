@@ -52,9 +52,9 @@ struct SceneBody {
     double rotation = 0.0;       // radians, counter-clockwise, about the centre of mass
     double scale = 1.0;          // uniform scale of rest positions and lengths, > 0
     ShapeKeeping shape_keeping = ShapeKeeping::none;
-    std::optional<bool> stretch_limit; // overrides the asset's stretch_limit flag
-    double stiffness_scale = 1.0;      // multiplies every spring stiffness, > 0
-    double damping_scale = 1.0;        // multiplies every spring damping, >= 0
+    std::optional<bool> stretch_limit;         // overrides the asset's stretch_limit flag
+    double stiffness_scale = 1.0;              // multiplies every spring stiffness, > 0
+    double damping_scale = 1.0;                // multiplies every spring damping, >= 0
     std::uint32_t category = default_category; // collision filter: what this body is
     std::uint32_t mask = default_mask;         // collision filter: what it touches
 };

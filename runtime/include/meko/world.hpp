@@ -212,7 +212,6 @@ private:
     std::vector<EdgeContact> mEdgeContacts; // this step's contacts
     std::vector<std::uint8_t> mPinned;      // particle may not move for contact (an obstacle blocks it)
     std::vector<Vec2> mCorners;             // obstacle segment end points, sorted by x
-    bool mObstacleCorners = false;          // obstacles have corners that bodies may meet
     double mContactReach = 0.0;             // resting-contact distance of body contact (m)
 };
 
