@@ -1,6 +1,7 @@
 # meko::runtime: what a game links. Public headers use only the C++ standard library;
 # nlohmann-json and Eigen are header-only and used inside .cpp files only.
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED) # the step's worker threads (WorldDef::workers)
 
 file(GLOB MEKO_RUNTIME_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(meko_runtime STATIC ${MEKO_RUNTIME_SOURCES})
@@ -13,6 +14,6 @@ target_include_directories(meko_runtime PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(meko_runtime SYSTEM PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings>)
+target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUBLIC Threads::Threads)
 # Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
 target_compile_options(meko_runtime PRIVATE -ffp-contract=off)

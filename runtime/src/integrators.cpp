@@ -1,11 +1,21 @@
+#include <algorithm>
+
 #include "meko/world.hpp"
+#include "task_pool.hpp"
 
 // One integrator step of h for every particle, without contacts. Every method reads the state at
-// the start of the step and leaves the new positions and velocities in place; contacts are then
-// resolved once, on the final displacement of the step (World::resolve_contacts), so intermediate
-// stages of rk2, rk4 and verlet may evaluate forces at positions beyond an obstacle.
+// the start of the step, keeps the start positions (mX0, mY0: contacts follow the straight path
+// from there) and leaves the new positions and velocities in place; contacts are then resolved
+// once, on the final displacement of the step, so intermediate stages of rk2, rk4 and verlet may
+// evaluate forces at positions beyond an obstacle. Each loop is one pass over particles, split
+// into chunks over the workers: a particle's update reads and writes only that particle.
 
 namespace meko {
+namespace {
+
+constexpr std::size_t particle_grain = 8192; // particles per chunk
+
+} // namespace
 
 void World::integrate(double h)
 {
@@ -14,110 +24,175 @@ void World::integrate(double h)
     double* y = mY.data();
     double* vx = mVX.data();
     double* vy = mVY.data();
+    double* x0 = mX0.data();
+    double* y0 = mY0.data();
     const double* ax = mAX.data();
     const double* ay = mAY.data();
+    const auto each = [this, n](auto&& pass) {
+        mPool->parallel_for(n, particle_grain,
+                            [&pass](std::size_t begin, std::size_t end, unsigned) { pass(begin, end); });
+    };
+    const auto keep_start = [&](std::size_t b, std::size_t e) {
+        std::copy(x + b, x + e, x0 + b);
+        std::copy(y + b, y + e, y0 + b);
+    };
     switch (mDef.integrator) {
     case Integrator::paper_euler: // the paper: velocity first, then position with the new velocity
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            vx[p] += ax[p] * h;
-            vy[p] += ay[p] * h;
-            x[p] += vx[p] * h;
-            y[p] += vy[p] * h;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            keep_start(b, e);
+            for (std::size_t p = b; p < e; ++p) {
+                vx[p] += ax[p] * h;
+                vy[p] += ay[p] * h;
+                x[p] += vx[p] * h;
+                y[p] += vy[p] * h;
+            }
+        });
         break;
     case Integrator::euler: // forward: position with the old velocity
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            x[p] += vx[p] * h;
-            y[p] += vy[p] * h;
-            vx[p] += ax[p] * h;
-            vy[p] += ay[p] * h;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            keep_start(b, e);
+            for (std::size_t p = b; p < e; ++p) {
+                x[p] += vx[p] * h;
+                y[p] += vy[p] * h;
+                vx[p] += ax[p] * h;
+                vy[p] += ay[p] * h;
+            }
+        });
         break;
     case Integrator::symplectic_euler: // drift then kick: the adjoint of the paper's ordering
-        for (std::size_t p = 0; p < n; ++p) {
-            x[p] += vx[p] * h;
-            y[p] += vy[p] * h;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            keep_start(b, e);
+            for (std::size_t p = b; p < e; ++p) {
+                x[p] += vx[p] * h;
+                y[p] += vy[p] * h;
+            }
+        });
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            vx[p] += ax[p] * h;
-            vy[p] += ay[p] * h;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            for (std::size_t p = b; p < e; ++p) {
+                vx[p] += ax[p] * h;
+                vy[p] += ay[p] * h;
+            }
+        });
         break;
     case Integrator::verlet: { // velocity Verlet: half kick, drift, half kick
         const double half = 0.5 * h;
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            vx[p] += ax[p] * half;
-            vy[p] += ay[p] * half;
-            x[p] += vx[p] * h;
-            y[p] += vy[p] * h;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            keep_start(b, e);
+            for (std::size_t p = b; p < e; ++p) {
+                vx[p] += ax[p] * half;
+                vy[p] += ay[p] * half;
+                x[p] += vx[p] * h;
+                y[p] += vy[p] * h;
+            }
+        });
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            vx[p] += ax[p] * half;
-            vy[p] += ay[p] * half;
-        }
+        each([&](std::size_t b, std::size_t e) {
+            for (std::size_t p = b; p < e; ++p) {
+                vx[p] += ax[p] * half;
+                vy[p] += ay[p] * half;
+            }
+        });
         break;
     }
     case Integrator::rk2: { // explicit midpoint
         const double half = 0.5 * h;
+        double* sx = mSX.data();
+        double* sy = mSY.data();
+        double* svx = mSVX.data();
+        double* svy = mSVY.data();
         evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            mSX[p] = x[p] + vx[p] * half;
-            mSY[p] = y[p] + vy[p] * half;
-            mSVX[p] = vx[p] + ax[p] * half;
-            mSVY[p] = vy[p] + ay[p] * half;
-        }
-        evaluate(mSX.data(), mSY.data(), mSVX.data(), mSVY.data());
-        for (std::size_t p = 0; p < n; ++p) {
-            x[p] += mSVX[p] * h;
-            y[p] += mSVY[p] * h;
-            vx[p] += ax[p] * h;
-            vy[p] += ay[p] * h;
-        }
-        break;
-    }
-    case Integrator::rk4: { // classic fourth order, weights 1 2 2 1
-        const double half = 0.5 * h;
-        evaluate(x, y, vx, vy);
-        for (std::size_t p = 0; p < n; ++p) {
-            mKX[p] = vx[p];
-            mKY[p] = vy[p];
-            mKVX[p] = ax[p];
-            mKVY[p] = ay[p];
-            mSX[p] = x[p] + vx[p] * half;
-            mSY[p] = y[p] + vy[p] * half;
-            mSVX[p] = vx[p] + ax[p] * half;
-            mSVY[p] = vy[p] + ay[p] * half;
-        }
-        for (int stage = 2; stage <= 3; ++stage) {
-            const double to = stage == 2 ? half : h; // stage 2 feeds the midpoint, stage 3 the end
-            evaluate(mSX.data(), mSY.data(), mSVX.data(), mSVY.data());
-            for (std::size_t p = 0; p < n; ++p) {
-                mKX[p] += 2.0 * mSVX[p];
-                mKY[p] += 2.0 * mSVY[p];
-                mKVX[p] += 2.0 * ax[p];
-                mKVY[p] += 2.0 * ay[p];
-                mSX[p] = x[p] + mSVX[p] * to;
-                mSY[p] = y[p] + mSVY[p] * to;
-                mSVX[p] = vx[p] + ax[p] * to;
-                mSVY[p] = vy[p] + ay[p] * to;
+        each([&](std::size_t b, std::size_t e) {
+            for (std::size_t p = b; p < e; ++p) {
+                sx[p] = x[p] + vx[p] * half;
+                sy[p] = y[p] + vy[p] * half;
+                svx[p] = vx[p] + ax[p] * half;
+                svy[p] = vy[p] + ay[p] * half;
             }
-        }
-        evaluate(mSX.data(), mSY.data(), mSVX.data(), mSVY.data());
-        const double sixth = h / 6.0;
-        for (std::size_t p = 0; p < n; ++p) {
-            x[p] += (mKX[p] + mSVX[p]) * sixth;
-            y[p] += (mKY[p] + mSVY[p]) * sixth;
-            vx[p] += (mKVX[p] + ax[p]) * sixth;
-            vy[p] += (mKVY[p] + ay[p]) * sixth;
-        }
+        });
+        evaluate(sx, sy, svx, svy);
+        each([&](std::size_t b, std::size_t e) {
+            keep_start(b, e);
+            for (std::size_t p = b; p < e; ++p) {
+                x[p] += svx[p] * h;
+                y[p] += svy[p] * h;
+                vx[p] += ax[p] * h;
+                vy[p] += ay[p] * h;
+            }
+        });
         break;
     }
+    case Integrator::rk4: integrate_rk4(h); break;
     }
+}
+
+// Classic fourth order, weights 1 2 2 1.
+void World::integrate_rk4(double h)
+{
+    const std::size_t n = mX.size();
+    const double half = 0.5 * h;
+    double* x = mX.data();
+    double* y = mY.data();
+    double* vx = mVX.data();
+    double* vy = mVY.data();
+    double* sx = mSX.data();
+    double* sy = mSY.data();
+    double* svx = mSVX.data();
+    double* svy = mSVY.data();
+    double* kx = mKX.data();
+    double* ky = mKY.data();
+    double* kvx = mKVX.data();
+    double* kvy = mKVY.data();
+    const double* ax = mAX.data();
+    const double* ay = mAY.data();
+    const auto each = [this, n](auto&& pass) {
+        mPool->parallel_for(n, particle_grain,
+                            [&pass](std::size_t begin, std::size_t end, unsigned) { pass(begin, end); });
+    };
+    evaluate(x, y, vx, vy);
+    each([&](std::size_t b, std::size_t e) {
+        for (std::size_t p = b; p < e; ++p) {
+            kx[p] = vx[p];
+            ky[p] = vy[p];
+            kvx[p] = ax[p];
+            kvy[p] = ay[p];
+            sx[p] = x[p] + vx[p] * half;
+            sy[p] = y[p] + vy[p] * half;
+            svx[p] = vx[p] + ax[p] * half;
+            svy[p] = vy[p] + ay[p] * half;
+        }
+    });
+    for (int stage = 2; stage <= 3; ++stage) {
+        const double to = stage == 2 ? half : h; // stage 2 feeds the midpoint, stage 3 the end
+        evaluate(sx, sy, svx, svy);
+        each([&](std::size_t b, std::size_t e) {
+            for (std::size_t p = b; p < e; ++p) {
+                kx[p] += 2.0 * svx[p];
+                ky[p] += 2.0 * svy[p];
+                kvx[p] += 2.0 * ax[p];
+                kvy[p] += 2.0 * ay[p];
+                sx[p] = x[p] + svx[p] * to;
+                sy[p] = y[p] + svy[p] * to;
+                svx[p] = vx[p] + ax[p] * to;
+                svy[p] = vy[p] + ay[p] * to;
+            }
+        });
+    }
+    evaluate(sx, sy, svx, svy);
+    const double sixth = h / 6.0;
+    each([&](std::size_t b, std::size_t e) {
+        std::copy(x + b, x + e, mX0.data() + b);
+        std::copy(y + b, y + e, mY0.data() + b);
+        for (std::size_t p = b; p < e; ++p) {
+            x[p] += (kx[p] + svx[p]) * sixth;
+            y[p] += (ky[p] + svy[p]) * sixth;
+            vx[p] += (kvx[p] + ax[p]) * sixth;
+            vy[p] += (kvy[p] + ay[p]) * sixth;
+        }
+    });
 }
 
 } // namespace meko

@@ -1,14 +1,18 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <unordered_map>
 
 #include "meko/asset_io.hpp"
 #include "meko/error.hpp"
 #include "meko/world.hpp"
+#include "task_pool.hpp"
 
 namespace meko {
 namespace {
+
+constexpr int max_workers = 256;
 
 void check_world_def(const WorldDef& def)
 {
@@ -28,6 +32,15 @@ void check_world_def(const WorldDef& def)
     if (!(c.offset > 0.0) || !std::isfinite(c.offset)) throw Error(source, "contact.offset", "must be > 0");
     if (!(c.resting_distance >= 0.0)) throw Error(source, "contact.resting_distance", "must be >= 0");
     if (c.max_bounces < 1) throw Error(source, "contact.max_bounces", "must be >= 1");
+    if (def.workers < 0 || def.workers > max_workers)
+        throw Error(source, "workers",
+                    "must be in [0, " + std::to_string(max_workers) + "] (0 = one per core)");
+}
+
+unsigned resolve_workers(int workers)
+{
+    if (workers > 0) return static_cast<unsigned>(workers);
+    return std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(max_workers));
 }
 
 void check_body_def(const BodyDef& def, const std::string& source)
@@ -67,8 +80,18 @@ Vec2 center_of_mass_of(const Asset& asset)
 World::World(const WorldDef& def) : mDef(def)
 {
     check_world_def(def);
+    mPool = std::make_unique<TaskPool>(resolve_workers(def.workers));
     // Body contact keeps resting particles within this distance; never below its projection skin.
     mContactReach = std::max(def.contact.resting_distance, 1e-6);
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+unsigned World::workers() const
+{
+    return mPool->workers();
 }
 
 BodyId World::add_body(const Asset& asset, const BodyDef& def)
@@ -142,6 +165,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
             {body.first_particle + t.a, body.first_particle + t.b, body.first_particle + t.c});
     }
 
+    add_spring_incidence(body);
     mBodies.push_back(body);
     mBodyBoxes.resize(mBodies.size());
     mBodyTurn.resize(mBodies.size(), 1);

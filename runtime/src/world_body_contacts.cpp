@@ -75,14 +75,12 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
     const double s = edge_contact::closest_parameter(p1, a1, b1);
     const Vec2 closest = s <= 0.0 ? a1 : (s >= 1.0 ? b1 : a1 + (b1 - a1) * s); // a vertex exactly
     const double d2 = length_squared(p1 - closest);
+    const bool tie = choice.has_nearest && std::abs(d2 - choice.distance2) <= tie_distance2 + 1e-12 * d2;
+    if (choice.has_nearest && !tie && d2 >= choice.distance2) return; // most edges end here
     const Vec2 n = edge_contact::outward_normal(a1, b1);
     const bool inner = dot(p1 - closest, n) < 0.0;
     const double against = dot(n, p1 - p0);
-    if (choice.has_nearest) {
-        const bool tie = std::abs(d2 - choice.distance2) <= tie_distance2 + 1e-12 * d2;
-        if (!tie && d2 >= choice.distance2) return;
-        if (tie && (inner != choice.inner ? !inner : against >= choice.against)) return;
-    }
+    if (tie && (inner != choice.inner ? !inner : against >= choice.against)) return;
     choice.edge = h;
     choice.distance2 = d2;
     choice.against = against;

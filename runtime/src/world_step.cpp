@@ -7,9 +7,7 @@ namespace meko {
 
 void World::integrate_step(double h)
 {
-    std::copy(mX.begin(), mX.end(), mX0.begin());
-    std::copy(mY.begin(), mY.end(), mY0.begin());
-    integrate(h);
+    integrate(h); // keeps the start positions in mX0, mY0
     resolve_obstacle_contacts();
     if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
     mTime += h;

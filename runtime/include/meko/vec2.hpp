@@ -65,10 +65,11 @@ constexpr double cross(Vec2 a, Vec2 b)
 {
     return a.x * b.y - a.y * b.x;
 }
-// Euclidean length.
+// Euclidean length (a square root, not std::hypot: several times faster, and coordinates are far
+// below the 1e154 where the squares would overflow).
 inline double length(Vec2 a)
 {
-    return std::hypot(a.x, a.y);
+    return std::sqrt(a.x * a.x + a.y * a.y);
 }
 // Squared length.
 constexpr double length_squared(Vec2 a)

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,8 @@
 
 namespace meko {
 
+class TaskPool;
+
 // Settings of a world, fixed at creation (Box2D-style definition with defaults).
 struct WorldDef {
     Vec2 gravity{0.0, -9.81};                             // acceleration of every particle (m/s^2)
@@ -23,6 +26,9 @@ struct WorldDef {
     int substeps = 1;                            // integrator steps per fixed step, >= 1
     int max_steps_per_update = 8;                // fixed steps one update() may take; the rest is dropped
     ContactModel contact;                        // contact response against obstacles
+    // Threads that share each step, the calling thread included: 1 = no extra thread, 0 = one per
+    // core. Results are bit-identical for any count.
+    int workers = 1;
 };
 
 // A world's definition with every field at its default.
@@ -38,6 +44,14 @@ class World {
 public:
     // An empty world; throws meko::Error on invalid settings (dt <= 0, substeps < 1, ...).
     explicit World(const WorldDef& def = default_world_def());
+    ~World();
+    World(World&&) noexcept;
+    World& operator=(World&&) noexcept;
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    // Threads sharing the step (WorldDef::workers, 0 resolved to the core count).
+    unsigned workers() const;
 
     // Adds a body made from a validated asset; returns its id. Throws meko::Error on a bad definition.
     BodyId add_body(const Asset& asset, const BodyDef& def = default_body_def());
@@ -140,13 +154,21 @@ public:
     double potential_energy() const;
 
 private:
+    // Spring forces (spring_forces.cpp): a pass over springs writes each spring's force on its
+    // particle i, then a pass over particles gathers them (no two threads write one particle).
+    struct SpringRun { // consecutive springs computed the same way
+        std::uint32_t begin = 0, end = 0;
+        bool limited = false;            // a stretch-limited body (one body per run)
+        std::uint32_t first_stretch = 0; // index of the run's first stretch coefficients
+    };
     void evaluate(const double* x, const double* y, const double* vx, const double* vy);
-    void accumulate_plain_springs(const Body& body, const double* x, const double* y, const double* vx,
-                                  const double* vy);
-    void accumulate_limited_springs(const Body& body, const double* x, const double* y, const double* vx,
-                                    const double* vy);
+    void compute_spring_forces(std::size_t begin, std::size_t end, const double* x, const double* y,
+                               const double* vx, const double* vy);
+    void gather_forces(std::size_t begin, std::size_t end);
+    void add_spring_incidence(const Body& body);
     void integrate_step(double h);
     void integrate(double h);
+    void integrate_rk4(double h);
     void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
     void resolve_body_contacts();     // world_body_contacts.cpp
     void resize_scratch();
@@ -164,6 +186,11 @@ private:
     std::vector<double> mRest, mStiffness, mDamping;
     std::vector<SpringKind> mKind;
     std::vector<double> mStretchStiffness, mStretchDamping; // stretch-limited bodies only
+    std::vector<SpringRun> mSpringRuns;
+    std::vector<double> mSpringFX, mSpringFY; // force of each spring on its particle i (N)
+    // Springs of each particle, compressed rows: as its i from mAsIStart[p], as its j from mAsJStart[p].
+    std::vector<std::uint32_t> mAsIStart, mAsI, mAsJStart, mAsJ;
+    std::unique_ptr<TaskPool> mPool;
 
     std::vector<std::uint32_t> mHull, mHullSprings;
     std::vector<double> mHullRest;
