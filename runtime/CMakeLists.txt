@@ -17,3 +17,5 @@ target_include_directories(meko_runtime SYSTEM PRIVATE
 target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUBLIC Threads::Threads)
 # Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
 target_compile_options(meko_runtime PRIVATE -ffp-contract=off)
+# sqrt without errno: a plain instruction, so that the spring and particle loops vectorise.
+target_compile_options(meko_runtime PRIVATE -fno-math-errno)

@@ -16,21 +16,27 @@
 namespace meko {
 namespace {
 
+// On x86-64 the force passes are also compiled for AVX2 (4 doubles per instruction, hardware
+// gathers), picked at load time on CPUs that have it. Without FMA (and with contraction off) the
+// two versions give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define MEKO_SPRING_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define MEKO_SPRING_KERNEL
+#endif
+
 constexpr std::size_t spring_grain = 8192;   // springs per chunk of the force pass
 constexpr std::size_t particle_grain = 8192; // particles per chunk of the particle passes
 
-// Force on particle i of one spring along d = p_i - p_j, as g * d: without a branch, so that the
-// loops below vectorise (a zero-length spring has 1/len = 0 and so no force).
-struct SpringState {
-    double dx, dy, closing_times_len, len, inv;
-};
-
-inline SpringState spring_state(double dx, double dy, double dvx, double dvy)
+// Force of one spring on particle i along d = p_i - p_j, written g * d without a branch so that
+// the loops below vectorise (a zero-length spring gets 1/len = 0, and so no force): sets len and
+// 1/len, returns the closing speed times len, (v_i - v_j).d.
+inline double spring_geometry(double dx, double dy, double dvx, double dvy, double& len, double& inv)
 {
-    const double len = std::sqrt(dx * dx + dy * dy);
-    const double safe = len > 0.0 ? len : 1.0;
-    const double inv = (len > 0.0 ? 1.0 : 0.0) / safe;
-    return {dx, dy, dvx * dx + dvy * dy, len, inv};
+    len = std::sqrt(dx * dx + dy * dy);
+    const double positive = static_cast<double>(len > 0.0); // 1 or 0, as arithmetic: no branch
+    inv = positive / (len + (1.0 - positive));
+    return dvx * dx + dvy * dy;
 }
 
 // Pointers to the springs of one stretch of a run, each array starting at its first spring.
@@ -53,38 +59,67 @@ struct ParticleArrays {
     const double* vy;
 };
 
-// `count` plain springs: one stiffness and damping each.
-void plain_spring_forces(std::size_t count, const SpringArrays& s, const ParticleArrays& p)
+// `count` plain springs: one stiffness and damping each. The outputs are parameters marked as not
+// aliasing the inputs, and the inputs are copied into locals, so that the compiler vectorises.
+MEKO_SPRING_KERNEL void plain_spring_forces(std::size_t count, const SpringArrays& s, const ParticleArrays& p,
+                                            double* __restrict fx, double* __restrict fy)
 {
+    const std::uint32_t* si = s.i;
+    const std::uint32_t* sj = s.j;
+    const double* rest = s.rest;
+    const double* stiffness = s.stiffness;
+    const double* damping = s.damping;
+    const double* x = p.x;
+    const double* y = p.y;
+    const double* vx = p.vx;
+    const double* vy = p.vy;
     for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t i = s.i[k];
-        const std::uint32_t j = s.j[k];
-        const SpringState st =
-            spring_state(p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j], p.vy[i] - p.vy[j]);
-        const double f =
-            -s.stiffness[k] * (st.len - s.rest[k]) - s.damping[k] * (st.closing_times_len * st.inv);
-        const double g = f * st.inv;
-        s.fx[k] = g * st.dx;
-        s.fy[k] = g * st.dy;
+        const std::uint32_t i = si[k];
+        const std::uint32_t j = sj[k];
+        const double dx = x[i] - x[j];
+        const double dy = y[i] - y[j];
+        double len = 0.0;
+        double inv = 0.0;
+        const double closing = spring_geometry(dx, dy, vx[i] - vx[j], vy[i] - vy[j], len, inv) * inv;
+        const double g = (-stiffness[k] * (len - rest[k]) - damping[k] * closing) * inv;
+        fx[k] = g * dx;
+        fy[k] = g * dy;
     }
 }
 
 // The paper's stretch limit: while longer than its rest length a spring uses its (much larger)
 // stretch coefficients, so it returns to rest length within a few steps.
-void limited_spring_forces(std::size_t count, const SpringArrays& s, const ParticleArrays& p)
+MEKO_SPRING_KERNEL void limited_spring_forces(std::size_t count, const SpringArrays& s,
+                                              const ParticleArrays& p, double* __restrict fx,
+                                              double* __restrict fy)
 {
+    const std::uint32_t* si = s.i;
+    const std::uint32_t* sj = s.j;
+    const double* rest = s.rest;
+    const double* stiffness = s.stiffness;
+    const double* damping = s.damping;
+    const double* stretch_stiffness = s.stretch_stiffness;
+    const double* stretch_damping = s.stretch_damping;
+    const double* x = p.x;
+    const double* y = p.y;
+    const double* vx = p.vx;
+    const double* vy = p.vy;
     for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t i = s.i[k];
-        const std::uint32_t j = s.j[k];
-        const SpringState st =
-            spring_state(p.x[i] - p.x[j], p.y[i] - p.y[j], p.vx[i] - p.vx[j], p.vy[i] - p.vy[j]);
-        const bool stretched = st.len > s.rest[k];
-        const double stiffness = stretched ? s.stretch_stiffness[k] : s.stiffness[k];
-        const double damping = stretched ? s.stretch_damping[k] : s.damping[k];
-        const double f = -stiffness * (st.len - s.rest[k]) - damping * (st.closing_times_len * st.inv);
-        const double g = f * st.inv;
-        s.fx[k] = g * st.dx;
-        s.fy[k] = g * st.dy;
+        const std::uint32_t i = si[k];
+        const std::uint32_t j = sj[k];
+        const double dx = x[i] - x[j];
+        const double dy = y[i] - y[j];
+        double len = 0.0;
+        double inv = 0.0;
+        const double closing = spring_geometry(dx, dy, vx[i] - vx[j], vy[i] - vy[j], len, inv) * inv;
+        const bool stretched = len > rest[k];
+        const double stretch_k = stretch_stiffness[k]; // both loaded: a select, not a branch
+        const double stretch_c = stretch_damping[k];
+        const double ks = stretched ? stretch_k : stiffness[k];
+        const double cs = stretched ? stretch_c : damping[k];
+        const double g = (-ks * (len - rest[k]) - cs * closing) * inv;
+        fx[k] = g * dx;
+        fy[k] = g * dy;
     }
 }
 
@@ -110,12 +145,12 @@ void World::compute_spring_forces(std::size_t begin, std::size_t end, const doub
                              mSpringFX.data() + from,
                              mSpringFY.data() + from};
         if (!run->limited) {
-            plain_spring_forces(to - from, springs, particles);
+            plain_spring_forces(to - from, springs, particles, springs.fx, springs.fy);
         } else {
             const std::size_t stretch = run->first_stretch + (from - run->begin);
             springs.stretch_stiffness = mStretchStiffness.data() + stretch;
             springs.stretch_damping = mStretchDamping.data() + stretch;
-            limited_spring_forces(to - from, springs, particles);
+            limited_spring_forces(to - from, springs, particles, springs.fx, springs.fy);
         }
     }
 }

@@ -170,6 +170,12 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mBodyBoxes.resize(mBodies.size());
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
+    mBodyObstacles.resize(mBodies.size());
+    mHullEdges.resize(mHull.size());
+    mWorkerContacts.resize(mPool->workers());
+    for (auto& out : mWorkerContacts) out.reserve(2 * mHull.size() / mWorkerContacts.size() + 16);
+    mBodyPairs.reserve(8 * mBodies.size());
+    mContactChunks.reserve(8 * mBodies.size() / 64 + 1);
     mBodyOrder.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
     mPinned.resize(mX.size(), 0);
     // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.

@@ -3,6 +3,7 @@
 
 #include "edge_contact.hpp"
 #include "meko/world.hpp"
+#include "task_pool.hpp"
 
 // Body contact: hull particles of one body against the hull edges of another (and of itself with
 // self-contact), and obstacle corners against hull edges. Each step, after the obstacle contacts:
@@ -20,6 +21,7 @@
 namespace meko {
 namespace {
 
+constexpr std::size_t body_grain = 16; // bodies per chunk of the box pass
 constexpr int position_iterations = 4;
 constexpr int velocity_iterations = 6;
 constexpr double contact_skin = 1e-6;   // separation a projected particle is left at (m)
@@ -52,21 +54,6 @@ struct EdgeChoice {
     bool inner = false;   // the point is on the nearest edge's inner side
 };
 
-// A body's hull loop as contact walks it: edges run with the body's inside on their left, so a
-// body whose hull is mirrored (turned over, a valid state of a spring network) is walked backwards.
-struct HullLoop {
-    const std::uint32_t* hull = nullptr;
-    std::uint32_t count = 0;
-    bool mirrored = false;
-
-    void edge(std::uint32_t h, std::uint32_t& a, std::uint32_t& b) const
-    {
-        a = hull[h];
-        b = hull[h + 1 == count ? 0 : h + 1];
-        if (mirrored) std::swap(a, b);
-    }
-};
-
 // Keeps edge h as the nearest so far if it is nearer. At a tie (the point nearest to a vertex) the
 // edge whose inner side the point is on wins (inside a body near a concave vertex, only that edge
 // can push it out), then the edge the point moved against most.
@@ -88,50 +75,38 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
     choice.has_nearest = true;
 }
 
-// A moving point (start p0, end p1) against the hull loop `hull` of `count` particles: the edge it
-// entered first during the step (continuous test), else the nearest edge if it ends within `reach`
-// of one (resting contact) or inside the hull. `self`: the hull is the point's own (no inside
-// test; `skip`, the point itself, leaves out its own two edges). Only edges whose swept box comes
-// within reach of the point's path get the detailed tests; a point found inside with no edge near
-// takes the nearest edge of the whole hull.
-template <class StartOf, class EndOf>
-bool choose_edge(Vec2 p0, Vec2 p1, const HullLoop& loop, std::uint32_t skip, bool self, double reach,
-                 StartOf start, EndOf end, EdgeChoice& choice)
+// A moving point (start p0, end p1) against a body's hull edges (`count` of them, oriented and
+// boxed for this step): the edge it entered first during the step (continuous test), else the
+// nearest edge if it ends within `reach` of one (resting contact) or inside the hull. `self`: the
+// hull is the point's own (no inside test; `skip`, the point itself, leaves out its own two
+// edges). Only edges whose swept box comes within reach of the point's path get the detailed
+// tests; a point found inside with no edge near takes the nearest edge of the whole hull.
+template <class HullEdge>
+bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, std::uint32_t count, std::uint32_t skip, bool self,
+                 double reach, EdgeChoice& choice)
 {
-    const std::uint32_t count = loop.count;
     const Box path = path_box(p0, p1);
     const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
     for (std::uint32_t h = 0; h < count; ++h) {
-        std::uint32_t i = 0;
-        std::uint32_t j = 0;
-        loop.edge(h, i, j);
-        if (i == skip || j == skip) continue; // a particle's own edges (self-contact)
-        const Vec2 a1 = end(i), b1 = end(j);
-        if (!self && (a1.y > p1.y) != (b1.y > p1.y) &&
-            p1.x < a1.x + (p1.y - a1.y) * (b1.x - a1.x) / (b1.y - a1.y))
+        const HullEdge& e = edges[h];
+        if (e.a == skip || e.b == skip) continue; // a particle's own edges (self-contact)
+        if (!self && (e.a1.y > p1.y) != (e.b1.y > p1.y) &&
+            p1.x < e.a1.x + (p1.y - e.a1.y) * (e.b1.x - e.a1.x) / (e.b1.y - e.a1.y))
             choice.inside = !choice.inside;
-        const Vec2 a0 = start(i), b0 = start(j);
-        const Box edge_box{{std::min({a0.x, a1.x, b0.x, b1.x}), std::min({a0.y, a1.y, b0.y, b1.y})},
-                           {std::max({a0.x, a1.x, b0.x, b1.x}), std::max({a0.y, a1.y, b0.y, b1.y})}};
-        if (!boxes_overlap(moved, edge_box)) continue;
+        if (!boxes_overlap(moved, e.box)) continue;
         double tau = 0.0;
-        if (edge_contact::enters(p0, p1, a0, a1, b0, b1, tau) && tau < choice.tau) {
+        if (edge_contact::enters(p0, p1, e.a0, e.a1, e.b0, e.b1, tau) && tau < choice.tau) {
             choice.edge = h;
             choice.entered = true;
             choice.tau = tau;
         }
-        if (!choice.entered) consider_nearest(choice, h, p0, p1, a1, b1);
+        if (!choice.entered) consider_nearest(choice, h, p0, p1, e.a1, e.b1);
     }
     if (choice.entered) return true;
     if (choice.has_nearest && choice.distance2 <= reach * reach) return true;
     if (self || !choice.inside) return false;
     choice.has_nearest = false;
-    for (std::uint32_t h = 0; h < count; ++h) {
-        std::uint32_t i = 0;
-        std::uint32_t j = 0;
-        loop.edge(h, i, j);
-        consider_nearest(choice, h, p0, p1, end(i), end(j));
-    }
+    for (std::uint32_t h = 0; h < count; ++h) consider_nearest(choice, h, p0, p1, edges[h].a1, edges[h].b1);
     return true;
 }
 
@@ -162,26 +137,71 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 
 void World::update_body_boxes()
 {
-    for (std::size_t k = 0; k < mBodies.size(); ++k) {
-        const Body& body = mBodies[k];
-        Box box{{mX0[mHull[body.first_hull]], mY0[mHull[body.first_hull]]},
-                {mX0[mHull[body.first_hull]], mY0[mHull[body.first_hull]]}};
-        for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
-            const std::uint32_t p = mHull[h];
-            box.min.x = std::min({box.min.x, mX0[p], mX[p]});
-            box.min.y = std::min({box.min.y, mY0[p], mY[p]});
-            box.max.x = std::max({box.max.x, mX0[p], mX[p]});
-            box.max.y = std::max({box.max.y, mY0[p], mY[p]});
-        }
-        const double margin = mContactReach;
-        mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
-        // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has
-        // turned over (its mirror image has the same spring lengths, so it can stay so), or neither
-        // when it is crushed nearly flat, and then its edges push nothing out until it recovers.
-        const double area = hull_area(BodyId{static_cast<std::uint32_t>(k)});
-        const double flat = 0.1 * body.rest_area;
-        mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
+    mPool->parallel_for(mBodies.size(), body_grain, [this](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t k = begin; k < end; ++k) update_body_box(static_cast<std::uint32_t>(k));
+    });
+}
+
+void World::update_body_box(std::uint32_t k)
+{
+    const Body& body = mBodies[k];
+    // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has
+    // turned over (its mirror image has the same spring lengths, so it can stay so), or neither
+    // when it is crushed nearly flat, and then its edges push nothing out until it recovers.
+    const double area = hull_area(BodyId{k});
+    const double flat = 0.1 * body.rest_area;
+    mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
+    // Edges run with the body's inside on their left, so a mirrored hull is walked backwards.
+    const bool mirrored = mBodyTurn[k] < 0;
+    const std::uint32_t* hull = &mHull[body.first_hull];
+    Box box{{mX0[hull[0]], mY0[hull[0]]}, {mX0[hull[0]], mY0[hull[0]]}};
+    for (std::uint32_t h = 0; h < body.hull_count; ++h) {
+        std::uint32_t a = hull[h];
+        std::uint32_t b = hull[h + 1 == body.hull_count ? 0 : h + 1];
+        if (mirrored) std::swap(a, b);
+        HullEdge& e = mHullEdges[body.first_hull + h];
+        e = {{mX0[a], mY0[a]}, {mX[a], mY[a]}, {mX0[b], mY0[b]}, {mX[b], mY[b]}, {}, a, b};
+        e.box = {{std::min({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::min({e.a0.y, e.a1.y, e.b0.y, e.b1.y})},
+                 {std::max({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::max({e.a0.y, e.a1.y, e.b0.y, e.b1.y})}};
+        box = {{std::min(box.min.x, e.box.min.x), std::min(box.min.y, e.box.min.y)},
+               {std::max(box.max.x, e.box.max.x), std::max(box.max.y, e.box.max.y)}};
     }
+    const double margin = mContactReach;
+    mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
+    // A box around the body, half its size wider, and the obstacles that touch it: a contact move
+    // that stays inside the box can touch only those.
+    const double room = 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y) + margin;
+    const Box around{{box.min.x - room, box.min.y - room}, {box.max.x + room, box.max.y + room}};
+    ObstaclesAround& near = mBodyObstacles[k];
+    near.box = around;
+    near.count = 0;
+    mObstacles.visit_near(around.min, around.max, [&near](std::uint32_t segment) {
+        if (near.count == ObstaclesAround::capacity) {
+            near.count = ObstaclesAround::too_many;
+            return false;
+        }
+        near.segments[near.count++] = segment;
+        return true;
+    });
+}
+
+bool World::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const
+{
+    const Vec2 from{mX0[particle], mY0[particle]};
+    const ObstaclesAround& near = mBodyObstacles[body];
+    const Box& b = near.box; // holds the particle's start position
+    if (moved.x >= b.min.x && moved.x <= b.max.x && moved.y >= b.min.y && moved.y <= b.max.y &&
+        near.count != ObstaclesAround::too_many) {
+        const Box path = path_box(from, moved);
+        const auto boxes = mObstacles.boxes();
+        bool touches = false;
+        for (std::uint32_t k = 0; k < near.count && !touches; ++k) {
+            const double* s = &boxes[4 * static_cast<std::size_t>(near.segments[k])];
+            touches = s[0] <= path.max.x && s[2] >= path.min.x && s[1] <= path.max.y && s[3] >= path.min.y;
+        }
+        if (!touches) return true;
+    }
+    return path_is_clear(mObstacles, from, moved, mBodyStartCentres[body]);
 }
 
 // Insertion sort by box min x: nearly sorted from the last step, so close to linear.
@@ -199,39 +219,36 @@ void World::sort_bodies_by_box()
     }
 }
 
-void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other)
+void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other,
+                                     std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[other];
-    const std::uint32_t* hull = &mHull[body.first_hull];
     const Vec2 p0{mX0[particle], mY0[particle]};
     const Vec2 p1{mX[particle], mY[particle]};
     const bool self = own == other;
     if (mBodyTurn[other] == 0 || (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other]))) return;
-    const HullLoop loop{hull, body.hull_count, mBodyTurn[other] < 0};
+    const HullEdge* edges = &mHullEdges[body.first_hull];
     EdgeChoice choice;
-    const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
-    const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, loop, skip, self, mContactReach, start, end, choice)) return;
+    if (!choose_edge(p0, p1, edges, body.hull_count, skip, self, mContactReach, choice)) return;
+    const HullEdge& e = edges[choice.edge];
     EdgeContact contact;
-    std::uint32_t a = 0;
-    std::uint32_t b = 0;
-    loop.edge(choice.edge, a, b);
-    contact.budget = correction_budget(choice, p0, start(a), start(b), p1, end(a), end(b));
+    contact.budget = correction_budget(choice, p0, e.a0, e.b0, p1, e.a1, e.b1);
     contact.particle = particle;
     contact.particle_body = own;
     contact.edge_body = other;
-    contact.a = a;
-    contact.b = b;
-    mEdgeContacts.push_back(contact);
+    contact.a = e.a;
+    contact.b = e.b;
+    out.push_back(contact);
 }
 
-void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second)
+void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
+                                 std::vector<EdgeContact>& out) const
 {
     const Body& a = mBodies[first];
     if (first == second) {
         for (std::uint32_t h = a.first_hull; h < a.first_hull + a.hull_count; ++h)
-            detect_particle_contacts(mHull[h], first, first);
+            detect_particle_contacts(mHull[h], first, first, out);
         return;
     }
     const Body& b = mBodies[second];
@@ -242,38 +259,57 @@ void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second)
         for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
             const std::uint32_t p = mHull[h];
             if (!boxes_overlap(path_box({mX0[p], mY0[p]}, {mX[p], mY[p]}), target)) continue;
-            detect_particle_contacts(p, from, to);
+            detect_particle_contacts(p, from, to, out);
         }
     }
 }
 
-void World::detect_corner_contacts(std::uint32_t index)
+void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
-    const std::uint32_t* hull = &mHull[body.first_hull];
     if (mBodyTurn[index] == 0) return;
-    const HullLoop loop{hull, body.hull_count, mBodyTurn[index] < 0};
+    const HullEdge* edges = &mHullEdges[body.first_hull];
     const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
-    const auto start = [this](std::uint32_t i) { return Vec2{mX0[i], mY0[i]}; };
-    const auto end = [this](std::uint32_t i) { return Vec2{mX[i], mY[i]}; };
     for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, loop, no_particle, false, mContactReach, start, end, choice)) continue;
-        std::uint32_t a = 0;
-        std::uint32_t b = 0;
-        loop.edge(choice.edge, a, b);
+        if (!choose_edge(*c, *c, edges, body.hull_count, no_particle, false, mContactReach, choice)) continue;
+        const HullEdge& e = edges[choice.edge];
         EdgeContact contact;
-        contact.budget = correction_budget(choice, *c, start(a), start(b), *c, end(a), end(b));
+        contact.budget = correction_budget(choice, *c, e.a0, e.b0, *c, e.a1, e.b1);
         contact.particle = no_particle;
         contact.corner = *c;
         contact.edge_body = index;
-        contact.a = a;
-        contact.b = b;
-        mEdgeContacts.push_back(contact);
+        contact.a = e.a;
+        contact.b = e.b;
+        out.push_back(contact);
     }
+}
+
+// Runs detect(item, out) for items [0, count) over the workers, each chunk of items into its
+// worker's buffer, then joins the chunks into mEdgeContacts in item order: the contact list (and
+// so the solve) is the same for any number of workers.
+template <class Detect>
+void World::collect_contacts(std::size_t count, Detect&& detect)
+{
+    constexpr std::size_t grain = 64;
+    mContactChunks.resize((count + grain - 1) / grain);
+    mPool->parallel_for(count, grain, [&](std::size_t begin, std::size_t end, unsigned worker) {
+        std::vector<EdgeContact>& out = mWorkerContacts[worker];
+        for (std::size_t chunk = begin; chunk < end; chunk += grain) {
+            const std::size_t from = out.size();
+            for (std::size_t item = chunk; item < std::min(chunk + grain, end); ++item) detect(item, out);
+            mContactChunks[chunk / grain] = {worker, from, out.size()};
+        }
+    });
+    for (const ContactChunk& chunk : mContactChunks) {
+        const std::vector<EdgeContact>& from = mWorkerContacts[chunk.worker];
+        mEdgeContacts.insert(mEdgeContacts.end(), from.begin() + static_cast<std::ptrdiff_t>(chunk.begin),
+                             from.begin() + static_cast<std::ptrdiff_t>(chunk.end));
+    }
+    for (std::vector<EdgeContact>& out : mWorkerContacts) out.clear();
 }
 
 // Moves a particle for contact unless the straight path from its start of step would then touch an
@@ -283,8 +319,7 @@ void World::detect_corner_contacts(std::uint32_t index)
 void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
 {
     const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
-    if (!mObstacles.empty() &&
-        !path_is_clear(mObstacles, {mX0[particle], mY0[particle]}, moved, mBodyStartCentres[body])) {
+    if (!mObstacles.empty() && !move_is_clear(particle, body, moved)) {
         mPinned[particle] = 1;
         return;
     }
@@ -371,15 +406,17 @@ void World::solve_edge_contact_velocities()
     for (int iteration = 0; iteration < velocity_iterations; ++iteration) {
         for (std::size_t k = 0; k < count; ++k) {
             EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
-            const double vn = dot(relative_velocity(c), c.normal);
+            // An impulse along the normal changes the relative velocity along the normal only (the
+            // three particles take it in one direction), so one relative velocity serves both.
+            const Vec2 v = relative_velocity(c);
+            const double vn = dot(v, c.normal);
             const double total = std::max(c.normal_impulse + (c.target - vn) * c.mass, 0.0);
-            apply(c, c.normal * (total - c.normal_impulse));
-            c.normal_impulse = total;
             const Vec2 tangent = perp(c.normal);
-            const double vt = dot(relative_velocity(c), tangent);
-            const double limit = friction * c.normal_impulse;
+            const double vt = dot(v, tangent);
+            const double limit = friction * total;
             const double tangential = std::clamp(c.tangent_impulse - vt * c.mass, -limit, limit);
-            apply(c, tangent * (tangential - c.tangent_impulse));
+            apply(c, c.normal * (total - c.normal_impulse) + tangent * (tangential - c.tangent_impulse));
+            c.normal_impulse = total;
             c.tangent_impulse = tangential;
         }
     }
@@ -392,23 +429,15 @@ void World::resolve_body_contacts()
     update_body_boxes();
     if (mBodyContact) {
         sort_bodies_by_box();
-        const bool self = mDef.contact.settings.self;
-        for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
-            const std::uint32_t a = mBodyOrder[i];
-            const Box& box = mBodyBoxes[a];
-            if (self) detect_pair_contacts(a, a);
-            for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
-                const std::uint32_t b = mBodyOrder[j];
-                const Box& other = mBodyBoxes[b];
-                if (other.min.x > box.max.x) break;
-                if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
-                if (!filters_match(mBodies[a], mBodies[b])) continue;
-                detect_pair_contacts(std::min(a, b), std::max(a, b));
-            }
-        }
+        find_body_pairs();
+        collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
+            detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);
+        });
     }
     if (!mCorners.empty()) {
-        for (std::uint32_t k = 0; k < mBodies.size(); ++k) detect_corner_contacts(k);
+        collect_contacts(mBodies.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
+            detect_corner_contacts(static_cast<std::uint32_t>(k), out);
+        });
     }
     mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
     if (mEdgeContacts.empty()) return;
@@ -418,6 +447,27 @@ void World::resolve_body_contacts()
         if (c.particle != no_particle) mPinned[c.particle] = 0;
         mPinned[c.a] = 0;
         mPinned[c.b] = 0;
+    }
+}
+
+// Sweep and prune on x over the sorted boxes: the pairs of bodies whose boxes overlap and whose
+// filters let them touch (and each body with itself under self-contact), in sweep order.
+void World::find_body_pairs()
+{
+    mBodyPairs.clear();
+    const bool self = mDef.contact.settings.self;
+    for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
+        const std::uint32_t a = mBodyOrder[i];
+        const Box& box = mBodyBoxes[a];
+        if (self) mBodyPairs.emplace_back(a, a);
+        for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
+            const std::uint32_t b = mBodyOrder[j];
+            const Box& other = mBodyBoxes[b];
+            if (other.min.x > box.max.x) break;
+            if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
+            if (!filters_match(mBodies[a], mBodies[b])) continue;
+            mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
+        }
     }
 }
 

@@ -170,7 +170,8 @@ private:
     void integrate(double h);
     void integrate_rk4(double h);
     void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
-    void resolve_body_contacts();     // world_body_contacts.cpp
+    std::uint32_t resolve_body_obstacle_contacts(std::size_t body);
+    void resolve_body_contacts(); // world_body_contacts.cpp
     void resize_scratch();
     void clear_external_forces();
 
@@ -224,14 +225,42 @@ private:
         double normal_impulse = 0.0, tangent_impulse = 0.0; // accumulated (N s)
     };
     static constexpr std::uint32_t no_particle = 0xffffffffu;
-    void detect_pair_contacts(std::uint32_t a, std::uint32_t b);
-    void detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other);
-    void detect_corner_contacts(std::uint32_t body);
+    // A hull edge a -> b over this step (positions at its start and end, the body's inside on its
+    // left: a mirrored hull's edges are reversed) with the box of the four positions.
+    struct HullEdge {
+        Vec2 a0, a1, b0, b1;
+        Box box;
+        std::uint32_t a = 0, b = 0;
+    };
+    void update_body_boxes();
+    void update_body_box(std::uint32_t body);
+    void sort_bodies_by_box();
+    void find_body_pairs();
+    template <class Detect>
+    void collect_contacts(std::size_t count, Detect&& detect);
+    void detect_pair_contacts(std::uint32_t a, std::uint32_t b, std::vector<EdgeContact>& out) const;
+    void detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other,
+                                  std::vector<EdgeContact>& out) const;
+    void detect_corner_contacts(std::uint32_t body, std::vector<EdgeContact>& out) const;
     void solve_edge_contact_positions();
     void solve_edge_contact_velocities();
     void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
-    void update_body_boxes();
-    void sort_bodies_by_box();
+    struct ContactChunk { // where one chunk of detection left its contacts
+        unsigned worker = 0;
+        std::size_t begin = 0, end = 0;
+    };
+    std::vector<HullEdge> mHullEdges; // this step's hull edges, like mHull
+    struct ObstaclesAround {          // the obstacle segments touching a box around a body
+        static constexpr std::uint32_t capacity = 15, too_many = 0xffffffffu;
+        Box box;
+        std::uint32_t count = 0; // or too_many
+        std::uint32_t segments[capacity];
+    };
+    bool move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const;
+    std::vector<ObstaclesAround> mBodyObstacles;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> mBodyPairs; // boxes overlap this step
+    std::vector<std::vector<EdgeContact>> mWorkerContacts;           // detection output per worker
+    std::vector<ContactChunk> mContactChunks;
     std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
     std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
     std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
