@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark); peers (Chipmunk2D, Box2D) are optional.
+# Benchmarks (Google Benchmark); peers (Chipmunk2D, Box2D 2.4, Box2D v3) are optional.
 
 # --- bench engineer: `meko bench` peers, build facts and plot script; runtime micro-benchmarks ---
 # The peers are optional: each is compiled into `meko bench` only when its Debian package is found.
@@ -12,17 +12,22 @@ if(TARGET meko)
   else()
     message(STATUS "meko bench: Chipmunk2D not found (libchipmunk-dev), its peer benchmark is skipped")
   endif()
-  find_package(box2d 2.4 CONFIG QUIET)
-  if(box2d_FOUND)
-    target_link_libraries(meko PRIVATE box2d::box2d)
-    target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_BOX2D=1)
-  else()
-    message(STATUS "meko bench: Box2D 2.4 not found (libbox2d-dev), its peer benchmark is skipped")
-  endif()
+  add_subdirectory(peers/box2d) # Debian's Box2D 2.4; before peers/box2d_v3 (see there)
   target_compile_definitions(meko PRIVATE
     MEKO_BENCH_BUILD_TYPE="$<CONFIG>"
     MEKO_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MEKO_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+endif()
+
+# Box2D v3 is not packaged by Debian: given its source tree, the peer is built into its own
+# executable, meko-bench-box2d-v3, which `meko bench` runs next to itself (see docs/benchmarks.md).
+set(MEKO_BOX2D_V3_DIR "" CACHE PATH "Box2D v3.2 source tree for the box2d-v3 peer benchmark (empty: skipped)")
+if(MEKO_BOX2D_V3_DIR AND TARGET meko)
+  add_subdirectory(peers/box2d_v3)
+  target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_BOX2D_V3=1)
+  add_dependencies(meko meko-bench-box2d-v3) # building meko builds the peer it runs
+elseif(MEKO_BOX2D_V3_DIR)
+  message(STATUS "meko bench: MEKO_BOX2D_V3_DIR is set but the meko CLI is not built, box2d-v3 is skipped")
 endif()
 
 find_package(benchmark 1.7 QUIET)

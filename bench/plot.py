@@ -48,6 +48,17 @@ def save(fig, doc, folder, name):
     print("plot: " + path)
 
 
+def peer_label(engine, row, common_step):
+    """The engine's name, with its step when it is not the common one (and its sub-steps)."""
+    substeps = row.get("engine_substeps", 1)
+    if abs(row["step_dt"] - common_step) < 1e-12 and substeps == 1:
+        return engine
+    detail = "%.3g ms" % (1e3 * row["step_dt"])
+    if substeps > 1:
+        detail += " / %d sub-steps" % substeps
+    return "%s (%s)" % (engine, detail)
+
+
 def plot_peers(doc, folder):
     records = doc["records"]
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -57,7 +68,8 @@ def plot_peers(doc, folder):
             continue
         xs = [r["bodies"] for r in rows]
         ys = [r["wall_per_simulated_s"] for r in rows]
-        line, = ax.loglog(xs, ys, marker="o", label=engine)
+        label = peer_label(engine, rows[0], doc["parameters"]["step_dt"])
+        line, = ax.loglog(xs, ys, marker="o", label=label)
         for r in rows:
             flag = ("T" if r["tunneled"] else "") + ("B" if r["blew_up"] else "")
             if flag:
@@ -68,7 +80,7 @@ def plot_peers(doc, folder):
     p = doc["parameters"]
     contact = "colliding with each other" if p.get("body_contact") else "terrain contact only"
     ax.set_title("Soft bodies (%s, %d particles, %d springs each) dropped on a terrain, %s\n"
-                 "step %.3g ms; T = tunneled, B = blew up" % (
+                 "common step %.3g ms; T = tunneled, B = blew up" % (
                      p["hull"], p["body_particles"], p["body_springs"], contact, 1e3 * p["step_dt"]),
                  fontsize=9)
     ax.set_xlabel("bodies")

@@ -34,28 +34,24 @@ PeerPlan plan_for(Scale scale)
     return {};
 }
 
-struct Engine {
-    std::string name;
-    std::string version;
-    std::function<DropRun(const DropProblem&)> run;
-    bool frame_step = false; // steps at the frame dt instead of the common substep
-};
-
-std::vector<Engine> engines()
+// meko first, then the peers found; Box2D 2.4's soft joints are implicit, so it is also shown at the
+// plain 60 Hz frame step ("box2d-60hz", right after it).
+std::vector<PeerEngine> engines(const std::filesystem::path& bin)
 {
-    std::vector<Engine> list;
+    std::vector<PeerEngine> list;
     list.push_back({"meko", "0.1.0", [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }});
-    for (const PeerEngine& peer : available_peers()) {
-        list.push_back({peer.name, peer.version, peer.run});
-    }
-    // Box2D's soft joints are implicit, so it is also shown at the plain 60 Hz frame step.
-    for (const PeerEngine& peer : available_peers()) {
-        if (peer.name == "box2d") list.push_back({"box2d-60hz", peer.version, peer.run, true});
+    for (const PeerEngine& peer : available_peers(bin)) {
+        list.push_back(peer);
+        if (peer.name != "box2d") continue;
+        PeerEngine at_frame = peer;
+        at_frame.name = "box2d-60hz";
+        at_frame.frame_step = true;
+        list.push_back(at_frame);
     }
     return list;
 }
 
-nlohmann::json measure(const Engine& engine, const DropProblem& problem, Scale scale)
+nlohmann::json measure(const PeerEngine& engine, const DropProblem& problem, Scale scale)
 {
     DropProblem own = problem;
     if (engine.frame_step) {
@@ -78,6 +74,8 @@ nlohmann::json measure(const Engine& engine, const DropProblem& problem, Scale s
         {"springs", own.body_origins.size() * own.body.springs.size()},
         {"step_dt", own.step_dt},
         {"steps", own.steps},
+        {"engine_substeps", engine.substeps},
+        {"sleeping", engine.sleeping},
         {"simulated_s", simulated},
         {"wall_s", run.wall_seconds},
         {"wall_per_simulated_s", run.wall_seconds / simulated},
@@ -109,11 +107,11 @@ SuiteResult run_peers_suite(const SuiteContext& context)
     const double step_dt = frame_dt / substeps;
 
     nlohmann::json records = nlohmann::json::array();
-    const std::vector<Engine> list = engines();
+    const std::vector<PeerEngine> list = engines(context.bin);
     for (const int bodies : plan.body_counts) {
         DropProblem problem = make_drop_problem(body, bodies, plan.seconds, step_dt);
         problem.body_contact = true;
-        for (const Engine& engine : list) {
+        for (const PeerEngine& engine : list) {
             std::cerr << "[bench] peers: " << engine.name << ", " << bodies << " bodies\n";
             records.push_back(measure(engine, problem, context.scale));
         }
@@ -137,12 +135,12 @@ SuiteResult run_peers_suite(const SuiteContext& context)
         {"particle_radius_m", make_drop_problem(body, 1, plan.seconds, step_dt).particle_radius},
         {"peers", nlohmann::json::array()},
     };
-    for (const Engine& engine : list) parameters["peers"].push_back(engine.name);
+    for (const PeerEngine& engine : list) parameters["peers"].push_back(engine.name);
 
     SuiteResult result{result_document("peers", context.scale, parameters, records), {}};
     const std::size_t largest = static_cast<std::size_t>(plan.body_counts.back());
     const double meko_time = record_time(records, "meko", largest);
-    for (const Engine& engine : list) {
+    for (const PeerEngine& engine : list) {
         const double t = record_time(records, engine.name, largest);
         std::string value = format_number(t, 3) + " s per simulated s";
         if (engine.name != "meko" && meko_time > 0.0)
