@@ -18,6 +18,8 @@ constexpr const char* format_name = "meko-scene";
 constexpr int scene_version = 1;
 // More substeps than this per dt is a typo, not a simulation anyone can wait for.
 constexpr int max_substeps = 1000;
+// Threads per step, as WorldDef::workers allows (0 = one per core).
+constexpr int max_workers = 256;
 
 // Reads the fields of a parsed .scene.json document.
 class SceneReader {
@@ -30,7 +32,7 @@ public:
         check_format(doc);
         f.reject_unknown_keys(doc,
                               {"format", "version", "gravity", "obstacles", "bodies", "integrator",
-                               "stepping", "dt", "substeps", "contact"},
+                               "stepping", "dt", "substeps", "workers", "contact"},
                               "");
         Scene scene;
         if (const Json* v = f.find(doc, "gravity")) scene.gravity = f.vec2(*v, "gravity");
@@ -41,6 +43,8 @@ public:
         if (const Json* v = f.find(doc, "dt")) scene.dt = positive(*v, "dt");
         if (const Json* v = f.find(doc, "substeps"))
             scene.substeps = static_cast<int>(f.integer(*v, "substeps", 1, max_substeps));
+        if (const Json* v = f.find(doc, "workers"))
+            scene.workers = static_cast<int>(f.integer(*v, "workers", 0, max_workers));
         if (const Json* v = f.find(doc, "contact")) scene.contact = read_contact(*v);
         return scene;
     }
@@ -217,6 +221,7 @@ Json scene_json(const Scene& scene)
                 {"stepping", to_string(scene.stepping)},
                 {"dt", scene.dt},
                 {"substeps", scene.substeps},
+                {"workers", scene.workers},
                 {"contact", contact},
                 {"obstacles", obstacles},
                 {"bodies", bodies}};

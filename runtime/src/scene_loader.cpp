@@ -14,6 +14,7 @@ WorldDef world_def_from_scene(const Scene& scene)
     def.stepping = scene.stepping;
     def.dt = scene.dt;
     def.substeps = scene.substeps;
+    def.workers = scene.workers;
     def.contact.settings = scene.contact;
     return def;
 }

@@ -5,9 +5,10 @@
 namespace meko {
 namespace {
 
-// Spins this many rounds for the next job before sleeping: the step's parallel passes come
-// microseconds apart, far sooner than a sleeping thread wakes.
-constexpr int spin_rounds = 20000;
+// A helper spins this many rounds for the next job before sleeping: the step's parallel passes
+// come microseconds apart, sooner than a sleeping thread wakes.
+constexpr int spin_rounds = 4000;
+constexpr std::uint64_t field_mask = (std::uint64_t{1} << 24) - 1;
 
 void relax()
 {
@@ -16,6 +17,17 @@ void relax()
 #else
     std::this_thread::yield();
 #endif
+}
+
+std::uint64_t job_of(std::uint64_t claim)
+{
+    return claim >> 48;
+}
+
+// The job has chunks nobody has taken yet.
+bool has_chunks(std::uint64_t claim)
+{
+    return (claim & field_mask) < ((claim >> 24) & field_mask);
 }
 
 } // namespace
@@ -31,7 +43,6 @@ TaskPool::~TaskPool()
     {
         std::lock_guard<std::mutex> lock(mMutex);
         mStop = true;
-        mGeneration.fetch_add(1);
     }
     mWake.notify_all();
     for (std::thread& thread : mThreads) thread.join();
@@ -39,56 +50,68 @@ TaskPool::~TaskPool()
 
 void TaskPool::dispatch(std::size_t count, std::size_t grain, Call call, void* context)
 {
-    mCall = call;
-    mContext = context;
-    mCount = count;
-    mGrain = grain;
-    mNextChunk.store(0);
-    mBusy.store(static_cast<unsigned>(mThreads.size()));
-    {
+    // Chunks beyond the claim word's 24 bits are made larger (results then still do not depend on
+    // the worker count, only on the count and grain).
+    while ((count + grain - 1) / grain > field_mask) grain *= 2;
+    const std::uint64_t chunks = (count + grain - 1) / grain;
+    mCall.store(call);
+    mContext.store(context);
+    mCount.store(count);
+    mGrain.store(grain);
+    mDone.store(0);
+    mJobNumber = (mJobNumber + 1) & 0xffff;
+    const std::uint64_t job = mJobNumber;
+    mClaim.store(job << 48 | chunks << 24);
+    if (mSleepers.load() > 0) {
         std::lock_guard<std::mutex> lock(mMutex);
-        mGeneration.fetch_add(1);
+        mWake.notify_all();
     }
-    mWake.notify_all();
-    run_chunks(0);
-    for (int round = 0; mBusy.load() != 0; ++round) {
-        if (round < spin_rounds) {
-            relax();
-        } else {
-            std::this_thread::yield();
-        }
+    while (run_one_chunk(0, job)) {
     }
+    // Only chunks some helper has taken are left: wait for those alone.
+    while (mDone.load() != chunks) relax();
 }
 
-void TaskPool::run_chunks(unsigned worker)
+// Takes the next chunk of `job` and runs it; false when the job has no chunk left (or is over).
+bool TaskPool::run_one_chunk(unsigned worker, std::uint64_t job)
 {
-    const std::size_t chunks = (mCount + mGrain - 1) / mGrain;
-    for (;;) {
-        const std::size_t k = mNextChunk.fetch_add(1);
-        if (k >= chunks) return;
-        const std::size_t begin = k * mGrain;
-        mCall(mContext, begin, std::min(begin + mGrain, mCount), worker);
-    }
+    std::uint64_t claim = mClaim.load();
+    do {
+        if (job_of(claim) != job || !has_chunks(claim)) return false;
+    } while (!mClaim.compare_exchange_weak(claim, claim + 1));
+    // The job cannot end (nor its description change) before this chunk is done.
+    const std::size_t grain = mGrain.load();
+    const std::size_t begin = static_cast<std::size_t>(claim & field_mask) * grain;
+    const std::size_t end = std::min(begin + grain, mCount.load());
+    mCall.load()(mContext.load(), begin, end, worker);
+    mDone.fetch_add(1);
+    return true;
 }
 
 void TaskPool::work(unsigned worker)
 {
-    std::uint64_t seen = 0;
+    std::uint64_t last_job = 0;
     for (;;) {
-        std::uint64_t now = mGeneration.load();
-        for (int round = 0; now == seen && round < spin_rounds; ++round) {
+        const auto ready = [&] {
+            const std::uint64_t claim = mClaim.load();
+            return job_of(claim) != last_job && has_chunks(claim);
+        };
+        bool found = ready();
+        for (int round = 0; !found && round < spin_rounds; ++round) {
             relax();
-            now = mGeneration.load();
+            found = ready();
         }
-        if (now == seen) {
+        if (!found) {
             std::unique_lock<std::mutex> lock(mMutex);
-            mWake.wait(lock, [&] { return mGeneration.load() != seen; });
-            now = mGeneration.load();
+            ++mSleepers;
+            mWake.wait(lock, [&] { return mStop.load() || ready(); });
+            --mSleepers;
         }
-        seen = now;
         if (mStop.load()) return;
-        run_chunks(worker);
-        mBusy.fetch_sub(1);
+        const std::uint64_t job = job_of(mClaim.load());
+        while (run_one_chunk(worker, job)) {
+        }
+        last_job = job;
     }
 }
 

@@ -9,10 +9,12 @@
 #include <vector>
 
 // A small fork-join pool for the world's step (standard library only). The thread that calls
-// parallel_for works too, so a pool of one worker starts no thread at all. Work is cut into chunks
-// of a fixed size, whatever the worker count, and a chunk always covers the same items: a pass
-// that writes only its own items (or per-chunk results merged in chunk order) gives bit-identical
-// results for any number of workers.
+// parallel_for works too, and never waits for a helper thread that has not started: a helper that
+// wakes late (a loaded machine) finds the chunks taken and goes back to sleep, so a pool costs
+// little more than one thread even when its helpers get no core. A pool of one worker starts no
+// thread at all. Work is cut into chunks of a fixed size, whatever the worker count, and a chunk
+// always covers the same items: a pass that writes only its own items (or per-chunk results
+// merged in chunk order) gives bit-identical results for any number of workers.
 
 namespace meko {
 
@@ -26,9 +28,10 @@ public:
 
     unsigned workers() const { return mWorkers; }
 
-    // Calls run(begin, end, worker) for the chunks [k * grain, min((k + 1) * grain, count)) of
-    // [0, count), spread over the workers (`worker` < workers(), for per-worker scratch memory).
-    // Returns when every chunk is done. Allocates nothing.
+    // Calls run(begin, end, worker) on ranges of whole chunks [k * grain, (k + 1) * grain) (the
+    // last one cut at count) that together cover [0, count) once, spread over the workers
+    // (`worker` < workers(), for per-worker scratch memory). Returns when all are done. Allocates
+    // nothing.
     template <class Run>
     void parallel_for(std::size_t count, std::size_t grain, Run&& run)
     {
@@ -38,7 +41,7 @@ public:
             return;
         }
         const auto call = [](void* context, std::size_t begin, std::size_t end, unsigned worker) {
-            (*static_cast<Run*>(context))(begin, end, worker);
+            (*static_cast<std::remove_reference_t<Run>*>(context))(begin, end, worker);
         };
         dispatch(count, grain, call, &run);
     }
@@ -47,22 +50,25 @@ private:
     using Call = void (*)(void* context, std::size_t begin, std::size_t end, unsigned worker);
     void dispatch(std::size_t count, std::size_t grain, Call call, void* context);
     void work(unsigned worker);
-    void run_chunks(unsigned worker);
+    bool run_one_chunk(unsigned worker, std::uint64_t job);
 
     unsigned mWorkers = 1;
     std::vector<std::thread> mThreads;
 
-    // The job in progress (valid while mBusy > 0).
-    Call mCall = nullptr;
-    void* mContext = nullptr;
-    std::size_t mCount = 0;
-    std::size_t mGrain = 1;
-    std::atomic<std::size_t> mNextChunk{0};
-    std::atomic<unsigned> mBusy{0}; // helper threads still working on the job
+    // The job in progress: its description, then one word that both names the job and hands out
+    // its chunks (job number << 48 | chunk count << 24 | next chunk), so that a late helper can
+    // never take a chunk of one job with another job's description.
+    std::atomic<Call> mCall{nullptr};
+    std::atomic<void*> mContext{nullptr};
+    std::atomic<std::size_t> mCount{0};
+    std::atomic<std::size_t> mGrain{1};
+    std::atomic<std::uint64_t> mClaim{0};
+    std::atomic<std::size_t> mDone{0}; // chunks of the job finished
+    std::uint64_t mJobNumber = 0;
 
     std::mutex mMutex;
     std::condition_variable mWake;
-    std::atomic<std::uint64_t> mGeneration{0}; // bumped for each job
+    std::atomic<unsigned> mSleepers{0};
     std::atomic<bool> mStop{false};
 };
 

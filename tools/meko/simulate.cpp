@@ -24,6 +24,7 @@ struct SimulateSettings {
     std::optional<double> seconds;
     std::optional<double> dt;
     std::optional<int> substeps;
+    std::optional<int> workers;
     std::optional<std::string> integrator;
     std::optional<std::string> body_contact; // "on" or "off"
     std::string out;
@@ -51,6 +52,11 @@ Scene scene_with_overrides(const SimulateSettings& s)
     if (s.substeps) {
         if (*s.substeps < 1) throw Error("--substeps", "", "must be >= 1");
         scene.substeps = *s.substeps;
+    }
+    if (s.workers) {
+        if (*s.workers < 0 || *s.workers > 256)
+            throw Error("--workers", "", "must be in [0, 256] (0 = one per core)");
+        scene.workers = *s.workers;
     }
     if (s.body_contact) {
         if (*s.body_contact != "on" && *s.body_contact != "off")
@@ -181,6 +187,9 @@ void add_simulate_command(CLI::App& app, int& exit_code)
     sub->add_option("--dt", settings->dt, "fixed step in seconds (overrides the scene)");
     sub->add_option("--substeps", settings->substeps,
                     "integrator steps per fixed step (overrides the scene)");
+    sub->add_option("--workers", settings->workers,
+                    "threads sharing each step, 0 = one per core (overrides the scene; the result "
+                    "is the same for any count)");
     sub->add_option("--integrator", settings->integrator,
                     std::string("integrator (overrides the scene): ") + integrator_names);
     sub->add_option("--body-contact", settings->body_contact,
