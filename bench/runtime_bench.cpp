@@ -212,7 +212,8 @@ void BM_CollisionFloorStep(benchmark::State& state)
 }
 BENCHMARK(BM_CollisionFloorStep)->Arg(10)->Arg(2000);
 
-// Decoding a binary .meko image of an n x n grid body (validation included), in MB/s.
+// Decoding a binary .meko image of an n x n grid body, CRC and validation included, in bytes per
+// second (file bytes). Target: 1 GB/s or more for the 64 x 64 and 256 x 256 grids.
 void BM_AssetLoadBinary(benchmark::State& state)
 {
     const auto bytes =

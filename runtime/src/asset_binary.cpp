@@ -2,7 +2,9 @@
 // little-endian records (layout in docs/formats.md). Decoding copies records; nothing is parsed.
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 
@@ -321,51 +323,86 @@ private:
         for (std::size_t k = 0; k < std::size(reals); ++k) *reals[k] = detail::load_f64(r + 32 + 8 * k);
     }
 
+    // Where a section's records start and how far apart they are (a newer minor version may
+    // write longer records than the ones this runtime knows).
+    struct Records {
+        const std::byte* first;
+        std::uint64_t count;
+        std::uint32_t stride;
+    };
+    Records records(SectionId id) const
+    {
+        const SectionEntry& e = section(id);
+        return {at(e.offset), e.count, e.record_bytes};
+    }
+
+    // Copies the whole section into `out` at once when its records are laid out exactly as T in
+    // memory (packed little-endian u32s on a little-endian host); false when they must be read
+    // one at a time.
+    template <class T>
+    static bool copy_packed(const Records& r, std::vector<T>& out)
+    {
+        if constexpr (!detail::host_is_little_endian) return false;
+        if (r.stride != sizeof(T)) return false;
+        if (r.count != 0) std::memcpy(out.data(), r.first, r.count * sizeof(T));
+        return true;
+    }
+
     void read_particles(Asset& a) const
     {
-        const std::uint64_t n = section(SectionId::particles).count;
-        a.positions.resize(n);
-        a.masses.resize(n);
-        for (std::uint64_t k = 0; k < n; ++k) {
-            const std::byte* r = record(SectionId::particles, k);
-            a.positions[k] = {detail::load_f64(r), detail::load_f64(r + 8)};
-            a.masses[k] = detail::load_f64(r + 16);
+        const Records r = records(SectionId::particles);
+        a.positions.resize(r.count);
+        a.masses.resize(r.count);
+        const std::byte* p = r.first;
+        for (std::uint64_t k = 0; k < r.count; ++k, p += r.stride) {
+            a.positions[k] = {detail::load_f64(p), detail::load_f64(p + 8)};
+            a.masses[k] = detail::load_f64(p + 16);
         }
+    }
+
+    static AssetSpring spring_record(const std::byte* p)
+    {
+        AssetSpring s;
+        s.i = detail::load_u32(p);
+        s.j = detail::load_u32(p + 4);
+        s.kind = static_cast<SpringKind>(std::to_integer<std::uint8_t>(p[8]));
+        s.rest_length = detail::load_f64(p + 16);
+        s.stiffness = detail::load_f64(p + 24);
+        s.damping = detail::load_f64(p + 32);
+        s.stretch_stiffness = detail::load_f64(p + 40);
+        s.stretch_damping = detail::load_f64(p + 48);
+        return s;
     }
 
     void read_springs(Asset& a) const
     {
-        const std::uint64_t n = section(SectionId::springs).count;
-        a.springs.resize(n);
-        for (std::uint64_t k = 0; k < n; ++k) {
-            const std::byte* r = record(SectionId::springs, k);
-            AssetSpring& s = a.springs[k];
-            s.i = detail::load_u32(r);
-            s.j = detail::load_u32(r + 4);
-            s.kind = static_cast<SpringKind>(std::to_integer<std::uint8_t>(r[8]));
-            s.rest_length = detail::load_f64(r + 16);
-            s.stiffness = detail::load_f64(r + 24);
-            s.damping = detail::load_f64(r + 32);
-            s.stretch_stiffness = detail::load_f64(r + 40);
-            s.stretch_damping = detail::load_f64(r + 48);
-        }
+        const Records r = records(SectionId::springs);
+        a.springs.resize(r.count);
+        const std::byte* p = r.first;
+        for (std::uint64_t k = 0; k < r.count; ++k, p += r.stride) a.springs[k] = spring_record(p);
     }
 
     void read_hull(Asset& a) const
     {
-        const std::uint64_t n = section(SectionId::hull).count;
-        a.hull.resize(n);
-        for (std::uint64_t k = 0; k < n; ++k) a.hull[k] = detail::load_u32(record(SectionId::hull, k));
+        const Records r = records(SectionId::hull);
+        a.hull.resize(r.count);
+        if (copy_packed(r, a.hull)) return;
+        const std::byte* p = r.first;
+        for (std::uint64_t k = 0; k < r.count; ++k, p += r.stride) a.hull[k] = detail::load_u32(p);
     }
+
+    // In memory a triangle is three u32 in a row, as in the file.
+    static_assert(sizeof(AssetTriangle) == 12 && offsetof(AssetTriangle, b) == 4 &&
+                  offsetof(AssetTriangle, c) == 8);
 
     void read_triangles(Asset& a) const
     {
-        const std::uint64_t n = section(SectionId::triangles).count;
-        a.triangles.resize(n);
-        for (std::uint64_t k = 0; k < n; ++k) {
-            const std::byte* r = record(SectionId::triangles, k);
-            a.triangles[k] = {detail::load_u32(r), detail::load_u32(r + 4), detail::load_u32(r + 8)};
-        }
+        const Records r = records(SectionId::triangles);
+        a.triangles.resize(r.count);
+        if (copy_packed(r, a.triangles)) return;
+        const std::byte* p = r.first;
+        for (std::uint64_t k = 0; k < r.count; ++k, p += r.stride)
+            a.triangles[k] = {detail::load_u32(p), detail::load_u32(p + 4), detail::load_u32(p + 8)};
     }
 
     std::span<const std::byte> mBytes;

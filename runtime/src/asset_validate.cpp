@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "json_fields.hpp"
 #include "meko/asset_io.hpp"
@@ -51,6 +53,21 @@ std::string number_text(double v)
     char text[32];
     std::snprintf(text, sizeof text, "%.17g", v);
     return text;
+}
+
+// Branch-free tests of one value, written as comparisons (false for NaN) so that a loop over many
+// values has no branch and no call and can be vectorised.
+bool is_finite(double v)
+{
+    return std::abs(v) <= std::numeric_limits<double>::max();
+}
+bool is_positive_finite(double v)
+{
+    return (v > 0.0) & (v <= std::numeric_limits<double>::max());
+}
+bool is_non_negative_finite(double v)
+{
+    return (v >= 0.0) & (v <= std::numeric_limits<double>::max());
 }
 
 // Checks one asset; every problem names the field as the JSON form spells it.
@@ -107,9 +124,14 @@ private:
         }
     }
 
+    [[noreturn]] void fail_not_finite(double v, const std::string& field) const
+    {
+        fail(field, "not a finite number (" + number_text(v) + ")");
+    }
+
     void check_finite(double v, const std::string& field) const
     {
-        if (!std::isfinite(v)) fail(field, "not a finite number (" + number_text(v) + ")");
+        if (!is_finite(v)) fail_not_finite(v, field);
     }
 
     void check_metrics() const
@@ -125,7 +147,8 @@ private:
             {m.stable_dt, "stable_dt"},
             {m.build_ms, "build_ms"},
         };
-        for (const auto& [v, name] : reals) check_finite(v, std::string("metrics.") + name);
+        for (const auto& [v, name] : reals)
+            if (!is_finite(v)) fail_not_finite(v, std::string("metrics.") + name);
     }
 
     std::string particle(std::size_t k) const { return detail::index_path("particles", k); }
@@ -139,25 +162,50 @@ private:
         if (a.masses.size() != n)
             fail("particles",
                  std::to_string(a.masses.size()) + " masses for " + std::to_string(n) + " positions");
-        double total_mass = 0.0;
-        Vec2 moment;
-        double extent = 0.0;
-        for (std::size_t k = 0; k < n; ++k) {
+        if (!all_particles_valid()) check_each_particle();
+        check_centred();
+    }
+
+    bool particle_is_valid(std::size_t k) const
+    {
+        return is_finite(a.positions[k].x) & is_finite(a.positions[k].y) & is_positive_finite(a.masses[k]);
+    }
+
+    // The fast pass over a whole array: counting the valid records (rather than stopping at the
+    // first invalid one) keeps the loop free of branches. The same holds for springs and triangles.
+    bool all_particles_valid() const
+    {
+        std::size_t valid = 0;
+        for (std::size_t k = 0; k < a.positions.size(); ++k) valid += particle_is_valid(k);
+        return valid == a.positions.size();
+    }
+
+    // The detailed checks, run only once the fast pass has found a problem: they throw naming the
+    // first one. Particles the fast test passes are skipped without building their field names.
+    void check_each_particle() const
+    {
+        for (std::size_t k = 0; k < a.positions.size(); ++k) {
+            if (particle_is_valid(k)) continue;
             check_finite(a.positions[k].x, particle(k) + ".position[0]");
             check_finite(a.positions[k].y, particle(k) + ".position[1]");
             const double m = a.masses[k];
             check_finite(m, particle(k) + ".mass");
             if (!(m > 0.0)) fail(particle(k) + ".mass", "must be positive, got " + number_text(m));
+        }
+    }
+
+    // Rest positions are centred on the centre of mass, so a body's position places that centre.
+    void check_centred() const
+    {
+        double total_mass = 0.0;
+        Vec2 moment;
+        double extent = 0.0;
+        for (std::size_t k = 0; k < a.positions.size(); ++k) {
+            const double m = a.masses[k];
             total_mass += m;
             moment += m * a.positions[k];
             extent = std::max({extent, std::abs(a.positions[k].x), std::abs(a.positions[k].y)});
         }
-        check_centred(total_mass, moment, extent);
-    }
-
-    // Rest positions are centred on the centre of mass, so a body's position places that centre.
-    void check_centred(double total_mass, Vec2 moment, double extent) const
-    {
         if (total_mass <= 0.0 || !std::isfinite(total_mass)) return;
         const Vec2 centre = moment / total_mass;
         // Summing m*p over millions of particles loses about n*eps of the extent; 1e-8 leaves room for that.
@@ -166,6 +214,10 @@ private:
             fail("particles", "centre of mass (" + number_text(centre.x) + ", " + number_text(centre.y) +
                                   ") is not at the origin");
     }
+
+    // The particle count as an index: check_particles, which runs first, bounds it by
+    // max_asset_particles. Comparing indices in their own width lets the index loops vectorise.
+    std::uint32_t particle_count() const { return static_cast<std::uint32_t>(a.positions.size()); }
 
     void check_index(std::uint32_t index, const std::string& field) const
     {
@@ -185,8 +237,31 @@ private:
         if (a.springs.size() > max_asset_springs)
             fail("springs", "count " + std::to_string(a.springs.size()) + " exceeds the limit " +
                                 std::to_string(max_asset_springs));
+        if (!all_springs_valid()) check_each_spring();
+    }
+
+    bool spring_is_valid(const AssetSpring& s) const
+    {
+        const std::uint32_t n = particle_count();
+        return (s.i < n) & (s.j < n) & (s.i != s.j) & is_positive_finite(s.rest_length) &
+               is_non_negative_finite(s.stiffness) & is_non_negative_finite(s.damping) &
+               is_non_negative_finite(s.stretch_stiffness) & is_non_negative_finite(s.stretch_damping) &
+               (static_cast<int>(s.kind) < spring_kind_count);
+    }
+
+    bool all_springs_valid() const
+    {
+        std::size_t valid = 0;
+        for (const AssetSpring& s : a.springs) valid += spring_is_valid(s);
+        return valid == a.springs.size();
+    }
+
+    // The detailed checks, run only once the fast pass has found a problem (see check_each_particle).
+    void check_each_spring() const
+    {
         for (std::size_t k = 0; k < a.springs.size(); ++k) {
             const AssetSpring& s = a.springs[k];
+            if (spring_is_valid(s)) continue;
             const std::string at = detail::index_path("springs", k);
             check_index(s.i, at + ".i");
             check_index(s.j, at + ".j");
@@ -212,12 +287,18 @@ private:
                              std::to_string(a.positions.size()) + " particles");
         std::vector<bool> seen(a.positions.size(), false);
         for (std::size_t k = 0; k < a.hull.size(); ++k) {
-            const std::string at = detail::index_path("hull", k);
-            check_index(a.hull[k], at);
-            if (seen[a.hull[k]])
-                fail(at, "particle " + std::to_string(a.hull[k]) + " appears twice in the hull loop");
-            seen[a.hull[k]] = true;
+            const std::uint32_t index = a.hull[k];
+            if (index >= seen.size() || seen[index]) name_bad_hull_entry(k);
+            seen[index] = true;
         }
+    }
+
+    // Throws naming what is wrong with hull entry k: out of range, or (else) a repeat.
+    [[noreturn]] void name_bad_hull_entry(std::size_t k) const
+    {
+        const std::string at = detail::index_path("hull", k);
+        check_index(a.hull[k], at);
+        fail(at, "particle " + std::to_string(a.hull[k]) + " appears twice in the hull loop");
     }
 
     void check_triangles() const
@@ -225,8 +306,28 @@ private:
         if (a.triangles.size() > max_asset_triangles)
             fail("triangles", "count " + std::to_string(a.triangles.size()) + " exceeds the limit " +
                                   std::to_string(max_asset_triangles));
+        if (!all_triangles_valid()) check_each_triangle();
+    }
+
+    bool triangle_is_valid(const AssetTriangle& t) const
+    {
+        const std::uint32_t n = particle_count();
+        return (t.a < n) & (t.b < n) & (t.c < n) & (t.a != t.b) & (t.b != t.c) & (t.a != t.c);
+    }
+
+    bool all_triangles_valid() const
+    {
+        std::size_t valid = 0;
+        for (const AssetTriangle& t : a.triangles) valid += triangle_is_valid(t);
+        return valid == a.triangles.size();
+    }
+
+    // The detailed checks, run only once the fast pass has found a problem (see check_each_particle).
+    void check_each_triangle() const
+    {
         for (std::size_t k = 0; k < a.triangles.size(); ++k) {
             const AssetTriangle& t = a.triangles[k];
+            if (triangle_is_valid(t)) continue;
             const std::string at = detail::index_path("triangles", k);
             check_index(t.a, at + "[0]");
             check_index(t.b, at + "[1]");

@@ -5,7 +5,9 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace meko::detail {
@@ -38,32 +40,58 @@ private:
     std::vector<std::byte>& mOut;
 };
 
-// Reads a little-endian unsigned number of `width` bytes at p.
+// True when the host stores numbers as the file does: then a little-endian value or array of
+// values is read with a plain copy. Other hosts assemble each value byte by byte.
+inline constexpr bool host_is_little_endian = std::endian::native == std::endian::little;
+
+// Reads a little-endian unsigned number of `width` bytes at p, byte by byte (any host).
 inline std::uint64_t load_unsigned_le(const std::byte* p, int width)
 {
     std::uint64_t v = 0;
     for (int k = 0; k < width; ++k) v |= std::to_integer<std::uint64_t>(p[k]) << (8 * k);
     return v;
 }
+
+// The unsigned integer type as wide as T.
+template <class T>
+using same_width_unsigned =
+    std::conditional_t<sizeof(T) == 2, std::uint16_t,
+                       std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
+
+// Reads the little-endian T (an integer or a double) at p; p need not be aligned.
+template <class T>
+T load_le(const std::byte* p)
+{
+    static_assert(std::is_arithmetic_v<T> && (sizeof(T) == 2 || sizeof(T) == 4 || sizeof(T) == 8));
+    if constexpr (host_is_little_endian) {
+        T v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    } else {
+        using Bits = same_width_unsigned<T>;
+        return std::bit_cast<T>(static_cast<Bits>(load_unsigned_le(p, static_cast<int>(sizeof(T)))));
+    }
+}
+
 inline std::uint16_t load_u16(const std::byte* p)
 {
-    return static_cast<std::uint16_t>(load_unsigned_le(p, 2));
+    return load_le<std::uint16_t>(p);
 }
 inline std::uint32_t load_u32(const std::byte* p)
 {
-    return static_cast<std::uint32_t>(load_unsigned_le(p, 4));
+    return load_le<std::uint32_t>(p);
 }
 inline std::uint64_t load_u64(const std::byte* p)
 {
-    return load_unsigned_le(p, 8);
+    return load_le<std::uint64_t>(p);
 }
 inline std::int32_t load_i32(const std::byte* p)
 {
-    return static_cast<std::int32_t>(load_u32(p));
+    return load_le<std::int32_t>(p);
 }
 inline double load_f64(const std::byte* p)
 {
-    return std::bit_cast<double>(load_u64(p));
+    return load_le<double>(p);
 }
 
 // Overwrites 4 bytes at `offset` with a little-endian u32.

@@ -22,6 +22,32 @@ TEST(Checksum, Crc32MatchesTheStandardCheckValues)
     EXPECT_EQ(crc32(bytes_of("The quick brown fox jumps over the lazy dog")), 0x414FA339u);
 }
 
+// CRC-32 one bit at a time, straight from its definition (reflected polynomial 0xEDB88320).
+std::uint32_t crc32_bitwise(std::span<const std::byte> bytes)
+{
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (const std::byte b : bytes) {
+        c ^= std::to_integer<std::uint32_t>(b);
+        for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+TEST(Checksum, Crc32AgreesWithTheBitwiseDefinitionAtEveryLengthAndAlignment)
+{
+    // crc32 folds in whole blocks of bytes and then the rest one by one: every split of a buffer
+    // into blocks and a tail, from every start address, gives the definition's value.
+    std::mt19937 random(7);
+    std::vector<std::byte> data(4096 + 100);
+    for (std::byte& b : data) b = std::byte(static_cast<unsigned char>(random()));
+    const std::span<const std::byte> all(data);
+    for (std::size_t start = 0; start < 16; ++start)
+        for (std::size_t n = 0; n <= 100; ++n)
+            EXPECT_EQ(crc32(all.subspan(start, n)), crc32_bitwise(all.subspan(start, n)))
+                << start << ", " << n;
+    EXPECT_EQ(crc32(all), crc32_bitwise(all));
+}
+
 TEST(Checksum, Fnv1a64MatchesTheReferenceValues)
 {
     // Values from the FNV reference test suite.
@@ -111,6 +137,26 @@ TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
     // The same image claiming to be 1.0 is rejected: then those are errors, not extensions.
     EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 0, sections), "a.meko"); }).problem(),
               "record size 64 bytes, expected 56");
+}
+
+TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
+{
+    // Records exactly as this runtime writes them are copied a section at a time; longer ones
+    // (fields appended by a newer minor version) are read one record at a time. Both give the same.
+    const Asset grid = grid_asset(6);
+    std::vector<Section> sections = split_sections(encode_asset_binary(grid));
+    for (Section& s : sections) {
+        if (s.tag == "TEXT") continue; // bytes, not records
+        std::vector<std::byte> longer;
+        for (std::uint64_t k = 0; k < s.count; ++k) {
+            const auto record = s.payload.begin() + static_cast<std::ptrdiff_t>(k * s.record_bytes);
+            longer.insert(longer.end(), record, record + s.record_bytes);
+            longer.insert(longer.end(), 4, std::byte{0xA5});
+        }
+        s.payload = longer;
+        s.record_bytes += 4;
+    }
+    expect_same_asset(decode_asset_binary(build_image(1, 1, sections), "future.meko"), grid);
 }
 
 TEST(AssetBinary, RejectsABadChecksum)

@@ -110,6 +110,43 @@ TEST(AssetValidation, RejectsEachMalformedCaseWithItsOwnMessage)
     }
 }
 
+TEST(AssetValidation, NamesTheFirstProblemInFieldOrder)
+{
+    // Several problems deep inside a larger asset: each message is the first problem met going
+    // through particles, springs, hull and triangles in order, and within a record field by field.
+    // Fixing it reveals the next one.
+    const Asset good = grid_asset(12);
+    Asset a = good;
+    a.triangles[200].c = 9999;
+    a.hull[30] = a.hull[5];
+    a.springs[300].damping = -1.0;
+    a.springs[250].stretch_damping = nan;
+    a.springs[250].j = a.springs[250].i;
+    a.springs[250].kind = static_cast<SpringKind>(7);
+    a.masses[100] = -1.0;
+    a.positions[120].y = inf;
+    const auto message = [&] { return std::string(expect_error([&] { validate_asset(a, "src"); }).what()); };
+    EXPECT_EQ(message(), "src: particles[100].mass: must be positive, got -1");
+    a.masses[100] = good.masses[100];
+    EXPECT_EQ(message(), "src: particles[120].position[1]: not a finite number (inf)");
+    a.positions[120] = good.positions[120];
+    EXPECT_EQ(message(),
+              "src: springs[250]: joins particle " + std::to_string(a.springs[250].i) + " to itself");
+    a.springs[250].j = good.springs[250].j;
+    EXPECT_EQ(message(), "src: springs[250].stretch_damping: not a finite number (nan)");
+    a.springs[250].stretch_damping = good.springs[250].stretch_damping;
+    EXPECT_EQ(message(), "src: springs[250].kind: unknown spring kind 7");
+    a.springs[250].kind = good.springs[250].kind;
+    EXPECT_EQ(message(), "src: springs[300].damping: must be >= 0, got -1");
+    a.springs[300].damping = good.springs[300].damping;
+    EXPECT_EQ(message(),
+              "src: hull[30]: particle " + std::to_string(a.hull[5]) + " appears twice in the hull loop");
+    a.hull[30] = good.hull[30];
+    EXPECT_EQ(message(), "src: triangles[200][2]: particle index 9999 out of range (144 particles)");
+    a.triangles[200].c = good.triangles[200].c;
+    EXPECT_NO_THROW(validate_asset(a, "src"));
+}
+
 TEST(AssetValidation, EncodersRefuseInvalidAssets)
 {
     Asset a = square_asset();
