@@ -3,6 +3,7 @@
 // Bodies are synthetic grids built here, so this binary needs no meshgen.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -65,12 +66,15 @@ meko::Asset grid_asset(std::uint32_t n, bool with_springs)
 }
 
 // A weightless world of `bodies` 8 x 8 grids, far apart, no obstacles.
-meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrator)
+meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrator, bool body_contact = true,
+                       int workers = 1)
 {
     meko::WorldDef def;
     def.gravity = {0.0, 0.0};
     def.integrator = integrator;
     def.dt = 1.0 / 240.0;
+    def.contact.settings.bodies = body_contact;
+    def.workers = workers;
     meko::World world(def);
     const meko::Asset asset = grid_asset(8, with_springs);
     for (int b = 0; b < bodies; ++b) {
@@ -93,6 +97,35 @@ void BM_SpringsAndIntegration(benchmark::State& state)
     state.counters["particles"] = static_cast<double>(world.particle_count());
 }
 BENCHMARK(BM_SpringsAndIntegration)->RangeMultiplier(8)->Range(1, 512);
+
+// The spring pass alone at 10^5 particles (1,563 grids of 8 x 8, 262,000 springs), in ns per
+// spring: a step with springs minus the same step without (integration only), body contact off,
+// with 1 and 2 workers. The step's own time is reported too.
+void BM_SpringPass(benchmark::State& state)
+{
+    constexpr int bodies = 1563;
+    const int workers = static_cast<int>(state.range(0));
+    meko::World sprung = grid_world(bodies, true, meko::Integrator::symplectic_euler, false, workers);
+    meko::World bare = grid_world(bodies, false, meko::Integrator::symplectic_euler, false, workers);
+    double with_springs = 0.0;
+    double without = 0.0;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        sprung.advance(1.0 / 240.0);
+        const auto t1 = std::chrono::steady_clock::now();
+        bare.advance(1.0 / 240.0);
+        const auto t2 = std::chrono::steady_clock::now();
+        with_springs += std::chrono::duration<double>(t1 - t0).count();
+        without += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const double steps = static_cast<double>(state.iterations());
+    const double springs = static_cast<double>(sprung.spring_count());
+    state.counters["ns_per_spring"] = 1e9 * (with_springs - without) / steps / springs;
+    state.counters["step_ms"] = 1e3 * with_springs / steps;
+    state.counters["particles"] = static_cast<double>(sprung.particle_count());
+    state.counters["springs"] = springs;
+}
+BENCHMARK(BM_SpringPass)->Arg(1)->Arg(2)->UseRealTime();
 
 // The same step without springs: integration alone (the difference to the above is the spring pass).
 void BM_Integration(benchmark::State& state)

@@ -25,8 +25,9 @@ namespace {
 #define MEKO_SPRING_KERNEL
 #endif
 
-constexpr std::size_t spring_grain = 8192;   // springs per chunk of the force pass
-constexpr std::size_t particle_grain = 8192; // particles per chunk of the particle passes
+constexpr std::size_t spring_grain = 8192;    // springs per chunk of the force pass
+constexpr std::size_t particle_grain = 8192;  // particles per chunk of the particle passes
+constexpr std::uint32_t block_springs = 4096; // springs per block of bodies done in one go
 
 // Force of one spring on particle i along d = p_i - p_j, written g * d without a branch so that
 // the loops below vectorise (a zero-length spring gets 1/len = 0, and so no force): sets len and
@@ -180,8 +181,21 @@ void World::gather_forces(std::size_t begin, std::size_t end)
     }
 }
 
+// Bodies are grouped into blocks of about block_springs springs, and each block's springs and then
+// its particles are done in one go, while its forces are still in cache. A body too large for a
+// block sends the whole world through the two passes over all springs, then all particles.
 void World::evaluate(const double* x, const double* y, const double* vx, const double* vy)
 {
+    if (!mLargeBody) {
+        mPool->parallel_for(mForceBlocks.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+            for (std::size_t k = begin; k < end; ++k) {
+                const ForceBlock& block = mForceBlocks[k];
+                compute_spring_forces(block.first_spring, block.end_spring, x, y, vx, vy);
+                gather_forces(block.first_particle, block.end_particle);
+            }
+        });
+        return;
+    }
     mPool->parallel_for(mSpringI.size(), spring_grain, [&](std::size_t begin, std::size_t end, unsigned) {
         compute_spring_forces(begin, end, x, y, vx, vy);
     });
@@ -214,6 +228,16 @@ void World::add_spring_incidence(const Body& body)
     };
     append(mSpringI, mAsIStart, mAsI);
     append(mSpringJ, mAsJStart, mAsJ);
+    const std::uint32_t end_particle = first + body.particle_count;
+    if (body.spring_count > block_springs) mLargeBody = true;
+    if (!mForceBlocks.empty() &&
+        mForceBlocks.back().end_spring - mForceBlocks.back().first_spring + body.spring_count <=
+            block_springs) {
+        mForceBlocks.back().end_spring = end_spring;
+        mForceBlocks.back().end_particle = end_particle;
+    } else {
+        mForceBlocks.push_back({body.first_spring, end_spring, first, end_particle});
+    }
     const SpringRun run{body.first_spring, end_spring, body.stretch_limit, body.first_stretch};
     if (body.spring_count == 0) return;
     if (!run.limited && !mSpringRuns.empty() && !mSpringRuns.back().limited &&

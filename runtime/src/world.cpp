@@ -14,6 +14,13 @@ namespace {
 
 constexpr int max_workers = 256;
 
+// Reserves room for `size` elements, growing geometrically: adding bodies one by one stays linear.
+template <class Vector>
+void reserve_room(Vector& v, std::size_t size)
+{
+    if (v.capacity() < size) v.reserve(std::max(size, 2 * v.capacity()));
+}
+
 void check_world_def(const WorldDef& def)
 {
     const char* source = "world";
@@ -173,13 +180,13 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mBodyObstacles.resize(mBodies.size());
     mHullEdges.resize(mHull.size());
     mWorkerContacts.resize(mPool->workers());
-    for (auto& out : mWorkerContacts) out.reserve(2 * mHull.size() / mWorkerContacts.size() + 16);
-    mBodyPairs.reserve(8 * mBodies.size());
-    mContactChunks.reserve(8 * mBodies.size() / 64 + 1);
+    for (auto& out : mWorkerContacts) reserve_room(out, 2 * mHull.size() / mWorkerContacts.size() + 16);
+    reserve_room(mBodyPairs, 8 * mBodies.size());
+    reserve_room(mContactChunks, 8 * mBodies.size() / 64 + 1);
     mBodyOrder.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
     mPinned.resize(mX.size(), 0);
     // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.
-    mEdgeContacts.reserve(2 * mHull.size());
+    reserve_room(mEdgeContacts, 2 * mHull.size());
     const ContactSettings& contact = mDef.contact.settings;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();

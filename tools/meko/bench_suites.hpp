@@ -43,6 +43,7 @@ SuiteResult run_stability_suite(const SuiteContext& context);
 SuiteResult run_meshes_suite(const SuiteContext& context);
 SuiteResult run_scaling_suite(const SuiteContext& context);
 SuiteResult run_pile_suite(const SuiteContext& context);
+SuiteResult run_realtime_suite(const SuiteContext& context);
 SuiteResult run_terrain_suite(const SuiteContext& context);
 SuiteResult run_micro_suite(const SuiteContext& context);
 SuiteResult run_meshgen_micro_suite(const SuiteContext& context);

@@ -191,6 +191,11 @@ private:
     std::vector<double> mSpringFX, mSpringFY; // force of each spring on its particle i (N)
     // Springs of each particle, compressed rows: as its i from mAsIStart[p], as its j from mAsJStart[p].
     std::vector<std::uint32_t> mAsIStart, mAsI, mAsJStart, mAsJ;
+    struct ForceBlock { // consecutive bodies whose spring forces are computed together
+        std::uint32_t first_spring = 0, end_spring = 0, first_particle = 0, end_particle = 0;
+    };
+    std::vector<ForceBlock> mForceBlocks;
+    bool mLargeBody = false; // a body has more springs than a block
     std::unique_ptr<TaskPool> mPool;
 
     std::vector<std::uint32_t> mHull, mHullSprings;
