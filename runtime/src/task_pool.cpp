@@ -7,7 +7,7 @@ namespace {
 
 // A helper spins this many rounds for the next job before sleeping: the step's parallel passes
 // come microseconds apart, sooner than a sleeping thread wakes.
-constexpr int spin_rounds = 4000;
+constexpr int spin_rounds = 20000;
 constexpr std::uint64_t field_mask = (std::uint64_t{1} << 24) - 1;
 
 void relax()
