@@ -127,6 +127,26 @@ void BM_SpringPass(benchmark::State& state)
 }
 BENCHMARK(BM_SpringPass)->Arg(1)->Arg(2)->UseRealTime();
 
+// What an unused feature costs a step: 64 grids of 8 x 8 (4,096 particles, 10,304 springs), far
+// apart, weightless, symplectic Euler. Arg 0: nothing but springs (the baseline); 1: one obstacle
+// segment 1 km below, which no body ever nears; 2: body contact on, bodies never near each other;
+// 3: both. The overhead of an unused feature is its time over the baseline's.
+void BM_UnusedFeature(benchmark::State& state)
+{
+    const int variant = static_cast<int>(state.range(0));
+    const bool contact = variant == 2 || variant == 3;
+    meko::World world = grid_world(64, true, meko::Integrator::symplectic_euler, contact);
+    if (variant == 1 || variant == 3) {
+        const std::vector<meko::Vec2> far_floor{{-10.0, -1000.0}, {200.0, -1000.0}};
+        world.add_obstacle(far_floor);
+    }
+    for (auto _ : state) world.advance(1.0 / 240.0);
+    const char* labels[] = {"baseline", "obstacles unused", "body contact unused", "both unused"};
+    state.SetLabel(labels[variant]);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.particle_count()));
+}
+BENCHMARK(BM_UnusedFeature)->DenseRange(0, 3)->Repetitions(5)->ReportAggregatesOnly(true);
+
 // The same step without springs: integration alone (the difference to the above is the spring pass).
 void BM_Integration(benchmark::State& state)
 {

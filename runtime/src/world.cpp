@@ -178,6 +178,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
     mBodyObstacles.resize(mBodies.size());
+    mBodyNeedsEdges.resize(mBodies.size(), 0);
     mHullEdges.resize(mHull.size());
     mWorkerContacts.resize(mPool->workers());
     for (auto& out : mWorkerContacts) reserve_room(out, 2 * mHull.size() / mWorkerContacts.size() + 16);

@@ -151,10 +151,30 @@ void World::update_body_box(std::uint32_t k)
     const double area = hull_area(BodyId{k});
     const double flat = 0.1 * body.rest_area;
     mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
+    const std::uint32_t* hull = &mHull[body.first_hull];
+    Box box{{mX0[hull[0]], mY0[hull[0]]}, {mX0[hull[0]], mY0[hull[0]]}};
+    for (std::uint32_t h = 0; h < body.hull_count; ++h) {
+        const std::uint32_t p = hull[h];
+        box = {{std::min({box.min.x, mX0[p], mX[p]}), std::min({box.min.y, mY0[p], mY[p]})},
+               {std::max({box.max.x, mX0[p], mX[p]}), std::max({box.max.y, mY0[p], mY[p]})}};
+    }
+    const double margin = mContactReach;
+    mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
+    // An obstacle corner inside the box: the body's edges are needed this step.
+    const Box& grown = mBodyBoxes[k];
+    auto c = std::lower_bound(mCorners.begin(), mCorners.end(), grown.min.x,
+                              [](Vec2 corner, double x) { return corner.x < x; });
+    for (; c != mCorners.end() && c->x <= grown.max.x && !mBodyNeedsEdges[k]; ++c)
+        mBodyNeedsEdges[k] = c->y >= grown.min.y && c->y <= grown.max.y;
+}
+
+// The hull edges of a body that may touch something this step, and the obstacles around it.
+void World::prepare_body_edges(std::uint32_t k)
+{
+    const Body& body = mBodies[k];
     // Edges run with the body's inside on their left, so a mirrored hull is walked backwards.
     const bool mirrored = mBodyTurn[k] < 0;
     const std::uint32_t* hull = &mHull[body.first_hull];
-    Box box{{mX0[hull[0]], mY0[hull[0]]}, {mX0[hull[0]], mY0[hull[0]]}};
     for (std::uint32_t h = 0; h < body.hull_count; ++h) {
         std::uint32_t a = hull[h];
         std::uint32_t b = hull[h + 1 == body.hull_count ? 0 : h + 1];
@@ -163,14 +183,11 @@ void World::update_body_box(std::uint32_t k)
         e = {{mX0[a], mY0[a]}, {mX[a], mY[a]}, {mX0[b], mY0[b]}, {mX[b], mY[b]}, {}, a, b};
         e.box = {{std::min({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::min({e.a0.y, e.a1.y, e.b0.y, e.b1.y})},
                  {std::max({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::max({e.a0.y, e.a1.y, e.b0.y, e.b1.y})}};
-        box = {{std::min(box.min.x, e.box.min.x), std::min(box.min.y, e.box.min.y)},
-               {std::max(box.max.x, e.box.max.x), std::max(box.max.y, e.box.max.y)}};
     }
-    const double margin = mContactReach;
-    mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
     // A box around the body, half its size wider, and the obstacles that touch it: a contact move
     // that stays inside the box can touch only those.
-    const double room = 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y) + margin;
+    const Box& box = mBodyBoxes[k];
+    const double room = 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y);
     const Box around{{box.min.x - room, box.min.y - room}, {box.max.x + room, box.max.y + room}};
     ObstaclesAround& near = mBodyObstacles[k];
     near.box = around;
@@ -426,10 +443,19 @@ void World::resolve_body_contacts()
 {
     mLastBodyContacts = 0;
     mEdgeContacts.clear();
+    std::fill(mBodyNeedsEdges.begin(), mBodyNeedsEdges.end(), std::uint8_t{0});
     update_body_boxes();
     if (mBodyContact) {
         sort_bodies_by_box();
         find_body_pairs();
+        for (const auto& [a, b] : mBodyPairs) mBodyNeedsEdges[a] = mBodyNeedsEdges[b] = 1;
+    }
+    mPool->parallel_for(mBodies.size(), body_grain, [this](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t k = begin; k < end; ++k) {
+            if (mBodyNeedsEdges[k]) prepare_body_edges(static_cast<std::uint32_t>(k));
+        }
+    });
+    if (mBodyContact) {
         collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);
         });

@@ -60,14 +60,10 @@ std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
     const std::uint32_t end = first + body.particle_count;
     Vec2 lo{inf, inf};
     Vec2 hi{-inf, -inf};
-    Vec2 weighted;
-    double mass = 0.0;
     double check = 0.0; // not finite when a position or velocity is not
     for (std::uint32_t p = first; p < end; ++p) {
         lo = {std::min({lo.x, mX0[p], mX[p]}), std::min({lo.y, mY0[p], mY[p]})};
         hi = {std::max({hi.x, mX0[p], mX[p]}), std::max({hi.y, mY0[p], mY[p]})};
-        weighted += Vec2{mX0[p], mY0[p]} * mMass[p];
-        mass += mMass[p];
         check += (mX[p] + mY[p]) + (mVX[p] + mVY[p]);
     }
     const bool finite = std::isfinite(check);
@@ -83,6 +79,12 @@ std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
     });
     if (finite && nearby.count == 0) return 0;
     // The side a particle starting exactly on a segment keeps: its body's centre at the start.
+    Vec2 weighted;
+    double mass = 0.0;
+    for (std::uint32_t p = first; p < end; ++p) {
+        weighted += Vec2{mX0[p], mY0[p]} * mMass[p];
+        mass += mMass[p];
+    }
     const Vec2 reference = mass > 0.0 ? weighted / mass : Vec2{mX0[first], mY0[first]};
     mBodyStartCentres[index] = reference; // body contact judges its moves from the same side
     std::uint32_t contacts = 0;

@@ -239,6 +239,7 @@ private:
     };
     void update_body_boxes();
     void update_body_box(std::uint32_t body);
+    void prepare_body_edges(std::uint32_t body);
     void sort_bodies_by_box();
     void find_body_pairs();
     template <class Detect>
@@ -254,8 +255,9 @@ private:
         unsigned worker = 0;
         std::size_t begin = 0, end = 0;
     };
-    std::vector<HullEdge> mHullEdges; // this step's hull edges, like mHull
-    struct ObstaclesAround {          // the obstacle segments touching a box around a body
+    std::vector<HullEdge> mHullEdges;          // this step's hull edges, like mHull
+    std::vector<std::uint8_t> mBodyNeedsEdges; // in a pair or near an obstacle corner this step
+    struct ObstaclesAround {                   // the obstacle segments touching a box around a body
         static constexpr std::uint32_t capacity = 15, too_many = 0xffffffffu;
         Box box;
         std::uint32_t count = 0; // or too_many
