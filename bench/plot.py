@@ -208,13 +208,17 @@ def plot_scaling(doc, folder):
     records = doc["records"]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for integrator in INTEGRATORS:
-        rows = sorted((r for r in records if r["integrator"] == integrator), key=lambda r: r["particles"])
-        if rows:
-            ax.loglog([r["particles"] for r in rows], [r["step_s"] for r in rows], marker=MARKERS[integrator],
-                      label=integrator)
+        for workers in sorted({r.get("workers", 1) for r in records}):
+            rows = sorted((r for r in records if r["integrator"] == integrator and r.get("workers", 1) == workers),
+                          key=lambda r: r["particles"])
+            if rows:
+                label = integrator if workers == 1 else "%s, %d workers" % (integrator, workers)
+                ax.loglog([r["particles"] for r in rows], [r["step_s"] for r in rows], marker=MARKERS[integrator],
+                          linestyle="-" if workers == 1 else "--", label=label)
     if records:
-        # A slope-1 guide through the largest symplectic-euler point: linear cost.
-        ref = max((r for r in records if r["integrator"] == "symplectic-euler"), key=lambda r: r["particles"])
+        # A slope-1 guide through the largest one-worker symplectic-euler point: linear cost.
+        ref = max((r for r in records if r["integrator"] == "symplectic-euler" and r.get("workers", 1) == 1),
+                  key=lambda r: r["particles"])
         xs = sorted({r["particles"] for r in records})
         ax.loglog(xs, [ref["step_s"] * x / ref["particles"] for x in xs], "k:", label="linear")
     ax.set_title("Time per step against particle count (many star bodies over a floor)", fontsize=9)
@@ -223,6 +227,22 @@ def plot_scaling(doc, folder):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     save(fig, doc, folder, "scaling.png")
+
+
+def plot_realtime(doc, folder):
+    records = sorted(doc["records"], key=lambda r: r["workers"])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    labels = ["%d worker%s" % (r["workers"], "" if r["workers"] == 1 else "s") for r in records]
+    ax.bar(labels, [r["ms_per_frame"] for r in records], color="tab:blue", label="mean frame")
+    ax.plot(labels, [r["worst_frame_ms"] for r in records], "kv", label="worst frame")
+    ax.axhline(1000.0 / 60.0, color="tab:red", linestyle=":", label="60 Hz budget (16.7 ms)")
+    p = doc["parameters"]
+    ax.set_title("%d particles on a %d-segment terrain, body contact, 60 Hz x %d substeps"
+                 % (records[0]["particles"], p["terrain_segments"], p["substeps"]), fontsize=9)
+    ax.set_ylabel("wall ms per frame")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, doc, folder, "realtime.png")
 
 
 def plot_pile(doc, folder):
@@ -291,7 +311,7 @@ def main():
     drawn = 0
     for suite, draw in [("peers", plot_peers), ("work-precision", plot_work_precision),
                         ("stability", plot_stability), ("meshes", plot_meshes), ("scaling", plot_scaling),
-                        ("pile", plot_pile), ("terrain", plot_terrain)]:
+                        ("realtime", plot_realtime), ("pile", plot_pile), ("terrain", plot_terrain)]:
         doc = load(args.results, suite)
         if doc is not None:
             draw(doc, args.plots)

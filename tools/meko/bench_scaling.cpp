@@ -66,10 +66,15 @@ SuiteResult run_scaling_suite(const SuiteContext& context)
         const auto count =
             static_cast<std::size_t>(std::ceil(target / static_cast<double>(body.positions.size())));
         BodyScene scene = many_bodies(body, count);
-        for (const Integrator integrator : integrators) {
+        // Every integrator on one worker, and symplectic Euler (the default) on two as well.
+        std::vector<std::pair<Integrator, int>> runs;
+        for (const Integrator integrator : integrators) runs.emplace_back(integrator, 1);
+        runs.emplace_back(Integrator::symplectic_euler, 2);
+        for (const auto& [integrator, workers] : runs) {
             std::cerr << "[bench] scaling: " << count * body.positions.size() << " particles, "
-                      << to_string(integrator) << '\n';
+                      << to_string(integrator) << ", " << workers << " workers\n";
             scene.world.integrator = integrator;
+            scene.world.workers = workers;
             World world = build_world(scene);
             for (int s = 0; s < warm_up_steps; ++s) world.advance(h);
             // About 2e6 particle steps per timing (tens of ms), at least 3 steps.
@@ -85,6 +90,7 @@ SuiteResult run_scaling_suite(const SuiteContext& context)
             const double per_step = best / steps;
             records.push_back(
                 {{"integrator", to_string(integrator)},
+                 {"workers", workers},
                  {"bodies", count},
                  {"particles", world.particle_count()},
                  {"springs", world.spring_count()},
@@ -99,7 +105,8 @@ SuiteResult run_scaling_suite(const SuiteContext& context)
         if (r["integrator"] == "symplectic-euler") {
             result.summary.push_back(
                 {"scaling",
-                 "symplectic-euler, " + std::to_string(r["particles"].get<std::size_t>()) + " particles",
+                 "symplectic-euler, " + std::to_string(r["particles"].get<std::size_t>()) + " particles, " +
+                     std::to_string(r["workers"].get<int>()) + " workers",
                  format_number(r["step_s"].get<double>() * 1e3) + " ms/step, " +
                      format_number(r["ns_per_particle_step"].get<double>()) + " ns/particle"});
         }
