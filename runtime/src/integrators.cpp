@@ -11,15 +11,19 @@
 // into chunks over the workers: a particle's update reads and writes only that particle.
 
 namespace meko {
-namespace {
 
-constexpr std::size_t particle_grain = 8192; // particles per chunk
-
-} // namespace
+template <class Pass>
+void World::for_awake_particles(Pass& pass)
+{
+    mPool->parallel_for(mAwakeRanges.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t k = begin; k < end; ++k)
+            pass(std::size_t{mAwakeRanges[k].begin}, std::size_t{mAwakeRanges[k].end});
+    });
+}
 
 void World::integrate(double h)
 {
-    const std::size_t n = mX.size();
+    if (mAwakeRangesStale) rebuild_awake_ranges();
     double* x = mX.data();
     double* y = mY.data();
     double* vx = mVX.data();
@@ -28,10 +32,7 @@ void World::integrate(double h)
     double* y0 = mY0.data();
     const double* ax = mAX.data();
     const double* ay = mAY.data();
-    const auto each = [this, n](auto&& pass) {
-        mPool->parallel_for(n, particle_grain,
-                            [&pass](std::size_t begin, std::size_t end, unsigned) { pass(begin, end); });
-    };
+    const auto each = [this](auto&& pass) { for_awake_particles(pass); };
     const auto keep_start = [&](std::size_t b, std::size_t e) {
         std::copy(x + b, x + e, x0 + b);
         std::copy(y + b, y + e, y0 + b);
@@ -132,7 +133,6 @@ void World::integrate(double h)
 // Classic fourth order, weights 1 2 2 1.
 void World::integrate_rk4(double h)
 {
-    const std::size_t n = mX.size();
     const double half = 0.5 * h;
     double* x = mX.data();
     double* y = mY.data();
@@ -148,10 +148,7 @@ void World::integrate_rk4(double h)
     double* kvy = mKVY.data();
     const double* ax = mAX.data();
     const double* ay = mAY.data();
-    const auto each = [this, n](auto&& pass) {
-        mPool->parallel_for(n, particle_grain,
-                            [&pass](std::size_t begin, std::size_t end, unsigned) { pass(begin, end); });
-    };
+    const auto each = [this](auto&& pass) { for_awake_particles(pass); };
     evaluate(x, y, vx, vy);
     each([&](std::size_t b, std::size_t e) {
         for (std::size_t p = b; p < e; ++p) {

@@ -32,7 +32,7 @@ public:
         check_format(doc);
         f.reject_unknown_keys(doc,
                               {"format", "version", "gravity", "obstacles", "bodies", "integrator",
-                               "stepping", "dt", "substeps", "workers", "contact"},
+                               "stepping", "dt", "substeps", "workers", "sleeping", "contact"},
                               "");
         Scene scene;
         if (const Json* v = f.find(doc, "gravity")) scene.gravity = f.vec2(*v, "gravity");
@@ -45,6 +45,7 @@ public:
             scene.substeps = static_cast<int>(f.integer(*v, "substeps", 1, max_substeps));
         if (const Json* v = f.find(doc, "workers"))
             scene.workers = static_cast<int>(f.integer(*v, "workers", 0, max_workers));
+        if (const Json* v = f.find(doc, "sleeping")) scene.sleeping = f.boolean(*v, "sleeping");
         if (const Json* v = f.find(doc, "contact")) scene.contact = read_contact(*v);
         return scene;
     }
@@ -222,6 +223,7 @@ Json scene_json(const Scene& scene)
                 {"dt", scene.dt},
                 {"substeps", scene.substeps},
                 {"workers", scene.workers},
+                {"sleeping", scene.sleeping},
                 {"contact", contact},
                 {"obstacles", obstacles},
                 {"bodies", bodies}};

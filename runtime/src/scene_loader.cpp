@@ -15,6 +15,7 @@ WorldDef world_def_from_scene(const Scene& scene)
     def.dt = scene.dt;
     def.substeps = scene.substeps;
     def.workers = scene.workers;
+    def.sleeping = scene.sleeping;
     def.contact.settings = scene.contact;
     return def;
 }

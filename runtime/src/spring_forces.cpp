@@ -190,6 +190,7 @@ void World::evaluate(const double* x, const double* y, const double* vx, const d
         mPool->parallel_for(mForceBlocks.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
             for (std::size_t k = begin; k < end; ++k) {
                 const ForceBlock& block = mForceBlocks[k];
+                if (block_asleep(block)) continue;
                 compute_spring_forces(block.first_spring, block.end_spring, x, y, vx, vy);
                 gather_forces(block.first_particle, block.end_particle);
             }
@@ -235,8 +236,10 @@ void World::add_spring_incidence(const Body& body)
             block_springs) {
         mForceBlocks.back().end_spring = end_spring;
         mForceBlocks.back().end_particle = end_particle;
+        mForceBlocks.back().end_body = static_cast<std::uint32_t>(mBodies.size() + 1);
     } else {
-        mForceBlocks.push_back({body.first_spring, end_spring, first, end_particle});
+        const auto index = static_cast<std::uint32_t>(mBodies.size()); // the body being added
+        mForceBlocks.push_back({body.first_spring, end_spring, first, end_particle, index, index + 1});
     }
     const SpringRun run{body.first_spring, end_spring, body.stretch_limit, body.first_stretch};
     if (body.spring_count == 0) return;

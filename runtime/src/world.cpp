@@ -39,6 +39,9 @@ void check_world_def(const WorldDef& def)
     if (!(c.offset > 0.0) || !std::isfinite(c.offset)) throw Error(source, "contact.offset", "must be > 0");
     if (!(c.resting_distance >= 0.0)) throw Error(source, "contact.resting_distance", "must be >= 0");
     if (c.max_bounces < 1) throw Error(source, "contact.max_bounces", "must be >= 1");
+    if (!(def.sleep_speed >= 0.0) || !std::isfinite(def.sleep_speed))
+        throw Error(source, "sleep_speed", "must be a finite number >= 0");
+    if (!(def.sleep_time > 0.0)) throw Error(source, "sleep_time", "must be > 0");
     if (def.workers < 0 || def.workers > max_workers)
         throw Error(source, "workers",
                     "must be in [0, " + std::to_string(max_workers) + "] (0 = one per core)");
@@ -179,6 +182,11 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mBodyStartCentres.resize(mBodies.size());
     mBodyObstacles.resize(mBodies.size());
     mBodyNeedsEdges.resize(mBodies.size(), 0);
+    mAsleep.resize(mBodies.size(), 0);
+    mSleepTimer.resize(mBodies.size(), 0.0);
+    mIsland.resize(mBodies.size(), 0);
+    mAwakeRangesStale = true;
+    reserve_room(mAwakeRanges, mX.size() / 8192 + mBodies.size() + 1);
     mHullEdges.resize(mHull.size());
     mWorkerContacts.resize(mPool->workers());
     for (auto& out : mWorkerContacts) reserve_room(out, 2 * mHull.size() / mWorkerContacts.size() + 16);
@@ -231,6 +239,7 @@ void World::resize_scratch()
 
 void World::apply_force(std::uint32_t particle, Vec2 force)
 {
+    wake_particle_body(particle);
     mExtFX.at(particle) += force.x;
     mExtFY.at(particle) += force.y;
     mHasExternalForces = true;
@@ -247,6 +256,7 @@ void World::apply_body_force(BodyId id, Vec2 force)
 void World::set_body_velocity(BodyId id, Vec2 velocity)
 {
     const Body& b = body(id);
+    wake_island(id.index);
     for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
         mVX[p] = velocity.x;
         mVY[p] = velocity.y;

@@ -285,7 +285,7 @@ void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>
 {
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
-    if (mBodyTurn[index] == 0) return;
+    if (mBodyTurn[index] == 0 || mAsleep[index]) return;
     const HullEdge* edges = &mHullEdges[body.first_hull];
     const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
@@ -467,6 +467,13 @@ void World::resolve_body_contacts()
     }
     mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
     if (mEdgeContacts.empty()) return;
+    if (mSleepingCount > 0) {
+        // A contact between an awake body and a sleeping one wakes the sleeper's island.
+        for (const EdgeContact& c : mEdgeContacts) {
+            if (c.particle != no_particle) wake_island(c.particle_body);
+            wake_island(c.edge_body);
+        }
+    }
     solve_edge_contact_positions();
     solve_edge_contact_velocities();
     for (const EdgeContact& c : mEdgeContacts) {
@@ -492,6 +499,7 @@ void World::find_body_pairs()
             if (other.min.x > box.max.x) break;
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
             if (!filters_match(mBodies[a], mBodies[b])) continue;
+            if (mAsleep[a] && mAsleep[b]) continue; // two still bodies: nothing new between them
             mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
         }
     }

@@ -55,6 +55,7 @@ std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
 {
     const double reach = mDef.contact.resting_distance;
     constexpr double inf = std::numeric_limits<double>::infinity();
+    if (mAsleep[index]) return 0; // still, and it was clear of obstacles when it fell asleep
     const Body& body = mBodies[index];
     const std::uint32_t first = body.first_particle;
     const std::uint32_t end = first + body.particle_count;

@@ -10,6 +10,7 @@ void World::integrate_step(double h)
     integrate(h); // keeps the start positions in mX0, mY0
     resolve_obstacle_contacts();
     if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
+    update_sleep(h);
     mTime += h;
     ++mStepCount;
 }

@@ -19,6 +19,7 @@ void expect_same_scene(const Scene& a, const Scene& b)
     EXPECT_EQ(a.dt, b.dt);
     EXPECT_EQ(a.substeps, b.substeps);
     EXPECT_EQ(a.workers, b.workers);
+    EXPECT_EQ(a.sleeping, b.sleeping);
     EXPECT_EQ(a.contact.restitution, b.contact.restitution);
     EXPECT_EQ(a.contact.friction, b.contact.friction);
     EXPECT_EQ(a.contact.bodies, b.contact.bodies);
@@ -118,6 +119,7 @@ TEST(SceneFile, RoundTripsEveryField)
     s.dt = 1.0 / 60.0;
     s.substeps = 8;
     s.workers = 3;
+    s.sleeping = false;
     s.contact = {1.0, 0.0, false, true};
     for (int k = 0; k < 3; ++k) {
         SceneBody b;
@@ -218,6 +220,7 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
         {scene_text(R"("substeps": 5000)"), "substeps: must be in [1, 1000], got 5000"},
         {scene_text(R"("substeps": 2.5)"), "substeps: expected an integer, got 2.5"},
         {scene_text(R"("workers": -1)"), "workers: must be in [0, 256], got -1"},
+        {scene_text(R"("sleeping": 1)"), "sleeping: expected true or false, got a number"},
         {scene_text(R"("workers": 1000)"), "workers: must be in [0, 256], got 1000"},
         {scene_text(R"("integrator": "rk3")"), "integrator: unknown integrator \"rk3\" (expected "
                                                "paper-euler, euler, symplectic-euler, verlet, rk2 or rk4)"},

@@ -25,6 +25,7 @@ struct SimulateSettings {
     std::optional<double> dt;
     std::optional<int> substeps;
     std::optional<int> workers;
+    std::optional<std::string> sleeping; // "on" or "off"
     std::optional<std::string> integrator;
     std::optional<std::string> body_contact; // "on" or "off"
     std::string out;
@@ -57,6 +58,11 @@ Scene scene_with_overrides(const SimulateSettings& s)
         if (*s.workers < 0 || *s.workers > 256)
             throw Error("--workers", "", "must be in [0, 256] (0 = one per core)");
         scene.workers = *s.workers;
+    }
+    if (s.sleeping) {
+        if (*s.sleeping != "on" && *s.sleeping != "off")
+            throw Error("--sleeping", "", "expected on or off, got '" + *s.sleeping + "'");
+        scene.sleeping = *s.sleeping == "on";
     }
     if (s.body_contact) {
         if (*s.body_contact != "on" && *s.body_contact != "off")
@@ -190,6 +196,8 @@ void add_simulate_command(CLI::App& app, int& exit_code)
     sub->add_option("--workers", settings->workers,
                     "threads sharing each step, 0 = one per core (overrides the scene; the result "
                     "is the same for any count)");
+    sub->add_option("--sleeping", settings->sleeping,
+                    "on or off: bodies at rest stop being integrated until woken (overrides the scene)");
     sub->add_option("--integrator", settings->integrator,
                     std::string("integrator (overrides the scene): ") + integrator_names);
     sub->add_option("--body-contact", settings->body_contact,

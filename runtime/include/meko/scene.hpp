@@ -68,7 +68,9 @@ struct Scene {
     TimeStepping stepping = TimeStepping::fixed;
     double dt = 1.0 / 120.0; // fixed step (s), > 0
     int substeps = 1;        // steps per dt, >= 1
-    int workers = 1;         // threads sharing each step (0 = one per core); results do not depend on it
+    int workers = 1;
+    bool sleeping = true; // bodies at rest stop being integrated until woken (WorldDef::sleeping)         //
+                          // threads sharing each step (0 = one per core); results do not depend on it
     ContactSettings contact;
     std::filesystem::path directory; // folder asset paths are relative to (set on load)
 };

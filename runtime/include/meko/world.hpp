@@ -29,6 +29,11 @@ struct WorldDef {
     // Threads that share each step, the calling thread included: 1 = no extra thread, 0 = one per
     // core. Results are bit-identical for any count.
     int workers = 1;
+    // Bodies (with everything they touch) slower than sleep_speed everywhere for sleep_time stop
+    // being integrated until a contact, a force or a velocity change wakes them (Box2D's rule).
+    bool sleeping = true;
+    double sleep_speed = 0.05; // m/s, every particle of the body
+    double sleep_time = 0.5;   // s
 };
 
 // A world's definition with every field at its default.
@@ -52,6 +57,11 @@ public:
 
     // Threads sharing the step (WorldDef::workers, 0 resolved to the core count).
     unsigned workers() const;
+    // Whether a body is asleep (not integrated until something wakes it), and waking it by hand.
+    bool is_asleep(BodyId body) const { return mAsleep.at(body.index) != 0; }
+    void wake(BodyId body);
+    // Bodies asleep now.
+    std::size_t sleeping_bodies() const;
 
     // Adds a body made from a validated asset; returns its id. Throws meko::Error on a bad definition.
     BodyId add_body(const Asset& asset, const BodyDef& def = default_body_def());
@@ -166,7 +176,31 @@ private:
                                const double* vx, const double* vy);
     void gather_forces(std::size_t begin, std::size_t end);
     void add_spring_incidence(const Body& body);
+    struct ForceBlock { // consecutive bodies whose spring forces are computed together
+        std::uint32_t first_spring = 0, end_spring = 0, first_particle = 0, end_particle = 0;
+        std::uint32_t first_body = 0, end_body = 0;
+    };
     void integrate_step(double h);
+    // Sleeping (world_sleep.cpp).
+    struct ParticleRange {
+        std::uint32_t begin = 0, end = 0;
+    };
+    void update_sleep(double h);
+    // Runs pass(begin, end) over the awake particles, chunk by chunk, over the workers.
+    template <class Pass>
+    void for_awake_particles(Pass& pass);
+    void fall_asleep(std::uint32_t island);
+    void wake_island(std::uint32_t body);
+    void wake_particle_body(std::uint32_t particle);
+    void rebuild_awake_ranges();
+    std::uint32_t island_root(std::uint32_t body);
+    bool block_asleep(const ForceBlock& block) const;
+    std::vector<std::uint8_t> mAsleep;       // per body
+    std::vector<double> mSleepTimer;         // per body: how long it has been slow (s)
+    std::vector<std::uint32_t> mIsland;      // per body: union-find parent this step, island id asleep
+    std::vector<ParticleRange> mAwakeRanges; // awake particles, in chunks of at most a grain
+    std::size_t mSleepingCount = 0;
+    bool mAwakeRangesStale = true;
     void integrate(double h);
     void integrate_rk4(double h);
     void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
@@ -191,9 +225,6 @@ private:
     std::vector<double> mSpringFX, mSpringFY; // force of each spring on its particle i (N)
     // Springs of each particle, compressed rows: as its i from mAsIStart[p], as its j from mAsJStart[p].
     std::vector<std::uint32_t> mAsIStart, mAsI, mAsJStart, mAsJ;
-    struct ForceBlock { // consecutive bodies whose spring forces are computed together
-        std::uint32_t first_spring = 0, end_spring = 0, first_particle = 0, end_particle = 0;
-    };
     std::vector<ForceBlock> mForceBlocks;
     bool mLargeBody = false; // a body has more springs than a block
     std::unique_ptr<TaskPool> mPool;

@@ -1,0 +1,148 @@
+#include <algorithm>
+#include <atomic>
+
+#include "meko/world.hpp"
+#include "task_pool.hpp"
+
+// Sleeping, Box2D's rule for soft bodies: a body whose every particle has been slower than
+// sleep_speed for sleep_time, together with every body it touched (its contact island), stops
+// being integrated: its velocities are zeroed (they were below sleep_speed, so nothing jumps) and
+// its positions stay. A contact with an awake body, a force or a velocity set wakes the island.
+// Sleeping bodies cost a box and a skipped range per step.
+
+namespace meko {
+namespace {
+
+constexpr std::size_t body_grain = 16;
+constexpr std::uint32_t range_grain = 8192; // particles per chunk, as the integrator loops
+
+} // namespace
+
+std::size_t World::sleeping_bodies() const
+{
+    return mSleepingCount;
+}
+
+bool World::block_asleep(const ForceBlock& block) const
+{
+    if (mSleepingCount == 0) return false;
+    for (std::uint32_t b = block.first_body; b < block.end_body; ++b) {
+        if (!mAsleep[b]) return false;
+    }
+    return true;
+}
+
+// The awake particles as ranges of at most range_grain, cut the same way whatever the workers.
+void World::rebuild_awake_ranges()
+{
+    mAwakeRanges.clear();
+    const auto add = [this](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t b = begin; b < end; b += range_grain)
+            mAwakeRanges.push_back({b, std::min(b + range_grain, end)});
+    };
+    std::uint32_t begin = 0;
+    bool open = false;
+    for (std::size_t k = 0; k < mBodies.size(); ++k) {
+        const Body& body = mBodies[k];
+        if (mAsleep[k] && open) {
+            add(begin, body.first_particle);
+            open = false;
+        } else if (!mAsleep[k] && !open) {
+            begin = body.first_particle;
+            open = true;
+        }
+    }
+    if (open) add(begin, static_cast<std::uint32_t>(mX.size()));
+    mAwakeRangesStale = false;
+}
+
+std::uint32_t World::island_root(std::uint32_t body)
+{
+    while (mIsland[body] != body) {
+        mIsland[body] = mIsland[mIsland[body]];
+        body = mIsland[body];
+    }
+    return body;
+}
+
+// After a step's contacts: sleep timers of awake bodies, contact islands, and islands whose
+// slowest-to-settle body has been slow for sleep_time fall asleep.
+void World::update_sleep(double h)
+{
+    if (!mDef.sleeping || mBodies.empty()) return;
+    const double limit = mDef.sleep_speed * mDef.sleep_speed;
+    mPool->parallel_for(mBodies.size(), body_grain, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t k = begin; k < end; ++k) {
+            if (mAsleep[k]) continue;
+            const Body& body = mBodies[k];
+            double fastest = 0.0;
+            for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
+                fastest = std::max(fastest, mVX[p] * mVX[p] + mVY[p] * mVY[p]);
+            mSleepTimer[k] = fastest < limit ? mSleepTimer[k] + h : 0.0;
+        }
+    });
+    for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
+        if (!mAsleep[k]) mIsland[k] = k; // asleep bodies keep their island's id
+    }
+    for (const EdgeContact& c : mEdgeContacts) {
+        if (c.particle == no_particle) continue; // an obstacle corner: static
+        const std::uint32_t a = island_root(c.particle_body);
+        const std::uint32_t b = island_root(c.edge_body);
+        if (a != b) mIsland[std::max(a, b)] = std::min(a, b);
+    }
+    // An island's timer is its least settled body's; roots are the islands' lowest body index.
+    for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
+        const std::uint32_t root = island_root(k);
+        if (root != k) mSleepTimer[root] = std::min(mSleepTimer[root], mSleepTimer[k]);
+    }
+    for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
+        if (!mAsleep[k] && island_root(k) == k && mSleepTimer[k] >= mDef.sleep_time) fall_asleep(k);
+    }
+}
+
+void World::fall_asleep(std::uint32_t island)
+{
+    for (std::uint32_t k = island; k < mBodies.size(); ++k) {
+        if (mAsleep[k] || island_root(k) != island) continue;
+        const Body& body = mBodies[k];
+        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
+            mVX[p] = 0.0;
+            mVY[p] = 0.0;
+            mX0[p] = mX[p]; // the swept box and contact paths of a still body
+            mY0[p] = mY[p];
+        }
+        mAsleep[k] = 1;
+        mIsland[k] = island;
+        ++mSleepingCount;
+    }
+    mAwakeRangesStale = true;
+}
+
+// Wakes every body of the island `body` fell asleep with (island ids are kept while asleep).
+void World::wake_island(std::uint32_t body)
+{
+    if (!mAsleep[body]) return;
+    const std::uint32_t island = mIsland[body];
+    for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
+        if (!mAsleep[k] || mIsland[k] != island) continue;
+        mAsleep[k] = 0;
+        mSleepTimer[k] = 0.0;
+        --mSleepingCount;
+    }
+    mAwakeRangesStale = true;
+}
+
+void World::wake(BodyId body)
+{
+    wake_island(body.index);
+}
+
+void World::wake_particle_body(std::uint32_t particle)
+{
+    if (mSleepingCount == 0) return;
+    const auto after = std::upper_bound(mBodies.begin(), mBodies.end(), particle,
+                                        [](std::uint32_t p, const Body& b) { return p < b.first_particle; });
+    wake_island(static_cast<std::uint32_t>(after - mBodies.begin() - 1));
+}
+
+} // namespace meko
