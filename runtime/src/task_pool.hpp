@@ -28,6 +28,16 @@ public:
 
     unsigned workers() const { return mWorkers; }
 
+    // A chunk size for `count` items of which no chunk should have fewer than `minimum`: about
+    // four chunks per worker, since every chunk handed out costs a contended atomic operation.
+    // Only for passes whose result does not depend on where chunks are cut (each item's own
+    // output, or outputs joined in item order).
+    std::size_t grain_for(std::size_t count, std::size_t minimum) const
+    {
+        const std::size_t share = (count + 4 * mWorkers - 1) / (4 * mWorkers);
+        return share > minimum ? share : minimum;
+    }
+
     // Calls run(begin, end, worker) on ranges of whole chunks [k * grain, (k + 1) * grain) (the
     // last one cut at count) that together cover [0, count) once, spread over the workers
     // (`worker` < workers(), for per-worker scratch memory). Returns when all are done. Allocates

@@ -137,9 +137,11 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 
 void World::update_body_boxes()
 {
-    mPool->parallel_for(mBodies.size(), body_grain, [this](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t k = begin; k < end; ++k) update_body_box(static_cast<std::uint32_t>(k));
-    });
+    mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
+                        [this](std::size_t begin, std::size_t end, unsigned) {
+                            for (std::size_t k = begin; k < end; ++k)
+                                update_body_box(static_cast<std::uint32_t>(k));
+                        });
 }
 
 void World::update_body_box(std::uint32_t k)
@@ -311,7 +313,7 @@ void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>
 template <class Detect>
 void World::collect_contacts(std::size_t count, Detect&& detect)
 {
-    constexpr std::size_t grain = 64;
+    const std::size_t grain = mPool->grain_for(count, 64);
     mContactChunks.resize((count + grain - 1) / grain);
     mPool->parallel_for(count, grain, [&](std::size_t begin, std::size_t end, unsigned worker) {
         std::vector<EdgeContact>& out = mWorkerContacts[worker];
@@ -450,11 +452,12 @@ void World::resolve_body_contacts()
         find_body_pairs();
         for (const auto& [a, b] : mBodyPairs) mBodyNeedsEdges[a] = mBodyNeedsEdges[b] = 1;
     }
-    mPool->parallel_for(mBodies.size(), body_grain, [this](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t k = begin; k < end; ++k) {
-            if (mBodyNeedsEdges[k]) prepare_body_edges(static_cast<std::uint32_t>(k));
-        }
-    });
+    mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
+                        [this](std::size_t begin, std::size_t end, unsigned) {
+                            for (std::size_t k = begin; k < end; ++k) {
+                                if (mBodyNeedsEdges[k]) prepare_body_edges(static_cast<std::uint32_t>(k));
+                            }
+                        });
     if (mBodyContact) {
         collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);

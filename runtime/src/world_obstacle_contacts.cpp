@@ -43,11 +43,13 @@ void World::resolve_obstacle_contacts()
     mLastContacts = 0;
     if (mObstacles.empty()) return;
     std::atomic<std::uint32_t> contacts{0};
-    mPool->parallel_for(mBodies.size(), body_grain, [&](std::size_t begin, std::size_t end, unsigned) {
-        std::uint32_t found = 0;
-        for (std::size_t index = begin; index < end; ++index) found += resolve_body_obstacle_contacts(index);
-        contacts.fetch_add(found);
-    });
+    mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
+                        [&](std::size_t begin, std::size_t end, unsigned) {
+                            std::uint32_t found = 0;
+                            for (std::size_t index = begin; index < end; ++index)
+                                found += resolve_body_obstacle_contacts(index);
+                            contacts.fetch_add(found);
+                        });
     mLastContacts = contacts.load();
 }
 

@@ -71,16 +71,18 @@ void World::update_sleep(double h)
 {
     if (!mDef.sleeping || mBodies.empty()) return;
     const double limit = mDef.sleep_speed * mDef.sleep_speed;
-    mPool->parallel_for(mBodies.size(), body_grain, [&](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t k = begin; k < end; ++k) {
-            if (mAsleep[k]) continue;
-            const Body& body = mBodies[k];
-            double fastest = 0.0;
-            for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
-                fastest = std::max(fastest, mVX[p] * mVX[p] + mVY[p] * mVY[p]);
-            mSleepTimer[k] = fastest < limit ? mSleepTimer[k] + h : 0.0;
-        }
-    });
+    mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
+                        [&](std::size_t begin, std::size_t end, unsigned) {
+                            for (std::size_t k = begin; k < end; ++k) {
+                                if (mAsleep[k]) continue;
+                                const Body& body = mBodies[k];
+                                double fastest = 0.0;
+                                for (std::uint32_t p = body.first_particle;
+                                     p < body.first_particle + body.particle_count; ++p)
+                                    fastest = std::max(fastest, mVX[p] * mVX[p] + mVY[p] * mVY[p]);
+                                mSleepTimer[k] = fastest < limit ? mSleepTimer[k] + h : 0.0;
+                            }
+                        });
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
         if (!mAsleep[k]) mIsland[k] = k; // asleep bodies keep their island's id
     }
