@@ -232,7 +232,9 @@ def plot_scaling(doc, folder):
 def plot_realtime(doc, folder):
     records = sorted(doc["records"], key=lambda r: r["workers"])
     fig, ax = plt.subplots(figsize=(6, 4))
-    labels = ["%d worker%s" % (r["workers"], "" if r["workers"] == 1 else "s") for r in records]
+    records = sorted(records, key=lambda r: (r.get("sleeping", False), r["workers"]))
+    labels = ["%d worker%s%s" % (r["workers"], "" if r["workers"] == 1 else "s",
+                                 ", sleeping" if r.get("sleeping", False) else "") for r in records]
     ax.bar(labels, [r["ms_per_frame"] for r in records], color="tab:blue", label="mean frame")
     ax.plot(labels, [r["worst_frame_ms"] for r in records], "kv", label="worst frame")
     ax.axhline(1000.0 / 60.0, color="tab:red", linestyle=":", label="60 Hz budget (16.7 ms)")

@@ -70,6 +70,7 @@ meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrato
                        int workers = 1)
 {
     meko::WorldDef def;
+    def.sleeping = false; // measure the work of every step, also once bodies are at rest
     def.gravity = {0.0, 0.0};
     def.integrator = integrator;
     def.dt = 1.0 / 240.0;
@@ -247,6 +248,7 @@ void BM_CollisionFloorStep(benchmark::State& state)
 {
     const auto segments = static_cast<int>(state.range(0));
     meko::WorldDef def;
+    def.sleeping = false; // measure the work of every step, also once bodies are at rest
     def.dt = 1.0 / 120.0;
     meko::World world(def);
     std::vector<meko::Vec2> floor;

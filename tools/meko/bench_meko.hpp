@@ -78,9 +78,15 @@ namespace meko::bench {
 
 // A small scene of one or more copies of a body, from which fresh worlds are built for each run.
 struct BodyScene {
-    Asset asset;                              // the body's mesh
-    std::vector<BodyDef> bodies;              // one placement per copy
-    WorldDef world;                           // gravity, integrator, contact
+    Asset asset;                 // the body's mesh
+    std::vector<BodyDef> bodies; // one placement per copy
+    // Gravity, integrator, contact; sleeping off, so that timings and errors measure every step's
+    // work and the same physics whether or not bodies come to rest.
+    WorldDef world = [] {
+        WorldDef def;
+        def.sleeping = false;
+        return def;
+    }();
     std::vector<std::vector<Vec2>> obstacles; // static polylines
 };
 

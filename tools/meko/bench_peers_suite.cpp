@@ -39,7 +39,9 @@ PeerPlan plan_for(Scale scale)
 std::vector<PeerEngine> engines(const std::filesystem::path& bin)
 {
     std::vector<PeerEngine> list;
-    list.push_back({"meko", "0.1.0", [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }});
+    PeerEngine meko{"meko", "0.1.0", [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }};
+    meko.sleeping = default_world_def().sleeping; // the drop runs a default world: sleeping on, one worker
+    list.push_back(meko);
     for (const PeerEngine& peer : available_peers(bin)) {
         list.push_back(peer);
         if (peer.name != "box2d") continue;

@@ -70,6 +70,7 @@ struct Layout {
 World make_world(const PileBodies& pile, const Layout& layout, bool body_contact)
 {
     WorldDef def;
+    def.sleeping = false; // the cost of body contact in every step, also once the pile rests
     def.gravity = layout.gravity;
     def.integrator = Integrator::symplectic_euler;
     def.dt = frame_dt;

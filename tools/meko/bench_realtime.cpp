@@ -53,13 +53,14 @@ double stiffness_scale_for(const Asset& body)
     return std::min(1.0, std::pow(stable / (2.0 * h), 2.0));
 }
 
-BodyScene realtime_scene(const Asset& body, std::size_t count, int workers)
+BodyScene realtime_scene(const Asset& body, std::size_t count, int workers, bool sleeping)
 {
     BodyScene scene;
     scene.asset = body;
     scene.world.dt = frame_dt;
     scene.world.substeps = substeps;
     scene.world.workers = workers;
+    scene.world.sleeping = sleeping;
     scene.world.contact.settings.friction = 0.5;
     scene.world.contact.settings.bodies = true;
     const std::size_t columns = (count + rows - 1) / rows;
@@ -100,6 +101,8 @@ nlohmann::json measure(const BodyScene& scene, double seconds)
         body_contacts += world.last_body_contacts();
     }
     return {{"workers", world.workers()},
+            {"sleeping", world.def().sleeping},
+            {"sleeping_bodies_at_end", world.sleeping_bodies()},
             {"bodies", world.bodies().size()},
             {"particles", world.particle_count()},
             {"springs", world.spring_count()},
@@ -122,10 +125,14 @@ SuiteResult run_realtime_suite(const SuiteContext& context)
     const auto count =
         static_cast<std::size_t>(std::ceil(plan.particles / static_cast<double>(body.positions.size())));
     nlohmann::json records = nlohmann::json::array();
-    for (const int workers : plan.workers) {
+    // Every step's work with 1 and 2 workers (sleeping off), then 2 workers with sleeping on.
+    std::vector<std::pair<int, bool>> runs;
+    for (const int workers : plan.workers) runs.emplace_back(workers, false);
+    runs.emplace_back(plan.workers.back(), true);
+    for (const auto& [workers, sleeping] : runs) {
         std::cerr << "[bench] realtime: " << count * body.positions.size() << " particles, " << workers
-                  << " workers\n";
-        records.push_back(measure(realtime_scene(body, count, workers), plan.seconds));
+                  << " workers, sleeping " << (sleeping ? "on" : "off") << "\n";
+        records.push_back(measure(realtime_scene(body, count, workers, sleeping), plan.seconds));
     }
     SuiteResult result;
     const double one = records.front()["ms_per_frame"].get<double>();
@@ -136,7 +143,8 @@ SuiteResult run_realtime_suite(const SuiteContext& context)
         if (r["workers"].get<unsigned>() > 1) value += ", " + format_number(one / ms) + "x one worker";
         result.summary.push_back({"realtime",
                                   std::to_string(r["particles"].get<std::size_t>()) + " particles, " +
-                                      std::to_string(r["workers"].get<unsigned>()) + " workers",
+                                      std::to_string(r["workers"].get<unsigned>()) + " workers, sleeping " +
+                                      (r["sleeping"].get<bool>() ? "on" : "off"),
                                   value});
     }
     const nlohmann::json parameters = {{"hull", "blob"},

@@ -154,7 +154,8 @@ struct Timing {
 void time_simulate(const fs::path& scene_file, int frames, const std::vector<Vec2>& floor, Timing& timing)
 {
     const auto load_start = std::chrono::steady_clock::now();
-    const Scene scene = read_scene(scene_file);
+    Scene scene = read_scene(scene_file);
+    scene.sleeping = false; // the cost of the steps, not of bodies at rest
     World world = load_world(scene);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) world.step();
