@@ -111,8 +111,9 @@ TEST(Sleeping, ABodyDroppedOnASleeperWakesIt)
     // Stacked, the two rest as one island: they fall asleep at the same step.
     for (int s = 0; s < 240 * 6 && !world.is_asleep(above); ++s) {
         world.step();
-        if (world.is_asleep(above) || world.is_asleep(below))
+        if (world.is_asleep(above) || world.is_asleep(below)) {
             EXPECT_EQ(world.is_asleep(above), world.is_asleep(below)) << "step " << s;
+        }
     }
     EXPECT_TRUE(world.is_asleep(above) && world.is_asleep(below));
     // The top body rests on the bottom one, not in it.
