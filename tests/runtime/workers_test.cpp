@@ -79,8 +79,8 @@ INSTANTIATE_TEST_SUITE_P(Integrators, WorkersGiveTheSameBits,
                          ::testing::Values(Integrator::paper_euler, Integrator::euler,
                                            Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
                                            Integrator::rk4),
-                         [](const auto& info) {
-                             std::string name(to_string(info.param));
+                         [](const ::testing::TestParamInfo<Integrator>& param) {
+                             std::string name(to_string(param.param));
                              for (char& c : name) c = c == '-' ? '_' : c;
                              return name;
                          });
