@@ -49,8 +49,6 @@ struct SpringArrays {
     const double* damping;
     const double* stretch_stiffness; // stretch-limited runs only
     const double* stretch_damping;
-    double* fx; // force on particle i (N)
-    double* fy;
 };
 
 struct ParticleArrays {
@@ -142,16 +140,16 @@ void World::compute_spring_forces(std::size_t begin, std::size_t end, const doub
                              mStiffness.data() + from,
                              mDamping.data() + from,
                              nullptr,
-                             nullptr,
-                             mSpringFX.data() + from,
-                             mSpringFY.data() + from};
+                             nullptr};
         if (!run->limited) {
-            plain_spring_forces(to - from, springs, particles, springs.fx, springs.fy);
+            plain_spring_forces(to - from, springs, particles, mSpringFX.data() + from,
+                                mSpringFY.data() + from);
         } else {
             const std::size_t stretch = run->first_stretch + (from - run->begin);
             springs.stretch_stiffness = mStretchStiffness.data() + stretch;
             springs.stretch_damping = mStretchDamping.data() + stretch;
-            limited_spring_forces(to - from, springs, particles, springs.fx, springs.fy);
+            limited_spring_forces(to - from, springs, particles, mSpringFX.data() + from,
+                                  mSpringFY.data() + from);
         }
     }
 }

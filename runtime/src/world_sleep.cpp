@@ -97,26 +97,27 @@ void World::update_sleep(double h)
         const std::uint32_t root = island_root(k);
         if (root != k) mSleepTimer[root] = std::min(mSleepTimer[root], mSleepTimer[k]);
     }
+    // One pass: a body falls asleep when its island's timer is up (roots come first, so a member's
+    // parent chain still leads to its root).
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
-        if (!mAsleep[k] && island_root(k) == k && mSleepTimer[k] >= mDef.sleep_time) fall_asleep(k);
+        if (mAsleep[k]) continue;
+        const std::uint32_t root = island_root(k);
+        if (mSleepTimer[root] >= mDef.sleep_time) fall_asleep(k, root);
     }
 }
 
-void World::fall_asleep(std::uint32_t island)
+void World::fall_asleep(std::uint32_t index, std::uint32_t island)
 {
-    for (std::uint32_t k = island; k < mBodies.size(); ++k) {
-        if (mAsleep[k] || island_root(k) != island) continue;
-        const Body& body = mBodies[k];
-        for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
-            mVX[p] = 0.0;
-            mVY[p] = 0.0;
-            mX0[p] = mX[p]; // the swept box and contact paths of a still body
-            mY0[p] = mY[p];
-        }
-        mAsleep[k] = 1;
-        mIsland[k] = island;
-        ++mSleepingCount;
+    const Body& body = mBodies[index];
+    for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
+        mVX[p] = 0.0;
+        mVY[p] = 0.0;
+        mX0[p] = mX[p]; // the swept box and contact paths of a still body
+        mY0[p] = mY[p];
     }
+    mAsleep[index] = 1;
+    mIsland[index] = island;
+    ++mSleepingCount;
     mAwakeRangesStale = true;
 }
 

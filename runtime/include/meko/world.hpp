@@ -189,7 +189,7 @@ private:
     // Runs pass(begin, end) over the awake particles, chunk by chunk, over the workers.
     template <class Pass>
     void for_awake_particles(Pass& pass);
-    void fall_asleep(std::uint32_t island);
+    void fall_asleep(std::uint32_t body, std::uint32_t island);
     void wake_island(std::uint32_t body);
     void wake_particle_body(std::uint32_t particle);
     void rebuild_awake_ranges();
