@@ -17,6 +17,7 @@ int main(int argc, char** argv)
     meko::cli::add_inspect_command(app, exit_code);
     meko::cli::add_simulate_command(app, exit_code);
     meko::cli::add_bench_command(app, exit_code);
+    meko::cli::add_import_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,23 @@
+#pragma once
+
+// Small geometry on outlines shared by the tracer, the SVG reader and the hull maker.
+
+#include <array>
+#include <span>
+
+#include "meko/import/import.hpp"
+
+namespace meko::import {
+
+// Signed area (counter-clockwise positive) of a closed outline.
+double signed_area(std::span<const Vec2> outline);
+// Bounding box {min, max} of every point of the outlines.
+std::array<Vec2, 2> bounds_of(std::span<const Outline> outlines);
+// Whether `point` lies inside the closed outline (even-odd rule).
+bool contains(std::span<const Vec2> outline, Vec2 point);
+// Drops consecutive points closer than `epsilon` (and a last point equal to the first).
+Outline without_repeats(Outline outline, double epsilon);
+// Sorts outlines by decreasing absolute area.
+void sort_largest_first(std::vector<Outline>& outlines);
+
+} // namespace meko::import

@@ -1,0 +1,124 @@
+// SVG import: shapes of known area through paths (absolute, relative, arcs), basic shapes and
+// transforms, with y flipped to point up.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "import_oracles.hpp"
+#include "meko/error.hpp"
+#include "meko/import/import.hpp"
+
+namespace meko::import {
+namespace {
+
+using test::polygon_area;
+
+Imported import_svg(const std::string& name, const std::string& body, double tolerance, bool all = false)
+{
+    const auto dir = test::scratch_dir("svg_" + name);
+    const auto path = dir / (name + ".svg");
+    test::write_text(path, "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" "
+                           "height=\"400\">\n" +
+                               body + "\n</svg>\n");
+    ImportOptions options;
+    options.scale = 1.0;
+    options.trace.tolerance = tolerance;
+    options.all = all;
+    return import_file(path, options);
+}
+
+// A circle of radius r about (cx, cy) as four cubic Beziers (control distance kappa r).
+std::string four_bezier_circle(double cx, double cy, double r)
+{
+    const double k = 0.5522847498 * r;
+    char d[512];
+    std::snprintf(d, sizeof d,
+                  "M %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g Z",
+                  cx + r, cy, cx + r, cy + k, cx + k, cy + r, cx, cy + r, cx - k, cy + r, cx - r, cy + k,
+                  cx - r, cy, cx - r, cy - k, cx - k, cy - r, cx, cy - r, cx + k, cy - r, cx + r, cy - k,
+                  cx + r, cy);
+    return std::string("<path d=\"") + d + "\"/>";
+}
+
+TEST(SvgImport, CircleOfFourCubicBeziers)
+{
+    const double r = 100.0;
+    const Imported imported = import_svg("circle", four_bezier_circle(150, 150, r), 0.2);
+    ASSERT_EQ(imported.hulls.size(), 1u);
+    const auto& hull = imported.hulls[0].hull;
+    EXPECT_NEAR(polygon_area(hull), M_PI * r * r, 0.005 * M_PI * r * r);
+    const Vec2 c = test::centroid(hull);
+    EXPECT_NEAR(c.x, 150.0, 0.5);
+    EXPECT_NEAR(c.y, -150.0, 0.5); // y flipped
+    for (const Vec2 p : hull) EXPECT_NEAR(std::hypot(p.x - 150.0, p.y + 150.0), r, 0.25);
+    EXPECT_EQ(imported.unit, std::string("SVG unit"));
+    EXPECT_NO_THROW(meshgen::bake(imported.hulls[0], meshgen::Algorithm::cdt));
+}
+
+TEST(SvgImport, CircleElement)
+{
+    const Imported imported = import_svg("circle_element", "<circle cx=\"0\" cy=\"0\" r=\"50\"/>", 0.1);
+    EXPECT_NEAR(polygon_area(imported.hulls.at(0).hull), M_PI * 2500.0, 0.005 * M_PI * 2500.0);
+}
+
+TEST(SvgImport, RelativeCommandsAndArcs)
+{
+    // A 100 x 50 rectangle with a half disc of radius 50 below it (SVG y down): 5000 + 1250 pi.
+    const Imported imported = import_svg("arc", "<path d=\"m 0 0 h 100 v 50 a 50 50 0 0 1 -100 0 z\"/>", 0.1);
+    const auto& hull = imported.hulls.at(0).hull;
+    EXPECT_NEAR(polygon_area(hull), 5000.0 + 1250.0 * M_PI, 0.005 * 8927.0);
+    double lowest = 0.0;
+    for (const Vec2 p : hull) lowest = std::min(lowest, p.y);
+    EXPECT_NEAR(lowest, -100.0, 0.2); // the half disc hangs below the rectangle
+}
+
+TEST(SvgImport, NestedTransforms)
+{
+    const Imported imported =
+        import_svg("transform",
+                   "<g transform=\"translate(10 20)\"><rect x=\"0\" y=\"0\" width=\"40\" height=\"20\" "
+                   "transform=\"scale(2)\"/></g>",
+                   0.1);
+    const auto& hull = imported.hulls.at(0).hull;
+    EXPECT_NEAR(polygon_area(hull), 80.0 * 40.0, 1e-6);
+    for (const Vec2 p : hull) {
+        EXPECT_TRUE(std::abs(p.x - 10.0) < 1e-9 || std::abs(p.x - 90.0) < 1e-9) << p.x;
+        EXPECT_TRUE(std::abs(p.y + 20.0) < 1e-9 || std::abs(p.y + 60.0) < 1e-9) << p.y;
+    }
+}
+
+TEST(SvgImport, PolygonEllipseAndAllShapes)
+{
+    const Imported imported = import_svg(
+        "shapes", "<polygon points=\"0,0 100,0 50,80\"/><ellipse cx=\"300\" cy=\"300\" rx=\"60\" ry=\"30\"/>",
+        0.1, true);
+    ASSERT_EQ(imported.hulls.size(), 2u);
+    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 4000.0, 1e-6);
+    EXPECT_NEAR(polygon_area(imported.hulls[1].hull), M_PI * 1800.0, 0.005 * M_PI * 1800.0);
+}
+
+TEST(SvgImport, HoleIsDroppedAndCounted)
+{
+    const Imported imported =
+        import_svg("hole", "<path d=\"M 0 0 H 100 V 100 H 0 Z M 25 25 V 75 H 75 V 25 Z\"/>", 0.1, true);
+    ASSERT_EQ(imported.hulls.size(), 1u);
+    EXPECT_EQ(imported.holes_dropped, 1u);
+    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 10000.0, 1e-6);
+}
+
+TEST(SvgImport, WithoutShapesIsRefused)
+{
+    try {
+        import_svg("empty",
+                   "<g><text x=\"0\" y=\"0\">no shape</text><line x1=\"0\" y1=\"0\" x2=\"9\" y2=\"9\"/></g>",
+                   1.0);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no shape"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("empty.svg"), std::string::npos) << e.what();
+    }
+}
+
+} // namespace
+} // namespace meko::import
