@@ -26,24 +26,25 @@ constexpr std::size_t crc_offset = 12;
 constexpr std::size_t checked_from = 16; // the CRC covers every byte from here to the end
 constexpr std::size_t section_alignment = 8;
 
-// The sections of version 1.0, in file order.
+// The sections of version 1.1, in file order (1.0 had the same, with a shorter QUAL record).
 enum class SectionId { text, info, metrics, particles, springs, hull, triangles };
 struct SectionKind {
     SectionId id;
     const char tag[5];
     std::uint32_t record_bytes;
     std::uint64_t max_count;
-    const char* field; // the field name used in error messages, as in the JSON form
+    std::uint32_t record_bytes_1_0; // the record size version 1.0 wrote
+    const char* field;              // the field name used in error messages, as in the JSON form
 };
 constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
 constexpr std::array<SectionKind, 7> section_kinds{{
-    {SectionId::text, "TEXT", 1, max_text_section_bytes, "text"},
-    {SectionId::info, "INFO", 16, 1, "info"},
-    {SectionId::metrics, "QUAL", 96, 1, "metrics"},
-    {SectionId::particles, "PART", 24, max_asset_particles, "particles"},
-    {SectionId::springs, "SPRG", 56, max_asset_springs, "springs"},
-    {SectionId::hull, "HULL", 4, max_asset_particles, "hull"},
-    {SectionId::triangles, "TRIS", 12, max_asset_triangles, "triangles"},
+    {SectionId::text, "TEXT", 1, max_text_section_bytes, 1, "text"},
+    {SectionId::info, "INFO", 16, 1, 16, "info"},
+    {SectionId::metrics, "QUAL", 112, 1, 96, "metrics"},
+    {SectionId::particles, "PART", 24, max_asset_particles, 24, "particles"},
+    {SectionId::springs, "SPRG", 56, max_asset_springs, 56, "springs"},
+    {SectionId::hull, "HULL", 4, max_asset_particles, 4, "hull"},
+    {SectionId::triangles, "TRIS", 12, max_asset_triangles, 12, "triangles"},
 }};
 
 std::span<const std::byte> text_bytes(const std::string& s)
@@ -66,9 +67,9 @@ void write_metrics(LittleEndianWriter& w, const QualityMetrics& m)
         w.u32(v);
     w.i32(m.floppy_modes);
     w.u32(0);
-    for (double v :
-         {m.min_spring_angle_deg, m.max_spring_angle_deg, m.min_triangle_angle_deg, m.max_triangle_angle_deg,
-          m.p5_min_angle_deg, m.worst_radius_edge, m.stable_dt, m.build_ms})
+    for (double v : {m.min_spring_angle_deg, m.max_spring_angle_deg, m.min_triangle_angle_deg,
+                     m.max_triangle_angle_deg, m.p5_min_angle_deg, m.worst_radius_edge, m.stable_dt,
+                     m.build_ms, m.critical_omega2, m.critical_damping})
         w.f64(v);
 }
 
@@ -252,9 +253,10 @@ private:
     {
         const std::string field = std::string("section ") + kind.tag;
         // Newer minor versions may append fields to a record; the fields we know stay in front.
-        if (e.record_bytes < kind.record_bytes || (e.record_bytes > kind.record_bytes && !newer_minor()))
+        const std::uint32_t expected = mMinor == 0 ? kind.record_bytes_1_0 : kind.record_bytes;
+        if (e.record_bytes < expected || (e.record_bytes > expected && !newer_minor()))
             fail(field, "record size " + std::to_string(e.record_bytes) + " bytes, expected " +
-                            std::to_string(kind.record_bytes));
+                            std::to_string(expected));
         if (kind.max_count == 1 && e.count != 1) fail(field, "must hold exactly one record");
         if (e.count > kind.max_count)
             fail(kind.field,
@@ -321,6 +323,10 @@ private:
                            &m.stable_dt,
                            &m.build_ms};
         for (std::size_t k = 0; k < std::size(reals); ++k) *reals[k] = detail::load_f64(r + 32 + 8 * k);
+        if (section(SectionId::metrics).record_bytes < 112)
+            return; // version 1.0: the critical mode is unknown
+        m.critical_omega2 = detail::load_f64(r + 96);
+        m.critical_damping = detail::load_f64(r + 104);
     }
 
     // Where a section's records start and how far apart they are (a newer minor version may

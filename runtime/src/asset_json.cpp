@@ -45,7 +45,9 @@ Json metrics_json(const QualityMetrics& m)
                 {"p5_min_angle_deg", m.p5_min_angle_deg},
                 {"worst_radius_edge", m.worst_radius_edge},
                 {"stable_dt", m.stable_dt},
-                {"build_ms", m.build_ms}};
+                {"build_ms", m.build_ms},
+                {"critical_omega2", m.critical_omega2},
+                {"critical_damping", m.critical_damping}};
 }
 
 Json asset_json(const Asset& a)
@@ -174,6 +176,8 @@ private:
             {"p5_min_angle_deg", &m.p5_min_angle_deg},
             {"worst_radius_edge", &m.worst_radius_edge},
             {"stable_dt", &m.stable_dt},
+            {"critical_omega2", &m.critical_omega2},
+            {"critical_damping", &m.critical_damping},
             {"build_ms", &m.build_ms}};
         for (const auto& [key, member] : v.items()) {
             const std::string at = member_path("metrics", key);

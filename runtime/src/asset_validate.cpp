@@ -145,6 +145,8 @@ private:
             {m.p5_min_angle_deg, "p5_min_angle_deg"},
             {m.worst_radius_edge, "worst_radius_edge"},
             {m.stable_dt, "stable_dt"},
+            {m.critical_omega2, "critical_omega2"},
+            {m.critical_damping, "critical_damping"},
             {m.build_ms, "build_ms"},
         };
         for (const auto& [v, name] : reals)

@@ -79,18 +79,24 @@ void World::integrate(double h)
         });
         break;
     case Integrator::verlet: { // velocity Verlet: half kick, drift, half kick
+        // The second half kick needs forces at the end velocity, unknown yet: damping there is
+        // evaluated at the predicted v + h a (off by O(h^2)), which keeps the method second order.
         const double half = 0.5 * h;
+        double* pvx = mSVX.data();
+        double* pvy = mSVY.data();
         evaluate(x, y, vx, vy);
         each([&](std::size_t b, std::size_t e) {
             keep_start(b, e);
             for (std::size_t p = b; p < e; ++p) {
+                pvx[p] = vx[p] + ax[p] * h;
+                pvy[p] = vy[p] + ay[p] * h;
                 vx[p] += ax[p] * half;
                 vy[p] += ay[p] * half;
                 x[p] += vx[p] * h;
                 y[p] += vy[p] * h;
             }
         });
-        evaluate(x, y, vx, vy);
+        evaluate(x, y, pvx, pvy);
         each([&](std::size_t b, std::size_t e) {
             for (std::size_t p = b; p < e; ++p) {
                 vx[p] += ax[p] * half;
@@ -127,6 +133,8 @@ void World::integrate(double h)
         break;
     }
     case Integrator::rk4: integrate_rk4(h); break;
+    case Integrator::implicit_euler: integrate_implicit_euler(h); break;
+    case Integrator::xpbd: integrate_xpbd(h); break;
     }
 }
 

@@ -41,8 +41,7 @@ public:
         if (const Json* v = f.find(doc, "integrator")) scene.integrator = read_integrator(*v);
         if (const Json* v = f.find(doc, "stepping")) scene.stepping = read_stepping(*v);
         if (const Json* v = f.find(doc, "dt")) scene.dt = positive(*v, "dt");
-        if (const Json* v = f.find(doc, "substeps"))
-            scene.substeps = static_cast<int>(f.integer(*v, "substeps", 1, max_substeps));
+        if (const Json* v = f.find(doc, "substeps")) scene.substeps = read_substeps(*v);
         if (const Json* v = f.find(doc, "workers"))
             scene.workers = static_cast<int>(f.integer(*v, "workers", 0, max_workers));
         if (const Json* v = f.find(doc, "sleeping")) scene.sleeping = f.boolean(*v, "sleeping");
@@ -51,6 +50,16 @@ public:
     }
 
 private:
+    // "auto" (the default: as many as stability needs) or a count.
+    int read_substeps(const Json& v) const
+    {
+        if (v.is_string() && v.get<std::string>() == "auto") return auto_substeps;
+        if (v.is_string())
+            f.fail("substeps", "expected \"auto\" or an integer in [1, " + std::to_string(max_substeps) +
+                                   "], got \"" + v.get<std::string>() + "\"");
+        return static_cast<int>(f.integer(v, "substeps", 1, max_substeps));
+    }
+
     void check_format(const Json& doc) const
     {
         const std::string format = f.string(f.require(doc, "format", ""), "format");
@@ -221,7 +230,7 @@ Json scene_json(const Scene& scene)
                 {"integrator", to_string(scene.integrator)},
                 {"stepping", to_string(scene.stepping)},
                 {"dt", scene.dt},
-                {"substeps", scene.substeps},
+                {"substeps", scene.substeps == auto_substeps ? Json("auto") : Json(scene.substeps)},
                 {"workers", scene.workers},
                 {"sleeping", scene.sleeping},
                 {"contact", contact},

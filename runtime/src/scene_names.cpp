@@ -28,13 +28,15 @@ constexpr std::array<std::pair<ShapeKeeping, const char*>, 3> shape_keeping_name
     {ShapeKeeping::perimeter, "perimeter"},
     {ShapeKeeping::area, "area"},
 }};
-constexpr std::array<std::pair<Integrator, const char*>, 6> integrator_names{{
+constexpr std::array<std::pair<Integrator, const char*>, 8> integrator_names{{
     {Integrator::paper_euler, "paper-euler"},
     {Integrator::euler, "euler"},
     {Integrator::symplectic_euler, "symplectic-euler"},
     {Integrator::verlet, "verlet"},
     {Integrator::rk2, "rk2"},
     {Integrator::rk4, "rk4"},
+    {Integrator::implicit_euler, "implicit-euler"},
+    {Integrator::xpbd, "xpbd"},
 }};
 constexpr std::array<std::pair<TimeStepping, const char*>, 2> time_stepping_names{{
     {TimeStepping::fixed, "fixed"},

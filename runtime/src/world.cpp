@@ -27,7 +27,9 @@ void check_world_def(const WorldDef& def)
     if (!std::isfinite(def.gravity.x) || !std::isfinite(def.gravity.y))
         throw Error(source, "gravity", "must be finite");
     if (!(def.dt > 0.0) || !std::isfinite(def.dt)) throw Error(source, "dt", "must be a finite number > 0");
-    if (def.substeps < 1) throw Error(source, "substeps", "must be >= 1");
+    if (def.substeps < 0) throw Error(source, "substeps", "must be >= 1, or auto_substeps (0)");
+    if (!(def.max_frame_seconds > 0.0) || !std::isfinite(def.max_frame_seconds))
+        throw Error(source, "max_frame_seconds", "must be a finite number > 0");
     if (def.max_steps_per_update < 1) throw Error(source, "max_steps_per_update", "must be >= 1");
     const ContactModel& c = def.contact;
     if (!(c.settings.restitution >= 0.0 && c.settings.restitution <= 1.0))
@@ -90,6 +92,7 @@ Vec2 center_of_mass_of(const Asset& asset)
 World::World(const WorldDef& def) : mDef(def)
 {
     check_world_def(def);
+    choose_substeps();
     mPool = std::make_unique<TaskPool>(resolve_workers(def.workers));
     // Body contact keeps resting particles within this distance; never below its projection skin.
     mContactReach = std::max(def.contact.resting_distance, 1e-6);
@@ -176,7 +179,9 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     }
 
     add_spring_incidence(body);
+    mBodyStableStep.push_back(body_stable_step(asset, def, body.stretch_limit));
     mBodies.push_back(body);
+    choose_substeps();
     mBodyBoxes.resize(mBodies.size());
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
@@ -229,8 +234,18 @@ void World::resize_scratch()
 {
     const std::size_t n = mX.size();
     for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX, &mAY}) v->resize(n, 0.0);
-    if (mDef.integrator == Integrator::rk2 || mDef.integrator == Integrator::rk4) {
+    const Integrator integrator = mDef.integrator;
+    if (integrator == Integrator::rk2 || integrator == Integrator::rk4 || integrator == Integrator::verlet) {
         for (auto* v : {&mSX, &mSY, &mSVX, &mSVY}) v->resize(n, 0.0);
+    }
+    if (integrator == Integrator::xpbd) {
+        for (auto* v : {&mSX, &mSY}) v->resize(n, 0.0); // each particle's displacement over the step
+    }
+    if (integrator == Integrator::implicit_euler) {
+        for (auto* v : {&mDVX, &mDVY}) v->resize(n, 0.0);
+        mCG.resize(6 * n, 0.0);
+        mCGDiagonal.resize(3 * n, 0.0);
+        mSpringBlocks.resize(4 * mSpringI.size(), 0.0);
     }
     if (mDef.integrator == Integrator::rk4) {
         for (auto* v : {&mKX, &mKY, &mKVX, &mKVY}) v->resize(n, 0.0);

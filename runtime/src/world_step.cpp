@@ -31,33 +31,45 @@ void World::advance(double h)
 
 void World::step()
 {
-    const double h = mDef.dt / mDef.substeps;
-    for (int k = 0; k < mDef.substeps; ++k) integrate_step(h);
+    const double h = mDef.dt / mSubsteps;
+    for (int k = 0; k < mSubsteps; ++k) integrate_step(h);
     clear_external_forces();
+}
+
+// Variable stepping: the frame, clamped, in equal steps: the configured substeps, or with auto as
+// few as keep every body stable (one when the whole frame is stable, as in the paper).
+int World::variable_steps(double frame_seconds)
+{
+    const double frame = std::min(frame_seconds, mDef.max_frame_seconds);
+    const int steps =
+        mDef.substeps == auto_substeps ? std::min(stable_substeps(frame), max_auto_substeps) : mDef.substeps;
+    const double h = frame / steps;
+    for (int k = 0; k < steps; ++k) integrate_step(h);
+    return steps;
+}
+
+int World::fixed_steps(double frame_seconds)
+{
+    mAccumulator += frame_seconds;
+    const double h = mDef.dt / mSubsteps;
+    int fixed_steps = 0;
+    while (mAccumulator >= mDef.dt && fixed_steps < mDef.max_steps_per_update) {
+        for (int k = 0; k < mSubsteps; ++k) integrate_step(h);
+        mAccumulator -= mDef.dt;
+        ++fixed_steps;
+    }
+    // Falling behind: drop whole steps rather than spiral into ever longer updates.
+    if (mAccumulator >= mDef.dt) mAccumulator = std::fmod(mAccumulator, mDef.dt);
+    return fixed_steps * mSubsteps;
 }
 
 int World::update(double frame_seconds)
 {
     if (!(frame_seconds > 0.0)) return 0;
-    int steps = 0;
-    if (mDef.stepping == TimeStepping::variable) {
-        const double h = frame_seconds / mDef.substeps;
-        for (int k = 0; k < mDef.substeps; ++k) integrate_step(h);
-        steps = mDef.substeps;
-    } else {
-        mAccumulator += frame_seconds;
-        const double h = mDef.dt / mDef.substeps;
-        int fixed_steps = 0;
-        while (mAccumulator >= mDef.dt && fixed_steps < mDef.max_steps_per_update) {
-            for (int k = 0; k < mDef.substeps; ++k) integrate_step(h);
-            mAccumulator -= mDef.dt;
-            ++fixed_steps;
-        }
-        // Falling behind: drop whole steps rather than spiral into ever longer updates.
-        if (mAccumulator >= mDef.dt) mAccumulator = std::fmod(mAccumulator, mDef.dt);
-        steps = fixed_steps * mDef.substeps;
-    }
-    clear_external_forces();
+    const int steps =
+        mDef.stepping == TimeStepping::variable ? variable_steps(frame_seconds) : fixed_steps(frame_seconds);
+    // Forces applied for a frame too short for a fixed step wait for the step that uses them.
+    if (steps > 0) clear_external_forces();
     return steps;
 }
 

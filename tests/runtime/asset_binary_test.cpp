@@ -83,7 +83,7 @@ TEST(AssetBinary, IsLittleEndianWithTheDocumentedHeader)
     // The first particle's x, -0.5, is 0xBFE0000000000000 stored low byte first.
     EXPECT_EQ(get_le(image, section_offset(image, "PART"), 8), 0xBFE0000000000000ull);
     // The image rebuilt from its own sections by the test's independent layout is identical.
-    EXPECT_EQ(build_image(1, 0, split_sections(image)), image);
+    EXPECT_EQ(build_image(1, 1, split_sections(image)), image);
 }
 
 TEST(AssetBinary, RejectsEveryTruncation)
@@ -114,7 +114,7 @@ TEST(AssetBinary, RejectsAnUnknownMajorVersion)
     put_le(image, 8, 2, 2);
     reseal(image);
     EXPECT_STREQ(expect_error([&] { decode_asset_binary(image, "a.meko"); }).what(),
-                 "a.meko: version: unsupported major version 2.0 (this runtime reads 1.x)");
+                 "a.meko: version: unsupported major version 2.1 (this runtime reads 1.x)");
 }
 
 TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
@@ -134,9 +134,28 @@ TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
         }
     sections.push_back({"XTRA", 1, 3, {std::byte{1}, std::byte{2}, std::byte{3}}});
     expect_same_asset(decode_asset_binary(build_image(1, 3, sections), "future.meko"), square);
-    // The same image claiming to be 1.0 is rejected: then those are errors, not extensions.
-    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 0, sections), "a.meko"); }).problem(),
+    // The same image claiming to be 1.1 is rejected: then those are errors, not extensions.
+    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 1, sections), "a.meko"); }).problem(),
               "record size 64 bytes, expected 56");
+}
+
+TEST(AssetBinary, ReadsVersion1_0WhoseMetricsLackTheCriticalMode)
+{
+    Asset square = square_asset();
+    square.metrics.critical_omega2 = 4.0e4;
+    square.metrics.critical_damping = 30.0;
+    std::vector<Section> sections = split_sections(encode_asset_binary(square));
+    for (Section& s : sections)
+        if (s.tag == "QUAL") { // version 1.0 wrote 96 bytes: no critical mode
+            s.payload.resize(96);
+            s.record_bytes = 96;
+        }
+    Asset expected = square;
+    expected.metrics.critical_omega2 = expected.metrics.critical_damping = 0.0;
+    expect_same_asset(decode_asset_binary(build_image(1, 0, sections), "old.meko"), expected);
+    // A 1.1 file must carry the whole record.
+    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 1, sections), "a.meko"); }).problem(),
+              "record size 96 bytes, expected 112");
 }
 
 TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
@@ -156,7 +175,7 @@ TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
         s.payload = longer;
         s.record_bytes += 4;
     }
-    expect_same_asset(decode_asset_binary(build_image(1, 1, sections), "future.meko"), grid);
+    expect_same_asset(decode_asset_binary(build_image(1, 2, sections), "future.meko"), grid);
 }
 
 TEST(AssetBinary, RejectsABadChecksum)
@@ -173,7 +192,7 @@ TEST(AssetBinary, RejectsTrailingBytes)
     std::vector<std::byte> image = encode_asset_binary(square_asset());
     image.push_back(std::byte{0});
     EXPECT_EQ(expect_error([&] { decode_asset_binary(image, "a.meko"); }).problem(),
-              "1 unexpected bytes after the end of the asset (792 bytes)");
+              "1 unexpected bytes after the end of the asset (808 bytes)");
 }
 
 // Patches the count of section `tag` (table entry k) and reseals the CRC.
@@ -211,15 +230,15 @@ TEST(AssetBinary, RejectsMissingDuplicateAndUnknownSections)
 {
     const std::vector<Section> sections = split_sections(encode_asset_binary(square_asset()));
     std::vector<Section> missing(sections.begin(), sections.end() - 1);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 0, missing), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, missing), "a.meko"); }).what(),
                  "a.meko: section TRIS: missing");
     std::vector<Section> twice = sections;
     twice.push_back(sections[3]);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 0, twice), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, twice), "a.meko"); }).what(),
                  "a.meko: section PART: appears twice");
     std::vector<Section> unknown = sections;
     unknown.push_back({"XTRA", 1, 1, {std::byte{7}}});
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 0, unknown), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, unknown), "a.meko"); }).what(),
                  "a.meko: sections[7]: unknown section 'XTRA'");
     std::vector<Section> short_records = sections;
     short_records[4].record_bytes = 40;
@@ -231,7 +250,7 @@ TEST(AssetBinary, RejectsMissingDuplicateAndUnknownSections)
     std::vector<Section> two_infos = sections;
     two_infos[1].count = 2;
     two_infos[1].payload.resize(32);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 0, two_infos), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, two_infos), "a.meko"); }).what(),
                  "a.meko: section INFO: must hold exactly one record");
 }
 

@@ -118,7 +118,8 @@ inline void expect_same_asset(const Asset& a, const Asset& b)
                 m.min_triangle_angle_deg == n.min_triangle_angle_deg &&
                 m.max_triangle_angle_deg == n.max_triangle_angle_deg &&
                 m.p5_min_angle_deg == n.p5_min_angle_deg && m.worst_radius_edge == n.worst_radius_edge &&
-                m.stable_dt == n.stable_dt && m.build_ms == n.build_ms);
+                m.stable_dt == n.stable_dt && m.critical_omega2 == n.critical_omega2 &&
+                m.critical_damping == n.critical_damping && m.build_ms == n.build_ms);
 }
 
 // Runs `f`, which must throw meko::Error; returns it for further checks (fails the test if not).

@@ -11,8 +11,8 @@ namespace meko {
 namespace {
 
 constexpr Integrator all_integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-    Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
+    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
 
 // A body with no spring forces: every particle falls freely.
 Asset loose_particles()
@@ -37,7 +37,9 @@ TEST(Integrators, FreeFallMatchesTheAnalyticOrDiscreteSolution)
         for (int s = 0; s < n; ++s) world.step();
         const double t = n * dt;
         double quadratic = t * t / 2.0;
-        if (integrator == Integrator::paper_euler) quadratic = dt * dt * n * (n + 1) / 2.0;
+        if (integrator == Integrator::paper_euler || integrator == Integrator::implicit_euler ||
+            integrator == Integrator::xpbd)
+            quadratic = dt * dt * n * (n + 1) / 2.0;
         if (integrator == Integrator::euler || integrator == Integrator::symplectic_euler)
             quadratic = dt * dt * n * (n - 1) / 2.0;
         const Vec2 expected = start + v0 * t + g * quadratic;
@@ -89,6 +91,56 @@ TEST(Integrators, ObservedConvergenceOrderMatchesTheory)
     for (const auto& c : cases) {
         const double coarse = oscillator_error(c.integrator, c.dt, 2.3);
         const double fine = oscillator_error(c.integrator, c.dt / 2.0, 2.3);
+        const double observed = std::log2(coarse / fine);
+        EXPECT_NEAR(observed, c.order, 0.2) << to_string(c.integrator) << " errors " << coarse << " " << fine;
+    }
+}
+
+// Damped oscillator x'' = -omega^2 x - 2 zeta omega x' of the relative coordinate (zeta = 0.2),
+// from rest at x = A: x = A e^(-zeta omega t) (cos w t + zeta omega / w sin w t), w the damped
+// frequency. Returns the error of the stretch and its rate at time T.
+double damped_oscillator_error(Integrator integrator, double dt, double period_count)
+{
+    const double k = 30.0, m1 = 1.0, m2 = 2.0, zeta = 0.2;
+    const double mu = m1 * m2 / (m1 + m2);
+    const double omega = std::sqrt(k / mu);
+    const double c = 2.0 * zeta * omega * mu;
+    const double w = omega * std::sqrt(1.0 - zeta * zeta);
+    const double amplitude = 0.1;
+    World world(test::world_def({0.0, 0.0}, integrator, dt));
+    world.add_body(test::lone_spring(m1, m2, 1.0, 1.0 + amplitude, {k, c, 0.0, 0.0}));
+    const int steps = static_cast<int>(std::lround(period_count * 2.0 * std::numbers::pi / w / dt));
+    for (int s = 0; s < steps; ++s) world.step();
+    const double t = steps * dt;
+    const double decay = amplitude * std::exp(-zeta * omega * t);
+    const double exact = decay * (std::cos(w * t) + zeta * omega / w * std::sin(w * t));
+    const double exact_rate = -decay * omega * omega / w * std::sin(w * t);
+    const double stretch = world.spring_length(0) - 1.0;
+    const double rate = world.velocity(1).x - world.velocity(0).x;
+    return std::hypot(stretch - exact, (rate - exact_rate) / omega);
+}
+
+// The orders docs/runtime.md lists, with damping on (verlet stays second order: its second half
+// kick sees damping at the predicted end velocity).
+TEST(Integrators, ObservedOrderWithDampingMatchesTheDocs)
+{
+    const struct {
+        Integrator integrator;
+        double order;
+        double dt;
+    } cases[] = {
+        {Integrator::paper_euler, 1.0, 2e-4},
+        {Integrator::euler, 1.0, 1e-4},
+        {Integrator::symplectic_euler, 1.0, 2e-4},
+        {Integrator::verlet, 2.0, 4e-3},
+        {Integrator::rk2, 2.0, 4e-3},
+        {Integrator::rk4, 4.0, 2e-2},
+        {Integrator::implicit_euler, 1.0, 2e-4},
+        {Integrator::xpbd, 1.0, 2e-4},
+    };
+    for (const auto& c : cases) {
+        const double coarse = damped_oscillator_error(c.integrator, c.dt, 1.3);
+        const double fine = damped_oscillator_error(c.integrator, c.dt / 2.0, 1.3);
         const double observed = std::log2(coarse / fine);
         EXPECT_NEAR(observed, c.order, 0.2) << to_string(c.integrator) << " errors " << coarse << " " << fine;
     }

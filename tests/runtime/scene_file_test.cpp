@@ -94,7 +94,7 @@ TEST(SceneFile, OmittedFieldsTakeTheHeaderDefaults)
     EXPECT_EQ(s.gravity, (Vec2{0.0, -9.81}));
     EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
     EXPECT_EQ(s.dt, 1.0 / 120.0);
-    EXPECT_EQ(s.substeps, 1);
+    EXPECT_EQ(s.substeps, auto_substeps);
     EXPECT_EQ(s.contact.friction, 0.5);
     EXPECT_EQ(s.bodies[0].scale, 1.0);
     // Bodies collide with each other but not with themselves, and every body touches every other.

@@ -15,6 +15,7 @@ WorldDef weightless(Integrator integrator, double dt)
     def.gravity = {0.0, 0.0};
     def.integrator = integrator;
     def.dt = dt;
+    def.substeps = 1;
     return def;
 }
 

@@ -108,7 +108,8 @@ TEST(World, ScalesCoefficients)
 TEST(World, RejectsBadDefinitions)
 {
     EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.dt = 0.0; })), Error);
-    EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.substeps = 0; })), Error);
+    EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.substeps = -1; })), Error);
+    EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.max_frame_seconds = 0.0; })), Error);
     WorldDef bad_contact;
     bad_contact.contact.settings.friction = 2.0;
     EXPECT_THROW(World{bad_contact}, Error);
@@ -170,6 +171,7 @@ TEST(World, VariableUpdateStepsByTheFrameDuration)
     World world(test::world_with([](WorldDef& d) {
         d.stepping = TimeStepping::variable;
         d.dt = 0.25;
+        d.substeps = 1; // the paper: one step of the frame's duration
     }));
     world.add_body(square);
     EXPECT_EQ(world.update(0.1), 1);

@@ -58,8 +58,12 @@ struct QualityMetrics {
     double max_triangle_angle_deg = 0.0; // largest fill-triangle angle
     double p5_min_angle_deg = 0.0;       // 5th percentile of the per-triangle minimum angle
     double worst_radius_edge = 0.0;      // largest circumradius / shortest edge over fill triangles
-    double stable_dt = 0.0;              // largest stable explicit time step, 2 / omega_max (s)
+    double stable_dt = 0.0;              // largest stable symplectic Euler step, damping counted (s)
     double build_ms = 0.0;               // time meshgen took to build the mesh (ms)
+    // The mode that limits the step (v^T M^-1 K v and v^T M^-1 C v of its unit shape v), from which the
+    // runtime derives every integrator's stable step after stiffness and damping scales (0 = unknown).
+    double critical_omega2 = 0.0;  // 1/s^2
+    double critical_damping = 0.0; // 1/s
 };
 
 // A baked soft body: everything the runtime needs, nothing it must compute.

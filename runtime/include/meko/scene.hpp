@@ -14,14 +14,29 @@ namespace meko {
 // How a body's drawn outline is kept (PAPER.md sections 6-7); cosmetic, never changes physics.
 enum class ShapeKeeping : std::uint8_t { none, perimeter, area };
 
-// Time integrators, by the names used in scene files and on the command line.
-enum class Integrator : std::uint8_t { paper_euler, euler, symplectic_euler, verlet, rk2, rk4 };
+// Time integrators, by the names used in scene files and on the command line. The explicit ones
+// (paper_euler to rk4) have a largest stable step; implicit_euler (backward Euler, one Newton step)
+// and xpbd (extended position-based dynamics) are stable at any step.
+enum class Integrator : std::uint8_t {
+    paper_euler,
+    euler,
+    symplectic_euler,
+    verlet,
+    rk2,
+    rk4,
+    implicit_euler,
+    xpbd
+};
+
+// WorldDef::substeps and Scene::substeps ("auto" in files): the world picks the fewest substeps
+// that keep every body stable.
+inline constexpr int auto_substeps = 0;
 
 // Fixed steps through an accumulator (default), or the paper's dt = last frame's duration.
 enum class TimeStepping : std::uint8_t { fixed, variable };
 
 // Scene-file names: "none", "perimeter", "area"; "paper-euler", "euler", "symplectic-euler",
-// "verlet", "rk2", "rk4"; "fixed", "variable".
+// "verlet", "rk2", "rk4", "implicit-euler", "xpbd"; "fixed", "variable".
 const char* to_string(ShapeKeeping value);
 const char* to_string(Integrator value);
 const char* to_string(TimeStepping value);
@@ -66,11 +81,10 @@ struct Scene {
     std::vector<SceneBody> bodies;
     Integrator integrator = Integrator::symplectic_euler;
     TimeStepping stepping = TimeStepping::fixed;
-    double dt = 1.0 / 120.0; // fixed step (s), > 0
-    int substeps = 1;        // steps per dt, >= 1
-    int workers = 1;
-    bool sleeping = true; // bodies at rest stop being integrated until woken (WorldDef::sleeping)         //
-                          // threads sharing each step (0 = one per core); results do not depend on it
+    double dt = 1.0 / 120.0;      // fixed step (s), > 0
+    int substeps = auto_substeps; // steps per dt, >= 1, or auto_substeps ("auto" in files)
+    int workers = 1;              // threads sharing each step (0 = one per core); results do not depend on it
+    bool sleeping = true;         // bodies at rest stop being integrated until woken (WorldDef::sleeping)
     ContactSettings contact;
     std::filesystem::path directory; // folder asset paths are relative to (set on load)
 };

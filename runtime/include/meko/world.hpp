@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,15 +18,35 @@ namespace meko {
 
 class TaskPool;
 
+// The largest stable step (s) of `integrator` on one damped mode x'' = -omega2 x - damping x'
+// (omega2 in 1/s^2, damping in 1/s): +infinity for the unconditionally stable integrators and for a
+// mode with neither. A body's limiting mode is QualityMetrics::critical_omega2 / critical_damping.
+double stable_step(Integrator integrator, double omega2, double damping);
+// implicit_euler and xpbd: stable at any step.
+bool is_unconditionally_stable(Integrator integrator);
+
+// A body whose largest stable step is shorter than the integrator step the world takes.
+struct StabilityWarning {
+    BodyId body;              // the body with the shortest stable step
+    double stable_step = 0.0; // its largest stable step with the world's integrator (s)
+    double step = 0.0;        // the integrator step taken: dt / substeps (s)
+    int substeps_needed = 0;  // substeps per fixed step that would be stable
+};
+
 // Settings of a world, fixed at creation (Box2D-style definition with defaults).
 struct WorldDef {
     Vec2 gravity{0.0, -9.81};                             // acceleration of every particle (m/s^2)
     Integrator integrator = Integrator::symplectic_euler; // one integrator for the whole world
     TimeStepping stepping = TimeStepping::fixed; // accumulator + fixed steps, or the paper's variable dt
     double dt = 1.0 / 120.0;                     // fixed step (s), > 0
-    int substeps = 1;                            // integrator steps per fixed step, >= 1
-    int max_steps_per_update = 8;                // fixed steps one update() may take; the rest is dropped
-    ContactModel contact;                        // contact response against obstacles
+    // Integrator steps per fixed step, >= 1, or auto_substeps: the fewest that keep every body's
+    // largest stable step (after its scales) above the step with a safety margin (substep_margin).
+    int substeps = auto_substeps;
+    int max_steps_per_update = 8; // fixed steps one update() may take; the rest is dropped
+    // Variable stepping: a longer frame counts as this long (a hitch does not explode the scene); the
+    // frame is split into as many steps as stability asks for.
+    double max_frame_seconds = 0.1;
+    ContactModel contact; // contact response against obstacles
     // Threads that share each step, the calling thread included: 1 = no extra thread, 0 = one per
     // core. Results are bit-identical for any count.
     int workers = 1;
@@ -57,6 +78,17 @@ public:
 
     // Threads sharing the step (WorldDef::workers, 0 resolved to the core count).
     unsigned workers() const;
+    // Integrator steps per fixed step now (WorldDef::substeps, auto resolved for the bodies added).
+    int substeps() const { return mSubsteps; }
+    // A body's largest stable integrator step with the world's integrator (s; +infinity when any).
+    double stable_step(BodyId body) const { return mBodyStableStep.at(body.index); }
+    // The body least stable at the world's step, when some body's stable step is shorter than it:
+    // the world as configured will blow up. Empty when every body is stable (always with auto).
+    std::optional<StabilityWarning> stability_warning() const;
+    // Fraction of a body's predicted stable step that auto substeps use at most.
+    static constexpr double substep_margin = 0.8;
+    // The most substeps auto picks; a body needing more gets a stability_warning().
+    static constexpr int max_auto_substeps = 256;
     // Whether a body is asleep (not integrated until something wakes it), and waking it by hand.
     bool is_asleep(BodyId body) const { return mAsleep.at(body.index) != 0; }
     void wake(BodyId body);
@@ -68,16 +100,18 @@ public:
     // Adds a static obstacle polyline (>= 2 points, m); returns the index of its first segment.
     std::size_t add_obstacle(std::span<const Vec2> polyline);
 
-    // Advances by one fixed step: `substeps` integrator steps of dt / substeps.
+    // Advances by one fixed step: substeps() integrator steps of dt / substeps().
     void step();
     // Advances one integrator step of h seconds, whatever the stepping mode (h > 0).
     void advance(double h);
     // Advances by a frame of `frame_seconds`: in fixed mode through the accumulator (whole steps
-    // only, at most max_steps_per_update), in variable mode one step of the frame's duration (the
-    // paper). Returns the number of integrator steps taken.
+    // only, at most max_steps_per_update), in variable mode the frame (at most max_frame_seconds) in
+    // equal steps, as few as stability allows (one with a stable frame: the paper). Returns the
+    // number of integrator steps taken; forces applied stay until a call takes a step.
     int update(double frame_seconds);
 
-    // Adds a force (N) to one particle for the next step() / advance() / update() call; cleared after it.
+    // Adds a force (N) to one particle for the next step() / advance() / update() call that takes a
+    // step; cleared after it.
     void apply_force(std::uint32_t particle, Vec2 force);
     // Adds a force (N) to a body, spread over its particles by mass (a uniform acceleration).
     void apply_body_force(BodyId body, Vec2 force);
@@ -181,6 +215,15 @@ private:
         std::uint32_t first_body = 0, end_body = 0;
     };
     void integrate_step(double h);
+    int variable_steps(double frame_seconds);
+    int fixed_steps(double frame_seconds);
+    // Stability (world_stability.cpp).
+    double body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit) const;
+    void choose_substeps();
+    int stable_substeps(double step) const; // steps of at most `step` / n that keep every body stable
+    std::vector<double> mBodyStableStep;    // per body (s)
+    double mShortestStableStep = 0.0;       // over bodies (s), +infinity when none limits
+    int mSubsteps = 1;
     // Sleeping (world_sleep.cpp).
     struct ParticleRange {
         std::uint32_t begin = 0, end = 0;
@@ -203,6 +246,14 @@ private:
     bool mAwakeRangesStale = true;
     void integrate(double h);
     void integrate_rk4(double h);
+    // implicit-euler (integrator_implicit.cpp) and xpbd (integrator_xpbd.cpp), body by body.
+    void integrate_implicit_euler(double h);
+    void assemble_implicit(const Body& body, double h);
+    void apply_implicit_matrix(const Body& body, std::size_t d, std::size_t out);
+    void invert_implicit_diagonal(const Body& body);
+    void solve_implicit_body(const Body& body);
+    void integrate_xpbd(double h);
+    void project_xpbd_springs(const Body& body, double h);
     void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
     std::uint32_t resolve_body_obstacle_contacts(std::size_t body);
     void resolve_body_contacts(); // world_body_contacts.cpp
@@ -238,6 +289,9 @@ private:
     std::vector<double> mSX, mSY, mSVX, mSVY; // a stage's state (rk2, rk4)
     std::vector<double> mKX, mKY, mKVX, mKVY; // rk4 weighted sums
     std::vector<double> mAX, mAY;             // accelerations of the last evaluation
+    // implicit-euler: velocity change of the last step (the next solve's first guess), conjugate
+    // gradient vectors (6 per particle), inverse diagonal blocks (3 per particle), spring blocks (4).
+    std::vector<double> mDVX, mDVY, mCG, mCGDiagonal, mSpringBlocks;
 
     double mTime = 0.0;
     double mAccumulator = 0.0;

@@ -1,0 +1,75 @@
+// xpbd: extended position-based dynamics with one iteration per substep (Macklin, Storey, Lu,
+// Terdiman, Chentanez, Jeschke, Mueller, "Small Steps in Physics Simulation", 2019). Each
+// integrator step of h: predict the displacement dp = h v + h^2 a (gravity and external forces),
+// then once over the body's springs in order (Gauss-Seidel) move both ends along the spring u by
+//
+//   dlambda = -(k h^2 C + c h u.(dp_i - dp_j)) / ((k h^2 + c h)(w_i + w_j) + 1),
+//   dp_i += w_i dlambda u,  dp_j -= w_j dlambda u,
+//
+// the XPBD update with compliance 1/k and damping c (multiplied through by k h^2, so that a spring
+// with no stiffness is a pure damper), C = |p_i - p_j| - L the spring's stretch, w = 1/m. Finally
+// x += dp and v = dp / h. The solve works on the displacements dp, not on absolute positions:
+// velocities come out of dp without the cancellation of (x_new - x_old) / h far from the origin
+// (Catto's "solve on deltas" in Solver2D). Bodies are solved in parallel, each by one thread.
+
+#include <cmath>
+
+#include "meko/world.hpp"
+#include "task_pool.hpp"
+
+namespace meko {
+
+void World::project_xpbd_springs(const Body& body, double h)
+{
+    double* dx = mSX.data();
+    double* dy = mSY.data();
+    for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
+        const std::uint32_t i = mSpringI[s], j = mSpringJ[s];
+        const double ddx = dx[i] - dx[j], ddy = dy[i] - dy[j];
+        const double ex = (mX[i] - mX[j]) + ddx, ey = (mY[i] - mY[j]) + ddy;
+        const double len = std::sqrt(ex * ex + ey * ey);
+        if (!(len > 0.0)) continue;
+        const double ux = ex / len, uy = ey / len;
+        const double stretch = len - mRest[s];
+        const bool stretched = body.stretch_limit && stretch > 0.0;
+        const std::uint32_t limited = body.first_stretch + (s - body.first_spring);
+        const double k = stretched ? mStretchStiffness[limited] : mStiffness[s];
+        const double c = stretched ? mStretchDamping[limited] : mDamping[s];
+        const double wi = mInvMass[i], wj = mInvMass[j];
+        const double kh2 = k * h * h, ch = c * h;
+        const double dlambda = -(kh2 * stretch + ch * (ux * ddx + uy * ddy)) / ((kh2 + ch) * (wi + wj) + 1.0);
+        dx[i] += wi * dlambda * ux;
+        dy[i] += wi * dlambda * uy;
+        dx[j] -= wj * dlambda * ux;
+        dy[j] -= wj * dlambda * uy;
+    }
+}
+
+void World::integrate_xpbd(double h)
+{
+    const double gx = mDef.gravity.x, gy = mDef.gravity.y;
+    mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t b = begin; b < end; ++b) {
+            if (mAsleep[b]) continue;
+            const Body& body = mBodies[b];
+            const std::uint32_t first = body.first_particle, last = first + body.particle_count;
+            for (std::uint32_t p = first; p < last; ++p) {
+                const double ax = gx + (mHasExternalForces ? mExtFX[p] * mInvMass[p] : 0.0);
+                const double ay = gy + (mHasExternalForces ? mExtFY[p] * mInvMass[p] : 0.0);
+                mSX[p] = h * (mVX[p] + h * ax);
+                mSY[p] = h * (mVY[p] + h * ay);
+            }
+            project_xpbd_springs(body, h);
+            for (std::uint32_t p = first; p < last; ++p) {
+                mX0[p] = mX[p];
+                mY0[p] = mY[p];
+                mX[p] += mSX[p];
+                mY[p] += mSY[p];
+                mVX[p] = mSX[p] / h;
+                mVY[p] = mSY[p] / h;
+            }
+        }
+    });
+}
+
+} // namespace meko

@@ -1,0 +1,111 @@
+// Each body's largest stable step and the substeps the world takes (WorldDef::substeps).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "meko/world.hpp"
+
+namespace meko {
+namespace {
+
+constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+struct LimitingMode {
+    double omega2 = 0.0, damping = 0.0;
+};
+
+// An upper bound on the largest eigenvalues of M^-1 K and M^-1 C (Gershgorin's row sums of
+// M^-1 K: each spring adds k |u_r| (|u_x| + |u_y|) / m to its two rows at each end), for assets
+// that do not record their limiting mode (written by hand or before version 1.1). It can
+// overestimate by about 2x: the step it allows is safe, not the largest.
+LimitingMode bounded_mode(const Asset& asset, bool stretch_limit)
+{
+    std::vector<double> stiffness_row(2 * asset.positions.size(), 0.0);
+    std::vector<double> damping_row(stiffness_row.size(), 0.0);
+    for (const AssetSpring& s : asset.springs) {
+        const Vec2 d = asset.positions[s.i] - asset.positions[s.j];
+        const double len = length(d);
+        if (!(len > 0.0)) continue;
+        const double ux = std::abs(d.x) / len, uy = std::abs(d.y) / len;
+        const double k = stretch_limit ? std::max(s.stiffness, s.stretch_stiffness) : s.stiffness;
+        const double c = stretch_limit ? std::max(s.damping, s.stretch_damping) : s.damping;
+        for (const std::uint32_t p : {s.i, s.j}) {
+            stiffness_row[2 * p] += 2.0 * k * ux * (ux + uy);
+            stiffness_row[2 * p + 1] += 2.0 * k * uy * (ux + uy);
+            damping_row[2 * p] += 2.0 * c * ux * (ux + uy);
+            damping_row[2 * p + 1] += 2.0 * c * uy * (ux + uy);
+        }
+    }
+    LimitingMode mode;
+    for (std::size_t r = 0; r < stiffness_row.size(); ++r) {
+        mode.omega2 = std::max(mode.omega2, stiffness_row[r] / asset.masses[r / 2]);
+        mode.damping = std::max(mode.damping, damping_row[r] / asset.masses[r / 2]);
+    }
+    return mode;
+}
+
+// How much stiffer (and more damped) a body is with stretch limiting on than its asset was baked.
+LimitingMode stretch_factors(const Asset& asset)
+{
+    LimitingMode factor{1.0, 1.0};
+    for (const AssetSpring& s : asset.springs) {
+        if (s.stiffness > 0.0) factor.omega2 = std::max(factor.omega2, s.stretch_stiffness / s.stiffness);
+        if (s.damping > 0.0) factor.damping = std::max(factor.damping, s.stretch_damping / s.damping);
+    }
+    return factor;
+}
+
+} // namespace
+
+double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit) const
+{
+    if (asset.springs.empty()) return unbounded;
+    const QualityMetrics& m = asset.metrics;
+    const bool recorded = m.critical_omega2 > 0.0 || m.critical_damping > 0.0;
+    LimitingMode mode =
+        recorded ? LimitingMode{m.critical_omega2, m.critical_damping} : bounded_mode(asset, stretch_limit);
+    if (recorded && stretch_limit && (asset.features & feature::stretch_limit) == 0) {
+        const LimitingMode factor = stretch_factors(asset);
+        mode.omega2 *= factor.omega2;
+        mode.damping *= factor.damping;
+    }
+    // Scale changes lengths, not masses or coefficients: M^-1 K depends on directions only.
+    return meko::stable_step(mDef.integrator, mode.omega2 * def.stiffness_scale,
+                             mode.damping * def.damping_scale);
+}
+
+int World::stable_substeps(double step) const
+{
+    if (!(mShortestStableStep < unbounded)) return 1;
+    const double allowed = substep_margin * mShortestStableStep;
+    const double needed = std::ceil(step / allowed);
+    return needed > static_cast<double>(max_auto_substeps) ? max_auto_substeps + 1
+                                                           : std::max(1, static_cast<int>(needed));
+}
+
+void World::choose_substeps()
+{
+    mShortestStableStep = unbounded;
+    for (const double h : mBodyStableStep) mShortestStableStep = std::min(mShortestStableStep, h);
+    if (mDef.substeps != auto_substeps) {
+        mSubsteps = mDef.substeps;
+        return;
+    }
+    mSubsteps = std::min(stable_substeps(mDef.dt), max_auto_substeps);
+}
+
+std::optional<StabilityWarning> World::stability_warning() const
+{
+    const double step = mDef.dt / mSubsteps;
+    if (!(mShortestStableStep < step)) return std::nullopt;
+    const auto shortest = std::min_element(mBodyStableStep.begin(), mBodyStableStep.end());
+    StabilityWarning warning;
+    warning.body = BodyId{static_cast<std::uint32_t>(shortest - mBodyStableStep.begin())};
+    warning.stable_step = *shortest;
+    warning.step = step;
+    warning.substeps_needed = stable_substeps(mDef.dt);
+    return warning;
+}
+
+} // namespace meko
