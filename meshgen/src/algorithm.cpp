@@ -7,6 +7,7 @@ namespace {
 
 constexpr std::array algorithms{Algorithm::greedy, Algorithm::cdt, Algorithm::cdt_hull, Algorithm::refined,
                                 Algorithm::all_pairs};
+constexpr std::array greedy_finishes{GreedyFinish::none, GreedyFinish::greedy, GreedyFinish::cdt};
 
 } // namespace
 
@@ -32,6 +33,23 @@ std::optional<Algorithm> parse_algorithm(std::string_view name)
 std::span<const Algorithm> all_algorithms()
 {
     return algorithms;
+}
+
+const char* to_string(GreedyFinish finish)
+{
+    switch (finish) {
+    case GreedyFinish::none: return "none";
+    case GreedyFinish::greedy: return "greedy";
+    case GreedyFinish::cdt: return "cdt";
+    }
+    return "unknown";
+}
+
+std::optional<GreedyFinish> parse_greedy_finish(std::string_view name)
+{
+    for (GreedyFinish f : greedy_finishes)
+        if (name == to_string(f)) return f;
+    return std::nullopt;
 }
 
 } // namespace meko::meshgen

@@ -1,5 +1,6 @@
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -31,10 +32,27 @@ void check_refinement_size(std::span<const Vec2> hull, const MeshOptions& option
                         std::to_string(static_cast<long long>(max_refined_particles)));
 }
 
+// The polygon moved so that its bounding box is centred on the origin: the algorithms then work
+// with small coordinates wherever the hull was drawn (the asset is centred anyway).
+std::vector<Vec2> recentred(std::span<const Vec2> polygon)
+{
+    Vec2 lo = polygon[0];
+    Vec2 hi = polygon[0];
+    for (Vec2 p : polygon) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    const Vec2 centre = (lo + hi) * 0.5;
+    std::vector<Vec2> moved;
+    moved.reserve(polygon.size());
+    for (Vec2 p : polygon) moved.push_back(p - centre);
+    return moved;
+}
+
 SpringMesh run(Algorithm algorithm, std::span<const Vec2> hull, const MeshOptions& options)
 {
     switch (algorithm) {
-    case Algorithm::greedy: return greedy_mesh(hull, options.min_angle_deg);
+    case Algorithm::greedy: return greedy_mesh(hull, options.min_angle_deg, options.greedy_finish);
     case Algorithm::cdt: return cdt_mesh(hull);
     case Algorithm::cdt_hull: return cdt_hull_mesh(hull);
     case Algorithm::refined:
@@ -51,7 +69,10 @@ std::string parameters_json(const HullSource& source, Algorithm algorithm)
     const MeshOptions& o = source.options;
     const Material& m = source.material;
     nlohmann::json p = nlohmann::json::object();
-    if (algorithm == Algorithm::greedy) p["min_angle_deg"] = o.min_angle_deg;
+    if (algorithm == Algorithm::greedy) {
+        p["min_angle_deg"] = o.min_angle_deg;
+        p["greedy_finish"] = to_string(o.greedy_finish);
+    }
     if (algorithm == Algorithm::refined) {
         p["refine_min_angle_deg"] = o.refine_min_angle_deg;
         p["refine_max_edge"] = o.refine_max_edge;
@@ -80,7 +101,9 @@ std::string parameters_json(const HullSource& source, Algorithm algorithm)
 Asset build_mesh(const HullSource& source, Algorithm algorithm)
 {
     validate_settings(source.material, source.options, source.name);
-    std::vector<Vec2> hull = normalised_hull(source.hull, source.name);
+    // Validated where drawn, then again after the move (which rounds coordinates).
+    std::vector<Vec2> hull =
+        normalised_hull(recentred(normalised_hull(source.hull, source.name)), source.name);
     if (source.options.resample_spacing > 0.0)
         hull = resampled_hull(hull, source.options.resample_spacing, source.name);
     if (algorithm == Algorithm::refined) check_refinement_size(hull, source.options, source.name);

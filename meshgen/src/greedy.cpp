@@ -10,11 +10,17 @@
 // sector, so the angle is measured inside the sector: at a hull particle an internal candidate is
 // measured against the springs on the body's side (the hull springs and internal springs bounding
 // the interior angle), an external candidate against those on the outside (bounding the exterior
-// angle). The best candidate (largest minimum angle, ties to the smallest (i, j)) becomes a spring
-// while its angle is at least the stop angle.
+// angle). The best candidate (largest minimum angle; among equal ones the paper's secondary goal,
+// the smallest largest angle of the sectors it splits; then the smallest (i, j)) becomes a spring
+// while its angle is at least the stop angle. Then, unless the finish is none, every interior face
+// left with more than three particles is triangulated (by its CDT, or by this greedy with no stop
+// angle), which makes the body rigid.
 //
 // Bookkeeping, O(n^2 log n) overall instead of recomputing every candidate each step:
-// - candidates come once from a visibility walk over each face's triangulation;
+// - candidates come once from a visibility walk over each face's triangulation; they are ranked by
+//   pseudo_angle() (a division, strictly increasing in the angle) instead of atan2, and with a
+//   stop angle (and no greedy finish) a pair that starts below it is never stored, since angles
+//   only shrink;
 // - a new spring splits one face in two; only that face's candidates can cross it, and the ones
 //   that do are exactly those with one end strictly on each side. Only the smaller side's
 //   particles are visited (their candidates either move to the new face or die), so a particle is
@@ -29,13 +35,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "greedy_ear_clipping.hpp"
+#include "greedy_geometry.hpp"
 #include "greedy_pockets.hpp"
 #include "greedy_spring_fan.hpp"
 #include "greedy_visibility.hpp"
 #include "meko/error.hpp"
+#include "mesh_algorithms.hpp"
 #include "spring_mesh.hpp"
 
 namespace meko::meshgen {
@@ -48,10 +57,10 @@ struct Candidate {
     std::uint32_t i = 0;
     std::uint32_t j = 0;
     std::uint32_t face = 0;
-    double angle_i = 0.0;        // smallest angle to the springs at i (degrees)
-    double angle_j = 0.0;        // smallest angle to the springs at j (degrees)
-    std::uint32_t springs_i = 0; // springs at i when angle_i was measured
-    std::uint32_t springs_j = 0; // springs at j when angle_j was measured
+    double angle_i = 0.0;        // smallest angle to the springs at i (pseudo_angle)
+    double angle_j = 0.0;        // smallest angle to the springs at j (pseudo_angle)
+    std::uint32_t springs_i = 0; // springs at i when the angles at i were measured
+    std::uint32_t springs_j = 0; // springs at j when the angles at j were measured
     SpringKind kind = SpringKind::internal;
     bool alive = true;
 
@@ -64,19 +73,22 @@ struct Face {
     bool interior = true;
 };
 
-// A heap entry: stale once its candidate died or its angle dropped.
+// A heap entry: stale once its candidate died or its angles changed.
 struct Ranked {
-    double angle = 0.0;
+    double angle = 0.0;  // minimum angle (pseudo_angle), an upper bound of the candidate's current one
+    double widest = 0.0; // largest angle (degrees), measured only to break a tie (0 = not measured)
     std::uint32_t i = 0;
     std::uint32_t j = 0;
     std::uint32_t id = 0;
 };
 
-// Orders the max-heap: larger angle first, then the smaller (i, j).
+// Orders the max-heap by the paper's criteria: larger minimum angle first, then (its secondary
+// goal) the smaller largest angle, then the smaller (i, j).
 struct RankedLess {
     bool operator()(const Ranked& a, const Ranked& b) const
     {
         if (a.angle != b.angle) return a.angle < b.angle;
+        if (a.widest != b.widest) return a.widest > b.widest;
         if (a.i != b.i) return a.i > b.i;
         return a.j > b.j;
     }
@@ -85,7 +97,8 @@ struct RankedLess {
 // One run of the greedy construction over a hull: faces, candidates, spring fans and the heap.
 class GreedyMesher {
 public:
-    explicit GreedyMesher(std::span<const Vec2> hull)
+    // Candidates whose first minimum angle is below `never_below` are left out.
+    GreedyMesher(std::span<const Vec2> hull, double never_below)
         : mPositions(hull), mN(static_cast<std::uint32_t>(hull.size())), mFans(hull),
           mByParticle(hull.size()), mMark(hull.size(), 0)
     {
@@ -94,49 +107,137 @@ public:
         for (std::uint32_t k = 0; k < mN; ++k) mFaces[0].cycle.push_back(k);
         for (std::vector<std::uint32_t>& pocket : greedy::pockets(hull))
             mFaces.push_back({std::move(pocket), false});
-        add_candidates();
-        std::vector<Ranked> ranked;
-        ranked.reserve(mCandidates.size());
-        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) {
-            Candidate& c = mCandidates[id];
-            c.angle_i = mFans.min_angle_deg(c.i, c.j);
-            c.angle_j = mFans.min_angle_deg(c.j, c.i);
-            c.springs_i = static_cast<std::uint32_t>(mFans.spring_count(c.i));
-            c.springs_j = static_cast<std::uint32_t>(mFans.spring_count(c.j));
-            ranked.push_back({c.min_angle(), c.i, c.j, id});
-        }
+        add_candidates(never_below);
+        mHeap.reserve(mCandidates.size());
+        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) mHeap.push_back(rank(id));
         mLive = mCandidates.size();
-        mHeap = std::move(ranked);
         std::make_heap(mHeap.begin(), mHeap.end(), RankedLess{});
     }
 
-    SpringMesh run(double min_angle_deg)
+    // The paper's construction down to the stop angle (as pseudo_angle()), then the faces left
+    // open finished.
+    SpringMesh run(double stop, GreedyFinish finish)
     {
         SpringMesh mesh;
         mesh.positions.assign(mPositions.begin(), mPositions.end());
         mesh.hull_count = mN;
         for (std::uint32_t k = 0; k < mN; ++k) mesh.springs.push_back({k, (k + 1) % mN, SpringKind::hull});
-        while (mLive > 0 && !mHeap.empty()) {
-            drop_dead_entries();
-            std::pop_heap(mHeap.begin(), mHeap.end(), RankedLess{});
-            const Ranked top = mHeap.back();
-            mHeap.pop_back();
-            Candidate& c = mCandidates[top.id];
-            if (!c.alive) continue;
-            if (remeasure(c) != top.angle) {
-                mHeap.push_back({c.min_angle(), c.i, c.j, top.id});
-                std::push_heap(mHeap.begin(), mHeap.end(), RankedLess{});
-                continue;
-            }
-            if (top.angle < min_angle_deg) break;
-            mesh.springs.push_back({c.i, c.j, c.kind});
-            add_spring(top.id);
-        }
+        add_springs(stop, false, mesh);
+        if (finish == GreedyFinish::greedy) add_springs(0.0, true, mesh);
+        if (finish == GreedyFinish::cdt) finish_by_cdt(mesh);
         mesh.triangles = fill_triangles();
         return mesh;
     }
 
 private:
+    // Adds the best candidate while its minimum angle is at least `stop`; `interior_only` drops
+    // the candidates in pockets (external springs) instead.
+    void add_springs(double stop, bool interior_only, SpringMesh& mesh)
+    {
+        while (mLive > 0) {
+            const std::optional<std::uint32_t> best = pop_best(interior_only);
+            if (!best) return;
+            const Candidate& c = mCandidates[*best];
+            if (c.min_angle() < stop) {
+                push(*best);
+                return;
+            }
+            mesh.springs.push_back({c.i, c.j, c.kind});
+            add_spring(*best);
+        }
+    }
+
+    // Takes the best live candidate off the heap. Every entry whose key equals the top's minimum
+    // angle is re-measured: a stale entry's minimum angle is an upper bound, so these are all the
+    // candidates that can share the best minimum angle; their largest angles then break the tie.
+    std::optional<std::uint32_t> pop_best(bool interior_only)
+    {
+        for (;;) {
+            drop_dead_entries();
+            if (mHeap.empty()) return std::nullopt;
+            const double top = mHeap.front().angle;
+            mTied.clear();
+            while (!mHeap.empty() && mHeap.front().angle == top) {
+                std::pop_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+                const std::uint32_t id = mHeap.back().id;
+                mHeap.pop_back();
+                Candidate& c = mCandidates[id];
+                if (!c.alive) continue;
+                if (interior_only && c.kind == SpringKind::external) {
+                    c.alive = false;
+                    --mLive;
+                    continue;
+                }
+                remeasure(c);
+                if (c.min_angle() == top)
+                    mTied.push_back(rank(id));
+                else
+                    push(id);
+            }
+            if (mTied.empty()) continue;
+            if (mTied.size() > 1)
+                for (Ranked& r : mTied) r.widest = max_angle(mCandidates[r.id]);
+            const auto chosen = std::max_element(mTied.begin(), mTied.end(), RankedLess{});
+            for (auto it = mTied.begin(); it != mTied.end(); ++it)
+                if (it != chosen) push(it->id);
+            return chosen->id;
+        }
+    }
+
+    // The paper's secondary criterion: the largest part of the sectors the candidate splits.
+    double max_angle(const Candidate& c) const
+    {
+        return std::max(mFans.farther_part_deg(c.i, c.j), mFans.farther_part_deg(c.j, c.i));
+    }
+
+    // A heap entry with the candidate's minimum angle; its largest angle is left unmeasured (0, a
+    // bound that ranks the entry no lower than it belongs).
+    Ranked rank(std::uint32_t id) const
+    {
+        const Candidate& c = mCandidates[id];
+        return {c.min_angle(), 0.0, c.i, c.j, id};
+    }
+
+    void push(std::uint32_t id)
+    {
+        mHeap.push_back(rank(id));
+        std::push_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+    }
+
+    void measure_i(Candidate& c) const
+    {
+        c.angle_i = mFans.min_pseudo_angle(c.i, c.j);
+        c.springs_i = static_cast<std::uint32_t>(mFans.spring_count(c.i));
+    }
+
+    void measure_j(Candidate& c) const
+    {
+        c.angle_j = mFans.min_pseudo_angle(c.j, c.i);
+        c.springs_j = static_cast<std::uint32_t>(mFans.spring_count(c.j));
+    }
+
+    // Each interior face left with more than three particles gets its constrained Delaunay
+    // triangulation's diagonals as internal springs.
+    void finish_by_cdt(SpringMesh& mesh)
+    {
+        std::vector<Face> finished;
+        std::vector<Vec2> corners;
+        for (Face& face : mFaces) {
+            if (!face.interior || face.cycle.size() == 3) continue;
+            corners.clear();
+            for (const std::uint32_t k : face.cycle) corners.push_back(mPositions[k]);
+            const SpringMesh local = cdt_mesh(corners);
+            for (const MeshSpring& s : local.springs)
+                if (s.kind == SpringKind::internal)
+                    mesh.springs.push_back({face.cycle[s.i], face.cycle[s.j], SpringKind::internal});
+            for (const AssetTriangle& t : local.triangles)
+                finished.push_back({{face.cycle[t.a], face.cycle[t.b], face.cycle[t.c]}, true});
+            face.cycle.clear();
+            face.interior = false;
+        }
+        for (Face& face : finished) mFaces.push_back(std::move(face));
+    }
+
     bool hull_neighbours(std::uint32_t a, std::uint32_t b) const
     {
         const std::uint32_t d = a > b ? a - b : b - a;
@@ -144,32 +245,34 @@ private:
     }
 
     // The initial candidates: the pairs that see each other inside a face and are no hull spring.
-    void add_candidates()
+    // The initial candidates: the pairs that see each other inside a face and are no hull spring,
+    // measured. Angles only shrink, so a pair starting below `never_below` can never be chosen
+    // while the stop angle is at least that: it is not kept.
+    void add_candidates(double never_below)
     {
-        std::vector<std::vector<greedy::ParticlePair>> visible;
-        std::size_t total = 0;
-        for (const Face& face : mFaces) {
-            visible.push_back(greedy::visible_pairs(mPositions, face.cycle));
-            total += visible.back().size();
-        }
-        mCandidates.reserve(total);
-        std::vector<std::uint32_t> degree(mN, 0);
-        for (const auto& pairs : visible) {
-            for (const auto& [i, j] : pairs) {
-                ++degree[i];
-                ++degree[j];
+        for (std::uint32_t face = 0; face < mFaces.size(); ++face) {
+            const SpringKind kind = mFaces[face].interior ? SpringKind::internal : SpringKind::external;
+            for (const auto& [i, j] : greedy::visible_pairs(mPositions, mFaces[face].cycle)) {
+                if (hull_neighbours(i, j)) continue; // already a hull spring
+                Candidate c;
+                c.i = i;
+                c.j = j;
+                c.face = face;
+                c.kind = kind;
+                measure_i(c);
+                measure_j(c);
+                if (c.min_angle() >= never_below) mCandidates.push_back(c);
             }
+        }
+        std::vector<std::uint32_t> degree(mN, 0);
+        for (const Candidate& c : mCandidates) {
+            ++degree[c.i];
+            ++degree[c.j];
         }
         for (std::uint32_t k = 0; k < mN; ++k) mByParticle[k].reserve(degree[k]);
-        for (std::uint32_t face = 0; face < visible.size(); ++face) {
-            const SpringKind kind = mFaces[face].interior ? SpringKind::internal : SpringKind::external;
-            for (const auto& [i, j] : visible[face]) {
-                if (hull_neighbours(i, j)) continue; // already a hull spring
-                const auto id = static_cast<std::uint32_t>(mCandidates.size());
-                mCandidates.push_back({i, j, face, 0.0, 0.0, 0, 0, kind, true});
-                mByParticle[i].push_back(id);
-                mByParticle[j].push_back(id);
-            }
+        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) {
+            mByParticle[mCandidates[id].i].push_back(id);
+            mByParticle[mCandidates[id].j].push_back(id);
         }
     }
 
@@ -193,17 +296,18 @@ private:
 
     // Brings the candidate's angles up to date with the springs now at its particles. Taking the
     // minimum with the old value keeps the angle monotone even where rounding could disagree.
-    double remeasure(Candidate& c) const
+    void remeasure(Candidate& c) const
     {
         if (mFans.spring_count(c.i) != c.springs_i) {
-            c.angle_i = std::min(c.angle_i, mFans.min_angle_deg(c.i, c.j));
-            c.springs_i = static_cast<std::uint32_t>(mFans.spring_count(c.i));
+            const double before = c.angle_i;
+            measure_i(c);
+            c.angle_i = std::min(c.angle_i, before);
         }
         if (mFans.spring_count(c.j) != c.springs_j) {
-            c.angle_j = std::min(c.angle_j, mFans.min_angle_deg(c.j, c.i));
-            c.springs_j = static_cast<std::uint32_t>(mFans.spring_count(c.j));
+            const double before = c.angle_j;
+            measure_j(c);
+            c.angle_j = std::min(c.angle_j, before);
         }
-        return c.min_angle();
     }
 
     // Splits the face by the new spring {i, j}: the smaller side becomes a new face.
@@ -288,18 +392,23 @@ private:
     std::uint32_t mStamp = 0;
     std::size_t mLive = 0;     // candidates neither chosen nor crossed yet
     std::vector<Ranked> mHeap; // max-heap by RankedLess
+    std::vector<Ranked> mTied; // pop_best's entries tied at the top, kept to reuse its memory
 };
 
 } // namespace
 
-SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg)
+SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg, GreedyFinish finish)
 {
     if (ccw_hull.size() < 3)
         throw Error("greedy", "hull", "needs at least 3 particles, got " + std::to_string(ccw_hull.size()));
     if (!std::isfinite(min_angle_deg) || min_angle_deg < 0.0 || min_angle_deg > 180.0)
         throw Error("greedy", "min_angle_deg",
                     "must be between 0 and 180 degrees, got " + std::to_string(min_angle_deg));
-    return GreedyMesher(ccw_hull).run(min_angle_deg);
+    // Candidates are ranked by pseudo_angle(), which orders angles as degrees do. Finishing by
+    // greedy goes on below the stop angle, so it needs every candidate.
+    const double stop = greedy::pseudo_angle_of_deg(min_angle_deg);
+    const double never_below = finish == GreedyFinish::greedy ? 0.0 : stop;
+    return GreedyMesher(ccw_hull, never_below).run(stop, finish);
 }
 
 } // namespace meko::meshgen

@@ -41,11 +41,36 @@ inline bool angle_less(Vec2 centre, Vec2 p, Vec2 q)
     return orientation(centre, p, q) > 0;
 }
 
-// Unsigned angle between the directions u and v, in degrees in [0, 180]. The greedy mesh compares
-// candidates by exactly this value (a naive reference must use the same formula to tie-break alike).
+// Unsigned angle between the directions u and v, in degrees in [0, 180].
 inline double angle_between_deg(Vec2 u, Vec2 v)
 {
     return std::atan2(std::abs(cross(u, v)), dot(u, v)) * (180.0 / std::numbers::pi);
+}
+
+// A strictly increasing function of the unsigned angle between u and v, from 0 (same direction)
+// through 1 (perpendicular) to 2 (opposite): sin / (sin + cos) below 90 degrees, mirrored above.
+// The greedy mesh ranks candidates by it: a division where atan2 costs tens of times more, with
+// the same order (a naive reference must use the same formula to tie-break alike).
+inline double pseudo_angle(Vec2 u, Vec2 v)
+{
+    const double s = std::abs(cross(u, v));
+    const double c = dot(u, v);
+    return c >= 0.0 ? s / (s + c) : 2.0 - s / (s - c);
+}
+
+// pseudo_angle() of two directions `degrees` apart (0 to 180).
+inline double pseudo_angle_of_deg(double degrees)
+{
+    const double radians = degrees * (std::numbers::pi / 180.0);
+    return pseudo_angle({1.0, 0.0}, {std::cos(radians), std::sin(radians)});
+}
+
+// The angle swept turning the first direction of a pair onto the second in the pair's own sense
+// (counter-clockwise from the first): `unsigned_deg` is angle_between_deg of the pair and `turn`
+// the orientation of (centre, first end, second end); a clockwise turn means the sweep is reflex.
+inline double sweep_deg(double unsigned_deg, int turn)
+{
+    return turn < 0 ? 360.0 - unsigned_deg : unsigned_deg;
 }
 
 } // namespace meko::meshgen::greedy

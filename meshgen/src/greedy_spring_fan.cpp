@@ -23,7 +23,7 @@ void SpringFans::add_spring(std::uint32_t i, std::uint32_t j)
     insert(j, i);
 }
 
-double SpringFans::min_angle_deg(std::uint32_t at, std::uint32_t towards) const
+SpringFans::Neighbours SpringFans::neighbours(std::uint32_t at, std::uint32_t towards) const
 {
     const Vec2 centre = mPositions[at];
     const auto& fan = mFans[at];
@@ -33,9 +33,28 @@ double SpringFans::min_angle_deg(std::uint32_t at, std::uint32_t towards) const
         });
     const std::uint32_t after = next == fan.end() ? fan.front() : *next;
     const std::uint32_t before = next == fan.begin() ? fan.back() : *(next - 1);
+    return {before, after};
+}
+
+double SpringFans::min_pseudo_angle(std::uint32_t at, std::uint32_t towards) const
+{
+    const auto [before, after] = neighbours(at, towards);
+    const Vec2 centre = mPositions[at];
     const Vec2 direction = mPositions[towards] - centre;
-    return std::min(angle_between_deg(direction, mPositions[before] - centre),
-                    angle_between_deg(direction, mPositions[after] - centre));
+    return std::min(pseudo_angle(direction, mPositions[before] - centre),
+                    pseudo_angle(direction, mPositions[after] - centre));
+}
+
+double SpringFans::farther_part_deg(std::uint32_t at, std::uint32_t towards) const
+{
+    const auto [before, after] = neighbours(at, towards);
+    const Vec2 centre = mPositions[at];
+    const Vec2 target = mPositions[towards];
+    const Vec2 direction = target - centre;
+    const double to_before = angle_between_deg(direction, mPositions[before] - centre);
+    const double to_after = angle_between_deg(direction, mPositions[after] - centre);
+    return std::max(sweep_deg(to_before, orientation(centre, mPositions[before], target)),
+                    sweep_deg(to_after, orientation(centre, target, mPositions[after])));
 }
 
 } // namespace meko::meshgen::greedy

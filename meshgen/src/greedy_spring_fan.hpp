@@ -21,16 +21,27 @@ public:
     // Records the spring {i, j} at both of its particles.
     void add_spring(std::uint32_t i, std::uint32_t j);
 
-    // The smallest angle, in degrees, between the direction from particle `at` to particle
+    // The smallest angle, as pseudo_angle(), between the direction from particle `at` to particle
     // `towards` and the springs at `at`, measured in the plane: the angle to the nearest spring in
     // either rotational direction, which is the smaller of the two parts into which the direction
     // splits the angular sector between consecutive springs it lies in. Needs one spring at `at`.
-    double min_angle_deg(std::uint32_t at, std::uint32_t towards) const;
+    double min_pseudo_angle(std::uint32_t at, std::uint32_t towards) const;
+
+    // The larger of the two parts, in degrees, into which the direction from `at` to `towards`
+    // splits the sector between its neighbouring springs (above 180 in a reflex sector).
+    double farther_part_deg(std::uint32_t at, std::uint32_t towards) const;
 
     // Number of springs at a particle: changes exactly when its angles can.
     std::size_t spring_count(std::uint32_t at) const { return mFans[at].size(); }
 
 private:
+    // The springs at `at` clockwise and counter-clockwise next to the direction towards `towards`.
+    struct Neighbours {
+        std::uint32_t before;
+        std::uint32_t after;
+    };
+    Neighbours neighbours(std::uint32_t at, std::uint32_t towards) const;
+
     std::span<const Vec2> mPositions;
     std::vector<std::vector<std::uint32_t>> mFans;
 };

@@ -64,13 +64,14 @@ struct Window {
 class VisibilityWalk {
 public:
     VisibilityWalk(std::span<const Vec2> points, std::span<const std::uint32_t> cycle, const Triangulation& t)
-        : mPoints(points), mCycle(cycle), mT(t)
+        : mPoints(points), mCycle(cycle), mT(t), mSeenBy(cycle.size(), none)
     {
     }
 
     void run(std::uint32_t viewer, std::vector<ParticlePair>& out)
     {
         mViewer = viewer;
+        mSeenBy[viewer] = viewer;
         for (const std::uint32_t tri : mT.fan[viewer]) {
             const auto& c = mT.corners[tri];
             const std::uint32_t k = c[0] == viewer ? 0u : c[1] == viewer ? 1u : 2u;
@@ -92,10 +93,12 @@ private:
     Vec2 at(std::uint32_t k) const { return mPoints[mCycle[k]]; }
     int turn(std::uint32_t p, std::uint32_t q) const { return orientation(at(mViewer), at(p), at(q)); }
 
-    void see(std::uint32_t k, std::vector<ParticlePair>& out) const
+    // Neighbouring triangles of the viewer's fan share a side, seen from both: each vertex once.
+    void see(std::uint32_t k, std::vector<ParticlePair>& out)
     {
-        if (k > mViewer)
-            out.emplace_back(std::min(mCycle[mViewer], mCycle[k]), std::max(mCycle[mViewer], mCycle[k]));
+        if (k <= mViewer || mSeenBy[k] == mViewer) return;
+        mSeenBy[k] = mViewer;
+        out.emplace_back(std::min(mCycle[mViewer], mCycle[k]), std::max(mCycle[mViewer], mCycle[k]));
     }
 
     // Corner index e of triangle tri whose edge (corners[e], corners[e+1]) is the edge {a, b}.
@@ -135,6 +138,7 @@ private:
     std::span<const std::uint32_t> mCycle;
     const Triangulation& mT;
     std::uint32_t mViewer = 0;
+    std::vector<std::uint32_t> mSeenBy; // the last viewer that saw each vertex
     std::vector<Window> mStack;
 };
 
@@ -146,9 +150,6 @@ std::vector<ParticlePair> visible_pairs(std::span<const Vec2> points, std::span<
     std::vector<ParticlePair> pairs;
     VisibilityWalk walk(points, cycle, t);
     for (std::uint32_t v = 0; v < cycle.size(); ++v) walk.run(v, pairs);
-    // Neighbouring triangles of a fan share a side, which is seen from both.
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     return pairs;
 }
 

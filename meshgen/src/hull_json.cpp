@@ -141,10 +141,18 @@ MeshOptions read_options(const json& object, std::string_view source)
     MeshOptions o;
     ObjectReader reader(object, "meshing", source);
     reader.number("min_angle_deg", o.min_angle_deg, 0.0, 60.0);
-    reader.number("refine_min_angle_deg", o.refine_min_angle_deg, 1.0, 30.0);
-    reader.number("refine_max_edge", o.refine_max_edge, 0.0, max_hull_coordinate);
+    if (const json* finish = reader.find("greedy_finish")) {
+        const auto parsed =
+            finish->is_string() ? parse_greedy_finish(finish->get<std::string>()) : std::nullopt;
+        if (!parsed)
+            reader.fail("meshing.greedy_finish",
+                        "must be \"none\", \"greedy\" or \"cdt\", got " + finish->dump());
+        o.greedy_finish = *parsed;
+    }
+    reader.number("refine_min_angle_deg", o.refine_min_angle_deg, 1.0, 34.0);
+    reader.number("refine_max_edge", o.refine_max_edge, 0.0, max_mesh_length);
     reader.integer("lloyd_iterations", o.lloyd_iterations, 0, 1000);
-    reader.number("resample_spacing", o.resample_spacing, 0.0, max_hull_coordinate);
+    reader.number("resample_spacing", o.resample_spacing, 0.0, max_mesh_length);
     reader.reject_unknown_keys();
     return o;
 }
@@ -257,6 +265,7 @@ std::string encode_hull_json(const HullSource& source)
           {"stretch_damping_factor", m.stretch_damping_factor}}},
         {"meshing",
          {{"min_angle_deg", o.min_angle_deg},
+          {"greedy_finish", to_string(o.greedy_finish)},
           {"refine_min_angle_deg", o.refine_min_angle_deg},
           {"refine_max_edge", o.refine_max_edge},
           {"lloyd_iterations", o.lloyd_iterations},

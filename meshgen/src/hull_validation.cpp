@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,10 +37,27 @@ void check_coordinates(std::span<const Vec2> polygon, std::string_view source)
         const Vec2 p = polygon[i];
         if (!std::isfinite(p.x) || !std::isfinite(p.y))
             throw Error(std::string(source), vertex_field(i), "coordinate is not a finite number");
-        if (std::abs(p.x) > max_hull_coordinate || std::abs(p.y) > max_hull_coordinate)
-            throw Error(std::string(source), vertex_field(i),
-                        "coordinate beyond +-" + std::to_string(max_hull_coordinate) + " is absurd");
     }
+}
+
+std::string short_number(double value)
+{
+    std::ostringstream text;
+    text << std::setprecision(3) << value;
+    return text.str();
+}
+
+// Far from the origin a small hull keeps few significant digits of its shape: it is refused when
+// its extent falls below min_relative_extent of its largest coordinate.
+void check_precision(std::span<const Vec2> polygon, double diagonal, std::string_view source)
+{
+    double magnitude = 0.0;
+    for (Vec2 p : polygon) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y)});
+    if (diagonal >= min_relative_extent * magnitude) return;
+    throw Error(std::string(source), "hull",
+                "extent " + short_number(diagonal) + " is too small for coordinates of magnitude " +
+                    short_number(magnitude) + " (less than " + short_number(min_relative_extent) +
+                    " of it): too few significant digits describe the shape; move it nearer the origin");
 }
 
 double bounding_diagonal(std::span<const Vec2> polygon)
@@ -141,6 +160,7 @@ std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_vie
                         std::to_string(max_hull_vertices));
     check_coordinates(polygon, source);
     const double diagonal = bounding_diagonal(polygon);
+    check_precision(polygon, diagonal, source);
     check_duplicates(polygon, diagonal, source);
     const double area = signed_area(polygon);
     if (std::abs(area) <= zero_area_tolerance * diagonal * diagonal)

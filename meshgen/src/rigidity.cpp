@@ -1,14 +1,23 @@
-// Floppy modes from the rank of the rigidity matrix R (one row per spring, unit direction
-// entries): R v = 0 are the motions that stretch no spring to first order.
+// Floppy modes: 2V - 3 - rank of the rigidity matrix R (one row per spring, unit direction
+// entries), R v = 0 being the motions that stretch no spring to first order. The rank is counted
+// combinatorially by the pebble game, which gives it for generic placements; where particles are
+// collinear in a way that can lower it (overlapping springs at a particle, or all of a particle's
+// springs on one line) the numeric rank of R decides instead.
 
 #include <Eigen/Dense>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseQR>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
 #include <vector>
 
+#include "pebble_game.hpp"
+
 #include "quality.hpp"
+#include "rigidity.hpp"
 
 namespace meko::meshgen {
 namespace {
@@ -44,9 +53,73 @@ Eigen::Index dense_rank(const Eigen::MatrixXd& m, double tolerance)
     return qr.rank();
 }
 
+// Directions closer than this (|sin| of the angle between them) count as parallel.
+constexpr double parallel_tolerance = 1e-9;
+
+bool parallel(Vec2 a, Vec2 b)
+{
+    return std::abs(cross(a, b)) <= parallel_tolerance * length(a) * length(b);
+}
+
+// Whether the springs at one particle, given by their directions, overlap (two in the same
+// direction) or all lie on one line.
+bool degenerate_fan(std::span<const Vec2> directions)
+{
+    bool all_on_a_line = directions.size() >= 2;
+    for (std::size_t a = 0; a < directions.size(); ++a) {
+        if (!parallel(directions[a], directions[0])) all_on_a_line = false;
+        for (std::size_t b = a + 1; b < directions.size(); ++b)
+            if (dot(directions[a], directions[b]) > 0.0 && parallel(directions[a], directions[b]))
+                return true;
+    }
+    return all_on_a_line;
+}
+
 } // namespace
 
+bool has_degenerate_placement(const Asset& asset)
+{
+    std::vector<std::vector<Vec2>> fans(asset.positions.size());
+    for (const AssetSpring& s : asset.springs) {
+        const Vec2 d = asset.positions[s.j] - asset.positions[s.i];
+        if (length(d) == 0.0) return true;
+        fans[s.i].push_back(d);
+        fans[s.j].push_back(-d);
+    }
+    // Sorted by angle, overlapping springs are neighbours; a fan is checked pairwise only when small.
+    for (std::vector<Vec2>& fan : fans) {
+        if (fan.size() <= 16) {
+            if (degenerate_fan(fan)) return true;
+            continue;
+        }
+        std::sort(fan.begin(), fan.end(),
+                  [](Vec2 a, Vec2 b) { return std::atan2(a.y, a.x) < std::atan2(b.y, b.x); });
+        bool all_on_a_line = true;
+        for (std::size_t k = 0; k < fan.size(); ++k) {
+            const Vec2 next = fan[(k + 1) % fan.size()];
+            if (dot(fan[k], next) > 0.0 && parallel(fan[k], next)) return true;
+            if (!parallel(fan[k], fan[0])) all_on_a_line = false;
+        }
+        if (all_on_a_line) return true;
+    }
+    return false;
+}
+
+std::int32_t generic_floppy_modes(const Asset& asset)
+{
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> springs;
+    springs.reserve(asset.springs.size());
+    for (const AssetSpring& s : asset.springs) springs.emplace_back(s.i, s.j);
+    const std::size_t rank = independent_springs(asset.positions.size(), springs);
+    return static_cast<std::int32_t>(2 * asset.positions.size()) - 3 - static_cast<std::int32_t>(rank);
+}
+
 std::int32_t floppy_modes(const Asset& asset)
+{
+    return has_degenerate_placement(asset) ? numeric_floppy_modes(asset) : generic_floppy_modes(asset);
+}
+
+std::int32_t numeric_floppy_modes(const Asset& asset)
 {
     const auto columns = static_cast<Eigen::Index>(2 * asset.positions.size());
     const auto rows = static_cast<Eigen::Index>(asset.springs.size());

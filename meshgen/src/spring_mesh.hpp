@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "meko/asset.hpp"
+#include "meko/meshgen/meshgen.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko::meshgen {
@@ -27,7 +28,9 @@ struct SpringMesh {
 };
 
 // The paper's greedy max-min-angle mesh (PAPER.md section 5) of a validated counter-clockwise
-// hull; stops when the best candidate's minimum angle is below min_angle_deg.
-SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg);
+// hull; stops when the best candidate's minimum angle is below min_angle_deg, then finishes the
+// interior faces left with more than three particles as `finish` says (none: the paper exactly).
+SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg,
+                       GreedyFinish finish = GreedyFinish::none);
 
 } // namespace meko::meshgen

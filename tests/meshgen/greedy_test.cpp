@@ -39,7 +39,10 @@ std::string describe(const std::vector<MeshSpring>& springs)
     return text;
 }
 
-// The paper's figure 5, reconstructed: nine particles with a shallow dent at p2.
+// The paper's figure 5 is a drawing of particles p0..p8 without coordinates, so this is a
+// reconstruction, not the paper's data: nine particles with a shallow dent at p2, placed by hand so
+// that the outcome the paper states holds ({p8, p5} first, then {p2, p8}, and only the external
+// {p1, p3} never added, its minimum angle being too small).
 const std::vector<Vec2> figure5{{10.6, 0.7},  {8.7, 7.0},   {0.6, 7.1},   {-4.2, 8.2}, {-9.4, 4.3},
                                 {-8.2, -3.9}, {-6.2, -8.4}, {2.9, -10.7}, {6.9, -5.9}};
 
@@ -64,6 +67,49 @@ TEST(Greedy, Figure5AddsP8P5ThenP2P8AndNeverTheExternalP1P3)
     EXPECT_LT(std::min(angle_deg(figure5[3] - figure5[1], figure5[2] - figure5[1]),
                        angle_deg(figure5[1] - figure5[3], figure5[2] - figure5[3])),
               10.0);
+}
+
+TEST(Greedy, EverySpringIsTheBestCandidateAboveTheStopAngleWhenAdded)
+{
+    // What the paper's greedy promises, measured on its output with the naive angle at each step:
+    // each spring's minimum angle (against the springs before it) is at least the stop angle and
+    // never larger than the previous one's, since the best is taken and angles only shrink.
+    std::mt19937 rng(17);
+    for (int round = 0; round < 20; ++round) {
+        const std::size_t n = 6 + static_cast<std::size_t>(round);
+        const auto hull =
+            round % 3 == 0 ? random_star_polygon(rng, n) : random_simple_polygon(rng, n, round % 3 == 1);
+        for (double stop : {0.0, 15.0}) {
+            const SpringMesh mesh = greedy_mesh(hull, stop);
+            double previous = 360.0;
+            for (std::size_t k = hull.size(); k < mesh.springs.size(); ++k) {
+                const std::vector<MeshSpring> before(mesh.springs.begin(),
+                                                     mesh.springs.begin() + static_cast<std::ptrdiff_t>(k));
+                const double angle = min_pseudo_angle_against(hull, before, mesh.springs[k]);
+                EXPECT_GE(angle, pseudo_angle_of_deg(stop)) << round << " spring " << k;
+                EXPECT_LE(angle, previous) << round << " spring " << k;
+                previous = angle;
+            }
+        }
+    }
+}
+
+TEST(Greedy, AmongEqualMinimumAnglesTheSmallerLargestAngleWins)
+{
+    // The paper's secondary goal decides ties: find grid polygons where the first spring's choice
+    // turns on it (not on the index order), and check greedy makes that choice.
+    std::mt19937 rng(2024);
+    int decided = 0;
+    for (int round = 0; round < 400 && decided < 5; ++round) {
+        const auto hull = random_simple_polygon(rng, 5 + static_cast<std::size_t>(round % 6), true);
+        const auto tie = first_choice_decided_by_largest_angle(hull);
+        if (!tie) continue;
+        ++decided;
+        const SpringMesh mesh = greedy_mesh(hull, 0.0);
+        ASSERT_GT(mesh.springs.size(), hull.size());
+        EXPECT_TRUE(joins(mesh.springs[hull.size()], tie->i, tie->j)) << round;
+    }
+    EXPECT_EQ(decided, 5);
 }
 
 TEST(Greedy, TriangleHasOnlyItsHull)

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <list>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <set>
 #include <span>
@@ -176,29 +177,66 @@ inline std::size_t count_kind(const SpringMesh& mesh, SpringKind kind)
                                                   [kind](const MeshSpring& s) { return s.kind == kind; }));
 }
 
-// The angle formula of the paper's criterion, written out again: identical arithmetic to the
-// implementation so that exact ties break the same way.
+// The unsigned angle between two directions in degrees, written out again with the
+// implementation's arithmetic (the largest-angle tie-break compares these).
 inline double angle_deg(Vec2 u, Vec2 v)
 {
     return std::atan2(std::abs(cross(u, v)), dot(u, v)) * (180.0 / std::numbers::pi);
 }
 
-// PAPER.md section 5 done literally: every step re-tests every pair against every spring and
-// particle with exact predicates and recomputes every angle against every spring.
-inline std::vector<MeshSpring> naive_greedy_springs(std::span<const Vec2> hull, double min_angle_deg)
+// The monotone stand-in for the angle that greedy ranks candidates by, written out again:
+// sin / (sin + cos) of the angle below 90 degrees, 2 - sin / (sin - cos) above (identical
+// arithmetic to the implementation, so that exact ties break the same way).
+inline double pseudo_angle(Vec2 u, Vec2 v)
+{
+    const double s = std::abs(cross(u, v));
+    const double c = dot(u, v);
+    return c >= 0.0 ? s / (s + c) : 2.0 - s / (s - c);
+}
+
+inline double pseudo_angle_of_deg(double degrees)
+{
+    const double radians = degrees * (std::numbers::pi / 180.0);
+    return pseudo_angle({1.0, 0.0}, {std::cos(radians), std::sin(radians)});
+}
+
+// The angle swept from direction u to direction v counter-clockwise, in [0, 360), written out
+// again with the unsigned angle formula so that the parts of a sector match bit for bit.
+inline double ccw_sweep_deg(Vec2 centre, Vec2 from, Vec2 to)
+{
+    const double unsigned_deg = angle_deg(from - centre, to - centre);
+    const auto turn = CGAL::orientation(ipoint(centre), ipoint(from), ipoint(to));
+    return turn == CGAL::RIGHT_TURN ? 360.0 - unsigned_deg : unsigned_deg;
+}
+
+// A candidate's angles against the springs at its two particles: the smallest (the paper's
+// criterion, as pseudo_angle) and the largest part of a sector it splits (the paper's secondary
+// goal, degrees).
+struct CandidateAngles {
+    double min = 360.0;
+    double max = 0.0;
+};
+
+// The pair the paper's rule picks next given `springs` (hull springs first), or std::nullopt when
+// no pair crosses no spring: the largest minimum angle; among equal ones (with `secondary`) the
+// smallest largest angle; then the smallest (i, j). Exact predicates, every angle recomputed.
+inline std::optional<std::pair<MeshSpring, CandidateAngles>>
+naive_choice(std::span<const Vec2> hull, std::span<const MeshSpring> springs, bool secondary)
 {
     const auto n = static_cast<std::uint32_t>(hull.size());
-    std::vector<MeshSpring> springs;
-    for (std::uint32_t k = 0; k < n; ++k) springs.push_back({k, (k + 1) % n, SpringKind::hull});
-    const auto polygon = exact_polygon(hull);
-    const auto angle_at = [&](std::uint32_t at, std::uint32_t towards) {
-        double best = 360.0;
+    // At `at`: the nearest spring in angle, and the sector between the nearest springs
+    // counter-clockwise and clockwise of the direction, split into two parts.
+    const auto angles_at = [&](std::uint32_t at, std::uint32_t towards, CandidateAngles& out) {
+        double ccw = 360.0;
+        double cw = 360.0;
         for (const MeshSpring& s : springs) {
             if (s.i != at && s.j != at) continue;
             const std::uint32_t other = s.i == at ? s.j : s.i;
-            best = std::min(best, angle_deg(hull[towards] - hull[at], hull[other] - hull[at]));
+            out.min = std::min(out.min, pseudo_angle(hull[towards] - hull[at], hull[other] - hull[at]));
+            ccw = std::min(ccw, ccw_sweep_deg(hull[at], hull[towards], hull[other]));
+            cw = std::min(cw, ccw_sweep_deg(hull[at], hull[other], hull[towards]));
         }
-        return best;
+        out.max = std::max({out.max, ccw, cw});
     };
     const auto allowed = [&](MeshSpring c) {
         for (std::uint32_t k = 0; k < n; ++k)
@@ -207,26 +245,70 @@ inline std::vector<MeshSpring> naive_greedy_springs(std::span<const Vec2> hull, 
             if (springs_conflict(hull, c, s)) return false;
         return true;
     };
-    for (;;) {
-        double best_angle = -1.0;
-        MeshSpring best{};
-        for (std::uint32_t i = 0; i < n; ++i) {
-            for (std::uint32_t j = i + 1; j < n; ++j) {
-                const MeshSpring c{i, j, SpringKind::internal};
-                if (!allowed(c)) continue;
-                const double angle = std::min(angle_at(i, j), angle_at(j, i));
-                if (angle > best_angle) {
-                    best_angle = angle;
-                    best = c;
-                }
-            }
+    std::optional<std::pair<MeshSpring, CandidateAngles>> best;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        for (std::uint32_t j = i + 1; j < n; ++j) {
+            const MeshSpring c{i, j, SpringKind::internal};
+            if (!allowed(c)) continue;
+            CandidateAngles a;
+            angles_at(i, j, a);
+            angles_at(j, i, a);
+            if (!best || a.min > best->second.min ||
+                (secondary && a.min == best->second.min && a.max < best->second.max))
+                best = {c, a};
         }
-        if (best_angle < 0.0 || best_angle < min_angle_deg) break;
+    }
+    return best;
+}
+
+// PAPER.md section 5 done literally, one naive_choice per step.
+inline std::vector<MeshSpring> naive_greedy_springs(std::span<const Vec2> hull, double min_angle_deg)
+{
+    const auto n = static_cast<std::uint32_t>(hull.size());
+    std::vector<MeshSpring> springs;
+    for (std::uint32_t k = 0; k < n; ++k) springs.push_back({k, (k + 1) % n, SpringKind::hull});
+    const auto polygon = exact_polygon(hull);
+    for (;;) {
+        const auto choice = naive_choice(hull, springs, true);
+        if (!choice || choice->second.min < pseudo_angle_of_deg(min_angle_deg)) break;
+        MeshSpring best = choice->first;
         best.kind = midpoint_side(polygon, hull, best) == CGAL::ON_BOUNDED_SIDE ? SpringKind::internal
                                                                                 : SpringKind::external;
         springs.push_back(best);
     }
     return springs;
+}
+
+// The minimum angle of `candidate` against `springs` at its two particles, as the paper defines it
+// (as pseudo_angle).
+inline double min_pseudo_angle_against(std::span<const Vec2> hull, std::span<const MeshSpring> springs,
+                                       MeshSpring candidate)
+{
+    double best = 360.0;
+    for (const MeshSpring& s : springs) {
+        for (auto [at, towards] :
+             {std::pair{candidate.i, candidate.j}, std::pair{candidate.j, candidate.i}}) {
+            if (s.i != at && s.j != at) continue;
+            const std::uint32_t other = s.i == at ? s.j : s.i;
+            best = std::min(best, pseudo_angle(hull[towards] - hull[at], hull[other] - hull[at]));
+        }
+    }
+    return best;
+}
+
+// When the first spring greedy adds to `hull` is decided by the secondary criterion (several
+// candidates share the largest minimum angle and the one with the smallest largest angle is not
+// the first of them in (i, j) order), that spring; std::nullopt otherwise.
+inline std::optional<MeshSpring> first_choice_decided_by_largest_angle(std::span<const Vec2> hull)
+{
+    const auto n = static_cast<std::uint32_t>(hull.size());
+    std::vector<MeshSpring> springs;
+    for (std::uint32_t k = 0; k < n; ++k) springs.push_back({k, (k + 1) % n, SpringKind::hull});
+    const auto with = naive_choice(hull, springs, true);
+    const auto without = naive_choice(hull, springs, false);
+    if (!with || (with->first.i == without->first.i && with->first.j == without->first.j))
+        return std::nullopt;
+    return with->first;
 }
 
 // Smallest corner angle of triangle abc in degrees.

@@ -132,7 +132,8 @@ TEST(HullJson, RejectsInvalidPolygons)
               std::string::npos);
     EXPECT_NE(decode_error(hull_text("[[0,0],[1,0],[1,1],[0,1],[0,0]]")).find("hull[4]: repeats hull[0]"),
               std::string::npos);
-    EXPECT_NE(decode_error(hull_text("[[0,0],[1,0],[1,1],[0,1e9]]")).find("hull[3]: coordinate beyond"),
+    EXPECT_NE(decode_error(hull_text("[[1e9,0],[1e9,1e-4],[1e9,1e-4],[1e9,2e-4]]"))
+                  .find("hull: extent 0.0002 is too small for coordinates of magnitude 1e+09"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text("[[0,0],[2,0],[0,1],[1,1.5]]")).find("hull: edges 1 and 3 cross"),
               std::string::npos);
@@ -153,13 +154,17 @@ TEST(NormalisedHull, RejectsFewerThanThreeVertices)
     EXPECT_EQ(polygon_error({{0, 0}, {1, 1}}), "p: hull: needs at least 3 vertices, got 2");
 }
 
-TEST(NormalisedHull, RejectsNonFiniteAndAbsurdCoordinates)
+TEST(NormalisedHull, RejectsNonFiniteAndImpreciseCoordinates)
 {
     EXPECT_EQ(polygon_error({{0, 0}, {NAN, 0}, {0, 1}}), "p: hull[1]: coordinate is not a finite number");
     EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {0, INFINITY}}),
               "p: hull[2]: coordinate is not a finite number");
-    EXPECT_NE(polygon_error({{0, 0}, {2e6, 0}, {0, 1}}).find("p: hull[1]: coordinate beyond"),
-              std::string::npos);
+    // No absolute limit: large coordinates are fine while the extent keeps its precision.
+    EXPECT_EQ(polygon_error({{0, 0}, {2e6, 0}, {0, 1}}), "");
+    EXPECT_EQ(polygon_error({{3e12, 3e12}, {3e12 + 1e7, 3e12}, {3e12, 3e12 + 1e7}}), "");
+    EXPECT_EQ(polygon_error({{3e12, 3e12}, {3e12 + 1e6, 3e12}, {3e12, 3e12 + 1e6}}),
+              "p: hull: extent 1.41e+06 is too small for coordinates of magnitude 3e+12 (less than 1e-06 of "
+              "it): too few significant digits describe the shape; move it nearer the origin");
 }
 
 TEST(NormalisedHull, RejectsRepeatedAndNearDuplicateVertices)

@@ -63,13 +63,30 @@ TEST_P(EverySample, IsRigidAndCoversTheHull)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cgal, EverySample,
-                         ::testing::Values(Algorithm::cdt, Algorithm::cdt_hull, Algorithm::refined),
+INSTANTIATE_TEST_SUITE_P(Rigid, EverySample,
+                         ::testing::Values(Algorithm::greedy, Algorithm::cdt, Algorithm::cdt_hull,
+                                           Algorithm::refined),
                          [](const auto& param_info) {
                              std::string name = to_string(param_info.param);
                              std::erase(name, '-');
                              return name;
                          });
+
+TEST(Greedy, ThePaperAlgorithmAloneFoldsOnFineHulls)
+{
+    // Finishing is what makes greedy rigid: without it the fine circle keeps floppy quads.
+    for (const HullSource& sample : test::sample_hulls()) {
+        if (sample.name != "circle200") continue;
+        HullSource paper = sample;
+        paper.options.greedy_finish = GreedyFinish::none;
+        EXPECT_GT(bake(paper, Algorithm::greedy).metrics.floppy_modes, 0);
+        EXPECT_EQ(bake(sample, Algorithm::greedy).metrics.floppy_modes, 0);
+        EXPECT_NE(bake(paper, Algorithm::greedy).parameters.find("\"greedy_finish\":\"none\""),
+                  std::string::npos);
+        return;
+    }
+    FAIL() << "no circle200 sample";
+}
 
 TEST(Cdt, TriangulatesThePolygonWithNMinusTwoTriangles)
 {

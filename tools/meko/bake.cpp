@@ -32,6 +32,7 @@ struct BakeSettings {
     std::string report;
     MeshOverrides overrides;
     bool preview = false; // also write <name>.<algorithm>.png, a picture of each mesh
+    bool strict = false;  // a mesh with floppy modes fails its bake instead of warning
 };
 
 // One hull to bake: where it came from and, when it could be read, its contents.
@@ -113,6 +114,14 @@ std::vector<AssetFormat> chosen_formats(const std::string& format)
     return {AssetFormat::binary};
 }
 
+// What a mesh with floppy modes means, for the warning (or, with --strict, the error) line.
+std::string floppy_problem(const QualityMetrics& metrics)
+{
+    return std::to_string(metrics.floppy_modes) +
+           " floppy mode(s): the body can fold without stretching a spring (greedy --greedy-finish cdt "
+           "and the other algorithms give rigid meshes)";
+}
+
 struct Job {
     const Input* input = nullptr;
     meshgen::Algorithm algorithm{};
@@ -126,6 +135,8 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
     try {
         const meshgen::HullSource& hull = *job.input->hull;
         const Asset asset = meshgen::bake(hull, job.algorithm);
+        if (settings.strict && asset.metrics.floppy_modes > 0)
+            throw Error("", "--strict", floppy_problem(asset.metrics));
         for (AssetFormat format : chosen_formats(settings.format)) {
             const fs::path out = fs::path(settings.output_dir) /
                                  (hull.name + "." + result.algorithm + asset_extension(format));
@@ -206,6 +217,9 @@ int bake(const BakeSettings& settings)
             }
             const BakeResult& r = baked[next_baked++];
             if (!r.ok) std::cerr << r.input << " (" << r.algorithm << "): " << r.error << '\n';
+            if (r.ok && r.metrics.floppy_modes > 0)
+                std::cerr << r.input << " (" << r.algorithm << "): warning: " << floppy_problem(r.metrics)
+                          << '\n';
             failed = failed || !r.ok;
             written += r.outputs.size();
             report.push_back(r);
@@ -244,6 +258,8 @@ void add_bake_command(CLI::App& app, int& exit_code)
     sub->add_option("-j,--jobs", settings->jobs, "worker threads, 0 = one per core");
     sub->add_option("--report", settings->report, "write a report: FILE.json, FILE.csv or FILE.md");
     add_mesh_flags(*sub, settings->overrides);
+    sub->add_flag("--strict", settings->strict,
+                  "a mesh with floppy modes is an error (not written) instead of a warning");
     sub->add_flag("--preview", settings->preview,
                   "also write <name>.<algorithm>.png: the mesh's fill triangles and springs by kind");
     sub->callback([settings, &exit_code] { exit_code = bake(*settings); });

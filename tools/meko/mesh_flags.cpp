@@ -10,14 +10,19 @@ void add_mesh_flags(CLI::App& command, MeshOverrides& o)
         .add_option("--min-angle", o.min_angle_deg, "greedy: stop angle in degrees (overrides the hull file)")
         ->check(CLI::Range(0.0, 60.0));
     command
+        .add_option("--greedy-finish", o.greedy_finish,
+                    "greedy: how faces left open at the stop angle are finished: cdt (default), greedy "
+                    "(no stop angle inside them) or none (the paper's algorithm exactly; may fold)")
+        ->check(CLI::IsMember({"none", "greedy", "cdt"}));
+    command
         .add_option("--refine-min-angle", o.refine_min_angle_deg, "refined: minimum angle bound in degrees")
-        ->check(CLI::Range(1.0, 30.0));
+        ->check(CLI::Range(1.0, 34.0));
     command.add_option("--max-edge", o.refine_max_edge, "refined: longest edge in scene units, 0 = no bound")
-        ->check(CLI::Range(0.0, meshgen::max_hull_coordinate));
+        ->check(CLI::Range(0.0, meshgen::max_mesh_length));
     command.add_option("--lloyd", o.lloyd_iterations, "refined: Lloyd smoothing iterations")
         ->check(CLI::Range(0, 1000));
     command.add_option("--resample", o.resample_spacing, "resample the hull to this spacing first, 0 = off")
-        ->check(CLI::Range(0.0, meshgen::max_hull_coordinate));
+        ->check(CLI::Range(0.0, meshgen::max_mesh_length));
     command.add_option("--coefficients", o.coefficients, "coefficient mode")
         ->check(CLI::IsMember({"raw", "calibrated"}));
     command
@@ -32,6 +37,7 @@ void apply(const MeshOverrides& o, meshgen::HullSource& source)
     meshgen::MeshOptions& options = source.options;
     meshgen::Material& material = source.material;
     if (o.min_angle_deg) options.min_angle_deg = *o.min_angle_deg;
+    if (o.greedy_finish) options.greedy_finish = *meshgen::parse_greedy_finish(*o.greedy_finish);
     if (o.refine_min_angle_deg) options.refine_min_angle_deg = *o.refine_min_angle_deg;
     if (o.refine_max_edge) options.refine_max_edge = *o.refine_max_edge;
     if (o.lloyd_iterations) options.lloyd_iterations = *o.lloyd_iterations;

@@ -16,6 +16,7 @@ namespace meko::cli {
 // Values given on the command line; unset ones keep the hull file's value.
 struct MeshOverrides {
     std::optional<double> min_angle_deg;
+    std::optional<std::string> greedy_finish; // "none", "greedy" or "cdt"
     std::optional<double> refine_min_angle_deg;
     std::optional<double> refine_max_edge;
     std::optional<int> lloyd_iterations;
@@ -25,7 +26,8 @@ struct MeshOverrides {
     bool stretch_limit = false;
 };
 
-// Registers --min-angle, --refine-min-angle, --max-edge, --lloyd, --resample, --coefficients,
+// Registers --min-angle, --greedy-finish, --refine-min-angle, --max-edge, --lloyd, --resample,
+// --coefficients,
 // --external-factor and --stretch-limit on `command`.
 void add_mesh_flags(CLI::App& command, MeshOverrides& overrides);
 

@@ -53,13 +53,24 @@ struct Material {
     double stretch_damping_factor = 10.0;      // stretch damping = factor * damping
 };
 
+// How greedy finishes the faces its stop angle leaves with more than three particles: not at all
+// (the paper's algorithm exactly; such faces can shear, see floppy modes), by greedy without a stop
+// angle inside them, or by each face's constrained Delaunay triangulation (the default).
+enum class GreedyFinish { none, greedy, cdt };
+
+// "none", "greedy", "cdt".
+const char* to_string(GreedyFinish finish);
+// Parses a greedy finish name; std::nullopt when unknown.
+std::optional<GreedyFinish> parse_greedy_finish(std::string_view name);
+
 // Meshing parameters.
 struct MeshOptions {
-    double min_angle_deg = 15.0;        // greedy: stop when the best candidate's min angle is below
-    double refine_min_angle_deg = 20.7; // refined: Delaunay refinement angle bound
-    double refine_max_edge = 0.0;       // refined: longest allowed edge, 0 = no bound
-    int lloyd_iterations = 0;           // refined: Lloyd smoothing iterations after refinement
-    double resample_spacing = 0.0;      // resample the hull to this particle spacing first, 0 = off
+    double min_angle_deg = 15.0; // greedy: stop when the best candidate's min angle is below
+    GreedyFinish greedy_finish = GreedyFinish::cdt; // greedy: how faces left open are finished
+    double refine_min_angle_deg = 20.7;             // refined: Delaunay refinement angle bound
+    double refine_max_edge = 0.0;                   // refined: longest allowed edge, 0 = no bound
+    int lloyd_iterations = 0;                       // refined: Lloyd smoothing iterations after refinement
+    double resample_spacing = 0.0; // resample the hull to this particle spacing first, 0 = off
 };
 
 // A hull source (.hull.json): the drawn polygon plus material and meshing options.
@@ -78,13 +89,18 @@ HullSource read_hull_file(const std::filesystem::path& path);
 // Encodes a hull source as .hull.json text (round-trips through decode_hull_json).
 std::string encode_hull_json(const HullSource& source);
 
-// Largest absolute hull coordinate accepted (scene units); larger values are rejected as absurd.
-inline constexpr double max_hull_coordinate = 1.0e6;
+// Longest refine_max_edge and resample_spacing accepted (scene units).
+inline constexpr double max_mesh_length = 1.0e6;
+// A hull's bounding-box diagonal must be at least this fraction of its largest coordinate
+// magnitude, so that the near-duplicate tolerance (1e-9 of the diagonal) stays above the
+// coordinates' rounding; hulls are meshed re-centred, so any position with that precision works.
+inline constexpr double min_relative_extent = 1.0e-6;
 // Largest hull (after resampling) accepted, in vertices.
 inline constexpr std::size_t max_hull_vertices = 100000;
 
-// Validates a polygon (>= 3 vertices, finite, no near-duplicates, no crossing or touching edges,
-// non-zero area) and returns it counter-clockwise; throws meko::Error naming `source`.
+// Validates a polygon (>= 3 vertices, finite, extent precise relative to its position, no near-duplicates, no
+// crossing or touching edges, non-zero area) and returns it counter-clockwise; throws meko::Error naming
+// `source`.
 std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source);
 
 // Subdivides every edge of a counter-clockwise hull longer than `spacing` into equal parts no
