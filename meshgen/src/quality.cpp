@@ -136,7 +136,7 @@ QualityMetrics measure_quality(const Asset& asset)
     count_elements(asset, metrics);
     measure_angles(asset, metrics);
     metrics.floppy_modes = floppy_modes(asset);
-    metrics.stable_dt = stable_time_step(asset);
+    measure_stable_step(asset, metrics);
     return metrics;
 }
 

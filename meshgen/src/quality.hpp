@@ -17,8 +17,10 @@ void measure_angles(const Asset& asset, QualityMetrics& metrics);
 // 2V - 3 - rank of the rigidity matrix of the springs at rest (0 = infinitesimally rigid).
 std::int32_t floppy_modes(const Asset& asset);
 
-// 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K at rest, undamped (seconds).
-// With the stretch-limit flag, a spring's stiffer stretch coefficient bounds the step.
+// The largest stable symplectic Euler step with the springs' damping counted (seconds; 0 without a
+// bound), and the mode that limits it (stable_dt, critical_omega2, critical_damping; stable_step.cpp).
+// With the stretch-limit flag, a spring's stiffer stretch coefficients bound the step.
+void measure_stable_step(const Asset& asset, QualityMetrics& metrics);
 double stable_time_step(const Asset& asset);
 
 } // namespace meko::meshgen
