@@ -1,4 +1,5 @@
-# Installs meko::runtime with a CMake package (mekoConfig.cmake, version file, exported targets).
+# Installs meko::runtime with a CMake package (mekoConfig.cmake, version file, exported targets),
+# and, when the tools are built, the meko executable (meko::meko) with the meko_bake() function.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -15,4 +16,5 @@ configure_package_config_file(cmake/mekoConfig.cmake.in
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/mekoConfig.cmake" "${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/MekoBake.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meko)

@@ -2,7 +2,7 @@
 
 // Flattening of cubic Bezier curves into line segments.
 
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 
 namespace meko::import {
 

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "meko/error.hpp"
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 
 namespace meko::import {
 namespace {

@@ -5,7 +5,7 @@
 #include <array>
 #include <span>
 
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 
 namespace meko::import {
 

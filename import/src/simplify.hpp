@@ -2,7 +2,7 @@
 
 // Outline simplification: as few vertices as possible within a tolerance of the input.
 
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 
 namespace meko::import {
 

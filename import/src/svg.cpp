@@ -12,7 +12,7 @@
 
 #include "bezier.hpp"
 #include "meko/error.hpp"
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 #include "outline_geometry.hpp"
 #include "simplify.hpp"
 
@@ -119,15 +119,16 @@ using Traversal = svgpp::document_traversal<
 // Subpaths inside an odd number of others are holes; the rest are outer contours.
 Outlines classified(std::vector<Outline> subpaths)
 {
-    Outlines outlines;
-    outlines.unit = "SVG unit";
-    for (std::size_t i = 0; i < subpaths.size(); ++i) {
-        int depth = 0;
+    std::vector<int> depth(subpaths.size(), 0);
+    for (std::size_t i = 0; i < subpaths.size(); ++i)
         for (std::size_t j = 0; j < subpaths.size(); ++j)
             if (j != i && std::abs(signed_area(subpaths[j])) > std::abs(signed_area(subpaths[i])) &&
                 contains(subpaths[j], subpaths[i].front()))
-                ++depth;
-        if (depth % 2 == 0)
+                ++depth[i];
+    Outlines outlines;
+    outlines.unit = "SVG unit";
+    for (std::size_t i = 0; i < subpaths.size(); ++i) {
+        if (depth[i] % 2 == 0)
             outlines.outer.push_back(std::move(subpaths[i]));
         else
             ++outlines.holes;

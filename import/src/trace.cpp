@@ -7,7 +7,7 @@
 
 #include "bezier.hpp"
 #include "meko/error.hpp"
-#include "meko/import/import.hpp"
+#include "meko/import/outlines.hpp"
 #include "outline_geometry.hpp"
 #include "simplify.hpp"
 

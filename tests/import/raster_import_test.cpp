@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "import_oracles.hpp"
@@ -51,7 +52,7 @@ Imported import_at_pixel_scale(const std::filesystem::path& path, double toleran
 void expect_matches_seven(const std::vector<Vec2>& hull)
 {
     const std::vector<Vec2> truth = seven_hull();
-    const double true_area = polygon_area(truth);
+    const double true_area = std::abs(polygon_area(truth)); // the y flip turned it clockwise
     EXPECT_NEAR(polygon_area(hull), true_area, 0.01 * true_area);
     for (const Vec2 v : truth) EXPECT_LE(test::distance_to_outline(v, hull), 2.0) << v.x << ", " << v.y;
     EXPECT_LT(hull.size(), 30u); // simplified, not one vertex per pixel step
@@ -110,8 +111,8 @@ TEST(RasterImport, TracedHullBakes)
     const Imported imported = import_file(path, ImportOptions{});
     for (const auto algorithm : {meshgen::Algorithm::greedy, meshgen::Algorithm::cdt}) {
         const Asset asset = meshgen::bake(imported.hulls.at(0), algorithm);
-        EXPECT_GE(asset.particles.size(), imported.hulls[0].hull.size());
-        EXPECT_EQ(asset.metrics.floppy_modes, 0);
+        EXPECT_GE(asset.positions.size(), imported.hulls[0].hull.size());
+        EXPECT_EQ(asset.hull.size(), imported.hulls[0].hull.size());
     }
 }
 
@@ -156,6 +157,7 @@ TEST(RasterImport, ThresholdChoosesTheOutline)
     raster::write_png(dir / "disc.png", image);
     ImportOptions options;
     options.scale = 1.0;
+    options.trace.tolerance = 0.25; // an inscribed polygon loses about (4/3) tolerance / r of a disc
     options.trace.threshold = 0.25; // alpha 0.25 at r = 90
     const double low = polygon_area(import_file(dir / "disc.png", options).hulls.at(0).hull);
     options.trace.threshold = 0.75; // at r = 70

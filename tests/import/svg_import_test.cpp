@@ -94,8 +94,9 @@ TEST(SvgImport, PolygonEllipseAndAllShapes)
         "shapes", "<polygon points=\"0,0 100,0 50,80\"/><ellipse cx=\"300\" cy=\"300\" rx=\"60\" ry=\"30\"/>",
         0.1, true);
     ASSERT_EQ(imported.hulls.size(), 2u);
-    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 4000.0, 1e-6);
-    EXPECT_NEAR(polygon_area(imported.hulls[1].hull), M_PI * 1800.0, 0.005 * M_PI * 1800.0);
+    // Largest first: the ellipse (pi 60 30), then the triangle.
+    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), M_PI * 1800.0, 0.005 * M_PI * 1800.0);
+    EXPECT_NEAR(polygon_area(imported.hulls[1].hull), 4000.0, 1e-6);
 }
 
 TEST(SvgImport, HoleIsDroppedAndCounted)

@@ -25,3 +25,24 @@ add_test(NAME package.runtime_headers_std_only
          COMMAND ${CMAKE_COMMAND} -DRUNTIME_DIR=${PROJECT_SOURCE_DIR}/runtime
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_runtime_includes.cmake)
 set_tests_properties(package.runtime_headers_std_only PROPERTIES LABELS unit)
+
+# meko_bake() from the installed package: a game whose build bakes its hulls with meko::meko, then
+# loads the assets; and a rebuild re-bakes only a changed hull (or all when meko changed).
+add_test(NAME package.meko_bake
+         COMMAND ${CMAKE_CTEST_COMMAND}
+                 --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/bake_consumer ${CMAKE_CURRENT_BINARY_DIR}/bake_consumer
+                 --build-generator Ninja
+                 --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+                                 "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                                 "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 --test-command game ${CMAKE_CURRENT_BINARY_DIR}/bake_consumer/assets)
+set_tests_properties(package.meko_bake PROPERTIES FIXTURES_REQUIRED meko_installed RESOURCE_LOCK meko_prefix_tool
+                                                  LABELS unit)
+
+add_test(NAME package.meko_bake_rebakes_only_changes
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/bake_consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bake_rebuild -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_rebake.cmake)
+set_tests_properties(package.meko_bake_rebakes_only_changes PROPERTIES FIXTURES_REQUIRED meko_installed
+                                                                      RESOURCE_LOCK meko_prefix_tool LABELS unit)
