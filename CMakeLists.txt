@@ -28,6 +28,7 @@ add_subdirectory(runtime)
 
 if(MEKO_BUILD_TOOLS)
   add_subdirectory(raster)
+  add_subdirectory(palette)
   add_subdirectory(meshgen)
   add_subdirectory(import)
   add_subdirectory(tools)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meko/palette/spring_palette.hpp"
 #include "meko/raster/camera.hpp"
 #include "meko/raster/draw.hpp"
 #include "meko/raster/png.hpp"
@@ -32,7 +33,12 @@ void write_mesh_preview(const Asset& asset, const std::filesystem::path& png)
     style.fill_triangles = true;
     style.outline_width = 0.0; // hull springs are drawn with the springs
     style.spring_width = 1.5;
-    style.spring_colors[0] = {20, 40, 80, 255};
+    for (int kind = 0; kind < spring_kind_count; ++kind) { // the editor's and the viewer's colours
+        const palette::Colour c = palette::spring_colours[static_cast<std::size_t>(kind)];
+        style.spring_colors[static_cast<std::size_t>(kind)] = {c.r, c.g, c.b, c.a};
+    }
+    style.triangle_fill = {palette::triangle_fill.r, palette::triangle_fill.g, palette::triangle_fill.b,
+                           palette::triangle_fill.a};
     style.particle_radius = 2.5;
     painter.clear(style);
     painter.draw_geometry(geometry.geometry(), style);
