@@ -37,7 +37,7 @@ inline Asset square_asset()
     a.springs.push_back({0, 2, std::sqrt(2.0), 60.0, 0.75, 240.0, 1.5, SpringKind::internal});
     a.hull = {0, 1, 2, 3};
     a.triangles = {{0, 1, 2}, {0, 2, 3}};
-    a.metrics = {4, 0, 4, 1, 0, 2, 0, 45.0, 90.0, 45.0, 90.0, 45.0, std::sqrt(0.5), 0.05, 0.125};
+    a.metrics = {4, 0, 4, 1, 0, 2, 0, 45.0, 90.0, 45.0, 90.0, 45.0, std::sqrt(0.5), 0.05, 0.125, 960.0, 12.0};
     return a;
 }
 

@@ -10,8 +10,7 @@
 double drop_on_floor(const meko::Asset& asset)
 {
     meko::WorldDef def = meko::default_world_def(); // gravity -9.81, symplectic Euler, 1/120 s
-    def.substeps = 4;
-    meko::World world(def);
+    meko::World world(def);                         // substeps auto: as many as keep every body stable
 
     const meko::Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}};
     world.add_obstacle(floor);

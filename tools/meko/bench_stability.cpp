@@ -11,8 +11,10 @@ namespace meko::bench {
 
 namespace {
 
-constexpr std::array integrators{Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-                                 Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+// implicit-euler and xpbd are stable at any step: their maps show the top of the search range.
+constexpr std::array integrators{Integrator::paper_euler,    Integrator::euler, Integrator::symplectic_euler,
+                                 Integrator::verlet,         Integrator::rk2,   Integrator::rk4,
+                                 Integrator::implicit_euler, Integrator::xpbd};
 constexpr double energy_growth = 10.0; // blow-up: total energy above this multiple of the start's
 constexpr double search_low = 1e-4;    // bisection range, as multiples of the predicted stable dt
 constexpr double search_high = 8.0;

@@ -14,10 +14,12 @@ namespace meko::bench {
 
 namespace {
 
-constexpr std::array integrators{Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-                                 Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
-constexpr double frame_dt = 1.0 / 30.0; // the paper's hard case: a 30 fps game frame
-constexpr double end_time = 1.0;        // s, time T at which errors are measured
+constexpr std::array integrators{Integrator::paper_euler,    Integrator::euler, Integrator::symplectic_euler,
+                                 Integrator::verlet,         Integrator::rk2,   Integrator::rk4,
+                                 Integrator::implicit_euler, Integrator::xpbd};
+constexpr std::array stiff_scales{1.0, 10.0, 100.0, 1000.0}; // stiff-30hz-xN: N times the body's stiffness
+constexpr double frame_dt = 1.0 / 30.0;                      // the paper's hard case: a 30 fps game frame
+constexpr double end_time = 1.0;                             // s, time T at which errors are measured
 constexpr double blow_up_error = 100.0; // m: an RMS error this large means the run exploded
 constexpr double error_target = 1e-3;   // m: the equal-error level of the headline ratio
 
@@ -64,12 +66,16 @@ std::vector<WorkPrecisionScene> scenes(const SuiteContext& context)
     drop.bodies.push_back(dropped);
     list.push_back({"drop", "body dropped 0.5 m onto a floor", drop});
 
-    // Stiff enough that the predicted stable step is a quarter of the 30 Hz frame.
-    const double stable = predicted_stable_dt(body);
-    BodyScene stiff = free;
-    stiff.bodies[0].stiffness_scale = std::pow(stable / (0.25 * frame_dt), 2.0);
-    stiff.bodies[0].damping_scale = std::sqrt(stiff.bodies[0].stiffness_scale);
-    list.push_back({"stiff-30hz", "stiff springs, frame 1/30 s split into substeps", stiff, true});
+    // The body N times stiffer (damping sqrt(N) times, so the damping ratio stays), released deformed;
+    // the 30 Hz frame split into substeps.
+    for (const double n : stiff_scales) {
+        BodyScene stiff = free;
+        stiff.bodies[0].stiffness_scale = n;
+        stiff.bodies[0].damping_scale = std::sqrt(n);
+        const std::string x = "x" + std::to_string(static_cast<int>(n));
+        list.push_back(
+            {"stiff-30hz-" + x, "stiffness " + x + ", frame 1/30 s split into substeps", stiff, true});
+    }
     return list;
 }
 
@@ -77,6 +83,7 @@ struct Point {
     double error = 0.0;
     double wall = 0.0;
     bool blew_up = false;
+    double energy_loss = 0.0; // (E(0) - E(T)) / T, J/s: physical damping plus the integrator's own
     std::vector<Vec2> positions;
 };
 
@@ -90,6 +97,7 @@ Point simulate(const BodyScene& scene, Integrator integrator, double h, int repe
     point.wall = std::numeric_limits<double>::infinity();
     for (int run = 0; run <= repeats; ++run) { // run 0 is the warm-up
         World world = build_world(own);
+        const double energy = world.kinetic_energy() + world.potential_energy();
         const auto start = std::chrono::steady_clock::now();
         for (int s = 0; s < steps; ++s) world.advance(h);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -97,6 +105,7 @@ Point simulate(const BodyScene& scene, Integrator integrator, double h, int repe
         if (run == repeats) {
             point.positions = world_positions(world);
             point.blew_up = !world_is_finite(world);
+            point.energy_loss = (energy - world.kinetic_energy() - world.potential_energy()) / world.time();
         }
     }
     return point;
@@ -113,6 +122,40 @@ double smallest_wall_at(const nlohmann::json& records, const std::string& scene,
         }
     }
     return best;
+}
+
+struct Cheapest {
+    std::string name = "none";
+    double wall = std::numeric_limits<double>::infinity();
+};
+
+Cheapest cheapest_at(const nlohmann::json& records, const std::string& scene, bool explicit_only)
+{
+    Cheapest best;
+    for (const Integrator integrator : integrators) {
+        if (explicit_only && is_unconditionally_stable(integrator)) continue;
+        const double w = smallest_wall_at(records, scene, to_string(integrator), error_target);
+        if (w < best.wall) best = {to_string(integrator), w};
+    }
+    return best;
+}
+
+// The cheapest integrator reaching the target error, against paper-euler and the cheapest explicit one.
+std::string headline(const nlohmann::json& records, const std::string& scene)
+{
+    const double paper = smallest_wall_at(records, scene, "paper-euler", error_target);
+    const Cheapest best = cheapest_at(records, scene, false);
+    const Cheapest best_explicit = cheapest_at(records, scene, true);
+    if (!std::isfinite(best.wall)) return "no integrator reaches it in this sweep";
+    std::string value = best.name + " in " + format_number(best.wall * 1e3) + " ms";
+    value += std::isfinite(paper) ? ", paper-euler " + format_number(paper / best.wall) + "x slower"
+                                  : ", paper-euler never reaches it";
+    if (best_explicit.name != best.name)
+        value += std::isfinite(best_explicit.wall)
+                     ? ", cheapest explicit (" + best_explicit.name + ") " +
+                           format_number(best_explicit.wall / best.wall) + "x slower"
+                     : ", no explicit integrator reaches it";
+    return value;
 }
 
 } // namespace
@@ -135,6 +178,7 @@ SuiteResult run_work_precision_suite(const SuiteContext& context)
                               {"description", wp.description},
                               {"reference_dt", h_ref},
                               {"halving_change_m", rms_distance(reference.positions, half.positions)},
+                              {"energy_loss_w", reference.energy_loss},
                               {"stiffness_scale", wp.scene.bodies[0].stiffness_scale}});
         for (const Integrator integrator : integrators) {
             std::cerr << "[bench] work-precision: " << wp.name << ", " << to_string(integrator) << '\n';
@@ -144,34 +188,22 @@ SuiteResult run_work_precision_suite(const SuiteContext& context)
                 const double error = p.blew_up ? std::numeric_limits<double>::infinity()
                                                : rms_distance(p.positions, reference.positions);
                 const bool blew_up = !(error < blow_up_error);
-                records.push_back({{"scene", wp.name},
-                                   {"integrator", to_string(integrator)},
-                                   {"dt", h},
-                                   {"substeps", wp.sweep_substeps ? 1 << level : 1},
-                                   {"steps", std::lround(end_time / h)},
-                                   {"error_m", blew_up ? nlohmann::json() : nlohmann::json(error)},
-                                   {"wall_s", p.wall},
-                                   {"blew_up", blew_up}});
+                records.push_back(
+                    {{"scene", wp.name},
+                     {"integrator", to_string(integrator)},
+                     {"dt", h},
+                     {"substeps", wp.sweep_substeps ? 1 << level : 1},
+                     {"steps", std::lround(end_time / h)},
+                     {"error_m", blew_up ? nlohmann::json() : nlohmann::json(error)},
+                     {"wall_s", p.wall},
+                     {"energy_loss_w", blew_up ? nlohmann::json() : nlohmann::json(p.energy_loss)},
+                     {"artificial_loss_w",
+                      blew_up ? nlohmann::json() : nlohmann::json(p.energy_loss - reference.energy_loss)},
+                     {"blew_up", blew_up}});
             }
         }
-        // Headline: the cheapest integrator reaching the target error, against paper-euler.
-        const double paper = smallest_wall_at(records, wp.name, "paper-euler", error_target);
-        std::string best_name = "none";
-        double best = std::numeric_limits<double>::infinity();
-        for (const Integrator integrator : integrators) {
-            const double w = smallest_wall_at(records, wp.name, to_string(integrator), error_target);
-            if (w < best) {
-                best = w;
-                best_name = to_string(integrator);
-            }
-        }
-        std::string value = "no integrator reaches it in this sweep";
-        if (std::isfinite(best)) {
-            value = best_name + " in " + format_number(best * 1e3) + " ms";
-            value += std::isfinite(paper) ? ", paper-euler " + format_number(paper / best) + "x slower"
-                                          : ", paper-euler never reaches it";
-        }
-        result.summary.push_back({"work-precision", wp.name + ": cheapest to 1 mm RMS at T=1 s", value});
+        result.summary.push_back(
+            {"work-precision", wp.name + ": cheapest to 1 mm RMS at T=1 s", headline(records, wp.name)});
     }
     nlohmann::json parameters = {{"end_time_s", end_time},
                                  {"frame_dt", frame_dt},

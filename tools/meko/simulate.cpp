@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -23,7 +24,7 @@ struct SimulateSettings {
     std::optional<long long> steps;
     std::optional<double> seconds;
     std::optional<double> dt;
-    std::optional<int> substeps;
+    std::optional<std::string> substeps; // "auto" or a count
     std::optional<int> workers;
     std::optional<std::string> sleeping; // "on" or "off"
     std::optional<std::string> integrator;
@@ -33,7 +34,23 @@ struct SimulateSettings {
     FrameOptions frames; // --frames DIR [--frame-every N] [--size WxH]
 };
 
-const char* integrator_names = "paper-euler, euler, symplectic-euler, verlet, rk2, rk4";
+const char* integrator_names = "paper-euler, euler, symplectic-euler, verlet, rk2, rk4, implicit-euler, xpbd";
+
+// --substeps: "auto" or an integer in [1, 1000].
+int parse_substeps(const std::string& text)
+{
+    if (text == "auto") return auto_substeps;
+    std::size_t used = 0;
+    int value = 0;
+    try {
+        value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || value < 1 || value > 1000)
+        throw Error("--substeps", "", "expected auto or an integer in [1, 1000], got '" + text + "'");
+    return value;
+}
 
 // The scene with the command line's overrides applied and checked.
 Scene scene_with_overrides(const SimulateSettings& s)
@@ -50,10 +67,7 @@ Scene scene_with_overrides(const SimulateSettings& s)
         if (!(*s.dt > 0.0) || !std::isfinite(*s.dt)) throw Error("--dt", "", "must be a finite number > 0");
         scene.dt = *s.dt;
     }
-    if (s.substeps) {
-        if (*s.substeps < 1) throw Error("--substeps", "", "must be >= 1");
-        scene.substeps = *s.substeps;
-    }
+    if (s.substeps) scene.substeps = parse_substeps(*s.substeps);
     if (s.workers) {
         if (*s.workers < 0 || *s.workers > 256)
             throw Error("--workers", "", "must be in [0, 256] (0 = one per core)");
@@ -119,6 +133,7 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     state["time"] = world.time();
     state["steps"] = frames;
     state["integrator"] = to_string(scene.integrator);
+    state["substeps"] = world.substeps();
     state["body_contact"] = scene.contact.bodies;
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
@@ -157,11 +172,27 @@ std::string trace_line(const World& world, long long frame)
     return line.dump() + '\n';
 }
 
+// One line when a body's stable step is shorter than the step the world takes: it will blow up.
+void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
+{
+    const std::optional<StabilityWarning> w = world.stability_warning();
+    if (!w) return;
+    const std::string needed = w->substeps_needed > World::max_auto_substeps
+                                   ? "more than " + std::to_string(World::max_auto_substeps)
+                                   : std::to_string(w->substeps_needed);
+    out << "meko simulate: warning: body " << w->body.index << " ("
+        << scene.bodies[w->body.index].asset.generic_string() << ") is stable up to a step of "
+        << w->stable_step * 1e3 << " ms with " << to_string(scene.integrator) << ", the world steps "
+        << w->step * 1e3 << " ms: it will blow up; " << needed
+        << " substeps (or --substeps auto) would be stable\n";
+}
+
 void run_simulate(const SimulateSettings& s)
 {
     const Scene scene = scene_with_overrides(s);
     const long long frames = frame_count(s, scene.dt);
     World world = load_world(scene);
+    warn_if_unstable(world, scene, std::cerr);
     FrameWriter frame_writer(s.frames, scene, world);
     frame_writer.write(world, 0);
     std::string trace;
@@ -192,7 +223,8 @@ void add_simulate_command(CLI::App& app, int& exit_code)
                     "simulated seconds to run, rounded up to whole steps (default 1)");
     sub->add_option("--dt", settings->dt, "fixed step in seconds (overrides the scene)");
     sub->add_option("--substeps", settings->substeps,
-                    "integrator steps per fixed step (overrides the scene)");
+                    "integrator steps per fixed step, or auto: the fewest that keep every body stable "
+                    "(overrides the scene; scenes default to auto)");
     sub->add_option("--workers", settings->workers,
                     "threads sharing each step, 0 = one per core (overrides the scene; the result "
                     "is the same for any count)");

@@ -39,7 +39,7 @@ def text_section():
 
 
 info = struct.pack("<QII", source_hash, features, 0)
-metrics = struct.pack("<6Ii4x8d", 4, 0, 4, 1, 0, 2, 0, 45.0, 90.0, 45.0, 90.0, 45.0, 0.5 ** 0.5, 0.05, 0.125)
+metrics = struct.pack("<6Ii4x10d", 4, 0, 4, 1, 0, 2, 0, 45.0, 90.0, 45.0, 90.0, 45.0, 0.5 ** 0.5, 0.05, 0.125, 960.0, 12.0)
 particles = b"".join(struct.pack("<3d", x, y, m) for (x, y), m in zip(positions, masses))
 spring_records = b"".join(struct.pack("<IIB7x5d", i, j, kind, *reals) for i, j, kind, *reals in springs)
 hull_records = b"".join(struct.pack("<I", k) for k in hull)
@@ -49,7 +49,7 @@ triangle_records = b"".join(struct.pack("<3I", *t) for t in triangles)
 sections = [
     (b"TEXT", 1, len(text_section()), text_section()),
     (b"INFO", 16, 1, info),
-    (b"QUAL", 96, 1, metrics),
+    (b"QUAL", 112, 1, metrics),
     (b"PART", 24, len(positions), particles),
     (b"SPRG", 56, len(springs), spring_records),
     (b"HULL", 4, len(hull), hull_records),
@@ -73,7 +73,7 @@ for tag, record_bytes, count, payload in sections:
 data += b"\0" * (pad8(offset) - offset)
 file_size = table_end + len(data)
 after_crc = struct.pack("<QII", file_size, len(sections), 0) + table + data
-header = MAGIC + struct.pack("<HHI", 1, 0, zlib.crc32(after_crc))
+header = MAGIC + struct.pack("<HHI", 1, 1, zlib.crc32(after_crc))
 image = header + after_crc
 assert len(image) == file_size
 pathlib.Path(__file__).with_name("square.meko").write_bytes(image)
