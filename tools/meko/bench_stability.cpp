@@ -24,27 +24,29 @@ struct StabilityPlan {
     int steps = 0;                        // steps a stable run must survive
     std::vector<double> stiffness_scales; // stiffness axis
     bool every_hull = false;              // algorithm axis over every sample hull, or star only
+    std::vector<double> damping_scales;   // damped axis: multiples of the baked damping
 };
 
 StabilityPlan plan_for(Scale scale)
 {
     switch (scale) {
-    case Scale::smoke: return {100, {1.0}, false};
-    case Scale::quick: return {500, {0.1, 1.0, 10.0, 100.0}, false};
-    case Scale::full: return {2000, {0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}, true};
+    case Scale::smoke: return {100, {1.0}, false, {1.0}};
+    case Scale::quick: return {500, {0.1, 1.0, 10.0, 100.0}, false, {0.1, 1.0, 10.0}};
+    case Scale::full: return {2000, {0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}, true, {0.1, 1.0, 10.0}};
     }
     return {};
 }
 
-// Undamped, weightless, slightly deformed body: its energy is constant for an exact integrator.
-BodyScene oscillator(const Asset& asset, double stiffness_scale)
+// Weightless, slightly deformed body, undamped by default: its energy is then constant for an
+// exact integrator.
+BodyScene oscillator(const Asset& asset, double stiffness_scale, double damping_scale = 0.0)
 {
     BodyScene scene;
     scene.asset = deformed_start(asset, 1.05);
     scene.world.gravity = {0.0, 0.0};
     BodyDef body;
     body.stiffness_scale = stiffness_scale;
-    body.damping_scale = 0.0;
+    body.damping_scale = damping_scale;
     scene.bodies.push_back(body);
     return scene;
 }
@@ -87,20 +89,41 @@ double largest_stable_dt(const BodyScene& scene, Integrator integrator, double p
     return lo;
 }
 
+// The runtime's own prediction for the scene's body with `integrator` (World::stable_step).
+double runtime_prediction(const BodyScene& scene, Integrator integrator)
+{
+    BodyScene own = scene;
+    own.world.integrator = integrator;
+    return build_world(own).stable_step(BodyId{0});
+}
+
+nlohmann::json finite_or_null(double v)
+{
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+void measure(const BodyScene& scene, Integrator integrator, double predicted, int steps,
+             const nlohmann::json& base, nlohmann::json& records)
+{
+    std::string bound;
+    const double dt = largest_stable_dt(scene, integrator, predicted, steps, bound);
+    const double own = runtime_prediction(scene, integrator);
+    nlohmann::json r = base;
+    r["integrator"] = to_string(integrator);
+    r["predicted_stable_dt"] = predicted;
+    r["runtime_predicted_stable_dt"] = finite_or_null(own); // null: stable at any step
+    r["ratio_to_runtime_prediction"] = std::isfinite(own) ? nlohmann::json(dt / own) : nlohmann::json();
+    r["largest_stable_dt"] = dt;
+    r["ratio_to_predicted"] = dt / predicted;
+    r["bound"] = bound;
+    records.push_back(r);
+}
+
 void measure_all(const BodyScene& scene, double predicted, int steps, nlohmann::json base,
                  nlohmann::json& records)
 {
-    for (const Integrator integrator : integrators) {
-        std::string bound;
-        const double dt = largest_stable_dt(scene, integrator, predicted, steps, bound);
-        nlohmann::json r = base;
-        r["integrator"] = to_string(integrator);
-        r["predicted_stable_dt"] = predicted;
-        r["largest_stable_dt"] = dt;
-        r["ratio_to_predicted"] = dt / predicted;
-        r["bound"] = bound;
-        records.push_back(r);
-    }
+    for (const Integrator integrator : integrators)
+        measure(scene, integrator, predicted, steps, base, records);
 }
 
 } // namespace
@@ -138,13 +161,44 @@ SuiteResult run_stability_suite(const SuiteContext& context)
         }
     }
 
+    // Damped bodies (the bodies users bake): meshgen's stable_dt, which counts damping, against the
+    // measured blow-up of symplectic Euler at 0.1x, 1x and 10x the baked damping.
+    for (const auto& hull : hulls) {
+        const std::string name = hull_name(hull);
+        for (const meshgen::Algorithm algorithm : meshgen::all_algorithms()) {
+            const Asset asset = bake_sample(hull, algorithm);
+            for (const double damping : plan.damping_scales) {
+                std::cerr << "[bench] stability: damped " << name << ", " << meshgen::to_string(algorithm)
+                          << ", damping x" << damping << '\n';
+                const BodyScene scene = oscillator(asset, 1.0, damping);
+                measure(scene, Integrator::symplectic_euler,
+                        runtime_prediction(scene, Integrator::symplectic_euler), plan.steps,
+                        {{"axis", "damped"},
+                         {"hull", name},
+                         {"algorithm", meshgen::to_string(algorithm)},
+                         {"stiffness_scale", 1.0},
+                         {"damping_scale", damping}},
+                        records);
+            }
+        }
+    }
+
     SuiteResult result;
+    double worst_damped = 0.0;
+    for (const auto& r : records)
+        if (r["axis"] == "damped")
+            worst_damped = std::max(worst_damped, std::abs(r["ratio_to_predicted"].get<double>() - 1.0));
+    result.summary.push_back({"stability", "damped bodies, every hull and algorithm: measured / predicted",
+                              "within " + format_number(100.0 * worst_damped) + "%"});
     for (const auto& r : records) {
         if (r["axis"] == "stiffness" && r["stiffness_scale"] == 1.0) {
             result.summary.push_back(
                 {"stability", "star greedy, " + r["integrator"].get<std::string>(),
-                 "largest stable dt " + format_number(r["largest_stable_dt"].get<double>()) +
-                     " s = " + format_number(r["ratio_to_predicted"].get<double>()) + " x predicted"});
+                 "largest stable dt " + format_number(r["largest_stable_dt"].get<double>()) + " s = " +
+                     (r["ratio_to_runtime_prediction"].is_null()
+                          ? std::string("stable at any step tried (up to 8x the damped stable_dt)")
+                          : format_number(r["ratio_to_runtime_prediction"].get<double>()) +
+                                " x the runtime's prediction")});
         }
     }
     const nlohmann::json parameters = {
