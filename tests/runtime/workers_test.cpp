@@ -78,7 +78,7 @@ TEST_P(WorkersGiveTheSameBits, ForAnyWorkerCount)
 INSTANTIATE_TEST_SUITE_P(Integrators, WorkersGiveTheSameBits,
                          ::testing::Values(Integrator::paper_euler, Integrator::euler,
                                            Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
-                                           Integrator::rk4),
+                                           Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
                              std::string name(to_string(param.param));
                              for (char& c : name) c = c == '-' ? '_' : c;

@@ -52,8 +52,9 @@ namespace {
 
 TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
 {
-    for (Integrator integrator : {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-                                  Integrator::verlet, Integrator::rk2, Integrator::rk4}) {
+    for (Integrator integrator :
+         {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
+          Integrator::rk2, Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd}) {
         World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 4));
         const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}};
         world.add_obstacle(floor);
