@@ -9,7 +9,7 @@ add_library(meko_editor_lib STATIC ${MEKO_EDITOR_SOURCES})
 # moc needs no other target built first: the editor compiles while meshgen is being rebuilt.
 set_target_properties(meko_editor_lib PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
 target_include_directories(meko_editor_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(meko_editor_lib PUBLIC meko::meshgen meko::runtime Qt6::Widgets Qt6::Charts
+target_link_libraries(meko_editor_lib PUBLIC meko::import meko::meshgen meko::palette meko::runtime Qt6::Widgets Qt6::Charts
                                              Qt6::Concurrent PRIVATE Eigen3::Eigen meko::warnings)
 
 add_executable(meko-editor main.cpp)

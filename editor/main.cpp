@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "import_session.hpp"
 #include "main_window.hpp"
 #include "meko/world.hpp"
 #include "mesh_pane.hpp"
@@ -86,7 +87,8 @@ int main(int argc, char** argv)
     parser.addOption(copies);
     parser.addOption(algorithms);
     parser.addOption(simulate);
-    parser.addPositionalArgument("file", "A .hull.json file to open.", "[FILE]");
+    parser.addPositionalArgument("file", "A .hull.json file to open, or an image or SVG file to import.",
+                                 "[FILE]");
     parser.process(app);
     const QStringList files = parser.positionalArguments();
     const bool shooting = parser.isSet(screenshot);
@@ -108,7 +110,12 @@ int main(int argc, char** argv)
         }
         window.preview()->setCopies(n);
     }
-    if (!files.isEmpty() && !window.openFile(files.front()) && shooting) return 1;
+    if (!files.isEmpty()) {
+        const QString& file = files.front();
+        const bool opened =
+            meko::editor::isImportFile(file) ? window.importFile(file) : window.openFile(file);
+        if (!opened && shooting) return 1;
+    }
     if (shooting) {
         bool ok = true;
         const double seconds = parser.isSet(simulate) ? parser.value(simulate).toDouble(&ok) : 0.0;

@@ -30,6 +30,7 @@ const QColor hullColour(38, 70, 110);
 const QColor badColour(210, 40, 40);
 const QColor fillColour(120, 160, 210, 60);
 const QColor selectedColour(235, 130, 20);
+constexpr double underlayOpacity = 0.35;
 
 } // namespace
 
@@ -76,6 +77,19 @@ double Canvas::gridStep() const
             if (m * power >= minStep * (1.0 - 1e-12)) return m * power;
         power *= 10.0;
     }
+}
+
+void Canvas::setUnderlay(const QImage& image, QRectF sceneRect)
+{
+    mUnderlay = image;
+    mUnderlayRect = sceneRect;
+    update();
+}
+
+void Canvas::setUnderlayShown(bool shown)
+{
+    mUnderlayShown = shown;
+    update();
 }
 
 void Canvas::setSnapToGrid(bool snap)
@@ -152,6 +166,16 @@ int Canvas::vertexAt(QPointF pixel) const
     return best;
 }
 
+int Canvas::vertexAtScene(Vec2 point) const
+{
+    const auto& points = mDocument->points();
+    // Snapped points are multiples of the grid step, equal up to rounding.
+    const double same = 1e-6 * gridStep();
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (length(points[k] - point) <= same) return static_cast<int>(k);
+    return -1;
+}
+
 std::optional<Canvas::EdgeHit> Canvas::edgeAt(QPointF pixel) const
 {
     const auto& points = mDocument->points();
@@ -217,7 +241,20 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         update();
         return;
     }
-    stack->push(new AddVertex(mDocument, snapped(toScene(pixel))));
+    // Picking uses the raw cursor, but the vertex would land on the snapped point: when that is an
+    // existing vertex, the click means that vertex (the first one closes the hull), not a duplicate.
+    const Vec2 target = snapped(toScene(pixel));
+    if (const int same = vertexAtScene(target); same >= 0) {
+        if (same == 0 && n >= 3) {
+            stack->push(new CloseHull(mDocument, true));
+            return;
+        }
+        mSelected = mDragVertex = same;
+        ++mDragNumber;
+        update();
+        return;
+    }
+    stack->push(new AddVertex(mDocument, target));
     mSelected = mDragVertex = n;
     ++mDragNumber;
 }
@@ -289,12 +326,25 @@ void Canvas::paintEvent(QPaintEvent*)
     QPainter painter(this);
     painter.fillRect(rect(), background);
     painter.setRenderHint(QPainter::Antialiasing);
+    paintUnderlay(painter);
     if (mShowGrid) paintGrid(painter);
     paintHull(painter);
     painter.setPen(QColor(90, 90, 90));
     const QString mode = mSnap ? tr("snap %1").arg(gridStep()) : tr("snap off");
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignTop | Qt::AlignLeft,
                      tr("%1 vertices · %2").arg(mDocument->points().size()).arg(mode));
+}
+
+void Canvas::paintUnderlay(QPainter& painter) const
+{
+    if (!underlayShown()) return;
+    const QRectF& r = mUnderlayRect;
+    const QRectF target(toWidget({r.left(), r.bottom()}), toWidget({r.right(), r.top()}));
+    painter.save();
+    painter.setOpacity(underlayOpacity);
+    painter.setRenderHint(QPainter::SmoothPixmapTransform);
+    painter.drawImage(target, mUnderlay);
+    painter.restore();
 }
 
 void Canvas::paintGrid(QPainter& painter) const

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <QImage>
 #include <QPointF>
+#include <QRectF>
 #include <QWidget>
 
 #include <optional>
@@ -39,6 +41,13 @@ public:
     // Index of the selected vertex, -1 when none.
     int selectedVertex() const { return mSelected; }
 
+    // The faded picture behind the hull (an imported image): it covers the scene rectangle
+    // `sceneRect` (x from left() to right(), y up from top() to bottom()). A null image removes it.
+    void setUnderlay(const QImage& image, QRectF sceneRect);
+    bool hasUnderlay() const { return !mUnderlay.isNull(); }
+    QRectF underlayRect() const { return mUnderlayRect; }
+    bool underlayShown() const { return mUnderlayShown && hasUnderlay(); }
+
     QSize sizeHint() const override { return {480, 480}; }
 
 public slots:
@@ -52,6 +61,7 @@ public slots:
     void deleteSelectedVertex();
     // Closes an open hull or reopens a closed one.
     void toggleClosed();
+    void setUnderlayShown(bool shown);
 
 signals:
     // The scene position under the cursor, for the status bar.
@@ -72,8 +82,11 @@ private:
         Vec2 point;
     };
     int vertexAt(QPointF pixel) const;
+    // The vertex at exactly `point` (scene units, up to rounding), -1 when none.
+    int vertexAtScene(Vec2 point) const;
     std::optional<EdgeHit> edgeAt(QPointF pixel) const;
     Vec2 snapped(Vec2 point) const;
+    void paintUnderlay(QPainter& painter) const;
     void paintGrid(QPainter& painter) const;
     void paintHull(QPainter& painter) const;
 
@@ -89,6 +102,9 @@ private:
     bool mPanning = false;
     QPointF mPanLast;
     std::optional<QPointF> mHover;
+    QImage mUnderlay;
+    QRectF mUnderlayRect;
+    bool mUnderlayShown = true;
 };
 
 } // namespace meko::editor

@@ -17,11 +17,27 @@ bool sameMaterial(const meshgen::Material& a, const meshgen::Material& b)
            a.stretch_damping_factor == b.stretch_damping_factor;
 }
 
-ChangeMaterial::ChangeMaterial(Document* document, const meshgen::Material& material)
-    : QUndoCommand(QObject::tr("Change material")), mDocument(document), mOld(document->material()),
-      mNew(material)
+ChangeMaterial::ChangeMaterial(Document* document, const meshgen::Material& material, const QString& field,
+                               int session)
+    : QUndoCommand(field.isEmpty() ? QObject::tr("Change material") : QObject::tr("Change %1").arg(field)),
+      mDocument(document), mOld(document->material()), mNew(material), mField(field), mSession(session)
 {
     setObsolete(sameMaterial(mOld, mNew));
+}
+
+int ChangeMaterial::id() const
+{
+    return mField.isEmpty() ? -1 : 3;
+}
+
+bool ChangeMaterial::mergeWith(const QUndoCommand* other)
+{
+    const auto* change = static_cast<const ChangeMaterial*>(other);
+    if (change->mDocument != mDocument || change->mField != mField || change->mSession != mSession)
+        return false;
+    mNew = change->mNew;
+    setObsolete(sameMaterial(mOld, mNew));
+    return true;
 }
 
 void ChangeMaterial::redo()

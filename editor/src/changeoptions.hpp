@@ -8,18 +8,25 @@ namespace meko::editor {
 
 class Document;
 
-// Replaces the project's meshing options; obsolete when nothing changes.
+// Replaces the project's meshing options; obsolete when nothing changes. Changes of the same
+// `field` in one editing session (typing or stepping in one spin box until it loses focus) merge
+// into one undo step.
 class ChangeOptions : public QUndoCommand {
 public:
-    ChangeOptions(Document* document, const meshgen::MeshOptions& options);
+    ChangeOptions(Document* document, const meshgen::MeshOptions& options, const QString& field = QString(),
+                  int session = 0);
 
     void redo() override;
     void undo() override;
+    int id() const override;
+    bool mergeWith(const QUndoCommand* other) override;
 
 private:
     Document* mDocument;
     meshgen::MeshOptions mOld;
     meshgen::MeshOptions mNew;
+    QString mField;
+    int mSession;
 };
 
 // Field-by-field equality of meshing options.

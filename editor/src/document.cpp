@@ -82,6 +82,14 @@ void Document::setClosed(bool closed)
     emit hullChanged();
 }
 
+void Document::setHull(const std::vector<Vec2>& points, bool closed)
+{
+    mPoints = points;
+    mClosed = closed;
+    revalidate();
+    emit hullChanged();
+}
+
 void Document::setOptions(const meshgen::MeshOptions& options)
 {
     mOptions = options;

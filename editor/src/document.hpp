@@ -51,6 +51,8 @@ public:
     void insertPoint(int index, Vec2 point);
     void removePoint(int index);
     void setClosed(bool closed);
+    // Replaces every point and the closed flag at once (a retrace of an imported image).
+    void setHull(const std::vector<Vec2>& points, bool closed);
     void setOptions(const meshgen::MeshOptions& options);
     void setMaterial(const meshgen::Material& material);
 

@@ -24,11 +24,14 @@
 
 #include "canvas.hpp"
 #include "document.hpp"
+#include "import_panel.hpp"
+#include "import_session.hpp"
 #include "material_panel.hpp"
 #include "mesh_pane.hpp"
 #include "mesh_view.hpp"
 #include "preview.hpp"
 #include "project_file.hpp"
+#include "retracehull.hpp"
 
 namespace meko::editor {
 namespace {
@@ -45,7 +48,8 @@ QMessageBox::StandardButton askWithDialog(QWidget* parent, const QString& title,
 QString localFile(const QMimeData* mime)
 {
     for (const QUrl& url : mime->urls())
-        if (url.isLocalFile() && isProjectFile(url.toLocalFile())) return url.toLocalFile();
+        if (url.isLocalFile() && (isProjectFile(url.toLocalFile()) || isImportFile(url.toLocalFile())))
+            return url.toLocalFile();
     return {};
 }
 
@@ -115,6 +119,16 @@ void MainWindow::createDocks()
     materialDock->setWidget(new MaterialPanel(mDocument));
     addDockWidget(Qt::LeftDockWidgetArea, materialDock);
 
+    mImportDock = new QDockWidget(tr("Import"), this);
+    mImportDock->setObjectName("ImportDock");
+    mImportPanel = new ImportPanel;
+    mImportDock->setWidget(mImportPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, mImportDock);
+    tabifyDockWidget(materialDock, mImportDock);
+    materialDock->raise();
+    connect(mImportPanel, &ImportPanel::retraceRequested, this, &MainWindow::retrace);
+    connect(mImportPanel, &ImportPanel::underlayToggled, mCanvas, &Canvas::setUnderlayShown);
+
     auto* previewDock = new QDockWidget(tr("Preview"), this);
     previewDock->setObjectName("PreviewDock");
     mPreview = new Preview;
@@ -130,6 +144,8 @@ void MainWindow::createActions()
     file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newProject);
     file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
     mRecentMenu = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("&Import Image/SVG…"), QKeySequence(tr("Ctrl+I")), this, &MainWindow::importDialog)
+        ->setObjectName("importAction");
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
     file->addAction(tr("&Export First Pane…"), QKeySequence(tr("Ctrl+E")), this, [this] {
@@ -192,6 +208,7 @@ MeshPane* MainWindow::addPane(meshgen::Algorithm algorithm)
     mPaneSplitter->addWidget(pane);
     connect(pane, &MeshPane::meshUpdated, this, &MainWindow::refreshPreview);
     connect(pane, &MeshPane::exportRequested, this, &MainWindow::exportDialog);
+    connect(pane, &MeshPane::keepingChanged, this, &MainWindow::refreshPreview);
     return pane;
 }
 
@@ -213,9 +230,13 @@ bool MainWindow::meshesReady() const
 void MainWindow::refreshPreview()
 {
     std::vector<Asset> assets;
+    std::vector<ShapeKeeping> keeping;
     for (const MeshPane* pane : mPanes)
-        if (pane->result().asset) assets.push_back(*pane->result().asset);
-    mPreview->setBodies(std::move(assets));
+        if (pane->result().asset) {
+            assets.push_back(*pane->result().asset);
+            keeping.push_back(pane->keeping());
+        }
+    mPreview->setBodies(std::move(assets), std::move(keeping));
 }
 
 void MainWindow::updateTitle()
@@ -257,6 +278,7 @@ void MainWindow::newProject()
 {
     if (!maybeSave()) return;
     meshgen::HullSource empty;
+    endImport();
     mDocument->reset(empty, false, QString());
 }
 
@@ -265,6 +287,7 @@ bool MainWindow::openFile(const QString& path)
     if (!maybeSave()) return false;
     try {
         const meshgen::HullSource source = readProject(path);
+        endImport();
         mDocument->reset(source, true, path);
     } catch (const std::exception& e) {
         error(QString::fromStdString(e.what()));
@@ -272,6 +295,66 @@ bool MainWindow::openFile(const QString& path)
     }
     addRecentFile(path);
     return true;
+}
+
+bool MainWindow::importFile(const QString& path)
+{
+    if (!maybeSave()) return false;
+    const import::TraceOptions options; // the CLI's defaults; the Import dock changes them
+    std::unique_ptr<ImportSession> session;
+    meshgen::HullSource source;
+    try {
+        session = ImportSession::open(path, options);
+        source = session->trace(options);
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+        return false;
+    }
+    mDocument->reset(source, true, QString());
+    mDocument->markRecovered(); // unsaved: a new project made from the file
+    mImport = std::move(session);
+    mCanvas->setUnderlay(mImport->underlay(), mImport->underlayRect());
+    mImportPanel->showImport(path, mImport->isSvg(), mImport->unit(), options);
+    mImportDock->show();
+    mImportDock->raise();
+    const QString holes = mImport->holesDropped()
+                              ? tr(", %1 hole(s) dropped (hulls have none)").arg(mImport->holesDropped())
+                              : QString();
+    mImportPanel->showResult(tr("%1 vertices, %2 m per %3%4")
+                                 .arg(source.hull.size())
+                                 .arg(mImport->scale(), 0, 'g', 4)
+                                 .arg(QString::fromUtf8(mImport->unit()), holes),
+                             false);
+    return true;
+}
+
+void MainWindow::importDialog()
+{
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import image or SVG"), QString(),
+                                     tr("Images and SVG (*.png *.jpg *.jpeg *.bmp *.tga *.gif *.svg)"));
+    if (!path.isEmpty()) importFile(path);
+}
+
+void MainWindow::retrace(const import::TraceOptions& options, const QString& setting)
+{
+    if (!mImport) return;
+    try {
+        meshgen::HullSource source = mImport->trace(options);
+        const std::size_t vertices = source.hull.size();
+        mDocument->undoStack()->push(new RetraceHull(mDocument, std::move(source.hull), setting));
+        mImportPanel->showResult(tr("%1 vertices").arg(vertices), false);
+    } catch (const std::exception& e) {
+        // The hull stays as it was; the panel says why this setting gives none.
+        mImportPanel->showResult(QString::fromStdString(e.what()), true);
+    }
+}
+
+void MainWindow::endImport()
+{
+    mImport.reset();
+    mCanvas->setUnderlay(QImage(), QRectF());
+    mImportPanel->clear();
 }
 
 void MainWindow::openDialog()
@@ -456,7 +539,10 @@ void MainWindow::dropEvent(QDropEvent* event)
     const QString path = localFile(event->mimeData());
     if (path.isEmpty()) return;
     event->acceptProposedAction();
-    openFile(path);
+    if (isImportFile(path))
+        importFile(path);
+    else
+        openFile(path);
 }
 
 } // namespace meko::editor

@@ -5,10 +5,13 @@
 #include <QTimer>
 
 #include <functional>
+#include <memory>
 
+#include "meko/import/import.hpp"
 #include "meko/meshgen/meshgen.hpp"
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QSplitter;
@@ -18,6 +21,8 @@ namespace meko::editor {
 
 class Canvas;
 class Document;
+class ImportPanel;
+class ImportSession;
 class MeshPane;
 class Preview;
 
@@ -38,11 +43,16 @@ public:
     Document* document() const { return mDocument; }
     Canvas* canvas() const { return mCanvas; }
     Preview* preview() const { return mPreview; }
+    ImportPanel* importPanel() const { return mImportPanel; }
     const QList<MeshPane*>& panes() const { return mPanes; }
     void setPrompter(Prompter prompter) { mPrompter = std::move(prompter); }
 
     // Opens a .hull.json project (after asking about unsaved changes); false on error or cancel.
     bool openFile(const QString& path);
+    // Imports an image (traced) or SVG file as a new, unsaved project (after asking about unsaved
+    // changes): its largest shape becomes the hull, the file shows faded behind it, and the Import
+    // dock retraces it; false with a message on bad input or cancel.
+    bool importFile(const QString& path);
     // Saves to `path` (and remembers it); false with a message when the hull cannot be saved.
     bool saveTo(const QString& path);
     // Exports pane `index`'s mesh to `path` (.meko or .meko.json); false with a message on error.
@@ -70,6 +80,7 @@ public slots:
     bool save();
     bool saveAs();
     void openDialog();
+    void importDialog();
     void exportDialog(MeshPane* pane);
 
 protected:
@@ -87,6 +98,8 @@ private:
     void refreshPreview();
     void saveWindowState();
     void error(const QString& text);
+    void retrace(const import::TraceOptions& options, const QString& setting);
+    void endImport();
 
     Document* mDocument = nullptr;
     Canvas* mCanvas = nullptr;
@@ -94,6 +107,9 @@ private:
     QList<MeshPane*> mPanes;
     Preview* mPreview = nullptr;
     QUndoView* mHistory = nullptr;
+    ImportPanel* mImportPanel = nullptr;
+    QDockWidget* mImportDock = nullptr;
+    std::unique_ptr<ImportSession> mImport;
     QMenu* mRecentMenu = nullptr;
     QMenu* mViewMenu = nullptr;
     QLabel* mValidationLabel = nullptr;

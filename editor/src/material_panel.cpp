@@ -7,6 +7,7 @@
 
 #include "changematerial.hpp"
 #include "document.hpp"
+#include "edit_session.hpp"
 
 namespace meko::editor {
 
@@ -56,14 +57,16 @@ void MaterialPanel::addField(QFormLayout* form, const QString& label, double low
     auto* box = new QDoubleSpinBox;
     box->setRange(low, high);
     box->setDecimals(decimals);
-    box->setKeyboardTracking(false);
+    // Typing changes the material as it goes; one field's edit until it loses focus is one undo step.
+    box->setKeyboardTracking(true);
     form->addRow(label, box);
     mFields.push_back({box, value});
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this, value](double v) {
-        meshgen::Material m = mDocument->material();
-        value(m) = v;
-        push(m);
-    });
+    connect(box, &QDoubleSpinBox::valueChanged, this,
+            [this, value, label, session = trackEditSessions(box)](double v) {
+                meshgen::Material m = mDocument->material();
+                value(m) = v;
+                mDocument->undoStack()->push(new ChangeMaterial(mDocument, m, label, session()));
+            });
 }
 
 void MaterialPanel::sync()

@@ -24,6 +24,7 @@
 #include "angle_histogram.hpp"
 #include "changeoptions.hpp"
 #include "document.hpp"
+#include "edit_session.hpp"
 #include "mesh_view.hpp"
 
 namespace meko::editor {
@@ -36,7 +37,7 @@ QDoubleSpinBox* angleBox(double low, double high)
     box->setDecimals(1);
     box->setSingleStep(1.0);
     box->setSuffix(QStringLiteral("°"));
-    box->setKeyboardTracking(false);
+    box->setKeyboardTracking(true); // typing edits as it goes, one undo step per field edit
     return box;
 }
 
@@ -47,7 +48,7 @@ QDoubleSpinBox* lengthBox()
     box->setDecimals(3);
     box->setSingleStep(0.05);
     box->setSpecialValueText(QObject::tr("off"));
-    box->setKeyboardTracking(false);
+    box->setKeyboardTracking(true); // typing edits as it goes, one undo step per field edit
     return box;
 }
 
@@ -87,7 +88,7 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     mMaxEdge->setToolTip(tr("refined: longest allowed edge"));
     mLloyd = new QSpinBox;
     mLloyd->setRange(0, 100);
-    mLloyd->setKeyboardTracking(false);
+    mLloyd->setKeyboardTracking(true);
     mLloyd->setToolTip(tr("refined: Lloyd smoothing iterations"));
     mSpacing = lengthBox();
     mSpacing->setToolTip(tr("resample the hull to this particle spacing first"));
@@ -104,6 +105,15 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     controls->addWidget(caption(tr("spacing")));
     controls->addWidget(mSpacing);
     controls->addStretch(1);
+
+    mKeepingBox = new QComboBox;
+    mKeepingBox->setObjectName("keepingBox");
+    mKeepingBox->setToolTip(tr("How the preview draws this pane's bodies: the hull polygon, or its springs "
+                               "bent to keep the rest perimeter or area (the runtime's render geometry)"));
+    for (ShapeKeeping k : {ShapeKeeping::none, ShapeKeeping::perimeter, ShapeKeeping::area})
+        mKeepingBox->addItem(tr("keep %1").arg(QString::fromUtf8(to_string(k))), static_cast<int>(k));
+    controls->addWidget(mKeepingBox);
+    connect(mKeepingBox, &QComboBox::currentIndexChanged, this, &MeshPane::keepingChanged);
 
     mFloppyButton = new QToolButton;
     mFloppyButton->setText(tr("Floppy"));
@@ -197,15 +207,22 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
             [this] { setAlgorithm(static_cast<meshgen::Algorithm>(mAlgorithmBox->currentData().toInt())); });
     using Options = meshgen::MeshOptions;
     connect(mMinAngle, &QDoubleSpinBox::valueChanged, this,
-            [this](double v) { parameterEdited([v](Options& o) { o.min_angle_deg = v; }); });
+            [this, s = trackEditSessions(mMinAngle)](double v) {
+                parameterEdited(tr("min angle"), s(), [v](Options& o) { o.min_angle_deg = v; });
+            });
     connect(mRefineAngle, &QDoubleSpinBox::valueChanged, this,
-            [this](double v) { parameterEdited([v](Options& o) { o.refine_min_angle_deg = v; }); });
-    connect(mMaxEdge, &QDoubleSpinBox::valueChanged, this,
-            [this](double v) { parameterEdited([v](Options& o) { o.refine_max_edge = v; }); });
-    connect(mLloyd, &QSpinBox::valueChanged, this,
-            [this](int v) { parameterEdited([v](Options& o) { o.lloyd_iterations = v; }); });
-    connect(mSpacing, &QDoubleSpinBox::valueChanged, this,
-            [this](double v) { parameterEdited([v](Options& o) { o.resample_spacing = v; }); });
+            [this, s = trackEditSessions(mRefineAngle)](double v) {
+                parameterEdited(tr("refine angle"), s(), [v](Options& o) { o.refine_min_angle_deg = v; });
+            });
+    connect(mMaxEdge, &QDoubleSpinBox::valueChanged, this, [this, s = trackEditSessions(mMaxEdge)](double v) {
+        parameterEdited(tr("max edge"), s(), [v](Options& o) { o.refine_max_edge = v; });
+    });
+    connect(mLloyd, &QSpinBox::valueChanged, this, [this, s = trackEditSessions(mLloyd)](int v) {
+        parameterEdited(tr("Lloyd iterations"), s(), [v](Options& o) { o.lloyd_iterations = v; });
+    });
+    connect(mSpacing, &QDoubleSpinBox::valueChanged, this, [this, s = trackEditSessions(mSpacing)](double v) {
+        parameterEdited(tr("resample spacing"), s(), [v](Options& o) { o.resample_spacing = v; });
+    });
     connect(mFloppyButton, &QToolButton::toggled, this, &MeshPane::setAnimateFloppy);
     connect(exportButton, &QToolButton::clicked, this, [this] { emit exportRequested(this); });
     connect(mDocument, &Document::hullChanged, this, &MeshPane::requestMesh);
@@ -360,12 +377,23 @@ void MeshPane::syncParameters()
     mSpacing->setValue(o.resample_spacing);
 }
 
-void MeshPane::parameterEdited(const std::function<void(meshgen::MeshOptions&)>& edit)
+void MeshPane::parameterEdited(const QString& field, int session,
+                               const std::function<void(meshgen::MeshOptions&)>& edit)
 {
     // Only the edited field changes: the other boxes show rounded values of the document's.
     meshgen::MeshOptions options = mDocument->options();
     edit(options);
-    mDocument->undoStack()->push(new ChangeOptions(mDocument, options));
+    mDocument->undoStack()->push(new ChangeOptions(mDocument, options, field, session));
+}
+
+ShapeKeeping MeshPane::keeping() const
+{
+    return static_cast<ShapeKeeping>(mKeepingBox->currentData().toInt());
+}
+
+void MeshPane::setKeeping(ShapeKeeping keeping)
+{
+    mKeepingBox->setCurrentIndex(mKeepingBox->findData(static_cast<int>(keeping)));
 }
 
 void MeshPane::updateParameterVisibility()

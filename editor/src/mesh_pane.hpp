@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "meko/meshgen/meshgen.hpp"
+#include "meko/scene.hpp"
 #include "mesh_job.hpp"
 
 class QChart;
@@ -40,6 +41,9 @@ public:
     // The latest applied result (no asset when the hull is not meshable or baking failed).
     const MeshResult& result() const { return mResult; }
     MeshView* view() const { return mView; }
+    // How the preview draws this pane's bodies' outlines (perimeter or area keeping, or none).
+    ShapeKeeping keeping() const;
+    void setKeeping(ShapeKeeping keeping);
     QTableWidget* metricsTable() const { return mMetrics; }
     // Number of generations applied so far (stale ones are not counted).
     int appliedCount() const { return mApplied; }
@@ -55,6 +59,8 @@ signals:
     void meshUpdated();
     // The user asked to export this pane's mesh.
     void exportRequested(MeshPane* pane);
+    // The keeping choice changed.
+    void keepingChanged();
 
 private:
     void startJob();
@@ -62,7 +68,10 @@ private:
     void showMetrics();
     void showHistogram();
     void syncParameters();
-    void parameterEdited(const std::function<void(meshgen::MeshOptions&)>& edit);
+    // Applies an edit of one meshing option as an undoable change; edits of `field` in one spin-box
+    // session merge.
+    void parameterEdited(const QString& field, int session,
+                         const std::function<void(meshgen::MeshOptions&)>& edit);
     void updateParameterVisibility();
 
     Document* mDocument;
@@ -74,6 +83,7 @@ private:
     MeshResult mResult;
 
     QComboBox* mAlgorithmBox = nullptr;
+    QComboBox* mKeepingBox = nullptr;
     QDoubleSpinBox* mMinAngle = nullptr;
     QDoubleSpinBox* mRefineAngle = nullptr;
     QDoubleSpinBox* mMaxEdge = nullptr;

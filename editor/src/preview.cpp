@@ -60,6 +60,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mPlayButton = new QToolButton;
     mPlayButton->setText(tr("Play"));
     mPlayButton->setCheckable(true);
+    mPlayButton->setObjectName("playButton");
     auto* stepButton = new QToolButton;
     stepButton->setText(tr("Step"));
     auto* resetButton = new QToolButton;
@@ -127,9 +128,11 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
 
 Preview::~Preview() = default;
 
-void Preview::setBodies(std::vector<Asset> assets)
+void Preview::setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping)
 {
     mAssets = std::move(assets);
+    mKeeping = std::move(keeping);
+    mKeeping.resize(mAssets.size(), ShapeKeeping::none);
     reset();
 }
 
@@ -177,7 +180,13 @@ void Preview::readControls()
 
 void Preview::play()
 {
-    if (!mWorld) return;
+    if (!mWorld) {
+        // Nothing to run yet: the button must not stay pressed, or the next press would pause.
+        const QSignalBlocker blocker(mPlayButton);
+        mPlayButton->setChecked(false);
+        mStatus->setText(tr("Nothing to play: no mesh yet (draw and close a valid hull)."));
+        return;
+    }
     mFrameClock.start();
     mTimer.start();
     const QSignalBlocker blocker(mPlayButton);
@@ -256,11 +265,15 @@ void Preview::reset()
     mTimer.stop();
     mWorld.reset();
     mColumns.clear();
+    mColumnKeeping.clear();
     mColumnX.clear();
     mFrame = QRectF();
     mMinFrame = QRectF();
-    for (const Asset& a : mAssets)
-        if (!a.positions.empty()) mColumns.push_back(&a);
+    for (std::size_t k = 0; k < mAssets.size(); ++k)
+        if (!mAssets[k].positions.empty()) {
+            mColumns.push_back(&mAssets[k]);
+            mColumnKeeping.push_back(mKeeping[k]);
+        }
     if (mColumns.empty()) {
         mScene->setWorld(nullptr, {}, tr("Generate a mesh to preview it."));
         mStatus->clear();
@@ -327,6 +340,7 @@ double Preview::addCopy(std::size_t column, double bottom)
     body.position = {mColumnX[column], bottom - e.low.y};
     body.stiffness_scale = mStiffnessScale;
     body.damping_scale = mDampingScale;
+    body.shape_keeping = mColumnKeeping[column];
     mWorld->add_body(asset, body);
     return bottom + e.high.y - e.low.y;
 }

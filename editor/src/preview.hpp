@@ -38,7 +38,8 @@ public:
     ~Preview() override;
 
     // The bodies to drop, left to right; rebuilds the world (a reset) with them.
-    void setBodies(std::vector<Asset> assets);
+    // `keeping[k]` is how body k's outline is drawn (none when missing).
+    void setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping = {});
     // The world being simulated; null when there are no bodies or the settings were rejected.
     const World* world() const { return mWorld.get(); }
     bool isPlaying() const { return mTimer.isActive(); }
@@ -91,6 +92,7 @@ private:
     double addCopy(std::size_t column, double bottom);
 
     std::vector<Asset> mAssets;
+    std::vector<ShapeKeeping> mKeeping; // per asset
     std::unique_ptr<World> mWorld;
     Integrator mIntegrator = Integrator::symplectic_euler;
     double mDt = 1.0 / 240.0;
@@ -100,6 +102,7 @@ private:
     bool mBodyContact = true;
     // Per column (pane body): its asset, the x of its centre of mass, and its size.
     std::vector<const Asset*> mColumns;
+    std::vector<ShapeKeeping> mColumnKeeping;
     std::vector<double> mColumnX;
     double mSize = 0.0;
     QRectF mFrame;

@@ -4,21 +4,25 @@
 #include <QPen>
 
 #include "meko/asset.hpp"
+#include "meko/palette/spring_palette.hpp"
 
 namespace meko::editor {
 
-// Fill colour of mesh triangles.
-inline const QColor triangleFill(120, 160, 210, 70);
+inline QColor toQColor(palette::Colour c)
+{
+    return QColor(c.r, c.g, c.b, c.a);
+}
 
-// The pen a spring of `kind` is drawn with: hull dark blue, internal green, external orange dashed.
+// Fill colour of mesh triangles.
+inline const QColor triangleFill = toQColor(palette::triangle_fill);
+
+// The pen a spring of `kind` is drawn with, in meko's palette (hull dark blue, internal green,
+// external orange dashed); hull springs are drawn wider.
 inline QPen springPen(SpringKind kind)
 {
-    switch (kind) {
-    case SpringKind::hull: return QPen(QColor(38, 70, 110), 2.2);
-    case SpringKind::internal: return QPen(QColor(40, 150, 80), 1.2);
-    case SpringKind::external: return QPen(QColor(230, 120, 20), 1.2, Qt::DashLine);
-    }
-    return QPen(Qt::black);
+    QPen pen(toQColor(palette::spring_colour(kind)), kind == SpringKind::hull ? 2.2 : 1.2);
+    if (palette::dashed(kind)) pen.setStyle(Qt::DashLine);
+    return pen;
 }
 
 } // namespace meko::editor

@@ -36,6 +36,13 @@ double chosen_scale(std::span<const Outline> outlines, double given)
     return across > 0.0 ? 1.0 / across : 1.0;
 }
 
+std::string number(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
 std::string hull_name(std::string_view base, std::size_t index, std::size_t count)
 {
     std::string name(base);
@@ -97,14 +104,13 @@ void validate_options(const ImportOptions& options)
 {
     const TraceOptions& t = options.trace;
     if (!(t.threshold > 0.0 && t.threshold <= 1.0))
-        throw Error("--threshold", "", "must be in (0, 1], got " + std::to_string(t.threshold));
+        throw Error("--threshold", "", "must be in (0, 1], got " + number(t.threshold));
     if (!(t.tolerance > 0.0 && std::isfinite(t.tolerance)))
-        throw Error("--tolerance", "", "must be a positive number, got " + std::to_string(t.tolerance));
+        throw Error("--tolerance", "", "must be a positive number, got " + number(t.tolerance));
     if (!(t.smoothness >= 0.0 && t.smoothness <= 1.3334))
-        throw Error("--smoothness", "", "must be in [0, 1.3334], got " + std::to_string(t.smoothness));
+        throw Error("--smoothness", "", "must be in [0, 1.3334], got " + number(t.smoothness));
     if (!(options.scale >= 0.0 && std::isfinite(options.scale)))
-        throw Error("--scale", "",
-                    "must be positive (or 0 for 1 m across), got " + std::to_string(options.scale));
+        throw Error("--scale", "", "must be positive (or 0 for 1 m across), got " + number(options.scale));
 }
 
 } // namespace meko::import

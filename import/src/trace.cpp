@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "bezier.hpp"
 #include "meko/error.hpp"
@@ -48,6 +50,13 @@ struct StateFree {
     void operator()(potrace_state_t* s) const { potrace_state_free(s); }
 };
 
+std::string number(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
 Vec2 point(const potrace_dpoint_t& p)
 {
     return {p.x, p.y};
@@ -81,7 +90,7 @@ Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, s
     if (bits->inside == 0)
         throw Error(name, "",
                     std::string(coverage.from_alpha ? "fully transparent" : "blank (no dark pixel)") +
-                        ": no pixel reaches the threshold " + std::to_string(options.threshold));
+                        ": no pixel reaches the threshold " + number(options.threshold));
     std::unique_ptr<potrace_param_t, ParamFree> param(potrace_param_default());
     if (!param) throw Error(name, "", "out of memory for the tracer");
     param->alphamax = options.smoothness;

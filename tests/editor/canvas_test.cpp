@@ -71,6 +71,33 @@ private slots:
         delete mDoc;
     }
 
+    void aClickThatSnapsOntoTheFirstVertexCloses()
+    {
+        // Snap on, grid step 0.5 at this zoom: a click 0.2 right of and 0.1 above the first vertex
+        // (22 pixels away, outside the 8-pixel pick radius) snaps onto it and closes the hull.
+        mCanvas->setSnapToGrid(true);
+        QCOMPARE(mCanvas->gridStep(), 0.5);
+        clickAt(0, 0);
+        clickAt(1, 0);
+        clickAt(1, 1);
+        clickAt(0.2, 0.1);
+        QCOMPARE(mDoc->points().size(), std::size_t{3});
+        QVERIFY(mDoc->isClosed());
+        QVERIFY(mDoc->isMeshable());
+    }
+
+    void aClickThatSnapsOntoAnotherVertexAddsNoDuplicate()
+    {
+        mCanvas->setSnapToGrid(true);
+        clickAt(0, 0);
+        clickAt(1, 0);
+        clickAt(1, 1);
+        clickAt(1.1, 0.2); // snaps onto (1, 0)
+        QCOMPARE(mDoc->points().size(), std::size_t{3});
+        QVERIFY(!mDoc->isClosed());
+        QCOMPARE(mCanvas->selectedVertex(), 1);
+    }
+
     void clicksAddVerticesAndTheFirstOneCloses()
     {
         drawSquare();

@@ -114,6 +114,42 @@ private slots:
         QVERIFY(doc.points()[1] == (Vec2{1, 0}));
     }
 
+    void spinBoxEditsOfOneFieldMergeIntoOneStep()
+    {
+        // Typing 2, 25, 250 in one box (one session) is one step; the same field in a later
+        // session, or another field, is a new one.
+        Document doc;
+        const meshgen::Material original = doc.material();
+        meshgen::Material m = original;
+        for (double v : {2.0, 25.0, 250.0}) {
+            m.stiffness = v;
+            doc.undoStack()->push(new ChangeMaterial(&doc, m, "material stiffness", 7));
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.material().stiffness, 250.0);
+        m.stiffness = 300.0;
+        doc.undoStack()->push(new ChangeMaterial(&doc, m, "material stiffness", 8));
+        m.density = 3.0;
+        doc.undoStack()->push(new ChangeMaterial(&doc, m, "density", 8));
+        QCOMPARE(doc.undoStack()->count(), 3);
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.material().stiffness, original.stiffness);
+
+        meshgen::MeshOptions o = doc.options();
+        for (double v : {1.0, 12.0}) {
+            o.min_angle_deg = v;
+            doc.undoStack()->push(new ChangeOptions(&doc, o, "min angle", 9));
+        }
+        QCOMPARE(doc.undoStack()->count(), 1); // the undone material steps were dropped
+        QCOMPARE(doc.options().min_angle_deg, 12.0);
+        // Typing back to where it started makes the merged step obsolete.
+        o.min_angle_deg = meshgen::MeshOptions{}.min_angle_deg;
+        doc.undoStack()->push(new ChangeOptions(&doc, o, "min angle", 9));
+        QCOMPARE(doc.undoStack()->count(), 0);
+    }
+
     void optionsAndMaterialAreUndoable()
     {
         Document doc;

@@ -103,6 +103,40 @@ private:
     Asset mTriangle = sampleAsset("triangle.greedy.meko");
 
 private slots:
+    void playBeforeAMeshExistsDoesNotLatch()
+    {
+        Preview preview;
+        auto* play = preview.findChild<QToolButton*>("playButton");
+        QVERIFY(play);
+        play->click();
+        QVERIFY(!play->isChecked());
+        QVERIFY(!preview.isPlaying());
+        // Once there is a body, the first press plays (it would have paused had the first latched).
+        preview.setBodies({mSquare});
+        play->click();
+        QVERIFY(play->isChecked());
+        QVERIFY(preview.isPlaying());
+        play->click();
+        QVERIFY(!preview.isPlaying());
+    }
+
+    void eachBodyKeepsItsPanesShapeKeeping()
+    {
+        Preview preview;
+        preview.setBodies({mSquare, mTriangle}, {ShapeKeeping::area, ShapeKeeping::perimeter});
+        QVERIFY(preview.world());
+        QVERIFY(preview.world()->body(BodyId{0}).shape_keeping == ShapeKeeping::area);
+        QVERIFY(preview.world()->body(BodyId{1}).shape_keeping == ShapeKeeping::perimeter);
+        preview.dropAnother(); // copies keep their column's choice
+        QVERIFY(preview.world()->body(BodyId{2}).shape_keeping == ShapeKeeping::area);
+        // Drawing goes through the runtime's render geometry, bodies dropped in included.
+        preview.resize(600, 300);
+        for (int k = 0; k < 30; ++k) preview.stepOnce();
+        QVERIFY(!preview.grab().isNull());
+        preview.setBodies({mSquare});
+        QVERIFY(preview.world()->body(BodyId{0}).shape_keeping == ShapeKeeping::none);
+    }
+
     void bodyContactIsOnByDefault()
     {
         Preview preview;
