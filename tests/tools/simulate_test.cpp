@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,29 @@ TEST_F(Simulate, OverridesStepSettings)
     EXPECT_NEAR(state["time"].get<double>(), 0.5, 1e-12);
 }
 
+TEST_F(Simulate, AutoSubstepsByDefaultAndOneWarningLineWhenTooFew)
+{
+    ASSERT_EQ(simulate(sample("stiff30hz.scene.json") + " --seconds 1 --out " + out("auto.json")), 0) << err;
+    EXPECT_EQ(err, "");
+    const auto automatic = nlohmann::json::parse(read_text(dir / "auto.json"));
+    EXPECT_GT(automatic["substeps"].get<int>(), 1); // the scene's 30 Hz frame is beyond the stable step
+    EXPECT_TRUE(std::isfinite(automatic["kinetic_energy"].get<double>()));
+
+    ASSERT_EQ(simulate(sample("stiff30hz.scene.json") + " --seconds 1 --substeps 1 --out " + out("one.json")),
+              0)
+        << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(err.find("warning: body 0"), std::string::npos) << err;
+    EXPECT_NE(err.find(std::to_string(automatic["substeps"].get<int>()) + " substeps"), std::string::npos)
+        << err;
+
+    ASSERT_EQ(simulate(sample("stiff30hz.scene.json") + " --seconds 1 --integrator implicit-euler --out " +
+                       out("implicit.json")),
+              0)
+        << err;
+    EXPECT_EQ(nlohmann::json::parse(read_text(dir / "implicit.json"))["substeps"], 1);
+}
+
 // Body contacts per frame of the pile sample, with --body-contact on (the scene's setting) or off.
 struct PileRun {
     nlohmann::json state;
@@ -163,6 +187,7 @@ TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
         {sample("drop.scene.json") + " --integrator rk3", "rk3"},
         {sample("drop.scene.json") + " --dt -1", "--dt"},
         {sample("drop.scene.json") + " --substeps 0", "--substeps"},
+        {sample("drop.scene.json") + " --substeps many", "--substeps"},
         {sample("drop.scene.json") + " --steps 5 --seconds 1", "--steps"},
         {sample("drop.scene.json") + " --body-contact maybe", "--body-contact"},
     };

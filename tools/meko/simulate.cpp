@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -180,11 +181,14 @@ void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
     const std::string needed = w->substeps_needed > World::max_auto_substeps
                                    ? "more than " + std::to_string(World::max_auto_substeps)
                                    : std::to_string(w->substeps_needed);
-    out << "meko simulate: warning: body " << w->body.index << " ("
-        << scene.bodies[w->body.index].asset.generic_string() << ") is stable up to a step of "
-        << w->stable_step * 1e3 << " ms with " << to_string(scene.integrator) << ", the world steps "
-        << w->step * 1e3 << " ms: it will blow up; " << needed
-        << " substeps (or --substeps auto) would be stable\n";
+    std::ostringstream line;
+    line.precision(3); // milliseconds to 3 significant digits
+    line << "meko simulate: warning: body " << w->body.index << " ("
+         << scene.bodies[w->body.index].asset.generic_string() << ") is stable up to a step of "
+         << w->stable_step * 1e3 << " ms with " << to_string(scene.integrator) << ", the world steps "
+         << w->step * 1e3 << " ms: it will blow up; " << needed
+         << " substeps (or --substeps auto) would be stable\n";
+    out << line.str();
 }
 
 void run_simulate(const SimulateSettings& s)
