@@ -159,6 +159,43 @@ TEST(BakeCli, FlagsOverrideTheHullFile)
     EXPECT_NE(asset.parameters.find("\"calibrated\""), std::string::npos);
 }
 
+TEST(BakeCli, WarnsOncePerFloppyMeshAndStrictMakesItAnError)
+{
+    const fs::path dir = scratch_dir("bake_floppy");
+    write_text(dir / "good.hull.json", good_hull);
+    // The paper's greedy with a stop angle above 45 degrees leaves the square without a diagonal.
+    const std::string args = "bake '" + (dir / "good.hull.json").string() +
+                             "' -a greedy -a cdt --greedy-finish none --min-angle 50 -o '" +
+                             (dir / "out").string() + "' --report '" + (dir / "r.json").string() + "'";
+    const CliRun warned = run_meko(args, dir);
+    EXPECT_EQ(warned.exit_code, 0) << warned.err;
+    EXPECT_EQ(line_count(warned.err), 1u) << warned.err;
+    EXPECT_NE(warned.err.find("good.hull.json (greedy): warning: 1 floppy mode(s)"), std::string::npos)
+        << warned.err;
+    EXPECT_TRUE(fs::exists(dir / "out" / "good.greedy.meko"));
+    const auto report = nlohmann::json::parse(slurp(dir / "r.json"));
+    EXPECT_EQ(report["results"][0]["floppy_modes"], 1);
+    EXPECT_EQ(report["results"][1]["floppy_modes"], 0);
+
+    fs::remove_all(dir / "out");
+    const CliRun strict = run_meko(args + " --strict", dir);
+    EXPECT_EQ(strict.exit_code, 1);
+    EXPECT_EQ(line_count(strict.err), 1u) << strict.err;
+    EXPECT_NE(strict.err.find("good.hull.json (greedy): --strict: 1 floppy mode(s)"), std::string::npos)
+        << strict.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "good.greedy.meko"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "good.cdt.meko"));
+
+    // The default finish makes the same bake rigid, so --strict passes.
+    const CliRun finished = run_meko("bake '" + (dir / "good.hull.json").string() +
+                                         "' --min-angle 50 --strict -o '" + (dir / "out").string() + "'",
+                                     dir);
+    EXPECT_EQ(finished.exit_code, 0) << finished.err;
+    EXPECT_EQ(finished.err, "");
+    EXPECT_NE(read_asset(dir / "out" / "good.greedy.meko").parameters.find("\"greedy_finish\":\"cdt\""),
+              std::string::npos);
+}
+
 TEST(BakeCli, RejectsBadArguments)
 {
     const fs::path dir = scratch_dir("bake_args");
@@ -167,6 +204,7 @@ TEST(BakeCli, RejectsBadArguments)
     EXPECT_NE(run_meko("bake " + input + " -a nonsense", dir).exit_code, 0);
     EXPECT_NE(run_meko("bake " + input + " --format xml", dir).exit_code, 0);
     EXPECT_NE(run_meko("bake " + input + " --min-angle -3", dir).exit_code, 0);
+    EXPECT_NE(run_meko("bake " + input + " --greedy-finish sometimes", dir).exit_code, 0);
     const CliRun missing =
         run_meko("bake '" + (dir / "missing.hull.json").string() + "' -a cdt -o '" + dir.string() + "'", dir);
     EXPECT_EQ(missing.exit_code, 1);

@@ -54,6 +54,24 @@ TEST(CompareCli, PrintsEveryAlgorithmSideBySide)
     }
 }
 
+// The greedy column of the floppy modes row of `meko compare` on a sample hull.
+std::string greedy_floppy_modes(const std::string& arguments)
+{
+    const auto dir = scratch_dir("compare_finish");
+    const CliRun run = run_meko("compare '" + samples_hulls() + "/circle200.hull.json' " + arguments, dir);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    for (const std::string& line : lines_of(run.out))
+        if (line.rfind("floppy modes", 0) == 0) return words_of(line)[2];
+    return "missing";
+}
+
+TEST(CompareCli, GreedyFinishFlagShowsThePaperAlgorithmFolding)
+{
+    EXPECT_EQ(greedy_floppy_modes(""), "0");
+    EXPECT_NE(greedy_floppy_modes("--greedy-finish none"), "0");
+    EXPECT_EQ(greedy_floppy_modes("--greedy-finish greedy"), "0");
+}
+
 TEST(CompareCli, RejectsAnInvalidHull)
 {
     const auto dir = scratch_dir("compare_bad");
