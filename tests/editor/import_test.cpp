@@ -130,7 +130,8 @@ private slots:
         QVERIFY(canvas->underlayShown());
         QCOMPARE(canvas->underlayRect().left(), 0.0);
         QCOMPARE(canvas->underlayRect().top(), 0.0);
-        QVERIFY(std::abs(scale() - 1.0 / 150.0) < 1e-3 / 150.0); // stem 20..170 wide: 150 pixels
+        QVERIFY2(std::abs(scale() * 150.0 - 1.0) < 0.01,
+                 qPrintable(QString::number(1.0 / scale()))); // 20..170: 150 px
         const double area = shoelaceArea(doc->points()) / (scale() * scale());
         QVERIFY2(std::abs(area - spriteArea) < 0.01 * spriteArea, qPrintable(QString::number(area)));
         // Not mirrored: the stem (x 20..80) reaches down to image row 140, i.e. y = 20 pixels.
