@@ -15,8 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-INTEGRATORS = ["paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4"]
-MARKERS = dict(zip(INTEGRATORS, "os^vDx"))
+INTEGRATORS = ["paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4", "implicit-euler", "xpbd"]
+MARKERS = dict(zip(INTEGRATORS, "os^vDx*P"))
 
 
 def load(folder, suite):
@@ -114,6 +114,32 @@ def plot_work_precision(doc, folder):
         save(fig, doc, folder, "work-precision-%s.png" % scene)
 
 
+def plot_damped_stability(doc, damped, folder):
+    """Measured blow-up step over meshgen's damped stable_dt, every hull and algorithm, per damping."""
+    labels = []
+    for r in damped:
+        label = "%s %s" % (r["hull"], r["algorithm"])
+        if label not in labels:
+            labels.append(label)
+    fig, ax = plt.subplots(figsize=(max(7, 0.22 * len(labels) + 2), 4.5))
+    for k, scale in enumerate(sorted({r["damping_scale"] for r in damped})):
+        rows = [r for r in damped if r["damping_scale"] == scale]
+        ax.plot([labels.index("%s %s" % (r["hull"], r["algorithm"])) for r in rows],
+                [r["ratio_to_predicted"] for r in rows], "os^"[k % 3], label="damping x%g" % scale, linestyle="none")
+    ax.axhline(1.0, color="k", linestyle="--", linewidth=1)
+    for bound in (0.85, 1.15):
+        ax.axhline(bound, color="gray", linestyle=":", linewidth=1)
+    ax.set_xticks(range(len(labels)))
+    ax.set_xticklabels(labels, rotation=90, fontsize=6)
+    ax.set_ylabel("measured / predicted stable step")
+    ax.set_title("Damped bodies, symplectic Euler: measured blow-up step over meshgen's stable_dt "
+                 "(dotted: +-15%%; %d steps)" % doc["parameters"]["steps"], fontsize=9)
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, doc, folder, "stability-damped.png")
+
+
 def plot_stability(doc, folder):
     records = doc["records"]
     stiff = [r for r in records if r["axis"] == "stiffness"]
@@ -125,7 +151,7 @@ def plot_stability(doc, folder):
             ax.loglog([r["stiffness_scale"] for r in rows], [r["largest_stable_dt"] for r in rows],
                       marker=MARKERS[integrator], label=integrator)
         pred = sorted({(r["stiffness_scale"], r["predicted_stable_dt"]) for r in stiff})
-        ax.loglog([s for s, _ in pred], [d for _, d in pred], "k--", label="meshgen stable_dt")
+        ax.loglog([s for s, _ in pred], [d for _, d in pred], "k--", label="predicted (symplectic Euler)")
         ax.set_xticks(scales)
         ax.set_title("Largest stable dt against spring stiffness (star, greedy; undamped, %d steps)" %
                      doc["parameters"]["steps"], fontsize=9)
@@ -134,6 +160,9 @@ def plot_stability(doc, folder):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
         save(fig, doc, folder, "stability-stiffness.png")
+    damped = [r for r in records if r["axis"] == "damped"]
+    if damped:
+        plot_damped_stability(doc, damped, folder)
     algo = [r for r in records if r["axis"] == "algorithm"]
     if algo:
         algorithms = []

@@ -116,19 +116,21 @@ void check_work_precision_integrators_and_reference()
 {
     const auto doc = result("work-precision");
     expect_envelope(doc, "work-precision");
-    ASSERT_EQ(doc["parameters"]["references"].size(), 3u);
+    ASSERT_EQ(doc["parameters"]["references"].size(), 6u); // free, drop, stiff-30hz x1 x10 x100 x1000
     for (const auto& ref : doc["parameters"]["references"]) {
         // Smooth scenes: RK4's reference barely moves when its step is halved. With contact the
         // reference converges only to first order, so it is merely checked to be small.
         const double limit = ref["scene"] == "drop" ? 1e-2 : 1e-6;
         EXPECT_LT(ref["halving_change_m"].get<double>(), limit) << ref.dump();
     }
-    for (const char* integrator : {"paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4"}) {
+    for (const char* integrator :
+         {"paper-euler", "euler", "symplectic-euler", "verlet", "rk2", "rk4", "implicit-euler", "xpbd"}) {
         bool found = false;
         for (const auto& r : doc["records"]) {
             if (r["integrator"] != integrator) continue;
             found = true;
             EXPECT_EQ(r["blew_up"].get<bool>(), r["error_m"].is_null());
+            EXPECT_EQ(r["blew_up"].get<bool>(), r["energy_loss_w"].is_null());
         }
         EXPECT_TRUE(found) << integrator;
     }
@@ -141,10 +143,15 @@ void check_stability_brackets_largest_stable_step()
     for (const auto& r : doc["records"]) {
         EXPECT_GT(r["largest_stable_dt"].get<double>(), 0.0);
         EXPECT_GT(r["predicted_stable_dt"].get<double>(), 0.0);
-        // Symplectic Euler's undamped limit is 2 / omega_max, which meshgen predicts.
+        // Symplectic Euler's limit, undamped or damped, is what the runtime predicts from the
+        // asset's limiting mode; implicit-euler and xpbd are stable at any step.
         if (r["integrator"] == "symplectic-euler" && r["bound"] == "bracketed") {
-            EXPECT_NEAR(r["ratio_to_predicted"].get<double>(), 1.0, 0.25) << r.dump();
+            EXPECT_NEAR(r["ratio_to_runtime_prediction"].get<double>(), 1.0, 0.15) << r.dump();
         }
+        // (xpbd's one Gauss-Seidel pass gains energy on the all-pairs mesh at large steps: docs/runtime.md)
+        if (r["integrator"] == "implicit-euler" || r["integrator"] == "xpbd")
+            EXPECT_TRUE(r["runtime_predicted_stable_dt"].is_null()) << r.dump();
+        if (r["integrator"] == "implicit-euler") EXPECT_EQ(r["bound"], "above_range") << r.dump();
     }
 }
 
@@ -244,8 +251,9 @@ void check_plot_script_draws_every_plot()
     ASSERT_EQ(std::system(command.c_str()), 0);
     for (const char* png :
          {"peers.png", "work-precision-free-oscillation.png", "work-precision-drop.png",
-          "work-precision-stiff-30hz.png", "stability-stiffness.png", "stability-algorithms.png",
-          "meshes.png", "scaling.png", "pile.png", "terrain.png"}) {
+          "work-precision-stiff-30hz-x1.png", "work-precision-stiff-30hz-x100.png",
+          "work-precision-stiff-30hz-x1000.png", "stability-stiffness.png", "stability-algorithms.png",
+          "stability-damped.png", "meshes.png", "scaling.png", "pile.png", "terrain.png"}) {
         EXPECT_GT(fs::file_size(plots / png), 1000u) << png;
     }
 }

@@ -137,10 +137,10 @@ SuiteResult run_stability_suite(const SuiteContext& context)
     const Asset greedy = bake_sample(star, meshgen::Algorithm::greedy);
     for (const double scale : plan.stiffness_scales) {
         std::cerr << "[bench] stability: stiffness x" << scale << '\n';
-        // omega grows as sqrt(stiffness), so the predicted step shrinks as 1 / sqrt(scale).
-        const double predicted = predicted_stable_dt(greedy) / std::sqrt(scale);
+        // The runtime's symplectic Euler step for the undamped body centres the search.
+        const BodyScene scene = oscillator(greedy, scale);
         measure_all(
-            oscillator(greedy, scale), predicted, plan.steps,
+            scene, runtime_prediction(scene, Integrator::symplectic_euler), plan.steps,
             {{"axis", "stiffness"}, {"hull", "star"}, {"algorithm", "greedy"}, {"stiffness_scale", scale}},
             records);
     }
@@ -152,7 +152,8 @@ SuiteResult run_stability_suite(const SuiteContext& context)
         for (const meshgen::Algorithm algorithm : meshgen::all_algorithms()) {
             std::cerr << "[bench] stability: " << name << ", " << meshgen::to_string(algorithm) << '\n';
             const Asset asset = bake_sample(hull, algorithm);
-            measure_all(oscillator(asset, 1.0), predicted_stable_dt(asset), plan.steps,
+            const BodyScene scene = oscillator(asset, 1.0);
+            measure_all(scene, runtime_prediction(scene, Integrator::symplectic_euler), plan.steps,
                         {{"axis", "algorithm"},
                          {"hull", name},
                          {"algorithm", meshgen::to_string(algorithm)},

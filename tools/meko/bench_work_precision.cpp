@@ -124,6 +124,13 @@ double smallest_wall_at(const nlohmann::json& records, const std::string& scene,
     return best;
 }
 
+double rk4_stable_step(const BodyScene& scene)
+{
+    BodyScene own = scene;
+    own.world.integrator = Integrator::rk4;
+    return build_world(own).stable_step(BodyId{0});
+}
+
 struct Cheapest {
     std::string name = "none";
     double wall = std::numeric_limits<double>::infinity();
@@ -169,8 +176,9 @@ SuiteResult run_work_precision_suite(const SuiteContext& context)
     for (const WorkPrecisionScene& wp : scenes(context)) {
         // Reference: RK4 at a step 16 times below the finest swept one; its change when the step
         // is halved once more shows it is converged (reported beside the curves).
+        // (and at most a 16th of RK4's own stable step, for the stiffest scenes of short sweeps)
         const double finest = frame_dt / std::pow(2.0, sweep.levels - 1);
-        const double h_ref = finest / 16.0;
+        const double h_ref = std::min(finest, rk4_stable_step(wp.scene)) / 16.0;
         std::cerr << "[bench] work-precision: " << wp.name << " reference\n";
         const Point reference = simulate(wp.scene, Integrator::rk4, h_ref, 0);
         const Point half = simulate(wp.scene, Integrator::rk4, 0.5 * h_ref, 0);
