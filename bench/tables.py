@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
+
+    python3 bench/tables.py --results bench/results work-precision stability
+
+Each table is computed from the JSON records only, so the document's numbers can be re-derived.
+"""
+import argparse
+import json
+import math
+import pathlib
+
+TARGETS = (1e-3, 1e-2)  # m: the work-precision headline's error levels (1 mm, 1 cm)
+
+
+def fmt(v, digits=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return "%.*g" % (digits, v)
+
+
+def load(folder, suite):
+    return json.loads((pathlib.Path(folder) / (suite + ".json")).read_text())
+
+
+def machine_line(doc):
+    m = doc["machine"]
+    load_start = m.get("load_average_start") or [None]
+    return "(%s run at %s, %s, load average %s at the start)" % (
+        doc["scale"], m.get("git_commit", "?")[:8], m.get("date", "?"), fmt(load_start[0], 2))
+
+
+def cheapest_table(doc, integrators, target):
+    records = doc["records"]
+    print("Wall time of the cheapest run reaching %g mm RMS at T = 1 s %s:\n" % (target * 1e3, machine_line(doc)))
+    print("| scene | " + " | ".join(integrators) + " |")
+    print("|---|" + "---:|" * len(integrators))
+    for ref in doc["parameters"]["references"]:
+        cells = []
+        for integrator in integrators:
+            ok = [r["wall_s"] for r in records if r["scene"] == ref["scene"] and r["integrator"] == integrator
+                  and not r["blew_up"] and r["error_m"] <= target]
+            cells.append(fmt(min(ok) * 1e3) + " ms" if ok else "never")
+        print("| %s | %s |" % (ref["scene"], " | ".join(cells)))
+    print()
+
+
+def work_precision(doc):
+    records = doc["records"]
+    integrators = []
+    for r in records:
+        if r["integrator"] not in integrators:
+            integrators.append(r["integrator"])
+    for target in TARGETS:
+        cheapest_table(doc, integrators, target)
+    print("\nAt one step per 1/30 s frame: RMS error (m) / energy the integrator removes beyond the "
+          "reference's own damping (J per simulated second; negative: it adds energy):\n")
+    print("| scene | reference loss (J/s) | " + " | ".join(integrators) + " |")
+    print("|---|---:|" + "---:|" * len(integrators))
+    for ref in doc["parameters"]["references"]:
+        cells = []
+        for integrator in integrators:
+            rows = [r for r in records if r["scene"] == ref["scene"] and r["integrator"] == integrator
+                    and abs(r["dt"] - doc["parameters"]["frame_dt"]) < 1e-12]
+            if not rows or rows[0]["blew_up"]:
+                cells.append("blows up")
+            else:
+                cells.append("%s / %s" % (fmt(rows[0]["error_m"], 2), fmt(rows[0]["artificial_loss_w"], 2)))
+        print("| %s | %s | %s |" % (ref["scene"], fmt(ref.get("energy_loss_w"), 4), " | ".join(cells)))
+
+
+def stability(doc):
+    records = doc["records"]
+    print("star greedy, undamped, at its own stiffness %s:\n" % machine_line(doc))
+    print("| integrator | largest stable dt (s) | runtime's prediction (s) | measured / predicted |")
+    print("|---|---:|---:|---:|")
+    for r in records:
+        if r["axis"] == "stiffness" and r["stiffness_scale"] == 1.0:
+            pred = r.get("runtime_predicted_stable_dt")
+            print("| %s | %s%s | %s | %s |" % (
+                r["integrator"], fmt(r["largest_stable_dt"], 4),
+                " (top of the range)" if r["bound"] == "above_range" else "",
+                fmt(pred, 4) if pred is not None else "any step",
+                fmt(r.get("ratio_to_runtime_prediction"), 3)))
+    damped = [r for r in records if r["axis"] == "damped"]
+    if not damped:
+        return
+    print("\nDamped bodies, symplectic Euler, measured blow-up step / meshgen's stable_dt:\n")
+    print("| damping | bodies (hull x algorithm) | lowest | median | highest | within 15% |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    for scale in sorted({r["damping_scale"] for r in damped}):
+        ratios = sorted(r["ratio_to_predicted"] for r in damped if r["damping_scale"] == scale)
+        inside = sum(1 for x in ratios if abs(x - 1.0) <= 0.15)
+        print("| x%g | %d | %s | %s | %s | %d of %d |" % (scale, len(ratios), fmt(ratios[0]),
+              fmt(ratios[len(ratios) // 2]), fmt(ratios[-1]), inside, len(ratios)))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--results", default="bench/results", help="folder of result files")
+    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability"])
+    args = parser.parse_args()
+    for suite in args.suites:
+        print("### %s\n" % suite)
+        {"work-precision": work_precision, "stability": stability}[suite](load(args.results, suite))
+        print()
+
+
+if __name__ == "__main__":
+    main()
