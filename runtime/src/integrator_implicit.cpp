@@ -165,8 +165,12 @@ void World::solve_implicit_body(const Body& body)
         cg[6 * p + 3] = zy;
         rz += zx * cg[6 * p] + zy * cg[6 * p + 1];
     }
-    const double stop = relative_tolerance * relative_tolerance * rhs_norm;
-    for (int it = 0; it < max_iterations && rz > stop; ++it) {
+    // Relative to the larger of the right-hand side and the first residual: a warm start far from a
+    // small answer must not ask for more digits than the arithmetic holds. In exact arithmetic CG
+    // ends within 2n iterations (n particles).
+    const double stop = relative_tolerance * relative_tolerance * std::max(rhs_norm, rz);
+    const int iterations = std::min(max_iterations, static_cast<int>(4 * body.particle_count));
+    for (int it = 0; it < iterations && rz > stop; ++it) {
         apply_implicit_matrix(body, 2, 4);
         double pap = 0.0;
         for (std::uint32_t p = first; p < end; ++p)
