@@ -32,6 +32,10 @@ TEST(InspectCli, PrintsContentsAndMetrics)
     EXPECT_EQ(j["springs"]["external"]["count"], asset.metrics.external_springs);
     EXPECT_EQ(j["metrics"]["floppy_modes"], asset.metrics.floppy_modes);
     EXPECT_EQ(j["metrics"]["stable_dt"].get<double>(), asset.metrics.stable_dt);
+    // Each integrator's stable step, as the runtime derives it from the recorded mode.
+    EXPECT_NEAR(j["stable_steps"]["symplectic-euler"].get<double>(), asset.metrics.stable_dt, 1e-9);
+    EXPECT_GT(j["stable_steps"]["rk4"].get<double>(), asset.metrics.stable_dt);
+    EXPECT_TRUE(j["stable_steps"]["implicit-euler"].is_null());
     double mass = 0.0;
     for (double m : asset.masses) mass += m;
     EXPECT_NEAR(j["total_mass"].get<double>(), mass, 1e-12);

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "meko/asset_io.hpp"
+#include "meko/world.hpp"
 #include "metric_rows.hpp"
 #include "table.hpp"
 
@@ -72,6 +73,33 @@ std::string range_text(const double range[2])
     return format_number(range[0]) + " .. " + format_number(range[1]);
 }
 
+constexpr Integrator integrators[] = {
+    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
+    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
+
+// The body's largest stable step with `integrator`, as the runtime computes it for a World (scale 1).
+double stable_step_with(const Asset& asset, Integrator integrator)
+{
+    WorldDef def;
+    def.integrator = integrator;
+    World world(def);
+    return world.stable_step(world.add_body(asset));
+}
+
+std::string step_text(double seconds)
+{
+    return std::isfinite(seconds) ? format_number(seconds * 1e3) + " ms" : "any step";
+}
+
+void print_stable_steps(const Asset& asset)
+{
+    Table steps;
+    steps.add_row({"integrator", "largest stable step"});
+    for (const Integrator integrator : integrators)
+        steps.add_row({to_string(integrator), step_text(stable_step_with(asset, integrator))});
+    steps.print(std::cout);
+}
+
 void print_text(const Asset& asset)
 {
     std::cout << "name:        " << asset.name << '\n'
@@ -101,12 +129,25 @@ void print_text(const Asset& asset)
     metrics.add_row({"metric", "value"});
     for (const MetricRow& row : metric_rows()) metrics.add_row({row.label, row.value(asset.metrics)});
     metrics.print(std::cout);
+    std::cout << '\n';
+    print_stable_steps(asset);
 }
 
 // The metrics object exactly as the asset's .meko.json form writes it (one mapping, in the runtime).
 nlohmann::json metrics_json(const Asset& asset)
 {
     return nlohmann::json::parse(encode_asset_json(asset)).at("metrics");
+}
+
+// Seconds per integrator; null for the ones stable at any step.
+nlohmann::json stable_steps_json(const Asset& asset)
+{
+    nlohmann::json steps = nlohmann::json::object();
+    for (const Integrator integrator : integrators) {
+        const double h = stable_step_with(asset, integrator);
+        steps[to_string(integrator)] = std::isfinite(h) ? nlohmann::json(h) : nlohmann::json();
+    }
+    return steps;
 }
 
 void print_json(const Asset& asset)
@@ -133,7 +174,8 @@ void print_json(const Asset& asset)
                                 {"total_mass", total_mass(asset)},
                                 {"springs", springs},
                                 {"triangles", asset.triangles.size()},
-                                {"metrics", metrics_json(asset)}};
+                                {"metrics", metrics_json(asset)},
+                                {"stable_steps", stable_steps_json(asset)}};
     std::cout << out.dump(2) << '\n';
 }
 
