@@ -1,9 +1,9 @@
 // Mesh building time of every algorithm for hulls of 10 to 1,000 vertices, and the cost of the
 // quality metrics. Run in Release on a quiet machine:
-//   build/mesh-release/bench/meko_bench_meshgen --benchmark_out=bench/results/meshgen.json
+//   build/mesh-release/bin/meko_bench_meshgen --benchmark_out=bench/results/meshgen.json
 //   --benchmark_out_format=json
-// The issue-13 targets: BM_circle_build/greedy/1000 against BM_circle_build/cdt/1000 (greedy paper,
-// greedy finished and CDT on the 1,000-vertex circle), BM_circle_measure/refined/1000
+// The issue-13 targets (--benchmark_filter=circle): build_circle/greedy/1000 against build_circle/cdt/1000
+// (greedy paper, greedy finished and CDT on the 1,000-vertex circle), measure_circle/refined/1000
 // (measure_quality of the refined 1,000-vertex circle).
 
 #include <benchmark/benchmark.h>
