@@ -179,7 +179,11 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     }
 
     add_spring_incidence(body);
-    mBodyStableStep.push_back(body_stable_step(asset, def, body.stretch_limit));
+    mBodyStableStep.push_back(body_stable_step(asset, def, body.stretch_limit, mDef.integrator));
+    mBodyAutoStep.push_back(
+        mDef.integrator == Integrator::xpbd
+            ? body_stable_step(asset, def, body.stretch_limit, Integrator::symplectic_euler)
+            : mBodyStableStep.back());
     mBodies.push_back(body);
     choose_substeps();
     mBodyBoxes.resize(mBodies.size());

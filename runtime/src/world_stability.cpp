@@ -58,7 +58,8 @@ LimitingMode stretch_factors(const Asset& asset)
 
 } // namespace
 
-double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit) const
+double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
+                               Integrator integrator) const
 {
     if (asset.springs.empty()) return unbounded;
     const QualityMetrics& m = asset.metrics;
@@ -71,14 +72,13 @@ double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stre
         mode.damping *= factor.damping;
     }
     // Scale changes lengths, not masses or coefficients: M^-1 K depends on directions only.
-    return meko::stable_step(mDef.integrator, mode.omega2 * def.stiffness_scale,
-                             mode.damping * def.damping_scale);
+    return meko::stable_step(integrator, mode.omega2 * def.stiffness_scale, mode.damping * def.damping_scale);
 }
 
 int World::stable_substeps(double step) const
 {
-    if (!(mShortestStableStep < unbounded)) return 1;
-    const double allowed = substep_margin * mShortestStableStep;
+    if (!(mShortestAutoStep < unbounded)) return 1;
+    const double allowed = substep_margin * mShortestAutoStep;
     const double needed = std::ceil(step / allowed);
     return needed > static_cast<double>(max_auto_substeps) ? max_auto_substeps + 1
                                                            : std::max(1, static_cast<int>(needed));
@@ -86,8 +86,10 @@ int World::stable_substeps(double step) const
 
 void World::choose_substeps()
 {
-    mShortestStableStep = unbounded;
+    mShortestStableStep = mShortestAutoStep = unbounded;
     for (const double h : mBodyStableStep) mShortestStableStep = std::min(mShortestStableStep, h);
+    // xpbd's bodies hold their shape at the explicit resolution: Macklin et al.'s small steps.
+    for (const double h : mBodyAutoStep) mShortestAutoStep = std::min(mShortestAutoStep, h);
     if (mDef.substeps != auto_substeps) {
         mSubsteps = mDef.substeps;
         return;

@@ -58,19 +58,31 @@ TEST(AutoSubsteps, AreTheFewestWithinTheMargin)
     EXPECT_FALSE(world.stability_warning());
 }
 
-TEST(AutoSubsteps, UnconditionallyStableIntegratorsTakeOne)
+// implicit-euler takes one step; xpbd, stable at any step too, takes symplectic Euler's count so that
+// its one iteration per substep holds the body's shape.
+TEST(AutoSubsteps, ImplicitEulerTakesOneAndXpbdTheExplicitCount)
 {
-    for (const Integrator integrator : {Integrator::implicit_euler, Integrator::xpbd}) {
+    const auto substeps_with = [](Integrator integrator) {
         WorldDef def;
         def.integrator = integrator;
         def.dt = 1.0 / 30.0;
         World world(def);
         BodyDef stiff;
         stiff.stiffness_scale = 1000.0;
-        world.add_body(lone_spring_with_mode(1.0), stiff);
-        EXPECT_EQ(world.substeps(), 1);
+        const BodyId id = world.add_body(lone_spring_with_mode(1.0), stiff);
         EXPECT_FALSE(world.stability_warning());
-    }
+        EXPECT_EQ(world.stable_step(id), infinity);
+        return world.substeps();
+    };
+    EXPECT_EQ(substeps_with(Integrator::implicit_euler), 1);
+    WorldDef def;
+    def.dt = 1.0 / 30.0;
+    World symplectic(def);
+    BodyDef stiff;
+    stiff.stiffness_scale = 1000.0;
+    symplectic.add_body(lone_spring_with_mode(1.0), stiff);
+    EXPECT_GT(symplectic.substeps(), 1);
+    EXPECT_EQ(substeps_with(Integrator::xpbd), symplectic.substeps());
 }
 
 TEST(AutoSubsteps, AssetsWithoutARecordedModeGetASafeBound)

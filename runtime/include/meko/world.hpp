@@ -41,6 +41,8 @@ struct WorldDef {
     double dt = 1.0 / 120.0;                     // fixed step (s), > 0
     // Integrator steps per fixed step, >= 1, or auto_substeps: the fewest that keep every body's
     // largest stable step (after its scales) above the step with a safety margin (substep_margin).
+    // implicit_euler takes 1; xpbd, stable at any step but soft at large ones (one iteration per
+    // substep), takes as many as symplectic Euler would need.
     int substeps = auto_substeps;
     int max_steps_per_update = 8; // fixed steps one update() may take; the rest is dropped
     // Variable stepping: a longer frame counts as this long (a hitch does not explode the scene); the
@@ -218,11 +220,14 @@ private:
     int variable_steps(double frame_seconds);
     int fixed_steps(double frame_seconds);
     // Stability (world_stability.cpp).
-    double body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit) const;
+    double body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
+                            Integrator integrator) const;
     void choose_substeps();
     int stable_substeps(double step) const; // steps of at most `step` / n that keep every body stable
     std::vector<double> mBodyStableStep;    // per body (s)
+    std::vector<double> mBodyAutoStep;      // per body: the step auto keeps below (s), see choose_substeps
     double mShortestStableStep = 0.0;       // over bodies (s), +infinity when none limits
+    double mShortestAutoStep = 0.0;
     int mSubsteps = 1;
     // Sleeping (world_sleep.cpp).
     struct ParticleRange {
