@@ -6,9 +6,9 @@ namespace meko::editor {
 
 bool sameOptions(const meshgen::MeshOptions& a, const meshgen::MeshOptions& b)
 {
-    return a.min_angle_deg == b.min_angle_deg && a.refine_min_angle_deg == b.refine_min_angle_deg &&
-           a.refine_max_edge == b.refine_max_edge && a.lloyd_iterations == b.lloyd_iterations &&
-           a.resample_spacing == b.resample_spacing;
+    return a.min_angle_deg == b.min_angle_deg && a.greedy_finish == b.greedy_finish &&
+           a.refine_min_angle_deg == b.refine_min_angle_deg && a.refine_max_edge == b.refine_max_edge &&
+           a.lloyd_iterations == b.lloyd_iterations && a.resample_spacing == b.resample_spacing;
 }
 
 ChangeOptions::ChangeOptions(Document* document, const meshgen::MeshOptions& options, const QString& field,

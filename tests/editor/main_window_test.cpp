@@ -253,11 +253,13 @@ private slots:
 
     void floppyMeshCanBeAnimated()
     {
-        // A square whose greedy mesh stops before any diagonal (45 degrees < 59): a shearing quad.
+        // A square whose greedy mesh stops before any diagonal (45 degrees < 59) and is left as the
+        // paper leaves it (no finish): a shearing quad.
         meshgen::HullSource square;
         square.name = "square";
         square.hull = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
         square.options.min_angle_deg = 59.0;
+        square.options.greedy_finish = meshgen::GreedyFinish::none;
         mWindow->document()->reset(square, true, QString());
         QVERIFY(waitForMeshes());
         MeshPane* greedy = mWindow->panes()[0];
