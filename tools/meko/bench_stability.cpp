@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -52,6 +53,9 @@ BodyScene oscillator(const Asset& asset, double stiffness_scale, double damping_
 }
 
 // Blow-up: a non-finite state, or total energy above energy_growth times its start, within `steps`.
+// A damped body first loses the energy of its stable modes, and an unstable mode then grows from
+// what little it held: for damped scenes the growth counts from the lowest energy seen (above
+// 1e-12 of the start, where rounding is all that is left).
 bool survives(const BodyScene& scene, Integrator integrator, double h, int steps)
 {
     BodyScene own = scene;
@@ -59,10 +63,14 @@ bool survives(const BodyScene& scene, Integrator integrator, double h, int steps
     own.world.dt = h;
     World world = build_world(own);
     const double start = world.kinetic_energy() + world.potential_energy();
+    const bool damped = scene.bodies[0].damping_scale > 0.0;
+    double lowest = start;
     for (int s = 0; s < steps; ++s) {
         world.advance(h);
         const double energy = world.kinetic_energy() + world.potential_energy();
-        if (!std::isfinite(energy) || energy > energy_growth * start) return false;
+        lowest = std::min(lowest, std::max(energy, 1e-12 * start));
+        const double base = damped ? lowest : start;
+        if (!std::isfinite(energy) || energy > energy_growth * base) return false;
     }
     return world_is_finite(world);
 }
@@ -207,7 +215,8 @@ SuiteResult run_stability_suite(const SuiteContext& context)
         {"energy_growth_limit", energy_growth},
         {"blow_up",
          "a non-finite position or velocity, or kinetic + spring energy above 10x its initial value "
-         "within `steps` steps; undamped, no gravity, start stretched 5% along x"},
+         "(damped axis: 10x the lowest energy seen, floored at 1e-12 of the initial) within `steps` "
+         "steps; no gravity, start stretched 5% along x, undamped except on the damped axis"},
         {"bisections", bisections},
         {"search_range", {search_low, search_high}},
     };
