@@ -53,9 +53,9 @@ TEST_P(StiffBodyAtThirtyHertz, RestsOnTheFloorForAHundredThousandSteps)
 
 INSTANTIATE_TEST_SUITE_P(Unconditional, StiffBodyAtThirtyHertz,
                          testing::Values(Integrator::implicit_euler, Integrator::xpbd),
-                         [](const testing::TestParamInfo<Integrator>& info) {
-                             return info.param == Integrator::xpbd ? std::string("xpbd")
-                                                                   : std::string("implicit_euler");
+                         [](const testing::TestParamInfo<Integrator>& param) {
+                             return param.param == Integrator::xpbd ? std::string("xpbd")
+                                                                    : std::string("implicit_euler");
                          });
 
 // The same body and step with an explicit integrator: far beyond its stable step, it explodes.

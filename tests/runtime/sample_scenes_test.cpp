@@ -74,8 +74,8 @@ TEST_P(AtFrameRate, NoSampleAssetBlowsUpWhenDropped)
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleScenes, AtFrameRate, testing::Values(30.0, 60.0, 120.0),
-                         [](const testing::TestParamInfo<double>& info) {
-                             return std::to_string(static_cast<int>(info.param)) + "hz";
+                         [](const testing::TestParamInfo<double>& param) {
+                             return std::to_string(static_cast<int>(param.param)) + "hz";
                          });
 
 } // namespace

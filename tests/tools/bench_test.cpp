@@ -149,9 +149,12 @@ void check_stability_brackets_largest_stable_step()
             EXPECT_NEAR(r["ratio_to_runtime_prediction"].get<double>(), 1.0, 0.15) << r.dump();
         }
         // (xpbd's one Gauss-Seidel pass gains energy on the all-pairs mesh at large steps: docs/runtime.md)
-        if (r["integrator"] == "implicit-euler" || r["integrator"] == "xpbd")
+        if (r["integrator"] == "implicit-euler" || r["integrator"] == "xpbd") {
             EXPECT_TRUE(r["runtime_predicted_stable_dt"].is_null()) << r.dump();
-        if (r["integrator"] == "implicit-euler") EXPECT_EQ(r["bound"], "above_range") << r.dump();
+        }
+        if (r["integrator"] == "implicit-euler") {
+            EXPECT_EQ(r["bound"], "above_range") << r.dump();
+        }
     }
 }
 
