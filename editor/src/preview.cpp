@@ -20,8 +20,8 @@ namespace meko::editor {
 namespace {
 
 constexpr Integrator integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-    Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
+    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
 
 QDoubleSpinBox* scaleBox(double value)
 {
@@ -253,7 +253,9 @@ void Preview::followBodies(double seconds)
 
 void Preview::showTime(int decimals)
 {
-    const QString time = tr("t = %1 s").arg(mWorld->time(), 0, 'f', decimals);
+    // Substeps are automatic (the world's default): show how many the bodies need.
+    const QString time =
+        tr("t = %1 s, %2 substeps").arg(mWorld->time(), 0, 'f', decimals).arg(mWorld->substeps());
     mStatus->setText(mWorld->def().contact.settings.bodies
                          ? tr("%1, %2 body contacts").arg(time).arg(mWorld->last_body_contacts())
                          : time);
