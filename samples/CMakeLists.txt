@@ -7,7 +7,7 @@ if(NOT glfw3_FOUND OR NOT OpenGL_FOUND)
 endif()
 
 add_executable(meko-viewer viewer/main.cpp)
-target_link_libraries(meko-viewer PRIVATE meko::runtime meko::raster glfw OpenGL::GL meko::warnings)
+target_link_libraries(meko-viewer PRIVATE meko::runtime meko::raster meko::palette glfw OpenGL::GL meko::warnings)
 
 add_executable(meko-viewer-check viewer/check_screenshot.cpp)
 target_link_libraries(meko-viewer-check PRIVATE meko::raster meko::warnings)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gl.hpp"
+#include "meko/palette/spring_palette.hpp"
 #include "meko/raster/camera.hpp"
 #include "meko/raster/png.hpp"
 #include "meko/render_geometry.hpp"
@@ -178,16 +179,15 @@ void draw(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g
     // Fill triangles and springs index the particle buffer; one draw call each for all bodies.
     gl.BindVertexArray(s.particles.vao);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.fill);
-    gl.Uniform4f(color, 0.55f, 0.75f, 0.92f, 1.0f);
+    // Colours from meko::palette, the table the editor and `meko bake --preview` draw with.
+    const auto set_colour = [&](meko::palette::Colour c) {
+        gl.Uniform4f(color, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
+    };
+    set_colour(meko::palette::triangle_fill);
     gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.fill_indices.size()), GL_UNSIGNED_INT, nullptr);
-    const float spring_colors[meko::spring_kind_count][4] = {
-        {0.1f, 0.1f, 0.1f, 0.8f},
-        {0.8f, 0.35f, 0.15f, 0.6f},
-        {0.25f, 0.6f, 0.28f, 0.6f}}; // hull, internal, external
     for (int kind = meko::spring_kind_count - 1; kind >= 0; --kind) {
         gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.springs[kind]);
-        gl.Uniform4f(color, spring_colors[kind][0], spring_colors[kind][1], spring_colors[kind][2],
-                     spring_colors[kind][3]);
+        set_colour(meko::palette::spring_colour(static_cast<meko::SpringKind>(kind)));
         gl.DrawElements(GL_LINES, static_cast<GLsizei>(g.spring_indices[kind].size()), GL_UNSIGNED_INT,
                         nullptr);
     }
