@@ -250,6 +250,7 @@ void BM_CollisionFloorStep(benchmark::State& state)
     meko::WorldDef def;
     def.sleeping = false; // measure the work of every step, also once bodies are at rest
     def.dt = 1.0 / 120.0;
+    def.substeps = 1; // one integrator step per iteration, whatever auto would pick
     meko::World world(def);
     std::vector<meko::Vec2> floor;
     for (int k = 0; k <= segments; ++k) floor.push_back({-10.0 + 20.0 * k / segments, 0.0});
