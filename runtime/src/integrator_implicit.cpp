@@ -130,8 +130,8 @@ void World::invert_implicit_diagonal(const Body& body)
 }
 
 // Preconditioned conjugate gradients on one body. mCG holds, per particle, six doubles: the
-// right-hand side then residual r (0, 1), the search direction (2, 3) and A times it (4, 5);
-// mDVX/mDVY hold dv, the starting guess on entry.
+// right-hand side then residual r (0, 1), the search direction (2, 3) and A times it, then the preconditioned
+// residual z (4, 5); mDVX/mDVY hold dv, the starting guess on entry.
 void World::solve_implicit_body(const Body& body)
 {
     double* cg = mCG.data();
@@ -186,14 +186,14 @@ void World::solve_implicit_body(const Body& body)
             double zx = 0.0, zy = 0.0;
             precondition(p, zx, zy);
             next_rz += zx * cg[6 * p] + zy * cg[6 * p + 1];
+            cg[6 * p + 4] = zx; // A p is used up: its slots keep z for the direction update
+            cg[6 * p + 5] = zy;
         }
         const double beta = next_rz / rz;
         rz = next_rz;
         for (std::uint32_t p = first; p < end; ++p) {
-            double zx = 0.0, zy = 0.0;
-            precondition(p, zx, zy);
-            cg[6 * p + 2] = zx + beta * cg[6 * p + 2];
-            cg[6 * p + 3] = zy + beta * cg[6 * p + 3];
+            cg[6 * p + 2] = cg[6 * p + 4] + beta * cg[6 * p + 2];
+            cg[6 * p + 3] = cg[6 * p + 5] + beta * cg[6 * p + 3];
         }
     }
 }

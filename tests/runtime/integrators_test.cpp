@@ -51,26 +51,27 @@ TEST(Integrators, FreeFallMatchesTheAnalyticOrDiscreteSolution)
     }
 }
 
-// Undamped oscillator x'' = -(k/mu) x of the relative coordinate; returns the error of the
-// stretch and its rate at time T against the analytic solution.
-double oscillator_error(Integrator integrator, double dt, double period_count)
+// Oscillator x'' = -omega^2 x - 2 zeta omega x' of a lone spring's relative coordinate, from rest at
+// x = A: x = A e^(-zeta omega t) (cos w t + zeta omega / w sin w t), w the damped frequency (omega
+// when zeta = 0). Returns the error of the stretch and its rate after `period_count` periods.
+double oscillator_error(Integrator integrator, double dt, double period_count, double zeta = 0.0)
 {
-    const double k = 30.0;
-    const double m1 = 1.0;
-    const double m2 = 2.0;
+    const double k = 30.0, m1 = 1.0, m2 = 2.0;
     const double mu = m1 * m2 / (m1 + m2);
     const double omega = std::sqrt(k / mu);
+    const double c = 2.0 * zeta * omega * mu;
+    const double w = omega * std::sqrt(1.0 - zeta * zeta);
     const double amplitude = 0.1;
     World world(test::world_def({0.0, 0.0}, integrator, dt));
-    world.add_body(test::lone_spring(m1, m2, 1.0, 1.0 + amplitude, {k, 0.0, 0.0, 0.0}));
-    const double t_end = period_count * 2.0 * std::numbers::pi / omega;
-    const int steps = static_cast<int>(std::lround(t_end / dt));
+    world.add_body(test::lone_spring(m1, m2, 1.0, 1.0 + amplitude, {k, c, 0.0, 0.0}));
+    const int steps = static_cast<int>(std::lround(period_count * 2.0 * std::numbers::pi / w / dt));
     for (int s = 0; s < steps; ++s) world.step();
     const double t = steps * dt;
+    const double decay = amplitude * std::exp(-zeta * omega * t);
+    const double exact = decay * (std::cos(w * t) + zeta * omega / w * std::sin(w * t));
+    const double exact_rate = -decay * omega * omega / w * std::sin(w * t);
     const double stretch = world.spring_length(0) - 1.0;
     const double rate = world.velocity(1).x - world.velocity(0).x;
-    const double exact = amplitude * std::cos(omega * t);
-    const double exact_rate = -amplitude * omega * std::sin(omega * t);
     return std::hypot(stretch - exact, (rate - exact_rate) / omega);
 }
 
@@ -96,32 +97,8 @@ TEST(Integrators, ObservedConvergenceOrderMatchesTheory)
     }
 }
 
-// Damped oscillator x'' = -omega^2 x - 2 zeta omega x' of the relative coordinate (zeta = 0.2),
-// from rest at x = A: x = A e^(-zeta omega t) (cos w t + zeta omega / w sin w t), w the damped
-// frequency. Returns the error of the stretch and its rate at time T.
-double damped_oscillator_error(Integrator integrator, double dt, double period_count)
-{
-    const double k = 30.0, m1 = 1.0, m2 = 2.0, zeta = 0.2;
-    const double mu = m1 * m2 / (m1 + m2);
-    const double omega = std::sqrt(k / mu);
-    const double c = 2.0 * zeta * omega * mu;
-    const double w = omega * std::sqrt(1.0 - zeta * zeta);
-    const double amplitude = 0.1;
-    World world(test::world_def({0.0, 0.0}, integrator, dt));
-    world.add_body(test::lone_spring(m1, m2, 1.0, 1.0 + amplitude, {k, c, 0.0, 0.0}));
-    const int steps = static_cast<int>(std::lround(period_count * 2.0 * std::numbers::pi / w / dt));
-    for (int s = 0; s < steps; ++s) world.step();
-    const double t = steps * dt;
-    const double decay = amplitude * std::exp(-zeta * omega * t);
-    const double exact = decay * (std::cos(w * t) + zeta * omega / w * std::sin(w * t));
-    const double exact_rate = -decay * omega * omega / w * std::sin(w * t);
-    const double stretch = world.spring_length(0) - 1.0;
-    const double rate = world.velocity(1).x - world.velocity(0).x;
-    return std::hypot(stretch - exact, (rate - exact_rate) / omega);
-}
-
-// The orders docs/runtime.md lists, with damping on (verlet stays second order: its second half
-// kick sees damping at the predicted end velocity).
+// The orders docs/runtime.md lists, with damping on (damping ratio 0.2; verlet stays second order: its second
+// half kick sees damping at the predicted end velocity).
 TEST(Integrators, ObservedOrderWithDampingMatchesTheDocs)
 {
     const struct {
@@ -139,8 +116,8 @@ TEST(Integrators, ObservedOrderWithDampingMatchesTheDocs)
         {Integrator::xpbd, 1.0, 2e-4},
     };
     for (const auto& c : cases) {
-        const double coarse = damped_oscillator_error(c.integrator, c.dt, 1.3);
-        const double fine = damped_oscillator_error(c.integrator, c.dt / 2.0, 1.3);
+        const double coarse = oscillator_error(c.integrator, c.dt, 1.3, 0.2);
+        const double fine = oscillator_error(c.integrator, c.dt / 2.0, 1.3, 0.2);
         const double observed = std::log2(coarse / fine);
         EXPECT_NEAR(observed, c.order, 0.2) << to_string(c.integrator) << " errors " << coarse << " " << fine;
     }

@@ -6,7 +6,8 @@ const std::vector<Suite>& all_suites()
 {
     static const std::vector<Suite> suites{
         {"peers",
-         "meko vs Chipmunk2D, Box2D 2.4 and Box2D v3 (when built): N soft bodies dropped on a terrain, colliding with each other",
+         "meko vs Chipmunk2D, Box2D 2.4 and Box2D v3 (when built): N soft bodies dropped on a terrain, "
+         "colliding with each other",
          &run_peers_suite},
         {"work-precision", "error at time T against wall time, per integrator and dt",
          &run_work_precision_suite},
