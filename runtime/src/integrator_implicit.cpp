@@ -130,8 +130,8 @@ void World::invert_implicit_diagonal(const Body& body)
 }
 
 // Preconditioned conjugate gradients on one body. mCG holds, per particle, six doubles: the
-// right-hand side then residual r (0, 1), the search direction (2, 3) and A times it, then the preconditioned
-// residual z (4, 5); mDVX/mDVY hold dv, the starting guess on entry.
+// right-hand side then residual r (0, 1), the search direction (2, 3), and A times it, then the
+// preconditioned residual z (4, 5); mDVX/mDVY hold dv, the starting guess on entry.
 void World::solve_implicit_body(const Body& body)
 {
     double* cg = mCG.data();
