@@ -13,6 +13,7 @@ option(MEKO_BUILD_EDITOR "Build meko-editor (needs Qt6 Widgets and Charts)" ${ME
 option(MEKO_BUILD_TESTS "Build the test suite" ${MEKO_IS_TOP_LEVEL})
 option(MEKO_BUILD_BENCH "Build the benchmarks" ${MEKO_IS_TOP_LEVEL})
 option(MEKO_WERROR "Treat warnings as errors" OFF)
+option(MEKO_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 if(MEKO_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
@@ -49,6 +50,10 @@ endif()
 if(MEKO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(MEKO_BUILD_FUZZ OR MEKO_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MEKO_BUILD_BENCH)

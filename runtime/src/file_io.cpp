@@ -77,7 +77,10 @@ std::vector<std::byte> read_file_bytes(const std::filesystem::path& path)
 
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::byte> bytes)
 {
-    auto [file, temporary] = create_temporary(path);
+    // Named variables, not a structured binding: C++20 lets a lambda capture bindings, clang 14 does not.
+    std::pair<FileHandle, std::filesystem::path> created = create_temporary(path);
+    FileHandle& file = created.first;
+    const std::filesystem::path& temporary = created.second;
     const auto fail = [&](const std::string& problem) {
         file.reset();
         std::error_code ignored;
