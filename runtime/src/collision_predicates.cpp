@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "meko/collision.hpp"
 
@@ -7,6 +8,8 @@
 // exact expansion sum when the filter cannot decide. Exact signs make every collision decision
 // consistent: a particle is on one side of a segment's line, on it, or on the other side, never
 // "both" through rounding. Requires IEEE doubles without fused contraction (-ffp-contract=off).
+// Only double arithmetic is used (two-sum, two-product by fma), so the sign is exact on every
+// platform, whatever long double is; docs/reliability.md has the argument.
 
 namespace meko {
 namespace {
@@ -14,66 +17,64 @@ namespace {
 // (3 + 16 eps) eps with eps = 2^-53: the bound of Shewchuk's orient2d stage A.
 constexpr double orientation_error_bound = 3.3306690738754716e-16;
 
-template <class T>
-void two_sum(T a, T b, T& sum, T& error)
+void two_sum(double a, double b, double& sum, double& error)
 {
     sum = a + b;
-    const T b_virtual = sum - a;
-    const T a_virtual = sum - b_virtual;
+    const double b_virtual = sum - a;
+    const double a_virtual = sum - b_virtual;
     error = (a - a_virtual) + (b - b_virtual);
 }
 
-template <class T>
-void two_diff(T a, T b, T& diff, T& error)
+void two_diff(double a, double b, double& diff, double& error)
 {
     diff = a - b;
-    const T b_virtual = a - diff;
-    const T a_virtual = diff + b_virtual;
+    const double b_virtual = a - diff;
+    const double a_virtual = diff + b_virtual;
     error = (a - a_virtual) + (b_virtual - b);
 }
 
-template <class T>
-void two_product(T a, T b, T& product, T& error)
+void two_product(double a, double b, double& product, double& error)
 {
     product = a * b;
     error = std::fma(a, b, -product);
 }
 
-// Sign of a sum of up to 16 numbers, summed into a non-overlapping expansion (Shewchuk's
-// Grow-Expansion); the sign of the sum is the sign of its largest non-zero component, the last one.
-template <class T>
-int sign_of_exact_sum(const T* terms, int count)
+// At most 16 terms: 4 products of two-term differences, each an exact two-term product.
+constexpr int max_terms = 16;
+
+// Sums `count` doubles exactly into a non-overlapping expansion (Shewchuk's Grow-Expansion, exact
+// while no sum overflows); returns its size. The largest component comes last.
+int grow_expansion(const double* terms, int count, double* expansion)
 {
-    T expansion[17] = {};
     int size = 0;
     for (int t = 0; t < count; ++t) {
-        T q = terms[t];
+        double q = terms[t];
         for (int k = 0; k < size; ++k) {
-            T sum = 0;
-            T error = 0;
+            double sum = 0.0;
+            double error = 0.0;
             two_sum(q, expansion[k], sum, error);
             expansion[k] = error;
             q = sum;
         }
         expansion[size++] = q;
     }
+    return size;
+}
+
+// The sign of a non-overlapping expansion: that of its largest non-zero component.
+int sign_of_expansion(const double* expansion, int size)
+{
     for (int k = size - 1; k >= 0; --k) {
-        if (expansion[k] > 0) return 1;
-        if (expansion[k] < 0) return -1;
+        if (expansion[k] > 0.0) return 1;
+        if (expansion[k] < 0.0) return -1;
     }
     return 0;
 }
 
-template <class T>
-int exact_orientation_in(T ax, T ay, T bx, T by, T cx, T cy)
+// det = acx * bcy - acy * bcx from exact two-term differences, as 16 exact product terms.
+int determinant_terms(const double (&acx)[2], const double (&acy)[2], const double (&bcx)[2],
+                      const double (&bcy)[2], double* terms)
 {
-    T acx[2], acy[2], bcx[2], bcy[2];
-    two_diff(ax, cx, acx[1], acx[0]);
-    two_diff(ay, cy, acy[1], acy[0]);
-    two_diff(bx, cx, bcx[1], bcx[0]);
-    two_diff(by, cy, bcy[1], bcy[0]);
-    // det = acx * bcy - acy * bcx, each factor an exact two-term sum.
-    T terms[16];
     int n = 0;
     for (int i = 0; i < 2; ++i) {
         for (int j = 0; j < 2; ++j) {
@@ -83,21 +84,152 @@ int exact_orientation_in(T ax, T ay, T bx, T by, T cx, T cy)
             n += 2;
         }
     }
-    return sign_of_exact_sum(terms, n);
+    return n;
 }
 
-// Error terms of products are exact only while they do not underflow: with a coordinate below
-// 2^-400 the expansion runs in long double, whose wider exponent range holds them (x86-64).
+// Every non-zero coordinate in [2^-400, 2^500]: the inputs are multiples of 2^-452, so every
+// difference, product and error term is a multiple of 2^-904 (representable, no underflow), and no
+// product exceeds 2^1002 (no overflow): plain doubles evaluate the sign exactly.
+bool in_plain_range(Vec2 a, Vec2 b, Vec2 c)
+{
+    for (double v : {a.x, a.y, b.x, b.y, c.x, c.y}) {
+        const double m = std::abs(v);
+        if (m != 0.0 && (m < 0x1p-400 || m > 0x1p500)) return false;
+    }
+    return true;
+}
+
+int plain_exact_orientation(Vec2 a, Vec2 b, Vec2 c)
+{
+    double acx[2], acy[2], bcx[2], bcy[2];
+    two_diff(a.x, c.x, acx[1], acx[0]);
+    two_diff(a.y, c.y, acy[1], acy[0]);
+    two_diff(b.x, c.x, bcx[1], bcx[0]);
+    two_diff(b.y, c.y, bcy[1], bcy[0]);
+    double terms[max_terms];
+    double expansion[max_terms];
+    const int n = determinant_terms(acx, acy, bcx, bcy, terms);
+    return sign_of_expansion(expansion, grow_expansion(terms, n, expansion));
+}
+
+// A double times a power of two kept apart (d * 2^e), so that exact products and sums can range
+// beyond the double exponent range.
+struct Scaled {
+    double mantissa = 0.0; // 0 or in [0.5, 1) in magnitude
+    int exponent = 0;
+};
+
+Scaled split(double v)
+{
+    Scaled s;
+    s.mantissa = std::frexp(v, &s.exponent);
+    return s;
+}
+
+// a - b exactly, as two scaled components, for any finite a and b. The difference can overflow only
+// when one of them is at least 2^1022; both are halved then, which is exact unless one is below
+// 2^-1021, and then the difference cannot overflow (it rounds to at most the largest double).
+void scaled_diff(double a, double b, Scaled (&out)[2])
+{
+    const auto halves_exactly = [](double v) { return v == 0.0 || std::abs(v) >= 0x1p-1021; };
+    int shift = 0;
+    if (std::max(std::abs(a), std::abs(b)) >= 0x1p1022 && halves_exactly(a) && halves_exactly(b)) {
+        a *= 0.5;
+        b *= 0.5;
+        shift = 1;
+    }
+    double diff = 0.0;
+    double error = 0.0;
+    two_diff(a, b, diff, error);
+    out[0] = split(diff);
+    out[1] = split(error);
+    out[0].exponent += shift;
+    out[1].exponent += shift;
+}
+
+// The binary exponent of a scaled term's magnitude (its value is in [2^(e-1), 2^e)).
+int magnitude_exponent(const Scaled& s)
+{
+    return s.exponent;
+}
+
+// The sign of a sum of scaled terms, exactly. The terms within 1900 binades of the largest are
+// brought to a common scale (the largest near 2^900, the smallest still above 2^-1000 with all
+// 53 bits, so scaling is exact) and summed exactly; the rest total less than 2^-995 there. A
+// partial sum of at least 2^-990 decides the sign; a smaller one replaces its terms by its
+// components and the sum is taken again, some 1890 binades lower (at most three rounds for sums of
+// products of doubles).
+int sign_of_scaled_sum(Scaled* terms, int count)
+{
+    for (;;) {
+        int top = std::numeric_limits<int>::min();
+        for (int t = 0; t < count; ++t)
+            if (terms[t].mantissa != 0.0) top = std::max(top, magnitude_exponent(terms[t]));
+        if (top == std::numeric_limits<int>::min()) return 0;
+        const int shift = 900 - top;
+        double in[max_terms];
+        Scaled out[max_terms];
+        int in_count = 0;
+        int out_count = 0;
+        for (int t = 0; t < count; ++t) {
+            if (terms[t].mantissa == 0.0) continue;
+            if (magnitude_exponent(terms[t]) + shift >= -1000)
+                in[in_count++] = std::ldexp(terms[t].mantissa, terms[t].exponent + shift);
+            else
+                out[out_count++] = terms[t];
+        }
+        double expansion[max_terms];
+        const int size = grow_expansion(in, in_count, expansion);
+        double largest = 0.0;
+        for (int k = 0; k < size; ++k) largest = std::max(largest, std::abs(expansion[k]));
+        if (largest >= 0x1p-990 || out_count == 0) return sign_of_expansion(expansion, size);
+        count = 0;
+        for (int k = 0; k < size; ++k) {
+            if (expansion[k] == 0.0) continue;
+            Scaled s = split(expansion[k]);
+            s.exponent -= shift;
+            terms[count++] = s;
+        }
+        for (int t = 0; t < out_count; ++t) terms[count++] = out[t];
+    }
+}
+
+// Any finite coordinates: differences, products and sums carry their exponents apart.
+int scaled_exact_orientation(Vec2 a, Vec2 b, Vec2 c)
+{
+    Scaled acx[2], acy[2], bcx[2], bcy[2];
+    scaled_diff(a.x, c.x, acx);
+    scaled_diff(a.y, c.y, acy);
+    scaled_diff(b.x, c.x, bcx);
+    scaled_diff(b.y, c.y, bcy);
+    Scaled terms[max_terms];
+    int n = 0;
+    // Mantissas in [0.5, 1): their products and error terms never underflow.
+    const auto add_product = [&](const Scaled& p, const Scaled& q, bool negate) {
+        double product = 0.0;
+        double error = 0.0;
+        two_product(negate ? -p.mantissa : p.mantissa, q.mantissa, product, error);
+        terms[n++] = {product, p.exponent + q.exponent};
+        terms[n++] = {error, p.exponent + q.exponent};
+    };
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            add_product(acx[i], bcy[j], false);
+            add_product(acy[i], bcx[j], true);
+        }
+    }
+    // The split of each term puts its mantissa back in [0.5, 1), as magnitude_exponent expects.
+    for (int t = 0; t < n; ++t) {
+        const Scaled s = split(terms[t].mantissa);
+        terms[t] = {s.mantissa, s.exponent + terms[t].exponent};
+    }
+    return sign_of_scaled_sum(terms, n);
+}
+
 int exact_orientation(Vec2 a, Vec2 b, Vec2 c)
 {
-    constexpr double tiny = 0x1p-400;
-    bool has_tiny = false;
-    for (double v : {a.x, a.y, b.x, b.y, c.x, c.y}) has_tiny = has_tiny || (v != 0.0 && std::abs(v) < tiny);
-    if (has_tiny) {
-        using L = long double;
-        return exact_orientation_in<L>(a.x, a.y, b.x, b.y, c.x, c.y);
-    }
-    return exact_orientation_in(a.x, a.y, b.x, b.y, c.x, c.y);
+    if (in_plain_range(a, b, c)) return plain_exact_orientation(a, b, c);
+    return scaled_exact_orientation(a, b, c);
 }
 
 bool boxes_overlap(Vec2 p, Vec2 q, Vec2 a, Vec2 b)
