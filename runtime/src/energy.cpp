@@ -12,7 +12,8 @@ double World::kinetic_energy() const
 }
 
 // Gravity's potential -m g.p (zero at the origin) plus each spring's k (l - d)^2 / 2, with the
-// stretch stiffness while a stretch-limited spring is longer than its rest length.
+// stretch stiffness while a stretch-limited spring is longer than its rest length, plus the energy of
+// each body's gas (body_pressure.cpp).
 double World::potential_energy() const
 {
     double sum = 0.0;
@@ -28,7 +29,7 @@ double World::potential_energy() const
             sum += 0.5 * stiffness * stretch * stretch;
         }
     }
-    return sum;
+    return sum + gas_energy();
 }
 
 } // namespace meko

@@ -96,6 +96,8 @@ void World::apply_implicit_matrix(const Body& body, std::size_t d, std::size_t o
         cg[6 * j + out] -= fx;
         cg[6 * j + out + 1] -= fy;
     }
+    if (body.model.pressure > 0.0)
+        apply_implicit_pressure(static_cast<std::uint32_t>(&body - mBodies.data()), d, out);
 }
 
 // The inverse of each particle's 2x2 diagonal block, m I + sum of its springs' blocks.
@@ -206,6 +208,7 @@ void World::integrate_implicit_euler(double h)
             if (mAsleep[b]) continue;
             const Body& body = mBodies[b];
             assemble_implicit(body, h);
+            if (body.model.pressure > 0.0) assemble_implicit_pressure(static_cast<std::uint32_t>(b), h);
             invert_implicit_diagonal(body);
             solve_implicit_body(body);
             const std::uint32_t first = body.first_particle, last = first + body.particle_count;

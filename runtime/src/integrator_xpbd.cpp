@@ -60,6 +60,7 @@ void World::integrate_xpbd(double h)
                 mSY[p] = h * (mVY[p] + h * ay);
             }
             project_xpbd_springs(body, h);
+            if (body.model.pressure > 0.0) project_xpbd_pressure(body, h);
             for (std::uint32_t p = first; p < last; ++p) {
                 mX0[p] = mX[p];
                 mY0[p] = mY[p];

@@ -193,13 +193,15 @@ void World::evaluate(const double* x, const double* y, const double* vx, const d
                 gather_forces(block.first_particle, block.end_particle);
             }
         });
-        return;
+    } else {
+        mPool->parallel_for(mSpringI.size(), spring_grain, [&](std::size_t begin, std::size_t end, unsigned) {
+            compute_spring_forces(begin, end, x, y, vx, vy);
+        });
+        mPool->parallel_for(mX.size(), particle_grain, [this](std::size_t begin, std::size_t end, unsigned) {
+            gather_forces(begin, end);
+        });
     }
-    mPool->parallel_for(mSpringI.size(), spring_grain, [&](std::size_t begin, std::size_t end, unsigned) {
-        compute_spring_forces(begin, end, x, y, vx, vy);
-    });
-    mPool->parallel_for(mX.size(), particle_grain,
-                        [this](std::size_t begin, std::size_t end, unsigned) { gather_forces(begin, end); });
+    if (!mPressureBodies.empty()) add_pressure_forces(x, y);
 }
 
 // Appends the spring lists of a body just added (its particles and springs are the last ones).

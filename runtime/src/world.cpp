@@ -68,6 +68,22 @@ void check_body_def(const BodyDef& def, const std::string& source)
         throw Error(source, "stiffness_scale", "must be a finite number > 0");
     if (!(def.damping_scale >= 0.0) || !std::isfinite(def.damping_scale))
         throw Error(source, "damping_scale", "must be a finite number >= 0");
+    if (def.pressure && (!(*def.pressure >= 0.0) || !std::isfinite(*def.pressure)))
+        throw Error(source, "pressure", "must be a finite number >= 0");
+    if (def.shape_stiffness && !(*def.shape_stiffness >= 0.0 && *def.shape_stiffness <= 1.0))
+        throw Error(source, "shape_stiffness", "must be in [0, 1]");
+    if (def.shape_linear && !(*def.shape_linear >= 0.0 && *def.shape_linear <= 1.0))
+        throw Error(source, "shape_linear", "must be in [0, 1]");
+}
+
+// The asset's body model with the definition's overrides.
+BodyModel body_model(const Asset& asset, const BodyDef& def)
+{
+    BodyModel model = asset.model;
+    model.pressure = def.pressure.value_or(model.pressure);
+    model.shape_stiffness = def.shape_stiffness.value_or(model.shape_stiffness);
+    model.shape_linear = def.shape_linear.value_or(model.shape_linear);
+    return model;
 }
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b)
@@ -125,6 +141,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     body.triangle_count = static_cast<std::uint32_t>(asset.triangles.size());
     body.stretch_limit = def.stretch_limit.value_or((asset.features & feature::stretch_limit) != 0);
     body.shape_keeping = def.shape_keeping;
+    body.model = body_model(asset, def);
     body.category = def.category;
     body.mask = def.mask;
 
@@ -185,6 +202,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
             ? body_stable_step(asset, def, body.stretch_limit, Integrator::symplectic_euler)
             : mBodyStableStep.back());
     mBodies.push_back(body);
+    add_body_models(rest);
     choose_substeps();
     mBodyBoxes.resize(mBodies.size());
     mBodyTurn.resize(mBodies.size(), 1);

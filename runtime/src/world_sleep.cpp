@@ -140,12 +140,16 @@ void World::wake(BodyId body)
     wake_island(body.index);
 }
 
+// A force wakes the particle's body and, as in Box2D, restarts its sleep timer: a body held still
+// by a force does not fall asleep under it (and stay deformed once the force is gone).
 void World::wake_particle_body(std::uint32_t particle)
 {
-    if (mSleepingCount == 0) return;
+    if (!mDef.sleeping || mBodies.empty()) return;
     const auto after = std::upper_bound(mBodies.begin(), mBodies.end(), particle,
                                         [](std::uint32_t p, const Body& b) { return p < b.first_particle; });
-    wake_island(static_cast<std::uint32_t>(after - mBodies.begin() - 1));
+    const auto body = static_cast<std::uint32_t>(after - mBodies.begin() - 1);
+    mSleepTimer[body] = 0.0;
+    wake_island(body);
 }
 
 } // namespace meko

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "body_models.hpp"
 #include "meko/world.hpp"
 
 namespace meko {
@@ -61,7 +62,7 @@ LimitingMode stretch_factors(const Asset& asset)
 double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
                                Integrator integrator) const
 {
-    if (asset.springs.empty()) return unbounded;
+    if (asset.springs.empty() && !(def.pressure.value_or(asset.model.pressure) > 0.0)) return unbounded;
     const QualityMetrics& m = asset.metrics;
     const bool recorded = m.critical_omega2 > 0.0 || m.critical_damping > 0.0;
     LimitingMode mode =
@@ -71,8 +72,11 @@ double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stre
         mode.omega2 *= factor.omega2;
         mode.damping *= factor.damping;
     }
-    // Scale changes lengths, not masses or coefficients: M^-1 K depends on directions only.
-    return meko::stable_step(integrator, mode.omega2 * def.stiffness_scale, mode.damping * def.damping_scale);
+    // Scale changes lengths, not masses or coefficients: M^-1 K depends on directions only. The gas
+    // adds its own stiffness (bounded by the sum: lambda_max(A + B) <= lambda_max(A) + lambda_max(B)).
+    const double gas = pressure_omega2(asset, def.scale, def.pressure.value_or(asset.model.pressure));
+    return meko::stable_step(integrator, mode.omega2 * def.stiffness_scale + gas,
+                             mode.damping * def.damping_scale);
 }
 
 int World::stable_substeps(double step) const

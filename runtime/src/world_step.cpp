@@ -8,6 +8,7 @@ namespace meko {
 void World::integrate_step(double h)
 {
     integrate(h); // keeps the start positions in mX0, mY0
+    if (!mShapeMatches.empty()) match_shapes(h);
     resolve_obstacle_contacts();
     if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
     update_sleep(h);

@@ -96,6 +96,20 @@ TEST(Sleeping, ForcesAndVelocitiesWakeABodyWithoutAJump)
     EXPECT_GT(world.center_of_mass(body).x, 0.01);
 }
 
+TEST(Sleeping, ABodyHeldStillByAForceStaysAwake)
+{
+    // Pressed into the floor by a force every step, the body is slow but not at rest: as in Box2D,
+    // each force restarts its sleep timer, so it does not sleep squashed once the force stops.
+    World world = floor_world();
+    const BodyId body = world.add_body(box(), test::body_at({0.0, 0.5}));
+    for (int s = 0; s < 240 * 3; ++s) {
+        world.apply_body_force(body, {0.0, -400.0});
+        world.step();
+        ASSERT_FALSE(world.is_asleep(body)) << "asleep under a force after " << s + 1 << " steps";
+    }
+    EXPECT_GT(steps_until_asleep(world, body, 240 * 5), 0); // left alone, it does sleep
+}
+
 TEST(Sleeping, ABodyDroppedOnASleeperWakesIt)
 {
     World world = floor_world();

@@ -66,6 +66,24 @@ struct QualityMetrics {
     double critical_damping = 0.0; // 1/s
 };
 
+// Physical models a body can add to its springs, baked as the asset's defaults (a BodyDef overrides
+// each). All zero: plain springs, and nothing is computed for them.
+struct BodyModel {
+    // Gas inside the hull (N/m: force per metre of hull edge, 2D). The gas is at this pressure at the
+    // rest area, as is the air outside; squeezed to area A it pushes each hull edge outwards with
+    // pressure * (rest_area / A - 1) per metre, so the rest shape stays the equilibrium and the
+    // body resists losing area with a 2D bulk modulus equal to `pressure`. 0 = no gas.
+    double pressure = 0.0;
+    // Shape matching (Mueller et al. 2005): the fraction of the way each particle is pulled to its
+    // goal (the rest shape, best fitted to the current particles) in a step of 1/60 s, in [0, 1];
+    // other steps keep the same stiffness, so substeps do not change it. 0 = off, 1 = the body snaps
+    // to its fitted rest shape every step.
+    double shape_stiffness = 0.0;
+    // How much of the goal's fit is a general area-preserving linear map rather than a rotation
+    // (Mueller's beta, in [0, 1]): 0 = rigid goal, 1 = squash and stretch.
+    double shape_linear = 0.0;
+};
+
 // A baked soft body: everything the runtime needs, nothing it must compute.
 // Rest positions are centred on the centre of mass.
 struct Asset {
@@ -80,6 +98,7 @@ struct Asset {
     std::vector<std::uint32_t> hull;      // hull loop as particle indices, counter-clockwise
     std::vector<AssetTriangle> triangles; // fill triangles for rendering
     QualityMetrics metrics;               // mesh quality at bake time
+    BodyModel model;                      // default pressure and shape matching of bodies made from it
 };
 
 } // namespace meko

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "meko/asset.hpp"
 #include "meko/scene.hpp"
 #include "meko/vec2.hpp"
 
@@ -26,6 +27,11 @@ struct BodyDef {
     double damping_scale = 1.0;                      // multiplies every spring damping, >= 0
     std::uint32_t category = default_category;       // collision filter bits: what this body is
     std::uint32_t mask = default_mask;               // collision filter bits: what it touches
+    // Override the asset's BodyModel (asset.hpp): gas pressure (N/m, >= 0), shape matching stiffness
+    // and linear fraction (each in [0, 1]).
+    std::optional<double> pressure;
+    std::optional<double> shape_stiffness;
+    std::optional<double> shape_linear;
 };
 
 // A body's definition with every field at its default.
@@ -53,6 +59,7 @@ struct Body {
     double rest_perimeter = 0.0;                     // hull polygon perimeter at rest, after scaling (m)
     std::uint32_t category = default_category;       // collision filter bits (see BodyDef)
     std::uint32_t mask = default_mask;
+    BodyModel model; // pressure and shape matching in use (the asset's, overridden by the BodyDef)
 };
 
 // Axis-aligned bounding box (m).

@@ -259,7 +259,29 @@ private:
     void solve_implicit_body(const Body& body);
     void integrate_xpbd(double h);
     void project_xpbd_springs(const Body& body, double h);
-    void resolve_obstacle_contacts(); // world_obstacle_contacts.cpp
+    // Gas pressure (body_pressure.cpp) on the bodies listed in mPressureBodies: a force pass after
+    // the spring forces, an area projection in xpbd, a rank-one stiffness in implicit-euler.
+    void add_pressure_forces(const double* x, const double* y);
+    void add_body_pressure(const Body& body, const double* x, const double* y);
+    void project_xpbd_pressure(const Body& body, double h);
+    void assemble_implicit_pressure(std::uint32_t body, double h);
+    void apply_implicit_pressure(std::uint32_t body, std::size_t d, std::size_t out);
+    double gas_energy() const;
+    std::vector<std::uint32_t> mPressureBodies;
+    std::vector<double> mGasStiffness;          // per body: implicit-euler's h^2 dp/dA (0 without gas)
+    std::vector<double> mAreaGradX, mAreaGradY; // per hull entry: dA/dx of its body's area (xpbd, implicit)
+    // Shape matching (body_shape_matching.cpp), after the integrator and before contacts.
+    struct ShapeMatch {
+        std::uint32_t body = 0;
+        std::uint32_t first_rest = 0; // the body's rest offsets in mShapeRestX/Y, one per particle
+        double aqq_xx = 0.0, aqq_xy = 0.0, aqq_yy = 0.0; // (sum m q q^T)^-1, symmetric
+    };
+    void add_body_models(std::span<const Vec2> rest);
+    void match_shapes(double h);
+    void match_shape(const ShapeMatch& match, double h);
+    std::vector<ShapeMatch> mShapeMatches;
+    std::vector<double> mShapeRestX, mShapeRestY; // rest positions relative to the centre of mass (m)
+    void resolve_obstacle_contacts();             // world_obstacle_contacts.cpp
     std::uint32_t resolve_body_obstacle_contacts(std::size_t body);
     void resolve_body_contacts(); // world_body_contacts.cpp
     void resize_scratch();
