@@ -26,8 +26,9 @@ constexpr std::size_t crc_offset = 12;
 constexpr std::size_t checked_from = 16; // the CRC covers every byte from here to the end
 constexpr std::size_t section_alignment = 8;
 
-// The sections of version 1.1, in file order (1.0 had the same, with a shorter QUAL record).
-enum class SectionId { text, info, metrics, particles, springs, hull, triangles };
+// The sections of version 1.2, in file order (1.0 had the first seven, with a shorter QUAL record;
+// 1.2 added BODY).
+enum class SectionId { text, info, metrics, particles, springs, hull, triangles, model };
 struct SectionKind {
     SectionId id;
     const char tag[5];
@@ -35,9 +36,10 @@ struct SectionKind {
     std::uint64_t max_count;
     std::uint32_t record_bytes_1_0; // the record size version 1.0 wrote
     const char* field;              // the field name used in error messages, as in the JSON form
+    std::uint16_t since_minor = 0;  // the minor version that added the section (older files lack it)
 };
 constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
-constexpr std::array<SectionKind, 7> section_kinds{{
+constexpr std::array<SectionKind, 8> section_kinds{{
     {SectionId::text, "TEXT", 1, max_text_section_bytes, 1, "text"},
     {SectionId::info, "INFO", 16, 1, 16, "info"},
     {SectionId::metrics, "QUAL", 112, 1, 96, "metrics"},
@@ -45,6 +47,7 @@ constexpr std::array<SectionKind, 7> section_kinds{{
     {SectionId::springs, "SPRG", 56, max_asset_springs, 56, "springs"},
     {SectionId::hull, "HULL", 4, max_asset_particles, 4, "hull"},
     {SectionId::triangles, "TRIS", 12, max_asset_triangles, 12, "triangles"},
+    {SectionId::model, "BODY", 32, 1, 32, "model", 2},
 }};
 
 std::span<const std::byte> text_bytes(const std::string& s)
@@ -110,6 +113,9 @@ void write_section(LittleEndianWriter& w, SectionId id, const Asset& a)
             w.u32(t.c);
         }
         break;
+    case SectionId::model:
+        for (double v : {a.model.pressure, a.model.shape_stiffness, a.model.shape_linear, 0.0}) w.f64(v);
+        break;
     }
 }
 
@@ -118,7 +124,8 @@ std::uint64_t record_count(SectionId id, const Asset& a)
     switch (id) {
     case SectionId::text: return 12 + a.name.size() + a.generator.size() + a.parameters.size();
     case SectionId::info:
-    case SectionId::metrics: return 1;
+    case SectionId::metrics:
+    case SectionId::model: return 1;
     case SectionId::particles: return a.positions.size();
     case SectionId::springs: return a.springs.size();
     case SectionId::hull: return a.hull.size();
@@ -176,6 +183,7 @@ public:
         read_springs(asset);
         read_hull(asset);
         read_triangles(asset);
+        read_model(asset.model);
         return asset;
     }
 
@@ -238,7 +246,7 @@ private:
             slot = entry;
         }
         for (const SectionKind& kind : section_kinds)
-            if (!mSections[static_cast<std::size_t>(kind.id)])
+            if (!mSections[static_cast<std::size_t>(kind.id)] && mMinor >= kind.since_minor)
                 fail(std::string("section ") + kind.tag, "missing");
     }
 
@@ -327,6 +335,15 @@ private:
             return; // version 1.0: the critical mode is unknown
         m.critical_omega2 = detail::load_f64(r + 96);
         m.critical_damping = detail::load_f64(r + 104);
+    }
+
+    void read_model(BodyModel& m) const
+    {
+        if (!mSections[static_cast<std::size_t>(SectionId::model)]) return; // before 1.2: plain springs
+        const std::byte* r = record(SectionId::model, 0);
+        m.pressure = detail::load_f64(r);
+        m.shape_stiffness = detail::load_f64(r + 8);
+        m.shape_linear = detail::load_f64(r + 16);
     }
 
     // Where a section's records start and how far apart they are (a newer minor version may

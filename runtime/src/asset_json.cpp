@@ -79,6 +79,10 @@ Json asset_json(const Asset& a)
                 {"source_hash", hash_text(a.source_hash)},
                 {"features", features},
                 {"metrics", metrics_json(a.metrics)},
+                {"model",
+                 {{"pressure", a.model.pressure},
+                  {"shape_stiffness", a.model.shape_stiffness},
+                  {"shape_linear", a.model.shape_linear}}},
                 {"particles", particles},
                 {"springs", springs},
                 {"hull", a.hull},
@@ -96,7 +100,7 @@ public:
         check_format(doc);
         known_keys(doc,
                    {"format", "version", "minor_version", "name", "generator", "parameters", "source_hash",
-                    "features", "metrics", "particles", "springs", "hull", "triangles"},
+                    "features", "metrics", "model", "particles", "springs", "hull", "triangles"},
                    "");
         Asset a;
         if (const Json* v = f.find(doc, "name")) a.name = f.string(*v, "name");
@@ -108,6 +112,7 @@ public:
         if (const Json* v = f.find(doc, "source_hash")) a.source_hash = read_hash(*v);
         if (const Json* v = f.find(doc, "features")) a.features = read_features(*v);
         if (const Json* v = f.find(doc, "metrics")) a.metrics = read_metrics(*v);
+        if (const Json* v = f.find(doc, "model")) a.model = read_model(*v);
         read_particles(f.require(doc, "particles", ""), a);
         read_springs(f.require(doc, "springs", ""), a);
         read_hull(f.require(doc, "hull", ""), a);
@@ -158,6 +163,18 @@ private:
             if (!known) f.fail(index_path("features", k), "unknown feature \"" + name + "\"");
         }
         return flags;
+    }
+
+    BodyModel read_model(const Json& v)
+    {
+        f.expect_object(v, "model");
+        known_keys(v, {"pressure", "shape_stiffness", "shape_linear"}, "model");
+        BodyModel m;
+        if (const Json* p = f.find(v, "pressure")) m.pressure = f.number(*p, "model.pressure");
+        if (const Json* s = f.find(v, "shape_stiffness"))
+            m.shape_stiffness = f.number(*s, "model.shape_stiffness");
+        if (const Json* s = f.find(v, "shape_linear")) m.shape_linear = f.number(*s, "model.shape_linear");
+        return m;
     }
 
     QualityMetrics read_metrics(const Json& v)

@@ -83,7 +83,9 @@ public:
         check_particles();
         check_springs();
         check_hull();
+        check_hull_orientation();
         check_triangles();
+        check_model();
     }
 
 private:
@@ -292,6 +294,31 @@ private:
             const std::uint32_t index = a.hull[k];
             if (index >= seen.size() || seen[index]) name_bad_hull_entry(k);
             seen[index] = true;
+        }
+    }
+
+    // A clockwise loop would put the body's inside on the right of its edges: contacts, pressure and
+    // area keeping would all work inside out. Bake writes counter-clockwise hulls; a hand edit may not.
+    void check_hull_orientation() const
+    {
+        const Vec2 origin = a.positions[a.hull[0]];
+        double twice = 0.0;
+        for (std::size_t k = 1; k + 1 < a.hull.size(); ++k)
+            twice += cross(a.positions[a.hull[k]] - origin, a.positions[a.hull[k + 1]] - origin);
+        if (twice < 0.0)
+            fail("hull", "runs clockwise (signed area " + number_text(0.5 * twice) +
+                             " m^2): list the loop counter-clockwise");
+        if (!(twice > 0.0)) fail("hull", "encloses no area");
+    }
+
+    void check_model() const
+    {
+        const BodyModel& m = a.model;
+        check_finite(m.pressure, "model.pressure");
+        if (m.pressure < 0.0) fail("model.pressure", "must be >= 0, got " + number_text(m.pressure));
+        for (const auto& [v, name] : {std::pair{m.shape_stiffness, "model.shape_stiffness"},
+                                      std::pair{m.shape_linear, "model.shape_linear"}}) {
+            if (!(v >= 0.0 && v <= 1.0)) fail(name, "must be in [0, 1], got " + number_text(v));
         }
     }
 

@@ -172,8 +172,11 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
         mDamping.push_back(spring.damping * def.damping_scale);
         mKind.push_back(spring.kind);
         if (body.stretch_limit) {
-            mStretchStiffness.push_back(spring.stretch_stiffness * def.stiffness_scale);
-            mStretchDamping.push_back(spring.stretch_damping * def.damping_scale);
+            // A stretch limit stiffens a stretched spring; coefficients below the base ones (an
+            // asset baked without the feature has zeros) would let it go slack: the base ones hold.
+            mStretchStiffness.push_back(std::max(spring.stretch_stiffness, spring.stiffness) *
+                                        def.stiffness_scale);
+            mStretchDamping.push_back(std::max(spring.stretch_damping, spring.damping) * def.damping_scale);
         }
         spring_of_pair.emplace(pair_key(spring.i, spring.j),
                                body.first_spring + static_cast<std::uint32_t>(k));

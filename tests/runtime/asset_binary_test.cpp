@@ -1,6 +1,8 @@
 // The binary .meko form: round trips, the documented container, and every malformed case.
 #include <gtest/gtest.h>
 
+#include <bit>
+
 #include <random>
 #include <set>
 
@@ -79,11 +81,11 @@ TEST(AssetBinary, IsLittleEndianWithTheDocumentedHeader)
     EXPECT_EQ(get_le(image, 8, 2), asset_major_version);
     EXPECT_EQ(get_le(image, 10, 2), asset_minor_version);
     EXPECT_EQ(get_le(image, 16, 8), image.size());
-    EXPECT_EQ(get_le(image, 24, 4), 7u);
+    EXPECT_EQ(get_le(image, 24, 4), 8u);
     // The first particle's x, -0.5, is 0xBFE0000000000000 stored low byte first.
     EXPECT_EQ(get_le(image, section_offset(image, "PART"), 8), 0xBFE0000000000000ull);
     // The image rebuilt from its own sections by the test's independent layout is identical.
-    EXPECT_EQ(build_image(1, 1, split_sections(image)), image);
+    EXPECT_EQ(build_image(1, 2, split_sections(image)), image);
 }
 
 TEST(AssetBinary, RejectsEveryTruncation)
@@ -114,7 +116,7 @@ TEST(AssetBinary, RejectsAnUnknownMajorVersion)
     put_le(image, 8, 2, 2);
     reseal(image);
     EXPECT_STREQ(expect_error([&] { decode_asset_binary(image, "a.meko"); }).what(),
-                 "a.meko: version: unsupported major version 2.1 (this runtime reads 1.x)");
+                 "a.meko: version: unsupported major version 2.2 (this runtime reads 1.x)");
 }
 
 TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
@@ -135,7 +137,7 @@ TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
     sections.push_back({"XTRA", 1, 3, {std::byte{1}, std::byte{2}, std::byte{3}}});
     expect_same_asset(decode_asset_binary(build_image(1, 3, sections), "future.meko"), square);
     // The same image claiming to be 1.1 is rejected: then those are errors, not extensions.
-    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 1, sections), "a.meko"); }).problem(),
+    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 2, sections), "a.meko"); }).problem(),
               "record size 64 bytes, expected 56");
 }
 
@@ -153,9 +155,31 @@ TEST(AssetBinary, ReadsVersion1_0WhoseMetricsLackTheCriticalMode)
     Asset expected = square;
     expected.metrics.critical_omega2 = expected.metrics.critical_damping = 0.0;
     expect_same_asset(decode_asset_binary(build_image(1, 0, sections), "old.meko"), expected);
-    // A 1.1 file must carry the whole record.
-    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 1, sections), "a.meko"); }).problem(),
+    // A 1.2 file must carry the whole record.
+    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 2, sections), "a.meko"); }).problem(),
               "record size 96 bytes, expected 112");
+}
+
+TEST(AssetBinary, CarriesTheBodyModelAndReadsVersion1_1WithoutIt)
+{
+    Asset square = square_asset();
+    square.model = {250.0, 0.4, 0.25};
+    const std::vector<std::byte> image = encode_asset_binary(square);
+    expect_same_asset(decode_asset_binary(image, "square"), square);
+    EXPECT_EQ(decode_asset_binary(image, "square").model.shape_linear, 0.25);
+    // The BODY record: pressure, shape_stiffness, shape_linear, then a reserved zero, as f64.
+    const std::size_t body = section_offset(image, "BODY");
+    EXPECT_EQ(get_le(image, body, 8), std::bit_cast<std::uint64_t>(250.0));
+    EXPECT_EQ(get_le(image, body + 24, 8), 0u);
+    // Version 1.1 had no BODY section: plain springs.
+    std::vector<Section> sections = split_sections(image);
+    sections.pop_back();
+    const Asset old = decode_asset_binary(build_image(1, 1, sections), "old.meko");
+    EXPECT_EQ(old.model.pressure, 0.0);
+    EXPECT_EQ(old.model.shape_stiffness, 0.0);
+    // From 1.2 on it is required.
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 2, sections), "a.meko"); }).what(),
+                 "a.meko: section BODY: missing");
 }
 
 TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
@@ -175,7 +199,7 @@ TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
         s.payload = longer;
         s.record_bytes += 4;
     }
-    expect_same_asset(decode_asset_binary(build_image(1, 2, sections), "future.meko"), grid);
+    expect_same_asset(decode_asset_binary(build_image(1, 3, sections), "future.meko"), grid);
 }
 
 TEST(AssetBinary, RejectsABadChecksum)
@@ -192,7 +216,7 @@ TEST(AssetBinary, RejectsTrailingBytes)
     std::vector<std::byte> image = encode_asset_binary(square_asset());
     image.push_back(std::byte{0});
     EXPECT_EQ(expect_error([&] { decode_asset_binary(image, "a.meko"); }).problem(),
-              "1 unexpected bytes after the end of the asset (808 bytes)");
+              "1 unexpected bytes after the end of the asset (864 bytes)");
 }
 
 // Patches the count of section `tag` (table entry k) and reseals the CRC.
@@ -229,28 +253,29 @@ TEST(AssetBinary, RejectsAbsurdCountsBeforeAllocating)
 TEST(AssetBinary, RejectsMissingDuplicateAndUnknownSections)
 {
     const std::vector<Section> sections = split_sections(encode_asset_binary(square_asset()));
-    std::vector<Section> missing(sections.begin(), sections.end() - 1);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, missing), "a.meko"); }).what(),
+    std::vector<Section> missing = sections;
+    missing.erase(missing.begin() + 6);
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 2, missing), "a.meko"); }).what(),
                  "a.meko: section TRIS: missing");
     std::vector<Section> twice = sections;
     twice.push_back(sections[3]);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, twice), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 2, twice), "a.meko"); }).what(),
                  "a.meko: section PART: appears twice");
     std::vector<Section> unknown = sections;
     unknown.push_back({"XTRA", 1, 1, {std::byte{7}}});
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, unknown), "a.meko"); }).what(),
-                 "a.meko: sections[7]: unknown section 'XTRA'");
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 2, unknown), "a.meko"); }).what(),
+                 "a.meko: sections[8]: unknown section 'XTRA'");
     std::vector<Section> short_records = sections;
     short_records[4].record_bytes = 40;
     short_records[4].count = 5;
     short_records[4].payload.resize(200);
     EXPECT_STREQ(
-        expect_error([&] { decode_asset_binary(build_image(1, 3, short_records), "a.meko"); }).what(),
+        expect_error([&] { decode_asset_binary(build_image(1, 2, short_records), "a.meko"); }).what(),
         "a.meko: section SPRG: record size 40 bytes, expected 56");
     std::vector<Section> two_infos = sections;
     two_infos[1].count = 2;
     two_infos[1].payload.resize(32);
-    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 1, two_infos), "a.meko"); }).what(),
+    EXPECT_STREQ(expect_error([&] { decode_asset_binary(build_image(1, 2, two_infos), "a.meko"); }).what(),
                  "a.meko: section INFO: must hold exactly one record");
 }
 

@@ -38,6 +38,7 @@ inline Asset square_asset()
     a.hull = {0, 1, 2, 3};
     a.triangles = {{0, 1, 2}, {0, 2, 3}};
     a.metrics = {4, 0, 4, 1, 0, 2, 0, 45.0, 90.0, 45.0, 90.0, 45.0, std::sqrt(0.5), 0.05, 0.125, 960.0, 12.0};
+    a.model = {150.0, 0.5, 0.25};
     return a;
 }
 
@@ -89,6 +90,9 @@ inline void expect_same_asset(const Asset& a, const Asset& b)
     EXPECT_EQ(a.parameters, b.parameters);
     EXPECT_EQ(a.source_hash, b.source_hash);
     EXPECT_EQ(a.features, b.features);
+    EXPECT_EQ(a.model.pressure, b.model.pressure);
+    EXPECT_EQ(a.model.shape_stiffness, b.model.shape_stiffness);
+    EXPECT_EQ(a.model.shape_linear, b.model.shape_linear);
     ASSERT_EQ(a.positions.size(), b.positions.size());
     for (std::size_t k = 0; k < a.positions.size(); ++k) {
         EXPECT_EQ(a.positions[k], b.positions[k]) << "particle " << k;

@@ -69,6 +69,25 @@ const std::vector<Case>& cases()
          "src: hull[1]: particle index 7 out of range (4 particles)"},
         {"hull repeats", [](Asset& a) { a.hull[3] = 1; },
          "src: hull[3]: particle 1 appears twice in the hull loop"},
+        {"hull clockwise",
+         [](Asset& a) {
+             a.hull = {0, 3, 2, 1};
+         },
+         "src: hull: runs clockwise (signed area -1 m^2): list the loop counter-clockwise"},
+        {"hull without area",
+         [](Asset& a) {
+             a.positions = {{-0.5, 0.0}, {0.0, 0.0}, {0.5, 0.0}, {0.0, 0.0}};
+             a.hull = {0, 1, 2};
+         },
+         "src: hull: encloses no area"},
+        {"pressure negative", [](Asset& a) { a.model.pressure = -1.0; },
+         "src: model.pressure: must be >= 0, got -1"},
+        {"pressure infinite", [](Asset& a) { a.model.pressure = inf; },
+         "src: model.pressure: not a finite number (inf)"},
+        {"shape stiffness above 1", [](Asset& a) { a.model.shape_stiffness = 1.5; },
+         "src: model.shape_stiffness: must be in [0, 1], got 1.5"},
+        {"shape linear NaN", [](Asset& a) { a.model.shape_linear = nan; },
+         "src: model.shape_linear: must be in [0, 1], got nan"},
         {"triangle out of range", [](Asset& a) { a.triangles[0].b = 9; },
          "src: triangles[0][1]: particle index 9 out of range (4 particles)"},
         {"triangle repeats", [](Asset& a) { a.triangles[1].c = 0; }, "src: triangles[1]: repeats a particle"},

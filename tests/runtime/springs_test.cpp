@@ -82,6 +82,20 @@ TEST(Springs, StretchLimitUsesStretchCoefficientsOnlyWhileLonger)
     EXPECT_NEAR(switched_off.forces_x()[0], 10.0 * 0.1, 1e-9);
 }
 
+TEST(Springs, StretchLimitOnAnAssetWithoutStretchCoefficientsKeepsTheBaseOnes)
+{
+    // Baked without the feature, the stretch coefficients are 0: turning the limit on in the body
+    // definition must not make a stretched spring go slack.
+    const test::SpringCoefficients c{10.0, 2.0, 0.0, 0.0};
+    World world(weightless(Integrator::euler, 1e-3));
+    world.add_body(test::lone_spring(1.0, 1.0, 1.0, 1.1, c),
+                   test::body_with([](BodyDef& d) { d.stretch_limit = true; }));
+    world.step();
+    EXPECT_NEAR(world.forces_x()[0], 10.0 * 0.1, 1e-9);
+    EXPECT_EQ(world.stretch_stiffness(BodyId{0})[0], 10.0);
+    EXPECT_EQ(world.stretch_damping(BodyId{0})[0], 2.0);
+}
+
 // Period between downward zero crossings of the stretch, interpolated linearly.
 double measured_angular_frequency(World& world, double dt, int steps)
 {

@@ -14,7 +14,7 @@ namespace meko {
 
 // Binary format version this runtime writes; it reads any minor version of this major.
 inline constexpr std::uint16_t asset_major_version = 1;
-inline constexpr std::uint16_t asset_minor_version = 1;
+inline constexpr std::uint16_t asset_minor_version = 2;
 
 // Limits enforced on load so that a corrupt count cannot request absurd memory.
 inline constexpr std::uint32_t max_asset_particles = 1u << 22;

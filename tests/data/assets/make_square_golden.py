@@ -44,6 +44,7 @@ particles = b"".join(struct.pack("<3d", x, y, m) for (x, y), m in zip(positions,
 spring_records = b"".join(struct.pack("<IIB7x5d", i, j, kind, *reals) for i, j, kind, *reals in springs)
 hull_records = b"".join(struct.pack("<I", k) for k in hull)
 triangle_records = b"".join(struct.pack("<3I", *t) for t in triangles)
+model = struct.pack("<4d", 150.0, 0.5, 0.25, 0.0)  # pressure, shape_stiffness, shape_linear, reserved
 
 # (tag, record size, count, payload), in file order
 sections = [
@@ -54,6 +55,7 @@ sections = [
     (b"SPRG", 56, len(springs), spring_records),
     (b"HULL", 4, len(hull), hull_records),
     (b"TRIS", 12, len(triangles), triangle_records),
+    (b"BODY", 32, 1, model),
 ]
 
 
@@ -73,7 +75,7 @@ for tag, record_bytes, count, payload in sections:
 data += b"\0" * (pad8(offset) - offset)
 file_size = table_end + len(data)
 after_crc = struct.pack("<QII", file_size, len(sections), 0) + table + data
-header = MAGIC + struct.pack("<HHI", 1, 1, zlib.crc32(after_crc))
+header = MAGIC + struct.pack("<HHI", 1, 2, zlib.crc32(after_crc))
 image = header + after_crc
 assert len(image) == file_size
 pathlib.Path(__file__).with_name("square.meko").write_bytes(image)
