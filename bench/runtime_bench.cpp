@@ -148,6 +148,35 @@ void BM_UnusedFeature(benchmark::State& state)
 }
 BENCHMARK(BM_UnusedFeature)->DenseRange(0, 3)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// What a body model costs a step, per particle: 64 grids of 8 x 8 (4,096 particles), weightless,
+// symplectic Euler. Arg 0: plain springs (the baseline, what a scene without models runs); 1: gas
+// pressure on every body; 2: shape matching on every body; 3: both. A model's cost is its time
+// over the baseline's; a scene that uses neither runs exactly the baseline (the world keeps no
+// list of pressurised or shape-matched bodies, and the step tests only that the list is empty).
+void BM_BodyModel(benchmark::State& state)
+{
+    const int variant = static_cast<int>(state.range(0));
+    meko::WorldDef def;
+    def.sleeping = false;
+    def.gravity = {0.0, 0.0};
+    def.dt = 1.0 / 240.0;
+    meko::World world(def);
+    const meko::Asset asset = grid_asset(8, true);
+    for (int b = 0; b < 64; ++b) {
+        meko::BodyDef body;
+        body.position = {2.0 * b, 0.0};
+        body.rotation = 0.01 * b;
+        if (variant == 1 || variant == 3) body.pressure = 500.0;
+        if (variant == 2 || variant == 3) body.shape_stiffness = 0.5;
+        world.add_body(asset, body);
+    }
+    for (auto _ : state) world.advance(1.0 / 240.0);
+    const char* labels[] = {"springs only", "pressure", "shape matching", "pressure + shape matching"};
+    state.SetLabel(labels[variant]);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.particle_count()));
+}
+BENCHMARK(BM_BodyModel)->DenseRange(0, 3)->Repetitions(5)->ReportAggregatesOnly(true);
+
 // The same step without springs: integration alone (the difference to the above is the spring pass).
 void BM_Integration(benchmark::State& state)
 {

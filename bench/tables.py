@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
 
-    python3 bench/tables.py --results bench/results work-precision stability
+    python3 bench/tables.py --results bench/results work-precision stability models
 
 Each table is computed from the JSON records only, so the document's numbers can be re-derived.
 """
@@ -95,14 +95,35 @@ def stability(doc):
               fmt(ratios[len(ratios) // 2]), fmt(ratios[-1]), inside, len(ratios)))
 
 
+def models(doc):
+    records = doc["records"]
+    labels = ["springs", "pressure", "shape", "both"]
+    print("Drop of each sample hull (1 m, its own material), at rest after 3 s: area error / shape error "
+          "(%% of size) / most folded triangles %s:\n" % machine_line(doc))
+    print("| hull | mesh | " + " | ".join(labels) + " |")
+    print("|---|---|" + "---:|" * len(labels))
+    seen = []
+    for r in records:
+        if (r["hull"], r["algorithm"]) not in seen:
+            seen.append((r["hull"], r["algorithm"]))
+    for hull, algorithm in seen:
+        cells = []
+        for label in labels:
+            r = next(x for x in records if x["hull"] == hull and x["algorithm"] == algorithm and x["model"] == label)
+            cells.append("%s%% / %s%% / %d" % (fmt(100 * r["rest_area_error"]), fmt(100 * r["rest_shape_error"]),
+                                              r["max_inverted_triangles"]))
+        print("| %s | %s | %s |" % (hull, algorithm, " | ".join(cells)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="bench/results", help="folder of result files")
-    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability"])
+    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models"])
     args = parser.parse_args()
     for suite in args.suites:
         print("### %s\n" % suite)
-        {"work-precision": work_precision, "stability": stability}[suite](load(args.results, suite))
+        {"work-precision": work_precision, "stability": stability, "models": models}[suite](
+            load(args.results, suite))
         print()
 
 

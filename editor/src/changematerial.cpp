@@ -14,7 +14,8 @@ bool sameMaterial(const meshgen::Material& a, const meshgen::Material& b)
            a.damping_ratio == b.damping_ratio && a.density == b.density &&
            a.external_factor == b.external_factor && a.stretch_limit == b.stretch_limit &&
            a.stretch_stiffness_factor == b.stretch_stiffness_factor &&
-           a.stretch_damping_factor == b.stretch_damping_factor;
+           a.stretch_damping_factor == b.stretch_damping_factor && a.pressure == b.pressure &&
+           a.shape_stiffness == b.shape_stiffness && a.shape_linear == b.shape_linear;
 }
 
 ChangeMaterial::ChangeMaterial(Document* document, const meshgen::Material& material, const QString& field,

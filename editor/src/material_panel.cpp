@@ -36,6 +36,10 @@ MaterialPanel::MaterialPanel(Document* document, QWidget* parent) : QWidget(pare
              [](M& m) -> double& { return m.stretch_stiffness_factor; });
     addField(form, tr("stretch damping ×"), 0.0, 1e6, 2,
              [](M& m) -> double& { return m.stretch_damping_factor; });
+    // Body models on top of the springs: the preview's bodies start with them (the asset's model).
+    addField(form, tr("gas pressure (N/m)"), 0.0, 1e9, 1, [](M& m) -> double& { return m.pressure; });
+    addField(form, tr("shape matching"), 0.0, 1.0, 3, [](M& m) -> double& { return m.shape_stiffness; });
+    addField(form, tr("shape squash"), 0.0, 1.0, 3, [](M& m) -> double& { return m.shape_linear; });
 
     connect(mMode, &QComboBox::currentIndexChanged, this, [this] {
         meshgen::Material m = mDocument->material();

@@ -132,6 +132,7 @@ void weight_mesh(const SpringMesh& mesh, const Material& material, Asset& asset)
     for (std::uint32_t k = 0; k < mesh.hull_count; ++k) asset.hull.push_back(k);
     asset.triangles = mesh.triangles;
     asset.features = material.stretch_limit ? feature::stretch_limit : 0u;
+    asset.model = {material.pressure, material.shape_stiffness, material.shape_linear};
 }
 
 } // namespace meko::meshgen

@@ -132,6 +132,9 @@ Material read_material(const json& object, std::string_view source)
     reader.boolean("stretch_limit", m.stretch_limit);
     reader.number("stretch_stiffness_factor", m.stretch_stiffness_factor, 1.0, 1e6);
     reader.number("stretch_damping_factor", m.stretch_damping_factor, 1.0, 1e6);
+    reader.number("pressure", m.pressure, 0.0, max_coefficient);
+    reader.number("shape_stiffness", m.shape_stiffness, 0.0, 1.0);
+    reader.number("shape_linear", m.shape_linear, 0.0, 1.0);
     reader.reject_unknown_keys();
     return m;
 }
@@ -262,7 +265,10 @@ std::string encode_hull_json(const HullSource& source)
           {"external_factor", m.external_factor},
           {"stretch_limit", m.stretch_limit},
           {"stretch_stiffness_factor", m.stretch_stiffness_factor},
-          {"stretch_damping_factor", m.stretch_damping_factor}}},
+          {"stretch_damping_factor", m.stretch_damping_factor},
+          {"pressure", m.pressure},
+          {"shape_stiffness", m.shape_stiffness},
+          {"shape_linear", m.shape_linear}}},
         {"meshing",
          {{"min_angle_deg", o.min_angle_deg},
           {"greedy_finish", to_string(o.greedy_finish)},

@@ -14,7 +14,7 @@
 // Below linear_fraction of the rest area (squeezed hard) the law goes on as its tangent there,
 // p(A) = p(As) + p'(As) (A - As), down to A = 0; a flat or inverted hull (A < 0) keeps p(0) =
 // P0 (2 A0 / As - 1), about 1.9 P0. So the gas never gets stiffer than at As, (A0 / As)^2 ~ 2 times
-// its stiffness at rest, its pressure never exceeds p(0), and both bounds enter the stable step;
+// its stiffness at rest, its pressure never exceeds p(0), and the stable step counts the gas as at As;
 // the energy continues as the matching quadratic, then linear. A hull collapsed to a point has no
 // edge length, hence no force. Areas are taken about the first hull particle, so they keep their
 // digits far from the origin.
@@ -77,9 +77,11 @@ double pressure_omega2(const Asset& asset, double scale, double pressure)
     if (!(area > 0.0)) return 0.0;
     // The gas's stiffness is K = k g g^T + p H: the rank-one k = P0 A0 / A^2 (top eigenvalue over M
     // k g^T M^-1 g, largest at As) plus the pressure times the area's Hessian H (row sums 1 in
-    // norm, so at most p / m of the lightest hull particle; p is at most p(0)).
+    // norm, so at most p / m of the lightest hull particle), counted at p(As): a body squeezed
+    // below 70% of its area may briefly exceed it, with bounded forces (the tests crush bodies
+    // flat and invert them with every integrator).
     const double rank_one = pressure / (linear_fraction * linear_fraction) / area * gradient;
-    const double geometric = pressure * (2.0 / linear_fraction - 1.0) / lightest;
+    const double geometric = pressure * (1.0 / linear_fraction - 1.0) / lightest;
     return rank_one + geometric;
 }
 

@@ -125,7 +125,8 @@ private:
         f.expect_object(v, at);
         f.reject_unknown_keys(v,
                               {"asset", "position", "velocity", "rotation", "scale", "shape_keeping",
-                               "stretch_limit", "stiffness_scale", "damping_scale", "category", "mask"},
+                               "stretch_limit", "stiffness_scale", "damping_scale", "category", "mask",
+                               "pressure", "shape_stiffness", "shape_linear"},
                               at);
         SceneBody body;
         const std::string asset = f.string(f.require(v, "asset", at), member_path(at, "asset"));
@@ -151,6 +152,12 @@ private:
             body.damping_scale = non_negative(*m, member_path(at, "damping_scale"));
         if (const Json* m = f.find(v, "category")) body.category = f.u32(*m, member_path(at, "category"));
         if (const Json* m = f.find(v, "mask")) body.mask = f.u32(*m, member_path(at, "mask"));
+        if (const Json* m = f.find(v, "pressure"))
+            body.pressure = non_negative(*m, member_path(at, "pressure"));
+        if (const Json* m = f.find(v, "shape_stiffness"))
+            body.shape_stiffness = unit_interval(*m, member_path(at, "shape_stiffness"));
+        if (const Json* m = f.find(v, "shape_linear"))
+            body.shape_linear = unit_interval(*m, member_path(at, "shape_linear"));
         return body;
     }
 
@@ -159,9 +166,9 @@ private:
         const std::string name = f.string(v, "integrator");
         const auto parsed = parse_integrator(name);
         if (!parsed)
-            f.fail("integrator",
-                   "unknown integrator \"" + name +
-                       "\" (expected paper-euler, euler, symplectic-euler, verlet, rk2 or rk4)");
+            f.fail("integrator", "unknown integrator \"" + name +
+                                     "\" (expected paper-euler, euler, symplectic-euler, verlet, rk2, rk4, "
+                                     "implicit-euler or xpbd)");
         return *parsed;
     }
 
@@ -207,6 +214,9 @@ Json body_json(const SceneBody& b)
     body["damping_scale"] = b.damping_scale;
     body["category"] = b.category;
     body["mask"] = b.mask;
+    if (b.pressure) body["pressure"] = *b.pressure;
+    if (b.shape_stiffness) body["shape_stiffness"] = *b.shape_stiffness;
+    if (b.shape_linear) body["shape_linear"] = *b.shape_linear;
     return body;
 }
 

@@ -33,6 +33,9 @@ BodyDef body_def_from_scene(const SceneBody& body)
     def.damping_scale = body.damping_scale;
     def.category = body.category;
     def.mask = body.mask;
+    def.pressure = body.pressure;
+    def.shape_stiffness = body.shape_stiffness;
+    def.shape_linear = body.shape_linear;
     return def;
 }
 

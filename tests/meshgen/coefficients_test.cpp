@@ -68,6 +68,19 @@ TEST(Coefficients, StretchLimitSetsTheFeatureFlag)
     EXPECT_EQ(build_mesh(square, Algorithm::cdt).features, feature::stretch_limit);
 }
 
+TEST(Coefficients, BodyModelIsBakedAsTheAssetsDefault)
+{
+    HullSource square = unit_square();
+    EXPECT_EQ(build_mesh(square, Algorithm::cdt).model.pressure, 0.0);
+    square.material.pressure = 300.0;
+    square.material.shape_stiffness = 0.4;
+    square.material.shape_linear = 0.2;
+    const Asset asset = build_mesh(square, Algorithm::greedy);
+    EXPECT_EQ(asset.model.pressure, 300.0);
+    EXPECT_EQ(asset.model.shape_stiffness, 0.4);
+    EXPECT_EQ(asset.model.shape_linear, 0.2);
+}
+
 TEST(Coefficients, AssetIsCentredOnItsCentreOfMass)
 {
     for (CoefficientMode mode : {CoefficientMode::raw, CoefficientMode::calibrated}) {

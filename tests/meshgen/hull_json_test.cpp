@@ -64,6 +64,9 @@ TEST(HullJson, EncodeRoundTrips)
     HullSource s = test::hull_of("round", {{0, 0}, {2, 0}, {1, 1.5}});
     s.material.mode = CoefficientMode::calibrated;
     s.material.external_factor = 0.125;
+    s.material.pressure = 250.0;
+    s.material.shape_stiffness = 0.5;
+    s.material.shape_linear = 0.125;
     s.options.refine_max_edge = 0.3;
     s.options.resample_spacing = 0.1;
     const HullSource back = decode_hull_json(encode_hull_json(s), "encoded");
@@ -71,6 +74,9 @@ TEST(HullJson, EncodeRoundTrips)
     EXPECT_EQ(back.hull, s.hull);
     EXPECT_EQ(back.material.mode, s.material.mode);
     EXPECT_EQ(back.material.external_factor, 0.125);
+    EXPECT_EQ(back.material.pressure, 250.0);
+    EXPECT_EQ(back.material.shape_stiffness, 0.5);
+    EXPECT_EQ(back.material.shape_linear, 0.125);
     EXPECT_EQ(back.options.refine_max_edge, 0.3);
     EXPECT_EQ(back.options.resample_spacing, 0.1);
     EXPECT_EQ(encode_hull_json(back), encode_hull_json(s));
@@ -113,6 +119,12 @@ TEST(HullJson, RejectsBadFieldValues)
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"density": -1})"))
                   .find("material.density: must be in"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"shape_stiffness": 1.5})"))
+                  .find("material.shape_stiffness: must be in"),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"pressure": -3})"))
+                  .find("material.pressure: must be in"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "meshing": {"lloyd_iterations": 1.5})"))
                   .find("meshing.lloyd_iterations: must be an integer"),

@@ -126,7 +126,7 @@ TEST(BodyPressure, StableStepCountsTheGasStiffness)
     // pressure (at zero area, P0 (2 / 0.7 - 1)) over a particle's mass: h = 2 / omega.
     const double breathing =
         2.0 * gas_pressure * std::sin(2.0 * std::numbers::pi / ring_particles) / ring_mass;
-    const double omega2 = breathing / (0.7 * 0.7) + gas_pressure * (2.0 / 0.7 - 1.0) / ring_mass;
+    const double omega2 = breathing / (0.7 * 0.7) + gas_pressure * (1.0 / 0.7 - 1.0) / ring_mass;
     EXPECT_NEAR(world.stable_step(body), 2.0 / std::sqrt(omega2), 1e-9);
 }
 

@@ -38,6 +38,9 @@ void expect_same_scene(const Scene& a, const Scene& b)
         EXPECT_EQ(x.damping_scale, y.damping_scale);
         EXPECT_EQ(x.category, y.category);
         EXPECT_EQ(x.mask, y.mask);
+        EXPECT_EQ(x.pressure, y.pressure);
+        EXPECT_EQ(x.shape_stiffness, y.shape_stiffness);
+        EXPECT_EQ(x.shape_linear, y.shape_linear);
     }
 }
 
@@ -134,6 +137,9 @@ TEST(SceneFile, RoundTripsEveryField)
         b.damping_scale = 0.0;
         b.category = k == 0 ? 0u : 1u << (15 * k + 1); // 0 (touches nothing), bit 16, bit 31
         b.mask = k == 1 ? 0xffffffffu : 0x8000000fu * static_cast<std::uint32_t>(k);
+        if (k > 0) b.pressure = 100.0 * k;
+        if (k != 1) b.shape_stiffness = 0.25 * k;
+        if (k == 2) b.shape_linear = 0.75;
         s.bodies.push_back(b);
     }
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
@@ -222,8 +228,9 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
         {scene_text(R"("workers": -1)"), "workers: must be in [0, 256], got -1"},
         {scene_text(R"("sleeping": 1)"), "sleeping: expected true or false, got a number"},
         {scene_text(R"("workers": 1000)"), "workers: must be in [0, 256], got 1000"},
-        {scene_text(R"("integrator": "rk3")"), "integrator: unknown integrator \"rk3\" (expected "
-                                               "paper-euler, euler, symplectic-euler, verlet, rk2 or rk4)"},
+        {scene_text(R"("integrator": "rk3")"),
+         "integrator: unknown integrator \"rk3\" (expected "
+         "paper-euler, euler, symplectic-euler, verlet, rk2, rk4, implicit-euler or xpbd)"},
         {scene_text(R"("integrator": 4)"), "integrator: expected a string, got a number"},
         {scene_text(R"("stepping": "adaptive")"),
          "stepping: unknown stepping \"adaptive\" (expected fixed or variable)"},
@@ -246,6 +253,12 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
          "bodies[0].stiffness_scale: must be > 0, got -1"},
         {scene_text("", R"({"asset": "a.meko", "damping_scale": -0.5})"),
          "bodies[0].damping_scale: must be >= 0, got -0.5"},
+        {scene_text("", R"({"asset": "a.meko", "pressure": -2})"),
+         "bodies[0].pressure: must be >= 0, got -2"},
+        {scene_text("", R"({"asset": "a.meko", "shape_stiffness": 2})"),
+         "bodies[0].shape_stiffness: must be in [0, 1], got 2"},
+        {scene_text("", R"({"asset": "a.meko", "shape_linear": -0.1})"),
+         "bodies[0].shape_linear: must be in [0, 1], got -0.1"},
         {scene_text(R"("contact": {"bodies": 1})"), "contact.bodies: expected true or false, got a number"},
         {scene_text(R"("contact": {"self": "no"})"), "contact.self: expected true or false, got a string"},
         {scene_text("", R"({"asset": "a.meko", "category": -1})"),

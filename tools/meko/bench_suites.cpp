@@ -15,6 +15,10 @@ const std::vector<Suite>& all_suites()
          &run_stability_suite},
         {"meshes", "time per step against shape error, per mesh algorithm and sample hull",
          &run_meshes_suite},
+        {"models",
+         "one body dropped with plain springs, gas pressure, shape matching and both, per hull and mesh "
+         "algorithm: area and shape at rest, folded triangles",
+         &run_models_suite},
         {"scaling", "time per step from 10 to 10^6 particles", &run_scaling_suite},
         {"realtime",
          "100,000 particles on a 1,000-segment terrain, body contact on, 60 Hz x 4 substeps, 1 and 2 workers",

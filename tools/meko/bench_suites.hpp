@@ -41,6 +41,7 @@ SuiteResult run_peers_suite(const SuiteContext& context);
 SuiteResult run_work_precision_suite(const SuiteContext& context);
 SuiteResult run_stability_suite(const SuiteContext& context);
 SuiteResult run_meshes_suite(const SuiteContext& context);
+SuiteResult run_models_suite(const SuiteContext& context);
 SuiteResult run_scaling_suite(const SuiteContext& context);
 SuiteResult run_pile_suite(const SuiteContext& context);
 SuiteResult run_realtime_suite(const SuiteContext& context);

@@ -30,6 +30,16 @@ void add_mesh_flags(CLI::App& command, MeshOverrides& o)
                     "external springs' coefficients relative to internal")
         ->check(CLI::Range(0.0, 1.0));
     command.add_flag("--stretch-limit", o.stretch_limit, "bake the stretch-limit feature");
+    command.add_option("--pressure", o.pressure, "bake gas pressure (N/m) as the bodies' default, 0 = none")
+        ->check(CLI::Range(0.0, 1e12));
+    command
+        .add_option("--shape-stiffness", o.shape_stiffness,
+                    "bake shape matching: pull toward the rest shape per 1/60 s, 0 = off, 1 = rigid")
+        ->check(CLI::Range(0.0, 1.0));
+    command
+        .add_option("--shape-linear", o.shape_linear,
+                    "shape matching: fraction of the goal that may squash and stretch, 0 = rigid goal")
+        ->check(CLI::Range(0.0, 1.0));
 }
 
 void apply(const MeshOverrides& o, meshgen::HullSource& source)
@@ -47,6 +57,9 @@ void apply(const MeshOverrides& o, meshgen::HullSource& source)
             *o.coefficients == "raw" ? meshgen::CoefficientMode::raw : meshgen::CoefficientMode::calibrated;
     if (o.external_factor) material.external_factor = *o.external_factor;
     if (o.stretch_limit) material.stretch_limit = true;
+    if (o.pressure) material.pressure = *o.pressure;
+    if (o.shape_stiffness) material.shape_stiffness = *o.shape_stiffness;
+    if (o.shape_linear) material.shape_linear = *o.shape_linear;
 }
 
 } // namespace meko::cli

@@ -24,6 +24,9 @@ struct MeshOverrides {
     std::optional<std::string> coefficients; // "raw" or "calibrated"
     std::optional<double> external_factor;
     bool stretch_limit = false;
+    std::optional<double> pressure;        // N/m
+    std::optional<double> shape_stiffness; // [0, 1]
+    std::optional<double> shape_linear;    // [0, 1]
 };
 
 // Registers --min-angle, --greedy-finish, --refine-min-angle, --max-edge, --lloyd, --resample,

@@ -72,6 +72,11 @@ struct SceneBody {
     double damping_scale = 1.0;                // multiplies every spring damping, >= 0
     std::uint32_t category = default_category; // collision filter: what this body is
     std::uint32_t mask = default_mask;         // collision filter: what it touches
+    // Override the asset's body model (asset.hpp BodyModel): gas pressure (N/m, >= 0), shape
+    // matching stiffness and linear fraction (each in [0, 1]); unset = the asset's.
+    std::optional<double> pressure;
+    std::optional<double> shape_stiffness;
+    std::optional<double> shape_linear;
 };
 
 // A scene: gravity, static obstacles, bodies and time-stepping settings.

@@ -51,6 +51,11 @@ struct Material {
     bool stretch_limit = false;                // bake the stretch-limit feature flag
     double stretch_stiffness_factor = 10.0;    // stretch stiffness = factor * stiffness
     double stretch_damping_factor = 10.0;      // stretch damping = factor * damping
+    // The asset's body model (meko::BodyModel): gas pressure (N/m), shape matching stiffness and
+    // linear fraction; all 0 = plain springs.
+    double pressure = 0.0;
+    double shape_stiffness = 0.0;
+    double shape_linear = 0.0;
 };
 
 // How greedy finishes the faces its stop angle leaves with more than three particles: not at all
