@@ -177,6 +177,31 @@ TEST_F(Simulate, BodyContactCanBeSwitchedOff)
     EXPECT_GT(on.top_body_y, 1.5);
 }
 
+TEST_F(Simulate, BodyModelsApplyToEveryBody)
+{
+    auto state = [&](const std::string& flags) {
+        EXPECT_EQ(
+            simulate(sample("drop.scene.json") + " --seconds 2 " + flags + " --out " + out("state.json")), 0)
+            << err;
+        return nlohmann::json::parse(read_text(dir / "state.json"));
+    };
+    const nlohmann::json plain = state("");
+    const nlohmann::json gas = state("--pressure 800");
+    const nlohmann::json jelly = state("--shape-stiffness 1 --shape-linear 0.5");
+    EXPECT_EQ(plain["bodies"][0]["pressure"], 0.0);
+    EXPECT_EQ(gas["bodies"][0]["pressure"], 800.0);
+    EXPECT_EQ(jelly["bodies"][0]["shape_stiffness"], 1.0);
+    EXPECT_EQ(jelly["bodies"][0]["shape_linear"], 0.5);
+    // At rest on the floor the gas holds more of the area than the springs alone.
+    const auto area_loss = [](const nlohmann::json& s) {
+        const auto& b = s["bodies"][0];
+        return std::abs(b["area"].get<double>() - b["rest_area"].get<double>()) /
+               b["rest_area"].get<double>();
+    };
+    EXPECT_LT(area_loss(gas), area_loss(plain));
+    EXPECT_NE(gas["bodies"][0]["particles"], plain["bodies"][0]["particles"]);
+}
+
 TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
 {
     const struct {
@@ -190,6 +215,9 @@ TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
         {sample("drop.scene.json") + " --substeps many", "--substeps"},
         {sample("drop.scene.json") + " --steps 5 --seconds 1", "--steps"},
         {sample("drop.scene.json") + " --body-contact maybe", "--body-contact"},
+        {sample("drop.scene.json") + " --pressure -5", "--pressure"},
+        {sample("drop.scene.json") + " --shape-stiffness 1.5", "--shape-stiffness"},
+        {sample("drop.scene.json") + " --shape-linear -1", "--shape-linear"},
     };
     for (const auto& c : cases) {
         EXPECT_NE(simulate(c.args + " --out " + out("state.json")), 0) << c.args;

@@ -30,6 +30,9 @@ struct SimulateSettings {
     std::optional<std::string> sleeping; // "on" or "off"
     std::optional<std::string> integrator;
     std::optional<std::string> body_contact; // "on" or "off"
+    std::optional<double> pressure;          // every body's gas pressure (N/m)
+    std::optional<double> shape_stiffness;   // every body's shape matching, [0, 1]
+    std::optional<double> shape_linear;      // every body's shape matching linear fraction, [0, 1]
     std::string out;
     std::optional<std::string> trace;
     FrameOptions frames; // --frames DIR [--frame-every N] [--size WxH]
@@ -51,6 +54,22 @@ int parse_substeps(const std::string& text)
     if (used != text.size() || value < 1 || value > 1000)
         throw Error("--substeps", "", "expected auto or an integer in [1, 1000], got '" + text + "'");
     return value;
+}
+
+// --pressure, --shape-stiffness, --shape-linear: the same model for every body of the scene.
+void apply_body_model_overrides(const SimulateSettings& s, Scene& scene)
+{
+    if (s.pressure && (!(*s.pressure >= 0.0) || !std::isfinite(*s.pressure)))
+        throw Error("--pressure", "", "must be a finite number >= 0 (N/m)");
+    for (const auto& [value, flag] :
+         {std::pair{s.shape_stiffness, "--shape-stiffness"}, std::pair{s.shape_linear, "--shape-linear"}}) {
+        if (value && !(*value >= 0.0 && *value <= 1.0)) throw Error(flag, "", "must be in [0, 1]");
+    }
+    for (SceneBody& body : scene.bodies) {
+        if (s.pressure) body.pressure = *s.pressure;
+        if (s.shape_stiffness) body.shape_stiffness = *s.shape_stiffness;
+        if (s.shape_linear) body.shape_linear = *s.shape_linear;
+    }
 }
 
 // The scene with the command line's overrides applied and checked.
@@ -84,6 +103,7 @@ Scene scene_with_overrides(const SimulateSettings& s)
             throw Error("--body-contact", "", "expected on or off, got '" + *s.body_contact + "'");
         scene.contact.bodies = *s.body_contact == "on";
     }
+    apply_body_model_overrides(s, scene);
     return scene;
 }
 
@@ -125,6 +145,9 @@ nlohmann::ordered_json body_state(const World& world, BodyId id, const SceneBody
     body["rest_area"] = b.rest_area;
     body["perimeter"] = world.hull_perimeter(id);
     body["rest_perimeter"] = b.rest_perimeter;
+    body["pressure"] = b.model.pressure;
+    body["shape_stiffness"] = b.model.shape_stiffness;
+    body["shape_linear"] = b.model.shape_linear;
     return body;
 }
 
@@ -238,6 +261,13 @@ void add_simulate_command(CLI::App& app, int& exit_code)
                     std::string("integrator (overrides the scene): ") + integrator_names);
     sub->add_option("--body-contact", settings->body_contact,
                     "on or off: bodies collide with each other (overrides the scene's contact.bodies)");
+    sub->add_option("--pressure", settings->pressure,
+                    "gas pressure of every body in N/m, 0 = none (overrides the scene and the assets)");
+    sub->add_option(
+        "--shape-stiffness", settings->shape_stiffness,
+        "shape matching of every body: pull toward the rest shape per 1/60 s, 0 = off, 1 = rigid");
+    sub->add_option("--shape-linear", settings->shape_linear,
+                    "shape matching of every body: fraction of the goal that may squash and stretch");
     sub->add_option("--out", settings->out, "final state JSON file (written atomically)")->required();
     sub->add_option("--trace", settings->trace, "JSON Lines file with one line of metrics per frame");
     add_frame_options(*sub, settings->frames);
