@@ -18,10 +18,13 @@ Vec2 World::center_of_mass(BodyId id) const
 
 double World::hull_area(BodyId id) const
 {
-    double twice = 0.0;
     const auto loop = hull(id);
+    // Relative to the first hull particle: far from the origin absolute coordinates make each
+    // shoelace term huge and the small difference of two of them loses the body's area.
+    const Vec2 origin = position(loop[0]);
+    double twice = 0.0;
     for (std::size_t h = 0; h < loop.size(); ++h) {
-        twice += cross(position(loop[h]), position(loop[h + 1 == loop.size() ? 0 : h + 1]));
+        twice += cross(position(loop[h]) - origin, position(loop[h + 1 == loop.size() ? 0 : h + 1]) - origin);
     }
     return 0.5 * twice;
 }

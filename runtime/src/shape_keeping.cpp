@@ -1,9 +1,12 @@
 #include "meko/shape_keeping.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
 
+#include "meko/collision.hpp"
 #include "meko/parabola.hpp"
 
 namespace meko {
@@ -40,6 +43,216 @@ bool holds_area(double chord, double rest)
     return chord > rest_tolerance * rest;
 }
 
+// The steepest a bend may leave its chord: a parabola of height h over a chord c leaves it at
+// atan(4 h / c), and it lies inside the triangle of its chord and its two end tangents. h <= c
+// (76 degrees): a spring squashed to a micrometre gets a micrometre-sized bend, not the kilometre
+// the paper's share of the area would ask for, while ordinary squashes (an octagon at 80% of its
+// size needs h = c / 2) keep the paper's distribution.
+constexpr double max_bend_per_chord = 1.0;
+// At a corner, the two bends meeting there on the same side stay inside disjoint wedges when each
+// takes less than half the corner's angle on that side (0.45: the slack covers the drawn outline's
+// s^2 / (s^2 - 1) scale, 1.016 at 8 segments).
+constexpr double corner_share = 0.45;
+constexpr double two_pi = 6.283185307179586;
+
+// The angle of the hull's inside at point `at` (between its edges to `before` and `after`), in
+// [0, 2 pi).
+double inside_angle(Vec2 before, Vec2 at, Vec2 after)
+{
+    const Vec2 out = after - at;
+    const Vec2 back = before - at;
+    const double angle = std::atan2(cross(out, back), dot(out, back));
+    return angle < 0.0 ? angle + two_pi : angle;
+}
+
+// The nearest hull point before point k (or after it, step = n - 1 or 1) at another position: a
+// collapsed spring has no direction, the corner is made by the springs beside it. Itself when
+// every point is there.
+Vec2 neighbour(std::span<const Vec2> points, std::size_t k, std::size_t step)
+{
+    const std::size_t n = points.size();
+    for (std::size_t i = (k + step) % n; i != k; i = (i + step) % n)
+        if (!(points[i] == points[k])) return points[i];
+    return points[k];
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b)
+{
+    const Vec2 e = b - a;
+    const double e2 = length_squared(e);
+    const double t = e2 > 0.0 ? std::clamp(dot(p - a, e) / e2, 0.0, 1.0) : 0.0;
+    return length(p - (a + e * t));
+}
+
+// Whether hull springs k and j meet at an end point (neighbours, or across collapsed springs):
+// their bends are kept apart by the corner rule, not by distance.
+bool share_an_end(std::span<const Vec2> points, std::size_t k, std::size_t j)
+{
+    const Vec2 a = points[k];
+    const Vec2 b = next_point(points, k);
+    const Vec2 c = points[j];
+    const Vec2 d = next_point(points, j);
+    return c == a || c == b || d == a || d == b;
+}
+
+// The distance between the chords of springs k and j (0 when they touch).
+double chord_distance(std::span<const Vec2> points, std::size_t k, std::size_t j)
+{
+    const Vec2 a = points[k];
+    const Vec2 b = next_point(points, k);
+    const Vec2 c = points[j];
+    const Vec2 d = next_point(points, j);
+    if (segments_touch(a, b, c, d)) return 0.0;
+    return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                     point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+// Half the distance from spring k's chord to the nearest chord it shares no end with, or `limit`
+// if none is nearer than twice that. A bend lies within its height of its chord, so two bends each
+// under half the distance between their chords cannot meet.
+double clearance(std::span<const Vec2> points, std::size_t k, double limit)
+{
+    const Vec2 a = points[k];
+    const Vec2 b = next_point(points, k);
+    const Vec2 lo{std::min(a.x, b.x) - 2.0 * limit, std::min(a.y, b.y) - 2.0 * limit};
+    const Vec2 hi{std::max(a.x, b.x) + 2.0 * limit, std::max(a.y, b.y) + 2.0 * limit};
+    double nearest = 2.0 * limit;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+        if (j == k || share_an_end(points, k, j)) continue;
+        const Vec2 c = points[j];
+        const Vec2 d = next_point(points, j);
+        if (std::max(c.x, d.x) < lo.x || std::min(c.x, d.x) > hi.x || std::max(c.y, d.y) < lo.y ||
+            std::min(c.y, d.y) > hi.y)
+            continue;
+        nearest = std::min(nearest, chord_distance(points, k, j));
+    }
+    return 0.5 * nearest;
+}
+
+// The drawn outline is the parabola scaled by up to s^2 / (s^2 - 1) (1.016 at 8 segments); boxes
+// and clearances allow for 1.02.
+constexpr double drawn_scale = 1.02;
+
+// The rectangle a bend of signed height h (> 0 to the right of the chord) lies in: the chord and
+// the chord moved h along its normal.
+std::array<Vec2, 4> bend_box(std::span<const Vec2> points, std::size_t k, double height)
+{
+    const Vec2 a = points[k];
+    const Vec2 b = next_point(points, k);
+    const double chord = length(b - a);
+    const Vec2 right = chord > 0.0 ? -perp(b - a) / chord : Vec2{};
+    const Vec2 up = right * (drawn_scale * height);
+    return {a, b, b + up, a + up};
+}
+
+// Separating-axis test of two rectangles (either may be flat).
+bool boxes_overlap(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q)
+{
+    const auto separated_along = [&](Vec2 axis) {
+        if (length_squared(axis) == 0.0) return false;
+        double p_lo = dot(p[0], axis), p_hi = p_lo, q_lo = dot(q[0], axis), q_hi = q_lo;
+        for (int i = 1; i < 4; ++i) {
+            p_lo = std::min(p_lo, dot(p[i], axis));
+            p_hi = std::max(p_hi, dot(p[i], axis));
+            q_lo = std::min(q_lo, dot(q[i], axis));
+            q_hi = std::max(q_hi, dot(q[i], axis));
+        }
+        return p_hi < q_lo || q_hi < p_lo;
+    };
+    for (const auto* box : {&p, &q}) {
+        const Vec2 along = (*box)[1] - (*box)[0];
+        if (separated_along(along) || separated_along(perp(along))) return false;
+    }
+    return true;
+}
+
+// The tallest bend spring k may have on one side (outward > 0, inward < 0), as a magnitude: no
+// taller than its chord, and with end angles that fit the corners at both of its ends.
+double tallest_bend(std::span<const Vec2> points, std::size_t k, double rest, bool outward)
+{
+    const std::size_t n = points.size();
+    const Vec2 a = points[k];
+    const Vec2 b = next_point(points, k);
+    const double chord = length(b - a);
+    if (!holds_area(chord, rest)) return 0.0;
+    const double inside_a = inside_angle(neighbour(points, k, n - 1), a, b);
+    const double inside_b = inside_angle(a, b, neighbour(points, (k + 1) % n, 1));
+    const double corner_a = outward ? two_pi - inside_a : inside_a;
+    const double corner_b = outward ? two_pi - inside_b : inside_b;
+    const double steepest =
+        std::min({std::atan(4.0 * max_bend_per_chord), corner_share * corner_a, corner_share * corner_b});
+    return 0.25 * chord * std::tan(steepest);
+}
+
+// The area of spring k's tallest bend on one side, (2/3) c h; with `clear`, also clear of every
+// other spring's bend however it is bent (what the spread of the area cut off may use).
+double bend_capacity(std::span<const Vec2> points, std::size_t k, double rest, bool outward, bool clear)
+{
+    const double chord = length(next_point(points, k) - points[k]);
+    double height = tallest_bend(points, k, rest, outward);
+    if (clear && height > 0.0) height = std::min(height, clearance(points, k, height) / drawn_scale);
+    return (2.0 / 3.0) * chord * height;
+}
+
+// Last pass: a bend whose box overlaps that of a spring it shares no end with (the paper's share
+// on a hull that nearly touches itself) is lowered to under half the distance between their
+// chords. Each spring is lowered at most once and later ones only get lower, so afterwards every
+// such pair is apart or both under half their distance: no two bends meet.
+void keep_bends_apart(std::span<const Vec2> points, std::span<double> heights)
+{
+    const std::size_t n = points.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        if (heights[k] == 0.0) continue;
+        for (std::size_t j = 0; j < n; ++j) {
+            if (j == k || share_an_end(points, k, j)) continue;
+            if (!boxes_overlap(bend_box(points, k, heights[k]), bend_box(points, j, heights[j]))) continue;
+            const double most = 0.5 * chord_distance(points, k, j) / drawn_scale;
+            heights[k] = std::clamp(heights[k], -most, most);
+        }
+    }
+}
+
+// PAPER 7's sums over the hull springs that can hold area.
+struct PaperSums {
+    double stretched = 0.0;  // Si: sum of |L - d| over stretched springs
+    double compressed = 0.0; // Sk: sum of |L - d| over compressed springs
+    double length = 0.0;     // sum of L
+
+    void add(double chord, double rest)
+    {
+        if (!holds_area(chord, rest)) return;
+        length += chord;
+        if (is_stretched(chord, rest)) stretched += chord - rest;
+        if (is_compressed(chord, rest)) compressed += rest - chord;
+    }
+};
+
+// The area (signed, > 0 outward) PAPER 7 gives one spring: the paper's rule when the springs it
+// names exist; otherwise the other kind alone, bent against its habit; otherwise every spring in
+// proportion to its length. The shares sum to dP.
+double paper_area(const PaperSums& sums, double area_error, double chord, double rest)
+{
+    if (area_error == 0.0 || !holds_area(chord, rest)) return 0.0;
+    const double missing = std::fabs(area_error);
+    const bool too_large = area_error < 0.0;
+    const double main_sum = too_large ? sums.stretched : sums.compressed; // springs that carry dP
+    const double other_sum = too_large ? sums.compressed : sums.stretched;
+    const double direction = too_large ? -1.0 : 1.0; // the sign of the net area to add
+    const double x = std::fabs(chord - rest);
+    const bool is_main = too_large ? is_stretched(chord, rest) : is_compressed(chord, rest);
+    const bool is_other = too_large ? is_compressed(chord, rest) : is_stretched(chord, rest);
+    if (main_sum > 0.0) {
+        // The main kind takes dP plus the excess (other/main)|dP| that the other kind gives back
+        // bending its habitual way.
+        if (is_main) return direction * (x / main_sum) * (missing + (other_sum / main_sum) * missing);
+        if (is_other) return -direction * (x / main_sum) * missing;
+        return 0.0;
+    }
+    if (other_sum > 0.0) return is_other ? direction * (x / other_sum) * missing : 0.0;
+    if (sums.length > 0.0) return direction * (chord / sums.length) * missing;
+    return 0.0;
+}
+
 } // namespace
 
 HullShape make_hull_shape(const Asset& asset, double scale)
@@ -68,8 +281,12 @@ HullShape make_hull_shape(const Asset& asset, double scale)
 
 double polygon_area(std::span<const Vec2> points)
 {
+    if (points.empty()) return 0.0;
+    // Relative to the first point, so that a polygon far from the origin keeps its precision.
+    const Vec2 origin = points[0];
     double twice_area = 0.0;
-    for (std::size_t k = 0; k < points.size(); ++k) twice_area += cross(points[k], next_point(points, k));
+    for (std::size_t k = 0; k < points.size(); ++k)
+        twice_area += cross(points[k] - origin, next_point(points, k) - origin);
     return 0.5 * twice_area;
 }
 
@@ -97,48 +314,37 @@ void perimeter_bend_heights(std::span<const Vec2> hull_points, const HullShape& 
 void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape, std::span<double> heights)
 {
     const std::size_t n = hull_points.size();
-    // Chord lengths are kept in `heights` until the areas are known, so no scratch memory is needed.
-    double stretched_sum = 0.0;  // Si: sum of |L - d| over stretched springs
-    double compressed_sum = 0.0; // Sk: sum of |L - d| over compressed springs
-    double length_sum = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const double chord = length(next_point(hull_points, k) - hull_points[k]);
-        heights[k] = chord;
-        const double rest = shape.rest_lengths[k];
-        if (!holds_area(chord, rest)) continue;
-        length_sum += chord;
-        if (is_stretched(chord, rest)) stretched_sum += chord - rest;
-        if (is_compressed(chord, rest)) compressed_sum += rest - chord;
-    }
+    const auto chord_of = [&](std::size_t k) { return length(next_point(hull_points, k) - hull_points[k]); };
+    PaperSums sums;
+    for (std::size_t k = 0; k < n; ++k) sums.add(chord_of(k), shape.rest_lengths[k]);
     const double area_error = shape.rest_area - polygon_area(hull_points); // dP = P0 - P
-    const double missing = std::fabs(area_error);
-    // Who carries the correction: the paper's rule when the springs it names exist; otherwise the
-    // other kind alone, bent against its habit; otherwise every spring in proportion to its length.
-    const bool too_large = area_error < 0.0;
-    const double main_sum = too_large ? stretched_sum : compressed_sum; // springs that carry dP
-    const double other_sum = too_large ? compressed_sum : stretched_sum;
-    const double direction = too_large ? -1.0 : 1.0; // the sign of the net area to add
+    // `heights` holds each spring's area until the heights are known, so no scratch memory is needed.
+    double kept = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-        const double chord = heights[k];
         const double rest = shape.rest_lengths[k];
-        double area = 0.0;
-        if (area_error != 0.0 && holds_area(chord, rest)) {
-            const double x = std::fabs(chord - rest);
-            const bool is_main = too_large ? is_stretched(chord, rest) : is_compressed(chord, rest);
-            const bool is_other = too_large ? is_compressed(chord, rest) : is_stretched(chord, rest);
-            if (main_sum > 0.0) {
-                // PAPER 7: the main kind takes dP plus the excess (other/main)|dP| that the other
-                // kind gives back bending its habitual way.
-                if (is_main) area = direction * (x / main_sum) * (missing + (other_sum / main_sum) * missing);
-                if (is_other) area = -direction * (x / main_sum) * missing;
-            } else if (other_sum > 0.0) {
-                if (is_other) area = direction * (x / other_sum) * missing;
-            } else if (length_sum > 0.0) {
-                area = direction * (chord / length_sum) * missing;
-            }
-        }
-        heights[k] = parabola_height_for_area(chord, area);
+        const double wanted = paper_area(sums, area_error, chord_of(k), rest);
+        heights[k] = std::clamp(wanted, -bend_capacity(hull_points, k, rest, false, false),
+                                bend_capacity(hull_points, k, rest, true, false));
+        kept += heights[k];
     }
+    // What the caps cut off goes to the springs with room left in its direction (within their
+    // clearance), in proportion to that room.
+    const double deficit = area_error - kept;
+    const bool outward = deficit > 0.0;
+    const double direction = outward ? 1.0 : -1.0;
+    const auto room_of = [&](std::size_t k) {
+        const double cap = bend_capacity(hull_points, k, shape.rest_lengths[k], outward, true);
+        return std::max(0.0, cap - direction * heights[k]);
+    };
+    double room = 0.0;
+    if (deficit != 0.0)
+        for (std::size_t k = 0; k < n; ++k) room += room_of(k);
+    const double share = room > 0.0 ? std::min(1.0, std::fabs(deficit) / room) : 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double area = share > 0.0 ? heights[k] + direction * share * room_of(k) : heights[k];
+        heights[k] = parabola_height_for_area(chord_of(k), area);
+    }
+    keep_bends_apart(hull_points, heights);
 }
 
 } // namespace meko

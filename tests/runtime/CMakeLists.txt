@@ -14,3 +14,13 @@ meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
 # exact tunneling oracle.
 set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling_slow_test.cpp
                             PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+
+# Reliability tests (exact predicates, precision far from the origin, render outlines), one
+# executable of their own so that they build apart from the physics suite.
+file(GLOB MEKO_RELIABILITY_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/reliability/*_test.cpp")
+list(FILTER MEKO_RELIABILITY_TESTS EXCLUDE REGEX "_slow_test\\.cpp$")
+meko_add_test_suite(meko_runtime_reliability_tests LABEL unit SOURCES ${MEKO_RELIABILITY_TESTS}
+                    LIBS meko::runtime CGAL::CGAL)
+# The soak (label slow: ctest --preset ci leaves it out; ctest --preset ci -L slow runs it).
+meko_add_test_suite(meko_runtime_reliability_slow_tests LABEL slow SOURCES
+                    "${CMAKE_CURRENT_SOURCE_DIR}/reliability/soak_slow_test.cpp" LIBS meko::runtime)
