@@ -136,13 +136,24 @@ TEST(Collision, CornerHitsRecurseAndStayInside)
     Obstacles valley;
     const Vec2 v[] = {{-1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0}};
     valley.add_polyline(v);
-    for (const Vec2 to : {Vec2{0.0, -5.0}, Vec2{0.3, -2.0}, Vec2{-0.01, -100.0}, Vec2{0.0, 0.0}}) {
-        const Vec2 from{0.0, 0.5};
+    const Vec2 from{0.0, 0.5};
+    for (const Vec2 to : {Vec2{0.0, -5.0}, Vec2{0.3, -2.0}, Vec2{-0.01, -100.0}}) {
         const ParticleMove move =
             resolve_particle_move(valley, model(1.0, 0.0), from, to, (to - from) * 60.0, from);
+        // The particle bounced on (staying at `from`, the fallback, would make the checks below
+        // empty): every move here is long and elastic, so it ends far from where it started.
+        EXPECT_GT(length(move.position - from), 1.0) << to.x << " " << to.y;
+        EXPECT_GE(move.bounces, 2) << to.x << " " << to.y;
         EXPECT_GT(move.position.y, std::abs(move.position.x)) << to.x << " " << to.y; // inside the V
         EXPECT_TRUE(path_is_clear(valley, from, move.position, from));
+        EXPECT_GT(move.velocity.y, std::abs(move.velocity.x)) << "leaving the V upward";
     }
+    // Aimed exactly at the corner: the one case where staying put is the documented answer (the
+    // hit is at the end of the move, and the pushed-off point is not reachable in a straight line).
+    const ParticleMove at_corner =
+        resolve_particle_move(valley, model(1.0, 0.0), from, {0.0, 0.0}, {0.0, -30.0}, from);
+    EXPECT_GT(at_corner.position.y, std::abs(at_corner.position.x));
+    EXPECT_TRUE(path_is_clear(valley, from, at_corner.position, from));
 }
 
 TEST(Collision, ParticleStartingOnASegmentKeepsTheReferenceSide)
@@ -214,9 +225,18 @@ TEST(Collision, ParticleAtTheBottomOfAValleyStaysInIt)
          {Vec2{0.0, -0.1}, Vec2{0.05, -0.1}, Vec2{-0.05, -0.1}, Vec2{0.3, 0.1}, Vec2{-0.3, 0.1}}) {
         const ParticleMove move =
             resolve_particle_move(valley, model(0.3, 0.2), corner, to, (to - corner) * 60.0, centre);
-        EXPECT_TRUE(move.position == corner || move.position.y > std::abs(move.position.x))
-            << to.x << " " << to.y;
+        // Strictly inside: the corner itself is on both slopes, so a particle left there (the
+        // fallback that keeps `from`) fails, and the path check below then has a real path to judge.
+        EXPECT_GT(move.position.y, std::abs(move.position.x)) << to.x << " " << to.y;
         EXPECT_TRUE(path_is_clear(valley, corner, move.position, centre));
+        EXPECT_GT(move.velocity.y, std::abs(move.velocity.x)) << "bounced up into the V";
+        // The V is symmetric: so is the answer (straight down has no mirror image; its side is the
+        // first segment's, by index).
+        if (to.x == 0.0) continue;
+        const Vec2 mirrored_to{-to.x, to.y};
+        const ParticleMove mirrored = resolve_particle_move(valley, model(0.3, 0.2), corner, mirrored_to,
+                                                            (mirrored_to - corner) * 60.0, centre);
+        EXPECT_EQ(mirrored.position, (Vec2{-move.position.x, move.position.y})) << to.x << " " << to.y;
     }
     // Up into the V: free.
     EXPECT_EQ(

@@ -55,12 +55,15 @@ TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
     for (Integrator integrator :
          {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
           Integrator::rk2, Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd}) {
-        World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 4));
+        // Automatic substeps: every integrator stays stable, so the bodies land and rest on the
+        // floor (at a fixed 4 substeps the explicit ones blew the stiff square up, unnoticed).
+        World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, auto_substeps));
         const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}};
         world.add_obstacle(floor);
         world.add_body(test::grid_square(1.0, 4, 0.1, {2000.0, 5.0, 0.0, 0.0}), test::body_at({0.0, 1.0}));
         world.add_body(test::grid_square(1.0, 3, 0.1, {2000.0, 5.0, 20000.0, 50.0}),
                        test::body_at({3.0, 0.6}));
+        ASSERT_GT(world.bounding_box(BodyId{0}).min.y, 0.4) << "starts in the air";
         const long before = allocations.load();
         for (int s = 0; s < 300; ++s) {
             world.apply_body_force(BodyId{0}, {1.0, 0.0});
@@ -68,7 +71,11 @@ TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
             world.update(1.0 / 60.0);
         }
         EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
-        EXPECT_GT(world.last_contacts() + world.step_count(), 0u);
+        // The body fell onto the floor and rests there: the contact code ran inside the counted
+        // steps (a count of reflections would not show it: resting contact needs none).
+        const Box box = world.bounding_box(BodyId{0});
+        EXPECT_LT(box.min.y, 0.05) << to_string(integrator) << ": resting on the floor";
+        EXPECT_GT(box.min.y, -1e-6) << to_string(integrator) << ": not through it";
     }
 }
 
