@@ -93,10 +93,23 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     mSpacing = lengthBox();
     mSpacing->setToolTip(tr("resample the hull to this particle spacing first"));
 
+    mFinishBox = new QComboBox;
+    mFinishBox->setObjectName("greedyFinishBox");
+    mFinishBox->setToolTip(tr("greedy: how faces left open at the stop angle are finished: each by its own "
+                              "constrained Delaunay triangulation, by greedy without a stop angle, or not at "
+                              "all (the paper's algorithm exactly, which may leave floppy modes)"));
+    for (meshgen::GreedyFinish f :
+         {meshgen::GreedyFinish::cdt, meshgen::GreedyFinish::greedy, meshgen::GreedyFinish::none})
+        mFinishBox->addItem(f == meshgen::GreedyFinish::none
+                                ? tr("paper (no finish)")
+                                : tr("finish %1").arg(QString::fromUtf8(to_string(f))),
+                            static_cast<int>(f));
+
     auto* minAngleLabel = caption(tr("min"));
-    mGreedyWidgets = {minAngleLabel, mMinAngle};
+    mGreedyWidgets = {minAngleLabel, mMinAngle, mFinishBox};
     controls->addWidget(minAngleLabel);
     controls->addWidget(mMinAngle);
+    controls->addWidget(mFinishBox);
     auto* refineLabel = caption(tr("angle"));
     auto* edgeLabel = caption(tr("edge"));
     auto* lloydLabel = caption(tr("lloyd"));
@@ -210,6 +223,12 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
             [this, s = trackEditSessions(mMinAngle)](double v) {
                 parameterEdited(tr("min angle"), s(), [v](Options& o) { o.min_angle_deg = v; });
             });
+    connect(mFinishBox, &QComboBox::currentIndexChanged, this, [this] {
+        const auto finish = static_cast<meshgen::GreedyFinish>(mFinishBox->currentData().toInt());
+        // Each choice is its own undo step: a new session every time.
+        parameterEdited(tr("greedy finish"), ++mFinishEdits,
+                        [finish](Options& o) { o.greedy_finish = finish; });
+    });
     connect(mRefineAngle, &QDoubleSpinBox::valueChanged, this,
             [this, s = trackEditSessions(mRefineAngle)](double v) {
                 parameterEdited(tr("refine angle"), s(), [v](Options& o) { o.refine_min_angle_deg = v; });
@@ -369,8 +388,10 @@ void MeshPane::showHistogram()
 void MeshPane::syncParameters()
 {
     const meshgen::MeshOptions& o = mDocument->options();
-    const QSignalBlocker b1(mMinAngle), b2(mRefineAngle), b3(mMaxEdge), b4(mLloyd), b5(mSpacing);
+    const QSignalBlocker b1(mMinAngle), b2(mRefineAngle), b3(mMaxEdge), b4(mLloyd), b5(mSpacing),
+        b6(mFinishBox);
     mMinAngle->setValue(o.min_angle_deg);
+    mFinishBox->setCurrentIndex(mFinishBox->findData(static_cast<int>(o.greedy_finish)));
     mRefineAngle->setValue(o.refine_min_angle_deg);
     mMaxEdge->setValue(o.refine_max_edge);
     mLloyd->setValue(o.lloyd_iterations);

@@ -84,6 +84,8 @@ private:
 
     QComboBox* mAlgorithmBox = nullptr;
     QComboBox* mKeepingBox = nullptr;
+    QComboBox* mFinishBox = nullptr; // greedy finish (cdt, greedy, none)
+    int mFinishEdits = 0;            // undo session of each greedy finish choice
     QDoubleSpinBox* mMinAngle = nullptr;
     QDoubleSpinBox* mRefineAngle = nullptr;
     QDoubleSpinBox* mMaxEdge = nullptr;

@@ -1,6 +1,7 @@
 // The whole editor driven as a user would: draw a hull on the canvas, drag, undo and redo,
 // generate both meshes, export them, save, reopen, recover an autosave, drop a file, preview.
 #include <QAction>
+#include <QComboBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
@@ -273,6 +274,30 @@ private slots:
         // The CDT pane of the same square is rigid: nothing to animate.
         QCOMPARE(mWindow->panes()[1]->result().rigidity.floppyModes, 0);
         QVERIFY(mWindow->panes()[1]->result().rigidity.mode.empty());
+    }
+
+    void greedyFinishIsChosenInThePane()
+    {
+        // The same square, finished by default; choosing "paper (no finish)" in the greedy pane's box
+        // leaves the shearing quad (one floppy mode), as one undo step.
+        meshgen::HullSource square;
+        square.name = "square";
+        square.hull = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        square.options.min_angle_deg = 59.0;
+        mWindow->document()->reset(square, true, QString());
+        QVERIFY(waitForMeshes());
+        MeshPane* greedy = mWindow->panes()[0];
+        QCOMPARE(greedy->result().asset->metrics.floppy_modes, 0);
+        auto* finish = greedy->findChild<QComboBox*>("greedyFinishBox");
+        QVERIFY(finish);
+        QCOMPARE(finish->currentData().toInt(), static_cast<int>(meshgen::GreedyFinish::cdt));
+        finish->setCurrentIndex(finish->findData(static_cast<int>(meshgen::GreedyFinish::none)));
+        QCOMPARE(mWindow->document()->options().greedy_finish, meshgen::GreedyFinish::none);
+        QVERIFY(waitForMeshes());
+        QCOMPARE(greedy->result().asset->metrics.floppy_modes, 1);
+        mWindow->document()->undoStack()->undo();
+        QCOMPARE(mWindow->document()->options().greedy_finish, meshgen::GreedyFinish::cdt);
+        QCOMPARE(finish->currentData().toInt(), static_cast<int>(meshgen::GreedyFinish::cdt));
     }
 
     void previewDropsBodiesOntoTheGround()

@@ -137,6 +137,21 @@ private slots:
         QVERIFY(preview.world()->body(BodyId{0}).shape_keeping == ShapeKeeping::none);
     }
 
+    void bodiesTakeTheAssetsBodyModel()
+    {
+        // The material panel's pressure and shape matching reach the preview through the baked asset.
+        Asset balloon = mSquare;
+        balloon.model = {300.0, 0.4, 0.1};
+        Preview preview;
+        preview.setBodies({balloon, mTriangle});
+        QCOMPARE(preview.world()->body(BodyId{0}).model.pressure, 300.0);
+        QCOMPARE(preview.world()->body(BodyId{0}).model.shape_stiffness, 0.4);
+        QCOMPARE(preview.world()->body(BodyId{0}).model.shape_linear, 0.1);
+        QCOMPARE(preview.world()->body(BodyId{1}).model.pressure, 0.0);
+        for (int k = 0; k < 120; ++k) preview.stepOnce();
+        for (double x : preview.world()->positions_x()) QVERIFY(std::isfinite(x));
+    }
+
     void bodyContactIsOnByDefault()
     {
         Preview preview;
