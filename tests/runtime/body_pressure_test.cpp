@@ -216,14 +216,45 @@ TEST_P(PressureEveryIntegrator, CollapsedAndInvertedBodyStaysFiniteNearAndFarFro
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PressureEveryIntegrator,
-                         ::testing::Values(Integrator::paper_euler, Integrator::symplectic_euler,
-                                           Integrator::verlet, Integrator::rk2, Integrator::rk4,
-                                           Integrator::implicit_euler, Integrator::xpbd),
+                         ::testing::Values(Integrator::paper_euler, Integrator::euler,
+                                           Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
+                                           Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
                              std::string name = meko::to_string(param.param);
                              for (char& c : name)
                                  if (c == '-') c = '_';
                              return name;
                          });
+
+} // namespace
+
+namespace {
+
+// Pressure and shape matching are computed body by body, each by one thread: the same bits with
+// any number of workers.
+TEST(BodyModels, SameBitsWithAnyWorkerCount)
+{
+    const auto run = [](int workers) {
+        meko::WorldDef def = meko::test::world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 120.0,
+                                                   meko::auto_substeps);
+        def.workers = workers;
+        meko::World world(def);
+        for (int k = 0; k < 8; ++k) {
+            meko::BodyDef body = meko::test::body_at({1.3 * k, 0.8 + 0.2 * k});
+            body.pressure = 100.0 * (k % 3);
+            if (k % 2 == 1) body.shape_stiffness = 0.3;
+            world.add_body(meko::test::soft_square(), body);
+        }
+        const std::vector<Vec2> ground{{-2.0, 0.0}, {12.0, 0.0}};
+        world.add_obstacle(ground);
+        for (int s = 0; s < 240; ++s) world.step();
+        std::vector<double> state(world.positions_x().begin(), world.positions_x().end());
+        state.insert(state.end(), world.velocities_y().begin(), world.velocities_y().end());
+        return state;
+    };
+    const std::vector<double> one = run(1);
+    EXPECT_EQ(run(2), one);
+    EXPECT_EQ(run(3), one);
+}
 
 } // namespace
