@@ -3,6 +3,7 @@
 
 #include "bake_cli.hpp"
 #include "meko/asset_io.hpp"
+#include "meko/world.hpp"
 
 namespace meko::cli::test {
 namespace {
@@ -39,6 +40,32 @@ TEST(InspectCli, PrintsContentsAndMetrics)
     double mass = 0.0;
     for (double m : asset.masses) mass += m;
     EXPECT_NEAR(j["total_mass"].get<double>(), mass, 1e-12);
+}
+
+TEST(InspectCli, ShowsTheBakedBodyModel)
+{
+    const auto dir = scratch_dir("inspect_model");
+    ASSERT_EQ(run_meko("bake '" + samples_hulls() +
+                           "/star.hull.json' --pressure 250 --shape-stiffness 0.5 -o '" + dir.string() + "'",
+                       dir)
+                  .exit_code,
+              0);
+    const std::string file = "'" + (dir / "star.greedy.meko").string() + "'";
+    const CliRun text = run_meko("inspect " + file, dir);
+    EXPECT_NE(text.out.find("model:       pressure 250 N/m, shape matching 0.5\n"), std::string::npos)
+        << text.out;
+    const auto j = nlohmann::json::parse(run_meko("inspect --json " + file, dir).out);
+    EXPECT_EQ(j["model"]["pressure"], 250.0);
+    EXPECT_EQ(j["model"]["shape_stiffness"], 0.5);
+    EXPECT_EQ(read_asset(dir / "star.greedy.meko").model.pressure, 250.0);
+    // The gas is part of the stable step inspect reports.
+    const Asset plain = [&] {
+        Asset a = read_asset(dir / "star.greedy.meko");
+        a.model = {};
+        return a;
+    }();
+    World world;
+    EXPECT_LT(j["stable_steps"]["symplectic-euler"].get<double>(), world.stable_step(world.add_body(plain)));
 }
 
 TEST(InspectCli, RejectsAMalformedAssetWithTheLoadersMessage)

@@ -63,6 +63,19 @@ std::string hex(std::uint64_t value)
     return text;
 }
 
+// "plain springs", or the body model's non-zero parts: "pressure 400 N/m, shape matching 0.5".
+std::string model_text(const BodyModel& m)
+{
+    std::string text;
+    if (m.pressure > 0.0) text = "pressure " + format_number(m.pressure) + " N/m";
+    if (m.shape_stiffness > 0.0) {
+        if (!text.empty()) text += ", ";
+        text += "shape matching " + format_number(m.shape_stiffness);
+        if (m.shape_linear > 0.0) text += " (linear " + format_number(m.shape_linear) + ")";
+    }
+    return text.empty() ? "plain springs" : text;
+}
+
 std::string features_text(std::uint32_t features)
 {
     return (features & feature::stretch_limit) != 0 ? "stretch_limit" : "none";
@@ -107,6 +120,7 @@ void print_text(const Asset& asset)
               << "parameters:  " << asset.parameters << '\n'
               << "source hash: " << hex(asset.source_hash) << '\n'
               << "features:    " << features_text(asset.features) << '\n'
+              << "model:       " << model_text(asset.model) << '\n'
               << "particles:   " << asset.positions.size() << " (hull loop " << asset.hull.size()
               << "), total mass " << format_number(total_mass(asset)) << " kg\n"
               << "springs:     " << asset.springs.size() << '\n'
@@ -169,6 +183,10 @@ void print_json(const Asset& asset)
                                 {"parameters", nlohmann::json::parse(asset.parameters)},
                                 {"source_hash", hex(asset.source_hash)},
                                 {"features", features_text(asset.features)},
+                                {"model",
+                                 {{"pressure", asset.model.pressure},
+                                  {"shape_stiffness", asset.model.shape_stiffness},
+                                  {"shape_linear", asset.model.shape_linear}}},
                                 {"particles", asset.positions.size()},
                                 {"hull_loop", asset.hull.size()},
                                 {"total_mass", total_mass(asset)},
