@@ -38,6 +38,11 @@ else()
   message(STATUS "meko bench: Google Benchmark not found (libbenchmark-dev), meko_bench_runtime is skipped")
 endif()
 
+# A fixed number of steps of one world, for instruction counters (callgrind): what a change costs a
+# scene that does not use it, measured exactly whatever the machine's load (docs/benchmarks.md).
+add_executable(meko_step_cost ${CMAKE_CURRENT_SOURCE_DIR}/step_cost.cpp)
+target_link_libraries(meko_step_cost PRIVATE meko::runtime meko::warnings)
+
 # --- meshgen: every mesh algorithm on hulls of 10 to 1,000 vertices (results: bench/results/meshgen.json) ---
 find_package(benchmark QUIET)
 if(TARGET meko_meshgen AND benchmark_FOUND)

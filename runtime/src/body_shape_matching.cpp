@@ -42,6 +42,21 @@ Matrix2 rotation_of(const Matrix2& apq)
     return {c, -s, s, c};
 }
 
+// The goal's linear map: the rotation of A_pq, blended with its area-keeping linear fit by beta.
+Matrix2 goal_map(const Matrix2& apq, double aqq_xx, double aqq_xy, double aqq_yy, double beta)
+{
+    const Matrix2 rotation = rotation_of(apq);
+    if (!(beta > 0.0)) return rotation;
+    const Matrix2 linear{apq.xx * aqq_xx + apq.xy * aqq_xy, apq.xx * aqq_xy + apq.xy * aqq_yy,
+                         apq.yx * aqq_xx + apq.yy * aqq_xy, apq.yx * aqq_xy + apq.yy * aqq_yy};
+    const double det = linear.xx * linear.yy - linear.xy * linear.yx;
+    // An inverted or flattened fit has no area-keeping scale: the rotation alone is the goal.
+    if (!(det > 1e-12)) return rotation;
+    const double keep = beta / std::sqrt(det);
+    return {keep * linear.xx + (1.0 - beta) * rotation.xx, keep * linear.xy + (1.0 - beta) * rotation.xy,
+            keep * linear.yx + (1.0 - beta) * rotation.yx, keep * linear.yy + (1.0 - beta) * rotation.yy};
+}
+
 } // namespace
 
 double shape_pull_per_step(double shape_stiffness, double h)
@@ -83,48 +98,38 @@ void World::add_body_models(std::span<const Vec2> rest)
 void World::match_shape(const ShapeMatch& match, double h)
 {
     const Body& body = mBodies[match.body];
-    const std::uint32_t first = body.first_particle, end = first + body.particle_count;
-    const double* qx = mShapeRestX.data() + match.first_rest; // indexed by particle within the body
-    const double* qy = mShapeRestY.data() + match.first_rest;
-    double cx = 0.0, cy = 0.0;
-    for (std::uint32_t p = first; p < end; ++p) {
-        cx += mMass[p] * mX[p];
-        cy += mMass[p] * mY[p];
-    }
-    cx /= body.mass;
-    cy /= body.mass;
+    const std::uint32_t n = body.particle_count;
+    const double* __restrict mass = mMass.data() + body.first_particle;
+    double* __restrict x = mX.data() + body.first_particle;
+    double* __restrict y = mY.data() + body.first_particle;
+    double* __restrict vx = mVX.data() + body.first_particle;
+    double* __restrict vy = mVY.data() + body.first_particle;
+    const double* __restrict qx = mShapeRestX.data() + match.first_rest;
+    const double* __restrict qy = mShapeRestY.data() + match.first_rest;
+    // One pass for the centre and the moment matrix. As sum m q = 0, A_pq = sum m (x - o) q^T for any
+    // origin o: the first particle, so that far from the origin no digits are lost.
+    const double ox = x[0], oy = y[0];
+    double sx = 0.0, sy = 0.0;
     Matrix2 apq;
-    for (std::uint32_t p = first; p < end; ++p) {
-        const double m = mMass[p], rx = mX[p] - cx, ry = mY[p] - cy;
-        const double q_x = qx[p - first], q_y = qy[p - first];
-        apq.xx += m * rx * q_x;
-        apq.xy += m * rx * q_y;
-        apq.yx += m * ry * q_x;
-        apq.yy += m * ry * q_y;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const double rx = x[k] - ox, ry = y[k] - oy, mqx = mass[k] * qx[k], mqy = mass[k] * qy[k];
+        sx += mass[k] * rx;
+        sy += mass[k] * ry;
+        apq.xx += rx * mqx;
+        apq.xy += rx * mqy;
+        apq.yx += ry * mqx;
+        apq.yy += ry * mqy;
     }
-    Matrix2 goal = rotation_of(apq);
-    const double beta = body.model.shape_linear;
-    if (beta > 0.0) {
-        const Matrix2 linear{
-            apq.xx * match.aqq_xx + apq.xy * match.aqq_xy, apq.xx * match.aqq_xy + apq.xy * match.aqq_yy,
-            apq.yx * match.aqq_xx + apq.yy * match.aqq_xy, apq.yx * match.aqq_xy + apq.yy * match.aqq_yy};
-        const double det = linear.xx * linear.yy - linear.xy * linear.yx;
-        // An inverted or flattened fit has no area-keeping scale: the rotation alone is the goal.
-        if (det > 1e-12) {
-            const double keep = beta / std::sqrt(det);
-            goal = {keep * linear.xx + (1.0 - beta) * goal.xx, keep * linear.xy + (1.0 - beta) * goal.xy,
-                    keep * linear.yx + (1.0 - beta) * goal.yx, keep * linear.yy + (1.0 - beta) * goal.yy};
-        }
-    }
-    const double alpha = shape_pull_per_step(body.model.shape_stiffness, h);
-    for (std::uint32_t p = first; p < end; ++p) {
-        const double q_x = qx[p - first], q_y = qy[p - first];
-        const double dx = alpha * (cx + goal.xx * q_x + goal.xy * q_y - mX[p]);
-        const double dy = alpha * (cy + goal.yx * q_x + goal.yy * q_y - mY[p]);
-        mX[p] += dx;
-        mY[p] += dy;
-        mVX[p] += dx / h;
-        mVY[p] += dy / h;
+    const Matrix2 goal = goal_map(apq, match.aqq_xx, match.aqq_xy, match.aqq_yy, body.model.shape_linear);
+    const double alpha = shape_pull_per_step(body.model.shape_stiffness, h), per_h = 1.0 / h;
+    const double cx = sx / body.mass, cy = sy / body.mass; // the centre, about o
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const double dx = alpha * (cx + goal.xx * qx[k] + goal.xy * qy[k] - (x[k] - ox));
+        const double dy = alpha * (cy + goal.yx * qx[k] + goal.yy * qy[k] - (y[k] - oy));
+        x[k] += dx;
+        y[k] += dy;
+        vx[k] += dx * per_h;
+        vy[k] += dy * per_h;
     }
 }
 
