@@ -18,7 +18,7 @@ namespace {
 constexpr double body_size = 1.0;    // m, every hull is scaled to this bounding box
 constexpr double drop_seconds = 2.0; // s, fall, impact and settling
 constexpr double longest_step = 1.0 / 240.0;
-constexpr int blow_up_steps = 1000; // steps an undamped body must survive at a stable step
+constexpr int blow_up_steps = 1000; // steps a body must survive at a stable step
 constexpr int blow_up_bisections = 12;
 constexpr double blow_up_energy = 10.0; // blow-up: energy above this multiple of the start's
 
@@ -115,9 +115,9 @@ BodyScene drop_scene(const Asset& asset, double h)
     return scene;
 }
 
-// Whether the undamped, weightless body, released slightly deformed, keeps its energy bounded
-// for blow_up_steps symplectic Euler steps of h.
-bool survives_undamped(const Asset& asset, double h)
+// Whether the weightless body, with its own damping (as meshgen's prediction counts it), released
+// slightly deformed, keeps its energy bounded for blow_up_steps symplectic Euler steps of h.
+bool survives(const Asset& asset, double h)
 {
     BodyScene scene;
     scene.asset = deformed_start(asset, 1.01);
@@ -125,9 +125,7 @@ bool survives_undamped(const Asset& asset, double h)
     scene.world.integrator = Integrator::symplectic_euler;
     scene.world.dt = h;
     scene.world.substeps = 1;
-    BodyDef body;
-    body.damping_scale = 0.0;
-    scene.bodies.push_back(body);
+    scene.bodies.push_back(BodyDef{});
     World world = build_world(scene);
     const double start = world.kinetic_energy() + world.potential_energy();
     for (int s = 0; s < blow_up_steps; ++s) {
@@ -138,15 +136,15 @@ bool survives_undamped(const Asset& asset, double h)
     return true;
 }
 
-// The largest step the undamped body survives, by bisection in log space around the prediction.
+// The largest step the damped body survives, by bisection in log space around the prediction.
 double measured_stable_dt(const Asset& asset, double predicted)
 {
     double lo = predicted / 8.0;
     double hi = predicted * 8.0;
-    if (!survives_undamped(asset, lo) || survives_undamped(asset, hi)) return NAN;
+    if (!survives(asset, lo) || survives(asset, hi)) return NAN;
     for (int k = 0; k < blow_up_bisections; ++k) {
         const double mid = std::sqrt(lo * hi);
-        (survives_undamped(asset, mid) ? lo : hi) = mid;
+        (survives(asset, mid) ? lo : hi) = mid;
     }
     return lo;
 }
@@ -254,7 +252,7 @@ SuiteResult run_meshes_suite(const SuiteContext& context)
         {"integrator", "symplectic-euler"},
         {"dt_rule", "min(1/240 s, stable_dt / 2) per mesh"},
         {"repeats", plan.repeats},
-        {"measured_stable_dt_rule", "largest undamped symplectic Euler step surviving " +
+        {"measured_stable_dt_rule", "largest symplectic Euler step of the damped body surviving " +
                                         std::to_string(blow_up_steps) + " steps from a 1% stretch, " +
                                         std::to_string(blow_up_bisections) +
                                         " log bisections in [dt/8, 8 dt]"},

@@ -134,7 +134,7 @@ void write_mesh_quality_plot(const std::filesystem::path& path, const nlohmann::
            "font-size='11'>\n<rect width='980' height='440' fill='white'/>\n";
     const Panel step(70, 40, 340, 320, 0.1, 10.0);
     const Panel strain(500, 40, 340, 320, 1e-4, 10.0);
-    step.frame(svg, "undamped stable step (measured), relative to cdt", "stable step / cdt's");
+    step.frame(svg, "stable step (measured, damped), relative to cdt", "stable step / cdt's");
     strain.frame(svg, "drop test: largest spring strain", "max |L - L0| / L0");
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         const std::string& colour = palette()[k % palette().size()];
