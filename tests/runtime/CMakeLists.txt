@@ -24,3 +24,6 @@ meko_add_test_suite(meko_runtime_reliability_tests LABEL unit SOURCES ${MEKO_REL
 # The soak (label slow: ctest --preset ci leaves it out; ctest --preset ci -L slow runs it).
 meko_add_test_suite(meko_runtime_reliability_slow_tests LABEL slow SOURCES
                     "${CMAKE_CURRENT_SOURCE_DIR}/reliability/soak_slow_test.cpp" LIBS meko::runtime)
+# Tracking every allocated byte replaces operator new too: the decoders' allocation bound.
+meko_add_test_suite(meko_runtime_decode_allocation_tests LABEL unit SOURCES
+                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/decode_allocation_test.cpp" LIBS meko::runtime)
