@@ -8,11 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,13 +27,20 @@ namespace {
 constexpr int steps_per_integrator = 125000;
 constexpr int kick_every = 2400; // 20 s at 120 Hz
 
-// Resident set size (bytes), the second field of /proc/self/statm (in pages).
+// Resident set size (bytes), the second field of /proc/self/statm (in pages). Read with open and
+// read into a stack buffer: an ifstream's buffer would itself be memory that ASan's quarantine
+// keeps, and the sampling would make the growth it looks for.
 long resident_bytes()
 {
-    std::ifstream statm("/proc/self/statm");
+    char text[128] = {};
+    const int fd = ::open("/proc/self/statm", O_RDONLY);
+    if (fd < 0) return 0;
+    const ssize_t got = ::read(fd, text, sizeof text - 1);
+    ::close(fd);
+    if (got <= 0) return 0;
     long size = 0;
     long resident = 0;
-    statm >> size >> resident;
+    if (std::sscanf(text, "%ld %ld", &size, &resident) != 2) return 0;
     return resident * sysconf(_SC_PAGESIZE);
 }
 
