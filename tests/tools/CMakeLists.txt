@@ -6,3 +6,11 @@ foreach(t meko_tools_tests meko_tools_golden_tests meko_tools_slow_tests)
     target_compile_definitions(${t} PRIVATE MEKO_CLI="$<TARGET_FILE:meko>")
   endif()
 endforeach()
+
+# Fault tests (SIGKILL, full disk, read-only folder, output path that is a folder) against the
+# real `meko` binary, in an executable of their own.
+meko_add_test_suite(meko_tools_fault_tests LABEL unit SOURCES
+                    "${CMAKE_CURRENT_SOURCE_DIR}/faults/cli_faults_test.cpp"
+                    LIBS meko::runtime meko::raster nlohmann_json::nlohmann_json)
+add_dependencies(meko_tools_fault_tests meko)
+target_compile_definitions(meko_tools_fault_tests PRIVATE MEKO_CLI="$<TARGET_FILE:meko>")
