@@ -211,7 +211,7 @@ HullSource decode_hull_json(std::string_view text, std::string_view source)
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // a syntax error, or a number out of range (1e333)
         throw Error(std::string(source), "", std::string("not valid JSON: ") + e.what());
     }
     ObjectReader reader(root, "", source);

@@ -113,6 +113,8 @@ TEST(HullJson, RejectsUnknownKeys)
 TEST(HullJson, RejectsBadFieldValues)
 {
     EXPECT_NE(decode_error("{not json").find("not valid JSON"), std::string::npos);
+    // A number beyond double's range is refused with a message, not an escaped exception (fuzzing).
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1e333,0],[0,1]]")).find("not valid JSON"), std::string::npos);
     EXPECT_NE(decode_error(hull_text("[[0,0],[1],[0,1]]")).find("hull[1]: must be a pair"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"mode": "soft"})")).find("material.mode"),

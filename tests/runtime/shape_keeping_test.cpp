@@ -206,7 +206,10 @@ TEST_F(AreaKeeping, AreaTooLargeWithOnlyCompressedSpringsBendsThemInward)
     expect_rest_area(hull);
     EXPECT_LT(heights[2], 0.0);
     EXPECT_LT(heights[3], 0.0);
-    EXPECT_EQ(heights[0], 0.0);
+    // The paper's bend of spring 2 alone would swing past the corner at (4, 4) (67 degrees against its
+    // 63.4): capped, it leaves the rest of the area to the others, so spring 0, at rest length, bends
+    // inward too instead of the outline crossing itself.
+    EXPECT_LE(heights[0], 0.0);
 }
 
 TEST_F(AreaKeeping, AllSpringsAtRestLengthButAreaLostUsesLengths)
