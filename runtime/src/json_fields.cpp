@@ -92,29 +92,66 @@ void write_laid_out(std::string& out, const nlohmann::ordered_json& value, int d
     out += "\n" + outer + "]";
 }
 
+// Builds the document as nlohmann's own parser does, refusing a key repeated in one object
+// (nlohmann keeps the last silently; a repeated key is almost always a mistake). Events go straight
+// to the DOM builder, with one set of keys per open object: linear in the text (nlohmann's
+// callback parser, used before, rescans the enclosing array at every object's end: quadratic).
+class RepeatedKeyGuard {
+public:
+    using Json = nlohmann::ordered_json;
+    RepeatedKeyGuard(Json& root, std::string_view source) : mBuilder(root), mSource(source) {}
+
+    bool null() { return mBuilder.null(); }
+    bool boolean(bool v) { return mBuilder.boolean(v); }
+    bool number_integer(Json::number_integer_t v) { return mBuilder.number_integer(v); }
+    bool number_unsigned(Json::number_unsigned_t v) { return mBuilder.number_unsigned(v); }
+    bool number_float(Json::number_float_t v, const Json::string_t& text)
+    {
+        return mBuilder.number_float(v, text);
+    }
+    bool string(Json::string_t& v) { return mBuilder.string(v); }
+    bool binary(Json::binary_t& v) { return mBuilder.binary(v); }
+    bool start_object(std::size_t n)
+    {
+        mKeys.emplace_back();
+        return mBuilder.start_object(n);
+    }
+    bool key(Json::string_t& k)
+    {
+        if (!mKeys.back().insert(k).second)
+            throw Error(std::string(mSource), k, "key appears twice in the same object");
+        return mBuilder.key(k);
+    }
+    bool end_object()
+    {
+        mKeys.pop_back();
+        return mBuilder.end_object();
+    }
+    bool start_array(std::size_t n) { return mBuilder.start_array(n); }
+    bool end_array() { return mBuilder.end_array(); }
+    bool parse_error(std::size_t position, const std::string& last, const nlohmann::detail::exception& e)
+    {
+        return mBuilder.parse_error(position, last, e);
+    }
+
+private:
+    nlohmann::detail::json_sax_dom_parser<Json> mBuilder;
+    std::string_view mSource;
+    std::vector<std::set<std::string>> mKeys;
+};
+
 } // namespace
 
 nlohmann::ordered_json parse_json(std::string_view text, std::string_view source)
 {
-    // nlohmann keeps the last of repeated keys silently; a repeated key is almost always a mistake.
-    std::vector<std::set<std::string>> keys;
-    const auto on_event = [&](int, nlohmann::ordered_json::parse_event_t event,
-                              nlohmann::ordered_json& parsed) {
-        using Event = nlohmann::ordered_json::parse_event_t;
-        if (event == Event::object_start)
-            keys.emplace_back();
-        else if (event == Event::object_end)
-            keys.pop_back();
-        else if (event == Event::key && !keys.back().insert(parsed.get<std::string>()).second)
-            throw Error(std::string(source), parsed.get<std::string>(),
-                        "key appears twice in the same object");
-        return true;
-    };
+    nlohmann::ordered_json root;
+    RepeatedKeyGuard guard(root, source);
     try {
-        return nlohmann::ordered_json::parse(text.begin(), text.end(), on_event);
+        nlohmann::ordered_json::sax_parse(text.begin(), text.end(), &guard);
     } catch (const nlohmann::ordered_json::exception& e) {
         throw Error(std::string(source), "", "invalid JSON: " + without_exception_prefix(e.what()));
     }
+    return root;
 }
 
 std::string member_path(const std::string& parent, std::string_view key)
