@@ -17,48 +17,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "bench_grid.hpp"
 #include "meko/asset.hpp"
 #include "meko/world.hpp"
 
 namespace {
-
-meko::Asset grid(std::uint32_t n)
-{
-    meko::Asset asset;
-    asset.name = "grid";
-    asset.generator = "step-cost";
-    const double spacing = 0.1, centre = 0.5 * spacing * (n - 1);
-    const auto id = [n](std::uint32_t x, std::uint32_t y) { return y * n + x; };
-    for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) {
-            asset.positions.push_back({spacing * x - centre, spacing * y - centre});
-            asset.masses.push_back(1.0);
-        }
-    const auto spring = [&](std::uint32_t i, std::uint32_t j, meko::SpringKind kind) {
-        const double rest = meko::length(asset.positions[i] - asset.positions[j]);
-        asset.springs.push_back({i, j, rest, 2000.0, 10.0, 20000.0, 100.0, kind});
-    };
-    for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) {
-            const bool edge_row = y == 0 || y == n - 1, edge_column = x == 0 || x == n - 1;
-            if (x + 1 < n)
-                spring(id(x, y), id(x + 1, y),
-                       edge_row ? meko::SpringKind::hull : meko::SpringKind::internal);
-            if (y + 1 < n)
-                spring(id(x, y), id(x, y + 1),
-                       edge_column ? meko::SpringKind::hull : meko::SpringKind::internal);
-            if (x + 1 < n && y + 1 < n) {
-                spring(id(x, y), id(x + 1, y + 1), meko::SpringKind::internal);
-                asset.triangles.push_back({id(x, y), id(x + 1, y), id(x + 1, y + 1)});
-                asset.triangles.push_back({id(x, y), id(x + 1, y + 1), id(x, y + 1)});
-            }
-        }
-    for (std::uint32_t x = 0; x + 1 < n; ++x) asset.hull.push_back(id(x, 0));
-    for (std::uint32_t y = 0; y + 1 < n; ++y) asset.hull.push_back(id(n - 1, y));
-    for (std::uint32_t x = n - 1; x > 0; --x) asset.hull.push_back(id(x, n - 1));
-    for (std::uint32_t y = n - 1; y > 0; --y) asset.hull.push_back(id(0, y));
-    return asset;
-}
 
 // Sets the body model on runtimes whose BodyDef has one; false on older ones.
 template <class Def>
@@ -90,7 +53,7 @@ int main(int argc, char** argv)
     def.dt = 1.0 / 240.0;
     def.contact.settings.bodies = false;
     meko::World world(def);
-    const meko::Asset asset = grid(8);
+    const meko::Asset asset = meko::bench::grid_asset(8, true);
     for (int b = 0; b < 64; ++b) {
         meko::BodyDef body;
         body.position = {2.0 * b, 0.0};

@@ -215,15 +215,9 @@ TEST_P(PressureEveryIntegrator, CollapsedAndInvertedBodyStaysFiniteNearAndFarFro
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, PressureEveryIntegrator,
-                         ::testing::Values(Integrator::paper_euler, Integrator::euler,
-                                           Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
-                                           Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd),
+INSTANTIATE_TEST_SUITE_P(All, PressureEveryIntegrator, ::testing::ValuesIn(meko::test::every_integrator),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
-                             std::string name = meko::to_string(param.param);
-                             for (char& c : name)
-                                 if (c == '-') c = '_';
-                             return name;
+                             return meko::test::integrator_test_name(param.param);
                          });
 
 } // namespace

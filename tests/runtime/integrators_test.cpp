@@ -10,10 +10,6 @@
 namespace meko {
 namespace {
 
-constexpr Integrator all_integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
-    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
-
 // A body with no spring forces: every particle falls freely.
 Asset loose_particles()
 {
@@ -30,7 +26,7 @@ TEST(Integrators, FreeFallMatchesTheAnalyticOrDiscreteSolution)
     const Vec2 p0{-2.0, 10.0};
     const double dt = 1.0 / 64.0;
     const int n = 200;
-    for (Integrator integrator : all_integrators) {
+    for (Integrator integrator : test::every_integrator) {
         World world(test::world_def(g, integrator, dt));
         world.add_body(loose_particles(), test::body_at(p0, v0));
         const Vec2 start = world.position(0);

@@ -3,12 +3,26 @@
 // Small assets built in code for the physics tests: a grid square and a lone spring.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "meko/asset.hpp"
 #include "meko/world.hpp"
 
 namespace meko::test {
+
+// Every integrator, for tests that must hold with each.
+inline constexpr Integrator every_integrator[] = {
+    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
+    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
+
+// A parameterised test's name for an integrator: its scene-file name with '_' for '-'.
+inline std::string integrator_test_name(Integrator integrator)
+{
+    std::string name = to_string(integrator);
+    for (char& c : name) c = c == '-' ? '_' : c;
+    return name;
+}
 
 // World settings for a test: gravity, integrator, fixed step and substeps; the rest default.
 inline WorldDef world_def(Vec2 gravity, Integrator integrator, double dt, int substeps = 1)

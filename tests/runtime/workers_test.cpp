@@ -75,14 +75,9 @@ TEST_P(WorkersGiveTheSameBits, ForAnyWorkerCount)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, WorkersGiveTheSameBits,
-                         ::testing::Values(Integrator::paper_euler, Integrator::euler,
-                                           Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
-                                           Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd),
+INSTANTIATE_TEST_SUITE_P(Integrators, WorkersGiveTheSameBits, ::testing::ValuesIn(test::every_integrator),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
-                             std::string name(to_string(param.param));
-                             for (char& c : name) c = c == '-' ? '_' : c;
-                             return name;
+                             return test::integrator_test_name(param.param);
                          });
 
 TEST(Workers, OutOfRangeCountsAreRefused)

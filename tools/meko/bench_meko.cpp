@@ -59,6 +59,16 @@ bool world_is_finite(const World& world)
            finite(world.velocities_y());
 }
 
+std::size_t inverted_triangles(const World& world, BodyId body)
+{
+    std::size_t inverted = 0;
+    for (const AssetTriangle& t : world.triangles(body)) {
+        const Vec2 a = world.position(t.a);
+        if (cross(world.position(t.b) - a, world.position(t.c) - a) <= 0.0) ++inverted;
+    }
+    return inverted;
+}
+
 std::vector<std::filesystem::path> sample_hull_files(const std::filesystem::path& folder)
 {
     std::vector<std::filesystem::path> files;

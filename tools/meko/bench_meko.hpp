@@ -27,6 +27,9 @@ double rms_distance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 // True when every particle position and velocity of the world is finite.
 bool world_is_finite(const World& world);
 
+// Fill triangles of a body folded now (non-positive signed area).
+std::size_t inverted_triangles(const World& world, BodyId body);
+
 // The sample hull files (*.hull.json) in a folder, sorted by name.
 std::vector<std::filesystem::path> sample_hull_files(const std::filesystem::path& folder);
 

@@ -93,12 +93,7 @@ void sample_shape(const World& world, ShapeError& error)
     for (std::uint32_t s = 0; s < world.spring_count(); ++s) {
         error.strain = std::max(error.strain, std::abs(world.spring_length(s) - rest[s]) / rest[s]);
     }
-    std::size_t inverted = 0;
-    for (const AssetTriangle& t : world.triangles(id)) {
-        const Vec2 a = world.position(t.a);
-        if (cross(world.position(t.b) - a, world.position(t.c) - a) <= 0.0) ++inverted;
-    }
-    error.inverted = std::max(error.inverted, inverted);
+    error.inverted = std::max(error.inverted, inverted_triangles(world, id));
     error.finite = error.finite && world_is_finite(world);
 }
 

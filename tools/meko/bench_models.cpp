@@ -82,16 +82,6 @@ double shape_error(const World& world, const Asset& asset)
     return worst / body_size;
 }
 
-std::size_t inverted_triangles(const World& world)
-{
-    std::size_t inverted = 0;
-    for (const AssetTriangle& t : world.triangles(BodyId{0})) {
-        const Vec2 a = world.position(t.a);
-        if (cross(world.position(t.b) - a, world.position(t.c) - a) <= 0.0) ++inverted;
-    }
-    return inverted;
-}
-
 nlohmann::json measure(const std::string& hull, const Mesh& mesh, const Asset& asset, const Model& model)
 {
     BodyScene scene;
@@ -107,7 +97,7 @@ nlohmann::json measure(const std::string& hull, const Mesh& mesh, const Asset& a
     std::size_t inverted = 0;
     for (int f = 0; f < frames; ++f) {
         world.step();
-        inverted = std::max(inverted, inverted_triangles(world));
+        inverted = std::max(inverted, inverted_triangles(world, id));
         if (f < frames - settling) continue;
         area = std::max(area,
                         std::abs(world.hull_area(id) - world.body(id).rest_area) / world.body(id).rest_area);
