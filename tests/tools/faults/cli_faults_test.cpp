@@ -210,6 +210,11 @@ TEST(CliFaults, ReadOnlyOutputFolder)
     const fs::path asset = out / "blob.refined.meko";
     const std::string earlier = "an earlier file, not to be lost";
     std::ofstream(asset, std::ios::binary) << earlier;
+    // The child runs as an unprivileged user (root ignores permissions); in a checkout under a folder
+    // closed to others it cannot even start meko, and there is nothing to test.
+    if (run({MEKO_CLI, "--help"}, dir, unprivileged()).exit_code != 0)
+        GTEST_SKIP() << "the unprivileged user cannot run " << MEKO_CLI
+                     << " (a folder on its path is closed)";
     fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                              fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
     const ChildEnd end = run(bake_blob(out), dir, unprivileged());
