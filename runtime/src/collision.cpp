@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "meko/collision.hpp"
+#include "orientation_filter.hpp"
 
 namespace meko {
 namespace {
@@ -83,17 +84,17 @@ bool first_hit(const Obstacles& obstacles, const ContactModel& model, Vec2 cur, 
         if (box_near_point(box, target, reach)) near.add(k);
         if (!box_overlaps_path(box, cur, target)) return true;
         const Segment& s = segments[k];
-        if (!segments_touch(cur, target, s.a, s.b)) return true;
+        if (!predicates::segments_touch(cur, target, s.a, s.b)) return true;
         Hit hit{0.0, 0, k, s};
-        if (point_on_segment(cur, s.a, s.b)) {
+        if (predicates::point_on_segment(cur, s.a, s.b)) {
             if (!enters_segment(s, cur, target, reference)) return true;
             // Starting on the segment and entering it: a hit at the start, pushed back to the
             // reference's side (either side, fixed, when the reference is on the line).
-            hit.side = orientation(s.a, s.b, reference);
+            hit.side = predicates::orientation(s.a, s.b, reference);
             if (hit.side == 0) hit.side = 1;
         } else {
             hit.t = hit_fraction(cur, target, s);
-            hit.side = orientation(s.a, s.b, cur);
+            hit.side = predicates::orientation(s.a, s.b, cur);
         }
         if (!found || hit.t < best.t || (hit.t == best.t && hit.index < best.index)) {
             best = hit;
@@ -135,7 +136,8 @@ Vec2 pushed_off(const Obstacles& obstacles, const ContactModel& model, const Hit
     double offset = std::max(model.offset, 1e-10 * scale);
     for (int attempt = 0; attempt < 4; ++attempt, offset *= 16.0) {
         const Vec2 p = h + n * offset;
-        const bool right_side = hit.side == 0 || orientation(hit.segment.a, hit.segment.b, p) == hit.side;
+        const bool right_side =
+            hit.side == 0 || predicates::orientation(hit.segment.a, hit.segment.b, p) == hit.side;
         if (right_side && path_is_clear(obstacles, cur, p, reference)) return p;
     }
     return cur;
@@ -155,8 +157,8 @@ Vec2 settle_on(const Segment& s, const ContactModel& model, Vec2 p, Vec2 v)
     // Beside the segment its own normal (the projection's rounding would tilt it); past an end the
     // direction from that end point.
     const Vec2 left = perp(e) / length(e);
-    const Vec2 n =
-        along > 0.0 && along < 1.0 ? (orientation(s.a, s.b, p) > 0 ? left : -left) : away / distance;
+    const Vec2 n = along > 0.0 && along < 1.0 ? (predicates::orientation(s.a, s.b, p) > 0 ? left : -left)
+                                              : away / distance;
     const double vn = dot(v, n);
     if (vn >= 0.0) return v;
     const double restitution = -vn >= model.restitution_threshold ? model.settings.restitution : 0.0;

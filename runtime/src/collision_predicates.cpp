@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "meko/collision.hpp"
+#include "orientation_filter.hpp"
 
 // Exact orientation for double inputs: a floating-point filter with Shewchuk's error bound, and an
 // exact expansion sum when the filter cannot decide. Exact signs make every collision decision
@@ -13,9 +14,6 @@
 
 namespace meko {
 namespace {
-
-// (3 + 16 eps) eps with eps = 2^-53: the bound of Shewchuk's orient2d stage A.
-constexpr double orientation_error_bound = 3.3306690738754716e-16;
 
 void two_sum(double a, double b, double& sum, double& error)
 {
@@ -226,51 +224,27 @@ int scaled_exact_orientation(Vec2 a, Vec2 b, Vec2 c)
     return sign_of_scaled_sum(terms, n);
 }
 
-int exact_orientation(Vec2 a, Vec2 b, Vec2 c)
+} // namespace
+
+int predicates::exact_orientation(Vec2 a, Vec2 b, Vec2 c)
 {
     if (in_plain_range(a, b, c)) return plain_exact_orientation(a, b, c);
     return scaled_exact_orientation(a, b, c);
 }
 
-bool boxes_overlap(Vec2 p, Vec2 q, Vec2 a, Vec2 b)
-{
-    return std::max(p.x, q.x) >= std::min(a.x, b.x) && std::max(a.x, b.x) >= std::min(p.x, q.x) &&
-           std::max(p.y, q.y) >= std::min(a.y, b.y) && std::max(a.y, b.y) >= std::min(p.y, q.y);
-}
-
-} // namespace
-
 int orientation(Vec2 a, Vec2 b, Vec2 c)
 {
-    const double left = (a.x - c.x) * (b.y - c.y);
-    const double right = (a.y - c.y) * (b.x - c.x);
-    const double det = left - right;
-    const double magnitude = std::abs(left) + std::abs(right);
-    const double bound = orientation_error_bound * magnitude;
-    // The filter's bound assumes no underflow: products this small go to the exact path.
-    if (magnitude > 0x1p-900) {
-        if (det > bound) return 1;
-        if (-det > bound) return -1;
-    }
-    return exact_orientation(a, b, c);
+    return predicates::orientation(a, b, c);
 }
 
 bool segments_touch(Vec2 p, Vec2 q, Vec2 a, Vec2 b)
 {
-    if (!boxes_overlap(p, q, a, b)) return false;
-    const int o1 = orientation(a, b, p);
-    const int o2 = orientation(a, b, q);
-    if (o1 * o2 > 0) return false;
-    const int o3 = orientation(p, q, a);
-    const int o4 = orientation(p, q, b);
-    if (o3 * o4 > 0) return false;
-    // All four collinear: overlapping boxes of collinear segments mean overlapping segments.
-    return true;
+    return predicates::segments_touch(p, q, a, b);
 }
 
 bool point_on_segment(Vec2 p, Vec2 a, Vec2 b)
 {
-    return boxes_overlap(p, p, a, b) && orientation(a, b, p) == 0;
+    return predicates::point_on_segment(p, a, b);
 }
 
 bool enters_segment(const Segment& s, Vec2 p, Vec2 to, Vec2 reference)
@@ -280,7 +254,7 @@ bool enters_segment(const Segment& s, Vec2 p, Vec2 to, Vec2 reference)
     const bool at_b = p == s.b;
     const Vec2 end = at_a ? s.a : s.b;
     const Vec2 other = at_a ? s.b : s.a;
-    const int to_side = orientation(s.a, s.b, to);
+    const int to_side = predicates::orientation(s.a, s.b, to);
     if (to_side == 0) {
         if (!at_a && !at_b) return true; // along the line from inside the segment: over it
         // Collinear, so the signs of the differences on an axis the segment spans (exact) say
@@ -290,14 +264,14 @@ bool enters_segment(const Segment& s, Vec2 p, Vec2 to, Vec2 reference)
         const double inward = use_x ? other.x - end.x : other.y - end.y;
         return (ahead > 0.0) == (inward > 0.0);
     }
-    const int side = orientation(s.a, s.b, reference);
+    const int side = predicates::orientation(s.a, s.b, reference);
     if (side == 0 || to_side == side) return false;
     if (!at_a && !at_b) return true; // across the segment from inside it
     // From an end point to the far side: the start moved infinitesimally toward the reference
     // crosses the segment exactly when `to` lies on the other end's side of the line through the
     // end point and the reference (or on that line, through the end point itself).
-    const int o = orientation(end, reference, to);
-    return o == 0 || o == orientation(end, reference, other);
+    const int o = predicates::orientation(end, reference, to);
+    return o == 0 || o == predicates::orientation(end, reference, other);
 }
 
 bool path_is_clear(const Obstacles& obstacles, Vec2 from, Vec2 to, Vec2 reference)
@@ -307,9 +281,10 @@ bool path_is_clear(const Obstacles& obstacles, Vec2 from, Vec2 to, Vec2 referenc
     obstacles.visit_near({std::min(from.x, to.x), std::min(from.y, to.y)},
                          {std::max(from.x, to.x), std::max(from.y, to.y)}, [&](std::uint32_t k) {
                              const Segment& s = segments[k];
-                             if (!segments_touch(from, to, s.a, s.b)) return true;
+                             if (!predicates::segments_touch(from, to, s.a, s.b)) return true;
                              // Leaving a segment the particle sits on touches it only at the start.
-                             if (point_on_segment(from, s.a, s.b) && !enters_segment(s, from, to, reference))
+                             if (predicates::point_on_segment(from, s.a, s.b) &&
+                                 !enters_segment(s, from, to, reference))
                                  return true;
                              clear = false;
                              return false;

@@ -273,6 +273,7 @@ void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
     const Body& b = mBodies[second];
     const std::uint32_t pairs[2][2] = {{first, second}, {second, first}};
     for (const auto& [from, to] : pairs) {
+        if (mBodyTurn[to] == 0) continue; // a body crushed flat pushes nothing out
         const Body& body = from == first ? a : b;
         const Box& target = mBodyBoxes[to];
         for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
@@ -503,6 +504,7 @@ void World::find_body_pairs()
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
             if (!filters_match(mBodies[a], mBodies[b])) continue;
             if (mAsleep[a] && mAsleep[b]) continue; // two still bodies: nothing new between them
+            if (mBodyTurn[a] == 0 && mBodyTurn[b] == 0) continue; // neither has edges that push
             mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
         }
     }
