@@ -208,6 +208,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     add_body_models(rest);
     choose_substeps();
     mBodyBoxes.resize(mBodies.size());
+    mBodyEndBoxes.resize(mBodies.size());
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
     mBodyObstacles.resize(mBodies.size());

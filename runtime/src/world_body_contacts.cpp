@@ -80,20 +80,19 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
 // nearest edge if it ends within `reach` of one (resting contact) or inside the hull. `self`: the
 // hull is the point's own (no inside test; `skip`, the point itself, leaves out its own two
 // edges). Only edges whose swept box comes within reach of the point's path get the detailed
-// tests; a point found inside with no edge near takes the nearest edge of the whole hull.
+// tests; a point found inside with no edge near takes the nearest edge of the whole hull. The
+// inside test (crossing parity) runs only when nothing is near and the end point lies in `hull_box`,
+// the box of the hull's end positions (grown by the reach).
 template <class HullEdge>
 bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, std::uint32_t count, std::uint32_t skip, bool self,
-                 double reach, EdgeChoice& choice)
+                 double reach, const Box& hull_box, EdgeChoice& choice)
 {
     const Box path = path_box(p0, p1);
     const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
     for (std::uint32_t h = 0; h < count; ++h) {
         const HullEdge& e = edges[h];
-        if (e.a == skip || e.b == skip) continue; // a particle's own edges (self-contact)
-        if (!self && (e.a1.y > p1.y) != (e.b1.y > p1.y) &&
-            p1.x < e.a1.x + (p1.y - e.a1.y) * (e.b1.x - e.a1.x) / (e.b1.y - e.a1.y))
-            choice.inside = !choice.inside;
         if (!boxes_overlap(moved, e.box)) continue;
+        if (e.a == skip || e.b == skip) continue; // a particle's own edges (self-contact)
         double tau = 0.0;
         if (edge_contact::enters(p0, p1, e.a0, e.a1, e.b0, e.b1, tau) && tau < choice.tau) {
             choice.edge = h;
@@ -104,7 +103,14 @@ bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, std::uint32_t count, s
     }
     if (choice.entered) return true;
     if (choice.has_nearest && choice.distance2 <= reach * reach) return true;
-    if (self || !choice.inside) return false;
+    if (self || !boxes_overlap(path_box(p1, p1), hull_box)) return false;
+    for (std::uint32_t h = 0; h < count; ++h) {
+        const HullEdge& e = edges[h];
+        if ((e.a1.y > p1.y) != (e.b1.y > p1.y) &&
+            p1.x < e.a1.x + (p1.y - e.a1.y) * (e.b1.x - e.a1.x) / (e.b1.y - e.a1.y))
+            choice.inside = !choice.inside;
+    }
+    if (!choice.inside) return false;
     choice.has_nearest = false;
     for (std::uint32_t h = 0; h < count; ++h) consider_nearest(choice, h, p0, p1, edges[h].a1, edges[h].b1);
     return true;
@@ -155,11 +161,17 @@ void World::update_body_box(std::uint32_t k)
     mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
     const std::uint32_t* hull = &mHull[body.first_hull];
     Box box{{mX0[hull[0]], mY0[hull[0]]}, {mX0[hull[0]], mY0[hull[0]]}};
+    Box end{{mX[hull[0]], mY[hull[0]]}, {mX[hull[0]], mY[hull[0]]}};
     for (std::uint32_t h = 0; h < body.hull_count; ++h) {
         const std::uint32_t p = hull[h];
         box = {{std::min({box.min.x, mX0[p], mX[p]}), std::min({box.min.y, mY0[p], mY[p]})},
                {std::max({box.max.x, mX0[p], mX[p]}), std::max({box.max.y, mY0[p], mY[p]})}};
+        end = {{std::min(end.min.x, mX[p]), std::min(end.min.y, mY[p])},
+               {std::max(end.max.x, mX[p]), std::max(end.max.y, mY[p])}};
     }
+    // Grown a little, so that no rounding of the inside test's crossings can reach beyond it.
+    mBodyEndBoxes[k] = {{end.min.x - mContactReach, end.min.y - mContactReach},
+                        {end.max.x + mContactReach, end.max.y + mContactReach}};
     const double margin = mContactReach;
     mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
     // An obstacle corner inside the box: the body's edges are needed this step.
@@ -249,7 +261,8 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const HullEdge* edges = &mHullEdges[body.first_hull];
     EdgeChoice choice;
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, edges, body.hull_count, skip, self, mContactReach, choice)) return;
+    if (!choose_edge(p0, p1, edges, body.hull_count, skip, self, mContactReach, mBodyEndBoxes[other], choice))
+        return;
     const HullEdge& e = edges[choice.edge];
     EdgeContact contact;
     contact.budget = correction_budget(choice, p0, e.a0, e.b0, p1, e.a1, e.b1);
@@ -295,7 +308,9 @@ void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>
     for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, edges, body.hull_count, no_particle, false, mContactReach, choice)) continue;
+        if (!choose_edge(*c, *c, edges, body.hull_count, no_particle, false, mContactReach,
+                         mBodyEndBoxes[index], choice))
+            continue;
         const HullEdge& e = edges[choice.edge];
         EdgeContact contact;
         contact.budget = correction_budget(choice, *c, e.a0, e.b0, *c, e.a1, e.b1);

@@ -381,6 +381,7 @@ private:
     std::vector<std::vector<EdgeContact>> mWorkerContacts;           // detection output per worker
     std::vector<ContactChunk> mContactChunks;
     std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
+    std::vector<Box> mBodyEndBoxes;         // box of each body's hull at the end of the step
     std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
     std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
     std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
