@@ -63,6 +63,37 @@ SpringMesh run(Algorithm algorithm, std::span<const Vec2> hull, const MeshOption
     throw std::logic_error("meshgen: unknown algorithm");
 }
 
+// The contract of every mesh (docs/reliability.md): finite particles, each on some fill triangle,
+// every fill triangle counter-clockwise with positive area as the asset's doubles give it. Checked
+// on the algorithm's output and again once the mesh is moved to its centre of mass (which rounds);
+// a mesh that breaks it (a sliver of nearly collinear hull vertices that rounding made flat or
+// clockwise) is refused with an error instead of being returned.
+void check_fill(std::span<const Vec2> positions, std::span<const AssetTriangle> triangles,
+                Algorithm algorithm, std::string_view source)
+{
+    const std::string what = std::string(to_string(algorithm)) + " mesh: ";
+    std::vector<bool> on_triangle(positions.size(), false);
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+        const AssetTriangle& t = triangles[k];
+        const double area = triangle_area(positions[t.a], positions[t.b], positions[t.c]);
+        if (!(area > 0.0))
+            throw Error(std::string(source), "triangles[" + std::to_string(k) + "]",
+                        what + "fill triangle of particles " + std::to_string(t.a) + ", " +
+                            std::to_string(t.b) + ", " + std::to_string(t.c) +
+                            " is flat or clockwise after rounding (nearly collinear hull vertices); "
+                            "try another algorithm or resample spacing");
+        on_triangle[t.a] = on_triangle[t.b] = on_triangle[t.c] = true;
+    }
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!std::isfinite(positions[i].x) || !std::isfinite(positions[i].y))
+            throw Error(std::string(source), "particles[" + std::to_string(i) + "]",
+                        what + "position is not finite");
+        if (!on_triangle[i])
+            throw Error(std::string(source), "particles[" + std::to_string(i) + "]",
+                        what + "particle lies on no fill triangle");
+    }
+}
+
 // The generator parameters that shaped this asset, as JSON object text.
 std::string parameters_json(const HullSource& source, Algorithm algorithm)
 {
@@ -111,6 +142,7 @@ Asset build_mesh(const HullSource& source, Algorithm algorithm)
     const auto start = std::chrono::steady_clock::now();
     const SpringMesh mesh = run(algorithm, hull, source.options);
     const auto stop = std::chrono::steady_clock::now();
+    check_fill(mesh.positions, mesh.triangles, algorithm, source.name);
 
     Asset asset;
     asset.name = source.name;
@@ -118,6 +150,7 @@ Asset build_mesh(const HullSource& source, Algorithm algorithm)
     asset.parameters = parameters_json(source, algorithm);
     asset.source_hash = source.source_hash;
     weight_mesh(mesh, source.material, asset);
+    check_fill(asset.positions, asset.triangles, algorithm, source.name);
     count_elements(asset, asset.metrics);
     asset.metrics.build_ms = std::chrono::duration<double, std::milli>(stop - start).count();
     return asset;

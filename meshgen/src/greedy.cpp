@@ -38,7 +38,6 @@
 #include <optional>
 #include <string>
 
-#include "greedy_ear_clipping.hpp"
 #include "greedy_geometry.hpp"
 #include "greedy_pockets.hpp"
 #include "greedy_spring_fan.hpp"
@@ -367,17 +366,25 @@ private:
         list.resize(kept);
     }
 
-    // The interior faces as fill triangles; faces left with more than 3 particles are ear clipped.
+    // The interior faces as fill triangles; a face left with more than 3 particles gets its
+    // constrained Delaunay triangulation. Ear clipping (as before) could end on three nearly
+    // collinear particles of a resampled hull's straight run: a sliver that rounding turns flat or
+    // clockwise, on which a particle's lumped mass is zero. The Delaunay criterion avoids such
+    // slivers wherever the face allows another triangle.
     std::vector<AssetTriangle> fill_triangles() const
     {
         std::vector<AssetTriangle> triangles;
+        std::vector<Vec2> corners;
         for (const Face& face : mFaces) {
             if (!face.interior) continue;
             if (face.cycle.size() == 3) {
                 triangles.push_back({face.cycle[0], face.cycle[1], face.cycle[2]});
                 continue;
             }
-            for (const AssetTriangle& t : greedy::ear_clip(mPositions, face.cycle)) triangles.push_back(t);
+            corners.clear();
+            for (const std::uint32_t k : face.cycle) corners.push_back(mPositions[k]);
+            for (const AssetTriangle& t : cdt_mesh(corners).triangles)
+                triangles.push_back({face.cycle[t.a], face.cycle[t.b], face.cycle[t.c]});
         }
         return triangles;
     }

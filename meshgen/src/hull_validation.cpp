@@ -147,6 +147,52 @@ void check_simple(std::span<const Vec2> polygon, std::string_view source)
     }
 }
 
+// Distance from p to the segment [a, b], computed relative to a.
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b)
+{
+    const Vec2 ab = b - a;
+    const Vec2 ap = p - a;
+    const double t = std::clamp(dot(ap, ab) / dot(ab, ab), 0.0, 1.0);
+    return length(ap - ab * t);
+}
+
+// A vertex within the duplicate tolerance of an edge it is not an end of: the polygon touches
+// itself within rounding. The exact tests above miss it (the vertex is a hair off the edge), and
+// CGAL's triangulation and refinement break on it: refinement runs without end or trips on a
+// collinear face, since the gap would need triangles as thin as the rounding. Vertices are swept
+// by x against each edge's box widened by the tolerance.
+void check_near_touches(std::span<const Vec2> polygon, double diagonal, std::string_view source)
+{
+    const double tolerance = duplicate_tolerance * diagonal;
+    const std::size_t n = polygon.size();
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return polygon[a].x < polygon[b].x; });
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 a = polygon[k];
+        const Vec2 b = polygon[(k + 1) % n];
+        const double lo_x = std::min(a.x, b.x) - tolerance;
+        const double hi_x = std::max(a.x, b.x) + tolerance;
+        const double lo_y = std::min(a.y, b.y) - tolerance;
+        const double hi_y = std::max(a.y, b.y) + tolerance;
+        auto it = std::lower_bound(order.begin(), order.end(), lo_x,
+                                   [&](std::size_t v, double x) { return polygon[v].x < x; });
+        for (; it != order.end() && polygon[*it].x <= hi_x; ++it) {
+            const std::size_t v = *it;
+            if (v == k || v == (k + 1) % n) continue;
+            const Vec2 p = polygon[v];
+            if (p.y < lo_y || p.y > hi_y) continue;
+            const double d = distance_to_segment(p, a, b);
+            if (d > tolerance) continue;
+            throw Error(std::string(source), vertex_field(v),
+                        "nearly touches edge " + std::to_string(k) + " (" + vertex_field(k) + " to " +
+                            vertex_field((k + 1) % n) + "): " + short_number(d) + " from it, less than " +
+                            short_number(duplicate_tolerance) + " of the hull's bounding-box diagonal");
+        }
+    }
+}
+
 } // namespace
 
 std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source)
@@ -166,6 +212,7 @@ std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_vie
     if (std::abs(area) <= zero_area_tolerance * diagonal * diagonal)
         throw Error(std::string(source), "hull", "has zero area");
     check_simple(polygon, source);
+    check_near_touches(polygon, diagonal, source);
     std::vector<Vec2> ccw(polygon.begin(), polygon.end());
     // Reversal keeps vertex 0 first: v0, v(n-1), ..., v1.
     if (area < 0.0) std::reverse(ccw.begin() + 1, ccw.end());
