@@ -106,6 +106,25 @@ TEST(MeshFuzzFindings, CgalNullFaceTouchingPolygonIsRefused)
     EXPECT_EQ(outcome.meshes, 0);
 }
 
+// The rule behind the two findings above, on a hand-made notch whose tip comes down to the bottom
+// edge: touching it exactly, within rounding of it, or clearly above it.
+TEST(MeshFuzzFindings, VertexNearANonAdjacentEdgeIsRefused)
+{
+    auto notch = [](double tip_y) {
+        return std::vector<Vec2>{{0, 0}, {10, 0}, {10, 10}, {6, 10}, {5, tip_y}, {4, 10}, {0, 10}};
+    };
+    EXPECT_THROW((void)normalised_hull(notch(0.0), "notch"), Error); // the tip touches edge 0
+    try {
+        (void)normalised_hull(notch(1e-11), "notch");
+        ADD_FAILURE() << "a vertex 1e-11 from edge 0 was accepted";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.field(), "hull[4]");
+        EXPECT_EQ(e.problem().rfind("nearly touches edge 0 (hull[0] to hull[1]): 1e-11 from it", 0), 0u)
+            << e.what();
+    }
+    EXPECT_EQ(normalised_hull(notch(1e-6), "notch").size(), 7u);
+}
+
 // A simple star, resampled, calibrated coefficients: greedy's ear clipping of a face it left open
 // ended on three nearly collinear particles of a straight run, a flat triangle, so a particle got no
 // mass and calibrated_masses threw std::logic_error. Every algorithm meshes it now.
