@@ -1,5 +1,5 @@
 // The paper's greedy max-min-angle spring mesh, checked against exact CGAL predicates, CGAL's
-// constrained Delaunay triangulation and a naive reference implementation of PAPER.md section 5.
+// constrained Delaunay triangulation and a naive reference implementation of the source paper's section 5.
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 namespace meko {
 
-// A hull spring drawn bent (PAPER.md section 6): the parabola y = a (b^2 - x^2) over the spring's
+// A hull spring drawn bent (the source paper, section 6): the parabola y = a (b^2 - x^2) over the spring's
 // chord of length 2b, x in [-b, b]. `height` = a b^2 is the bend at the middle (the sagitta); it
 // stays finite when the chord shrinks to zero, where `a` does not.
 struct ParabolaBend {

@@ -26,7 +26,7 @@ double polygon_area(std::span<const Vec2> points);
 // How much each hull spring is bent, for the hull points `hull_points` (the current positions of
 // the hull loop, in order), as signed heights of its parabola (m; > 0 bends outward, away from
 // the body, for a counter-clockwise hull). `heights` has one entry per hull spring.
-// ShapeKeeping::none writes zeros; perimeter and area follow PAPER.md sections 6 and 7.
+// ShapeKeeping::none writes zeros; perimeter and area follow the source paper's sections 6 and 7.
 void compute_bend_heights(ShapeKeeping keeping, std::span<const Vec2> hull_points, const HullShape& shape,
                           std::span<double> heights);
 
