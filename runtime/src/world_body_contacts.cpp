@@ -26,6 +26,9 @@ constexpr int position_iterations = 4;
 constexpr int velocity_iterations = 6;
 constexpr double contact_skin = 1e-6;   // separation a projected particle is left at (m)
 constexpr double tie_distance2 = 1e-24; // squared distances this close count as equal (m^2)
+// Most a contact's projection moves one particle, in multiples of the correction itself: free
+// particles never need more than about 1.2 (equal masses, the point anywhere on the edge).
+constexpr double lever_limit = 2.0;
 
 bool boxes_overlap(const Box& a, const Box& b)
 {
@@ -394,7 +397,13 @@ void World::solve_edge_contact_positions()
             const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
             const double limit = friction * depth;
             const Vec2 change = n * depth - t * std::clamp(slide, -limit, limit);
-            const Vec2 l = change / w;
+            // Shared by generalised inverse mass, a particle moves change * w_x / w. With the
+            // contact particle and one end pinned (both blocked by an obstacle) and the point near
+            // that end, the free end would have to move change / (1 - s): metres for a millimetre
+            // of depth. No particle moves more than lever_limit times the correction; the rest
+            // waits for the next passes and steps.
+            const double lever = std::max({wp, wa, wb}) / w;
+            const Vec2 l = change / w * (lever > lever_limit ? lever_limit / lever : 1.0);
             if (wp > 0.0) move_contact_particle(c.particle, c.particle_body, l * wp);
             if (wa > 0.0) move_contact_particle(c.a, c.edge_body, l * -wa);
             if (wb > 0.0) move_contact_particle(c.b, c.edge_body, l * -wb);
