@@ -10,42 +10,6 @@
 namespace meko {
 namespace {
 
-// Untrusted text is refused before nlohmann builds a document of it (docs/formats.md, "Limits"):
-// the document takes up to ~25 times the text's size, so the text's size is bounded, and nesting
-// deeper than any asset needs (4 levels) is refused before the parser recurses into it.
-constexpr std::size_t max_json_bytes = std::size_t{256} << 20;
-constexpr int max_json_depth = 32;
-
-void check_json_shape(std::string_view text, std::string_view source)
-{
-    if (text.size() > max_json_bytes)
-        throw Error(std::string(source), "",
-                    std::to_string(text.size()) + " bytes of JSON, more than the " +
-                        std::to_string(max_json_bytes >> 20) +
-                        " MiB a .meko.json may have (use the binary form)");
-    int depth = 0;
-    bool in_string = false;
-    bool escaped = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (escaped)
-                escaped = false;
-            else if (c == '\\')
-                escaped = true;
-            else if (c == '"')
-                in_string = false;
-            continue;
-        }
-        if (c == '"') in_string = true;
-        if (c == ']' || c == '}') --depth;
-        if ((c == '[' || c == '{') && ++depth > max_json_depth)
-            throw Error(std::string(source), "",
-                        "JSON nested deeper than " + std::to_string(max_json_depth) + " levels at byte " +
-                            std::to_string(i));
-    }
-}
-
 using Json = nlohmann::ordered_json;
 using detail::index_path;
 using detail::member_path;
@@ -358,7 +322,7 @@ std::string encode_asset_json(const Asset& asset)
 
 Asset decode_asset_json(std::string_view text, std::string_view source)
 {
-    check_json_shape(text, source);
+    detail::check_json_shape(text, source, ".meko.json", " (use the binary form)");
     Asset asset = JsonAssetReader(source).read(detail::parse_json(text, source));
     validate_asset(asset, source);
     return asset;

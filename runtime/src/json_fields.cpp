@@ -7,6 +7,45 @@
 #include "meko/error.hpp"
 
 namespace meko::detail {
+
+namespace {
+
+constexpr std::size_t max_json_bytes = std::size_t{256} << 20;
+constexpr int max_json_depth = 32;
+
+} // namespace
+
+void check_json_shape(std::string_view text, std::string_view source, std::string_view form,
+                      std::string_view advice)
+{
+    if (text.size() > max_json_bytes)
+        throw Error(std::string(source), "",
+                    std::to_string(text.size()) + " bytes of JSON, more than the " +
+                        std::to_string(max_json_bytes >> 20) + " MiB a " + std::string(form) + " may have" +
+                        std::string(advice));
+    int depth = 0;
+    bool in_string = false;
+    bool escaped = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+            continue;
+        }
+        if (c == '"') in_string = true;
+        if (c == ']' || c == '}') --depth;
+        if ((c == '[' || c == '{') && ++depth > max_json_depth)
+            throw Error(std::string(source), "",
+                        "JSON nested deeper than " + std::to_string(max_json_depth) + " levels at byte " +
+                            std::to_string(i));
+    }
+}
+
 namespace {
 
 const char* type_words(const nlohmann::ordered_json& value)

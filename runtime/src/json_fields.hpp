@@ -14,6 +14,14 @@
 
 namespace meko::detail {
 
+// Refuses untrusted text before nlohmann builds a document of it (docs/formats.md, "Limits"): the
+// document takes up to ~25 times the text's size, so text over 256 MiB is refused, and so is nesting
+// deeper than 32 levels (an asset or a scene needs 4), at the byte where it happens, before the
+// parser recurses into it. `form` names the file form in the message (".meko.json"), `advice` is
+// appended to the size message.
+void check_json_shape(std::string_view text, std::string_view source, std::string_view form,
+                      std::string_view advice = "");
+
 // Parses JSON text; syntax errors and duplicate keys become meko::Error naming `source`.
 nlohmann::ordered_json parse_json(std::string_view text, std::string_view source);
 

@@ -252,6 +252,7 @@ Json scene_json(const Scene& scene)
 
 Scene decode_scene_json(std::string_view text, std::string_view source)
 {
+    detail::check_json_shape(text, source, ".scene.json");
     return SceneReader(source).read(detail::parse_json(text, source));
 }
 

@@ -301,6 +301,20 @@ TEST(SceneFile, EncodingRefusesAnInvalidScene)
               0u);
 }
 
+TEST(SceneFile, DeepOrHugeTextIsRefusedBeforeParsing)
+{
+    // Nesting deeper than any scene needs (4 levels) is refused at the byte where it happens; a
+    // million levels would otherwise recurse the parser a million frames deep.
+    const std::string deep = std::string(1 << 20, '[') + std::string(1 << 20, ']');
+    EXPECT_EQ(std::string(expect_error([&] { decode_scene_json(deep, "deep.scene.json"); }).what()),
+              "deep.scene.json: JSON nested deeper than 32 levels at byte 32");
+    // The documented example nests 4 levels deep and loads: the limit is not in its way.
+    EXPECT_NO_THROW(read_scene(data_path("scenes/example.scene.json")));
+    const std::string huge(std::size_t{257} << 20, ' ');
+    EXPECT_EQ(std::string(expect_error([&] { decode_scene_json(huge, "huge.scene.json"); }).what()),
+              "huge.scene.json: 269484032 bytes of JSON, more than the 256 MiB a .scene.json may have");
+}
+
 TEST(SceneFile, ResolvesAssetPathsAgainstTheSceneFolder)
 {
     Scene s;
