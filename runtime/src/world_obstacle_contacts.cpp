@@ -16,31 +16,18 @@ constexpr std::size_t body_grain = 16; // bodies per chunk of the obstacle pass
 // very many segments) every particle of the body is simply resolved.
 struct NearbySegments {
     static constexpr int capacity = 48;
-    // Boxes by coordinate (min x, min y, max x, max y), so that one particle's test against all of
-    // them is a branch-free loop the compiler vectorises.
-    alignas(32) double min_x[capacity], min_y[capacity], max_x[capacity], max_y[capacity];
+    double box[capacity][4];
     int count = 0;
     bool overflow = false;
-
-    void add(const double* box)
-    {
-        min_x[count] = box[0];
-        min_y[count] = box[1];
-        max_x[count] = box[2];
-        max_y[count] = box[3];
-        ++count;
-    }
 
     // Whether the box [lo, hi] overlaps one of the segments' boxes (always true on overflow).
     bool touch(Vec2 lo, Vec2 hi) const
     {
         if (overflow) return true;
-        int overlaps = 0;
         for (int k = 0; k < count; ++k) {
-            overlaps |= static_cast<int>(min_x[k] <= hi.x) & static_cast<int>(max_x[k] >= lo.x) &
-                        static_cast<int>(min_y[k] <= hi.y) & static_cast<int>(max_y[k] >= lo.y);
+            if (box[k][0] <= hi.x && box[k][2] >= lo.x && box[k][1] <= hi.y && box[k][3] >= lo.y) return true;
         }
-        return overlaps != 0;
+        return false;
     }
 };
 
@@ -90,7 +77,7 @@ std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
             nearby.overflow = true;
             return false;
         }
-        nearby.add(&boxes[4 * static_cast<std::size_t>(k)]);
+        std::copy_n(&boxes[4 * static_cast<std::size_t>(k)], 4, nearby.box[nearby.count++]);
         return true;
     });
     if (finite && nearby.count == 0) return 0;
