@@ -109,6 +109,11 @@ private:
         check_text(a.parameters, "parameters");
         nlohmann::ordered_json parameters;
         try {
+            detail::check_json_shape(a.parameters, "parameters", "parameters text");
+        } catch (const Error& e) {
+            fail("parameters", e.problem());
+        }
+        try {
             parameters = detail::parse_json(a.parameters, "parameters");
         } catch (const Error& e) {
             fail("parameters", "not JSON text: " + e.problem());

@@ -105,6 +105,12 @@ const std::vector<Case>& cases()
          "parsing value - invalid literal; last read: 'm'"},
         {"parameters not an object", [](Asset& a) { a.parameters = "[1]"; },
          "src: parameters: must be a JSON object"},
+        // Refused at the byte where the nesting passes the limit, before the parser recurses into it.
+        {"parameters nested too deep",
+         [](Asset& a) {
+             a.parameters = "{\"a\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
+         },
+         "src: parameters: JSON nested deeper than 32 levels at byte 36"},
     };
     return all;
 }
