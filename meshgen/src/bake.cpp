@@ -127,6 +127,19 @@ std::string parameters_json(const HullSource& source, Algorithm algorithm)
     return p.dump();
 }
 
+// The hull resampled, validated again: at a needle-sharp corner the new particles can come a hair
+// from edges they are no longer next to.
+std::vector<Vec2> validated_resampling(std::span<const Vec2> hull, const HullSource& source)
+{
+    const std::vector<Vec2> resampled = resampled_hull(hull, source.options.resample_spacing, source.name);
+    try {
+        return normalised_hull(resampled, source.name);
+    } catch (const Error& e) {
+        throw Error(source.name, "meshing.resample_spacing",
+                    "the hull resampled at this spacing is not valid: " + e.field() + ": " + e.problem());
+    }
+}
+
 } // namespace
 
 Asset build_mesh(const HullSource& source, Algorithm algorithm)
@@ -135,8 +148,7 @@ Asset build_mesh(const HullSource& source, Algorithm algorithm)
     // Validated where drawn, then again after the move (which rounds coordinates).
     std::vector<Vec2> hull =
         normalised_hull(recentred(normalised_hull(source.hull, source.name)), source.name);
-    if (source.options.resample_spacing > 0.0)
-        hull = resampled_hull(hull, source.options.resample_spacing, source.name);
+    if (source.options.resample_spacing > 0.0) hull = validated_resampling(hull, source);
     if (algorithm == Algorithm::refined) check_refinement_size(hull, source.options, source.name);
 
     const auto start = std::chrono::steady_clock::now();

@@ -60,6 +60,23 @@ void check_precision(std::span<const Vec2> polygon, double diagonal, std::string
                     " of it): too few significant digits describe the shape; move it nearer the origin");
 }
 
+// Squared lengths and areas must stay inside the double range: coordinates up to
+// max_hull_coordinate and an extent of at least min_hull_extent.
+void check_scale(std::span<const Vec2> polygon, double diagonal, std::string_view source)
+{
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec2 p = polygon[i];
+        if (std::abs(p.x) > max_hull_coordinate || std::abs(p.y) > max_hull_coordinate)
+            throw Error(std::string(source), vertex_field(i),
+                        "coordinate beyond " + short_number(max_hull_coordinate) +
+                            " in magnitude: squared lengths would leave the double range");
+    }
+    if (diagonal < min_hull_extent)
+        throw Error(std::string(source), "hull",
+                    "extent " + short_number(diagonal) + " is below " + short_number(min_hull_extent) +
+                        ": areas and masses would leave the double range; scale the hull up");
+}
+
 double bounding_diagonal(std::span<const Vec2> polygon)
 {
     Vec2 lo = polygon[0];
@@ -123,6 +140,10 @@ const char* contact_kind(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
     return proper ? "cross" : "touch";
 }
 
+// Edges k < m, not adjacent, that cross or touch. Edges are swept by their smallest x, so each is
+// tested only against the edges whose x range overlaps its own: O(n log n) for well-spread hulls.
+// Of the offending pairs the first by (k, m) is reported, the one a test of every pair in order
+// would find.
 void check_simple(std::span<const Vec2> polygon, std::string_view source)
 {
     const std::size_t n = polygon.size();
@@ -132,19 +153,30 @@ void check_simple(std::span<const Vec2> polygon, std::string_view source)
             throw Error(std::string(source), "hull",
                         "edges " + std::to_string(k) + " and " + std::to_string((k + 1) % n) + " overlap");
     }
-    for (std::size_t k = 0; k < n; ++k) {
-        for (std::size_t m = k + 2; m < n; ++m) {
-            if (k == 0 && m == n - 1) continue; // adjacent through vertex 0
+    const auto lo_x = [&](std::size_t k) { return std::min(at(k).x, at(k + 1).x); };
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo_x(a) < lo_x(b); });
+    std::pair<std::size_t, std::size_t> first{n, n};
+    for (std::size_t u = 0; u < n; ++u) {
+        const std::size_t e = order[u];
+        const double hi_x = std::max(at(e).x, at(e + 1).x);
+        for (std::size_t w = u + 1; w < n && lo_x(order[w]) <= hi_x; ++w) {
+            const std::size_t k = std::min(e, order[w]);
+            const std::size_t m = std::max(e, order[w]);
+            if (m == k + 1 || (k == 0 && m == n - 1)) continue; // adjacent
             const Vec2 a = at(k), b = at(k + 1), c = at(m), d = at(m + 1);
-            if (!boxes_overlap(a, b, c, d)) continue;
-            if (!CGAL::do_intersect(Kernel::Segment_2(point(a), point(b)),
-                                    Kernel::Segment_2(point(c), point(d))))
-                continue;
-            throw Error(std::string(source), "hull",
-                        "edges " + std::to_string(k) + " and " + std::to_string(m) + " " +
-                            contact_kind(a, b, c, d));
+            if (!boxes_overlap(a, b, c, d) || std::pair{k, m} > first) continue;
+            if (CGAL::do_intersect(Kernel::Segment_2(point(a), point(b)),
+                                   Kernel::Segment_2(point(c), point(d))))
+                first = {k, m};
         }
     }
+    if (first.first == n) return;
+    const auto [k, m] = first;
+    throw Error(std::string(source), "hull",
+                "edges " + std::to_string(k) + " and " + std::to_string(m) + " " +
+                    contact_kind(at(k), at(k + 1), at(m), at(m + 1)));
 }
 
 // Distance from p to the segment [a, b], computed relative to a.
@@ -206,6 +238,7 @@ std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_vie
                         std::to_string(max_hull_vertices));
     check_coordinates(polygon, source);
     const double diagonal = bounding_diagonal(polygon);
+    check_scale(polygon, diagonal, source);
     check_precision(polygon, diagonal, source);
     check_duplicates(polygon, diagonal, source);
     const double area = signed_area(polygon);

@@ -105,6 +105,32 @@ TEST(CalibratedCoefficients, MassIsDensityTimesArea)
         EXPECT_NEAR(total_mass(build_mesh(star, a)), 3.0 * std::abs(twice_area) / 2.0, 1e-9);
 }
 
+// A hull so small (or so large) that its areas, and density x area, leave the double range gets a
+// clear error naming the hull, not an internal logic_error about fill triangles (as before) or a
+// wrong "duplicate vertex" (squared lengths overflowing).
+TEST(CalibratedCoefficients, HullOutsideTheDoubleRangeIsAClearError)
+{
+    for (const double size : {1e-160, 1e160}) {
+        HullSource hull = test::hull_of("tiny", {{0, 0}, {size, 0}, {size, size}, {0, size}});
+        hull.material.mode = CoefficientMode::calibrated;
+        hull.material.density = size < 1.0 ? 1e-9 : 1e9;
+        for (Algorithm a : {Algorithm::cdt, Algorithm::greedy}) {
+            try {
+                build_mesh(hull, a);
+                ADD_FAILURE() << "size " << size << ": no error";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("double range"), std::string::npos) << e.what();
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << "size " << size << ": not a meko::Error: " << e.what();
+            }
+        }
+    }
+    // Just inside the limits, a hull bakes with calibrated masses.
+    HullSource small = test::hull_of("small", {{0, 0}, {1e-90, 0}, {1e-90, 1e-90}, {0, 1e-90}});
+    small.material.mode = CoefficientMode::calibrated;
+    EXPECT_GT(total_mass(build_mesh(small, Algorithm::cdt)), 0.0);
+}
+
 TEST(CalibratedCoefficients, VanGelderStiffnessOfAnEquilateralTriangle)
 {
     // One triangle of area A = sqrt(3)/4 a^2: each spring gets k = E A / a^2 = E sqrt(3)/4.

@@ -228,6 +228,29 @@ TEST(ResampledHull, SubdividesLongEdgesKeepingCorners)
     EXPECT_THROW(resampled_hull(unit_square, 0.0, "p"), Error);
 }
 
+// Resampling a needle-sharp corner puts new particles a hair from edges they are no longer next
+// to (and from each other): the resampled hull is validated again and refused, naming the spacing.
+TEST(ResampledHull, IsValidatedAgain)
+{
+    const std::vector<Vec2> needle = {{0, 0}, {10, 0}, {0, 5e-8}};
+    ASSERT_NO_THROW(normalised_hull(needle, "p"));
+    HullSource source;
+    source.name = "needle";
+    source.hull = needle;
+    source.options.resample_spacing = 1.0;
+    for (Algorithm a : {Algorithm::cdt, Algorithm::greedy}) {
+        try {
+            build_mesh(source, a);
+            ADD_FAILURE() << to_string(a) << ": no error";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.field(), "meshing.resample_spacing") << e.what();
+            EXPECT_NE(std::string(e.what()).find("resampled at this spacing is not valid: hull["),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(HullJson, SamplesAllDecode)
 {
     const auto hulls = test::sample_hulls();

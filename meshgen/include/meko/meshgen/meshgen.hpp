@@ -100,6 +100,10 @@ inline constexpr double max_mesh_length = 1.0e6;
 // magnitude, so that the near-duplicate tolerance (1e-9 of the diagonal) stays above the
 // coordinates' rounding; hulls are meshed re-centred, so any position with that precision works.
 inline constexpr double min_relative_extent = 1.0e-6;
+// Largest coordinate magnitude and smallest bounding-box diagonal of a hull: beyond them squared
+// lengths, areas and masses leave the double range.
+inline constexpr double max_hull_coordinate = 1.0e100;
+inline constexpr double min_hull_extent = 1.0e-100;
 // Largest hull (after resampling) accepted, in vertices.
 inline constexpr std::size_t max_hull_vertices = 100000;
 
