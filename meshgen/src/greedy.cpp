@@ -16,15 +16,23 @@
 // left with more than three particles is triangulated (by its CDT, or by this greedy with no stop
 // angle), which makes the body rigid.
 //
-// Bookkeeping, O(n^2 log n) overall instead of recomputing every candidate each step:
-// - candidates come once from a visibility walk over each face's triangulation; they are ranked by
-//   pseudo_angle() (a division, strictly increasing in the angle) instead of atan2, and with a
-//   stop angle (and no greedy finish) a pair that starts below it is never stored, since angles
+// Bookkeeping, instead of recomputing every candidate each step:
+// - candidates are generated lazily, by frontiers: one per particle and face it lies on, bounding
+//   (from above) the angle at that particle of every pair there not generated yet. A frontier that
+//   reaches the top of the heap walks the face's triangulation from its particle (a strictly
+//   convex face needs no walk: every vertex sees every other), measures the pairs it sees, turns
+//   the best few by that angle into candidates and goes back with the best angle left. A pair's
+//   minimum angle is at most the angle at either end, so the heap's top still bounds every pair,
+//   generated or not, and the pairs of a face that are crossed before their frontier gets to them
+//   are never stored: on a 1,000-particle circle about 150,000 candidates are made, not most of
+//   its 499,500 visible pairs, and their number grows about as n^1.4 instead of n^2;
+// - angles are ranked by pseudo_angle() (a division, strictly increasing in the angle) instead of
+//   atan2, and with a stop angle (and no greedy finish) a pair below it is never kept, since angles
 //   only shrink;
 // - a new spring splits one face in two; only that face's candidates can cross it, and the ones
 //   that do are exactly those with one end strictly on each side. Only the smaller side's
-//   particles are visited (their candidates either move to the new face or die), so a particle is
-//   visited O(log n) times;
+//   particles are visited (their candidates and frontiers either move to the new face or die), so
+//   a particle is visited O(log n) times; the spring's two ends get a frontier in the new face;
 // - only the candidates at the new spring's two particles change angle, and angles only ever
 //   shrink. The max-heap therefore holds an upper bound of every live candidate's angle; a popped
 //   candidate whose end particles got springs since its entry is re-measured and pushed back if
@@ -35,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -52,12 +61,13 @@ namespace {
 using greedy::SpringFans;
 
 // A possible spring between particles i < j inside one face.
+// Fields ordered for a 40-byte layout: a 1,000-particle circle has half a million candidates.
 struct Candidate {
+    double angle_i = 0.0; // smallest angle to the springs at i (pseudo_angle)
+    double angle_j = 0.0; // smallest angle to the springs at j (pseudo_angle)
     std::uint32_t i = 0;
     std::uint32_t j = 0;
     std::uint32_t face = 0;
-    double angle_i = 0.0;        // smallest angle to the springs at i (pseudo_angle)
-    double angle_j = 0.0;        // smallest angle to the springs at j (pseudo_angle)
     std::uint32_t springs_i = 0; // springs at i when the angles at i were measured
     std::uint32_t springs_j = 0; // springs at j when the angles at j were measured
     SpringKind kind = SpringKind::internal;
@@ -72,26 +82,50 @@ struct Face {
     bool interior = true;
 };
 
-// A heap entry: stale once its candidate died or its angles changed.
-struct Ranked {
-    double angle = 0.0;  // minimum angle (pseudo_angle), an upper bound of the candidate's current one
-    double widest = 0.0; // largest angle (degrees), measured only to break a tie (0 = not measured)
+// A heap entry: stale once its candidate died or its angles changed. The heap orders entries by
+// angle alone: pop_best takes every entry tied at the top and breaks the tie itself.
+struct Entry {
+    double angle = 0.0;        // minimum angle (pseudo_angle), an upper bound of the candidate's current one
+    std::uint32_t id = 0;      // a candidate, or a frontier (frontier_bit set)
+    std::uint32_t version = 0; // a frontier's entries older than its current version are stale
+};
+
+// Heap ids with this bit name a frontier instead of a candidate.
+constexpr std::uint32_t frontier_bit = 0x80000000u;
+
+// The candidates of one particle in one face that are not generated yet: none of them has an
+// angle at that particle above `bound`. Expanding it generates the next few in order of that angle.
+struct Frontier {
+    std::uint32_t particle = 0;
+    std::uint32_t face = 0;
+    double bound = 2.0; // pseudo_angle() never exceeds 2
+    std::uint32_t version = 0;
+    bool alive = true;
+};
+
+// Candidates a frontier generates at a time: fewer keeps memory low, more saves walks.
+constexpr std::size_t frontier_batch = 64;
+
+struct EntryLess {
+    bool operator()(const Entry& a, const Entry& b) const { return a.angle < b.angle; }
+};
+
+// A candidate tied at the best minimum angle, with what breaks the tie.
+struct Tied {
+    double widest = 0.0; // largest angle (degrees), measured only when several tie
     std::uint32_t i = 0;
     std::uint32_t j = 0;
     std::uint32_t id = 0;
 };
 
-// Orders the max-heap by the paper's criteria: larger minimum angle first, then (its secondary
-// goal) the smaller largest angle, then the smaller (i, j).
-struct RankedLess {
-    bool operator()(const Ranked& a, const Ranked& b) const
-    {
-        if (a.angle != b.angle) return a.angle < b.angle;
-        if (a.widest != b.widest) return a.widest > b.widest;
-        if (a.i != b.i) return a.i > b.i;
-        return a.j > b.j;
-    }
-};
+// The paper's criteria among equal minimum angles: (its secondary goal) the smaller largest angle
+// first, then the smaller (i, j).
+bool better(const Tied& a, const Tied& b)
+{
+    if (a.widest != b.widest) return a.widest < b.widest;
+    if (a.i != b.i) return a.i < b.i;
+    return a.j < b.j;
+}
 
 // One run of the greedy construction over a hull: faces, candidates, spring fans and the heap.
 class GreedyMesher {
@@ -99,18 +133,21 @@ public:
     // Candidates whose first minimum angle is below `never_below` are left out.
     GreedyMesher(std::span<const Vec2> hull, double never_below)
         : mPositions(hull), mN(static_cast<std::uint32_t>(hull.size())), mFans(hull),
-          mByParticle(hull.size()), mMark(hull.size(), 0)
+          mByParticle(hull.size()), mFrontiersAt(hull.size()), mDroppedAt(hull.size()), mMark(hull.size(), 0),
+          mNeverBelow(never_below)
     {
         for (std::uint32_t k = 0; k < mN; ++k) mFans.add_spring(k, (k + 1) % mN);
         mFaces.push_back({{}, true});
         for (std::uint32_t k = 0; k < mN; ++k) mFaces[0].cycle.push_back(k);
         for (std::vector<std::uint32_t>& pocket : greedy::pockets(hull))
             mFaces.push_back({std::move(pocket), false});
-        add_candidates(never_below);
-        mHeap.reserve(mCandidates.size());
-        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) mHeap.push_back(rank(id));
-        mLive = mCandidates.size();
-        std::make_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+        mVisibility.resize(mFaces.size());
+        // The arrays at about the size they reach on smooth hulls, so that they do not grow step by
+        // step (each step a fresh block the system maps page by page).
+        mCandidates.reserve(std::size_t{mN} * 3 * frontier_batch);
+        mHeap.reserve(std::size_t{mN} * frontier_batch);
+        for (std::uint32_t face = 0; face < mFaces.size(); ++face)
+            for (const std::uint32_t p : mFaces[face].cycle) add_frontier(p, face, 2.0);
     }
 
     // The paper's construction down to the stop angle (as pseudo_angle()), then the faces left
@@ -157,9 +194,14 @@ private:
             const double top = mHeap.front().angle;
             mTied.clear();
             while (!mHeap.empty() && mHeap.front().angle == top) {
-                std::pop_heap(mHeap.begin(), mHeap.end(), RankedLess{});
-                const std::uint32_t id = mHeap.back().id;
+                std::pop_heap(mHeap.begin(), mHeap.end(), EntryLess{});
+                const Entry popped = mHeap.back();
                 mHeap.pop_back();
+                if ((popped.id & frontier_bit) != 0) {
+                    expand(popped, interior_only);
+                    continue;
+                }
+                const std::uint32_t id = popped.id;
                 Candidate& c = mCandidates[id];
                 if (!c.alive) continue;
                 if (interior_only && c.kind == SpringKind::external) {
@@ -169,14 +211,14 @@ private:
                 }
                 remeasure(c);
                 if (c.min_angle() == top)
-                    mTied.push_back(rank(id));
+                    mTied.push_back({0.0, c.i, c.j, id});
                 else
                     push(id);
             }
             if (mTied.empty()) continue;
             if (mTied.size() > 1)
-                for (Ranked& r : mTied) r.widest = max_angle(mCandidates[r.id]);
-            const auto chosen = std::max_element(mTied.begin(), mTied.end(), RankedLess{});
+                for (Tied& t : mTied) t.widest = max_angle(mCandidates[t.id]);
+            const auto chosen = std::min_element(mTied.begin(), mTied.end(), better);
             for (auto it = mTied.begin(); it != mTied.end(); ++it)
                 if (it != chosen) push(it->id);
             return chosen->id;
@@ -189,18 +231,13 @@ private:
         return std::max(mFans.farther_part_deg(c.i, c.j), mFans.farther_part_deg(c.j, c.i));
     }
 
-    // A heap entry with the candidate's minimum angle; its largest angle is left unmeasured (0, a
-    // bound that ranks the entry no lower than it belongs).
-    Ranked rank(std::uint32_t id) const
-    {
-        const Candidate& c = mCandidates[id];
-        return {c.min_angle(), 0.0, c.i, c.j, id};
-    }
+    // A heap entry with the candidate's minimum angle.
+    Entry entry(std::uint32_t id) const { return {mCandidates[id].min_angle(), id, 0}; }
 
     void push(std::uint32_t id)
     {
-        mHeap.push_back(rank(id));
-        std::push_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+        mHeap.push_back(entry(id));
+        std::push_heap(mHeap.begin(), mHeap.end(), EntryLess{});
     }
 
     void measure_i(Candidate& c) const
@@ -243,36 +280,141 @@ private:
         return d == 1 || d == mN - 1;
     }
 
-    // The initial candidates: the pairs that see each other inside a face and are no hull spring.
-    // The initial candidates: the pairs that see each other inside a face and are no hull spring,
-    // measured. Angles only shrink, so a pair starting below `never_below` can never be chosen
-    // while the stop angle is at least that: it is not kept.
-    void add_candidates(double never_below)
+    void add_frontier(std::uint32_t particle, std::uint32_t face, double bound)
     {
-        for (std::uint32_t face = 0; face < mFaces.size(); ++face) {
-            const SpringKind kind = mFaces[face].interior ? SpringKind::internal : SpringKind::external;
-            for (const auto& [i, j] : greedy::visible_pairs(mPositions, mFaces[face].cycle)) {
-                if (hull_neighbours(i, j)) continue; // already a hull spring
-                Candidate c;
-                c.i = i;
-                c.j = j;
-                c.face = face;
-                c.kind = kind;
-                measure_i(c);
-                measure_j(c);
-                if (c.min_angle() >= never_below) mCandidates.push_back(c);
-            }
+        const auto id = static_cast<std::uint32_t>(mFrontiers.size());
+        mFrontiers.push_back({particle, face, bound, 0, true});
+        mFrontiersAt[particle].push_back(id);
+        ++mLive;
+        mHeap.push_back({bound, id | frontier_bit, 0});
+        std::push_heap(mHeap.begin(), mHeap.end(), EntryLess{});
+    }
+
+    void kill_frontier(Frontier& f)
+    {
+        f.alive = false;
+        --mLive;
+    }
+
+    const greedy::FaceVisibility& visibility(std::uint32_t face)
+    {
+        if (!mVisibility[face])
+            mVisibility[face] = std::make_unique<greedy::FaceVisibility>(mPositions, mFaces[face].cycle);
+        return *mVisibility[face];
+    }
+
+    // Generates the next candidates of a frontier popped from the heap (angles only shrink, so its
+    // stale bound is still a bound): the particles its particle sees in the face that are no
+    // spring yet and not generated before, the best `frontier_batch` of them by the angle at its
+    // particle; the frontier goes back with the best angle left, or dies when none is left.
+    void expand(const Entry& popped, bool interior_only)
+    {
+        Frontier& f = mFrontiers[popped.id & ~frontier_bit];
+        if (!f.alive || popped.version != f.version) return;
+        if (interior_only && !mFaces[f.face].interior) {
+            kill_frontier(f);
+            return;
         }
-        std::vector<std::uint32_t> degree(mN, 0);
-        for (const Candidate& c : mCandidates) {
-            ++degree[c.i];
-            ++degree[c.j];
+        const std::uint32_t p = f.particle;
+        visibility(f.face).seen_from(p, mSeen);
+        // The particles p already has a candidate with, and those dropped for good.
+        ++mStamp;
+        for (const std::uint32_t cid : mByParticle[p])
+            mMark[mCandidates[cid].i == p ? mCandidates[cid].j : mCandidates[cid].i] = mStamp;
+        for (const std::uint32_t q : mDroppedAt[p]) mMark[q] = mStamp;
+        mRanked.clear();
+        const AngleAt angle_at(*this, p, f.face);
+        for (const std::uint32_t q : mSeen) {
+            if (mMark[q] == mStamp || angle_at.joined(q)) continue;
+            const double angle = angle_at(q);
+            if (angle >= mNeverBelow) mRanked.push_back({angle, q, 0});
         }
-        for (std::uint32_t k = 0; k < mN; ++k) mByParticle[k].reserve(degree[k]);
-        for (std::uint32_t id = 0; id < mCandidates.size(); ++id) {
-            mByParticle[mCandidates[id].i].push_back(id);
-            mByParticle[mCandidates[id].j].push_back(id);
+        const auto first = [](const Entry& a, const Entry& b) {
+            return a.angle != b.angle ? a.angle > b.angle : a.id < b.id;
+        };
+        const std::size_t take = std::min(frontier_batch, mRanked.size());
+        std::partial_sort(mRanked.begin(), mRanked.begin() + static_cast<std::ptrdiff_t>(take), mRanked.end(),
+                          first);
+        const SpringKind kind = mFaces[f.face].interior ? SpringKind::internal : SpringKind::external;
+        for (std::size_t k = 0; k < take; ++k) generate(p, mRanked[k].id, f.face, kind);
+        if (take == mRanked.size()) {
+            kill_frontier(f);
+            return;
         }
+        const double next =
+            std::max_element(mRanked.begin() + static_cast<std::ptrdiff_t>(take), mRanked.end(),
+                             [](const Entry& a, const Entry& b) { return a.angle < b.angle; })
+                ->angle;
+        f.bound = next;
+        mHeap.push_back({next, popped.id, ++f.version});
+        std::push_heap(mHeap.begin(), mHeap.end(), EntryLess{});
+    }
+
+    // The angle at p of a candidate to q in `face`, as SpringFans::min_pseudo_angle: in an interior
+    // face every edge is a spring, so the two springs around the direction are p's neighbours on
+    // the face; a pocket's lid is no spring yet, so there the fan is searched.
+    class AngleAt {
+    public:
+        AngleAt(const GreedyMesher& m, std::uint32_t p, std::uint32_t face) : mM(m), mP(p)
+        {
+            const std::vector<std::uint32_t>& cycle = m.mFaces[face].cycle;
+            mInterior = m.mFaces[face].interior;
+            const std::size_t at =
+                static_cast<std::size_t>(std::find(cycle.begin(), cycle.end(), p) - cycle.begin());
+            mNextId = cycle[(at + 1) % cycle.size()];
+            mPrevId = cycle[(at + cycle.size() - 1) % cycle.size()];
+            const Vec2 centre = m.mPositions[p];
+            mNext = m.mPositions[mNextId] - centre;
+            mPrev = m.mPositions[mPrevId] - centre;
+        }
+
+        // Whether q is joined to p already: in an interior face only p's neighbours on the face
+        // are (every edge is a spring); a pocket's lid is an edge but no spring until chosen.
+        bool joined(std::uint32_t q) const
+        {
+            if (mInterior) return q == mNextId || q == mPrevId;
+            return mM.hull_neighbours(mP, q) || mM.mFans.joined(mP, q);
+        }
+
+        double operator()(std::uint32_t q) const
+        {
+            if (!mInterior) return mM.mFans.min_pseudo_angle(mP, q);
+            const Vec2 direction = mM.mPositions[q] - mM.mPositions[mP];
+            return std::min(greedy::pseudo_angle(direction, mPrev), greedy::pseudo_angle(direction, mNext));
+        }
+
+    private:
+        const GreedyMesher& mM;
+        std::uint32_t mP;
+        bool mInterior = false;
+        std::uint32_t mNextId = 0;
+        std::uint32_t mPrevId = 0;
+        Vec2 mNext;
+        Vec2 mPrev;
+    };
+
+    // A new candidate {p, q} in `face`, measured and queued; one whose angle at q is already below
+    // never_below can never be chosen (angles only shrink) and is only remembered as dropped.
+    void generate(std::uint32_t p, std::uint32_t q, std::uint32_t face, SpringKind kind)
+    {
+        Candidate c;
+        c.i = std::min(p, q);
+        c.j = std::max(p, q);
+        c.face = face;
+        c.kind = kind;
+        measure_i(c);
+        measure_j(c);
+        if (c.min_angle() < mNeverBelow) {
+            mDroppedAt[p].push_back(q);
+            mDroppedAt[q].push_back(p);
+            return;
+        }
+        const auto id = static_cast<std::uint32_t>(mCandidates.size());
+        mCandidates.push_back(c);
+        mByParticle[c.i].push_back(id);
+        mByParticle[c.j].push_back(id);
+        ++mLive;
+        push(id);
     }
 
     void add_spring(std::uint32_t id)
@@ -289,8 +431,12 @@ private:
     void drop_dead_entries()
     {
         if (mHeap.size() < 2 * mLive + 1024) return;
-        std::erase_if(mHeap, [this](const Ranked& r) { return !mCandidates[r.id].alive; });
-        std::make_heap(mHeap.begin(), mHeap.end(), RankedLess{});
+        std::erase_if(mHeap, [this](const Entry& e) {
+            if ((e.id & frontier_bit) == 0) return !mCandidates[e.id].alive;
+            const Frontier& f = mFrontiers[e.id & ~frontier_bit];
+            return !f.alive || e.version != f.version;
+        });
+        std::make_heap(mHeap.begin(), mHeap.end(), EntryLess{});
     }
 
     // Brings the candidate's angles up to date with the springs now at its particles. Taking the
@@ -336,9 +482,25 @@ private:
         const auto small_id = static_cast<std::uint32_t>(mFaces.size());
         mFaces.push_back({first, mFaces[face_id].interior});
         mFaces[face_id].cycle = std::move(second);
+        mVisibility[face_id].reset();
+        mVisibility.emplace_back();
         ++mStamp;
         for (std::size_t k = 1; k + 1 < first.size(); ++k) mMark[first[k]] = mStamp;
-        for (std::size_t k = 1; k + 1 < first.size(); ++k) move_or_cut(first[k], face_id, small_id, i, j);
+        for (std::size_t k = 1; k + 1 < first.size(); ++k) {
+            move_or_cut(first[k], face_id, small_id, i, j);
+            for (const std::uint32_t fid : mFrontiersAt[first[k]])
+                if (mFrontiers[fid].face == face_id) mFrontiers[fid].face = small_id;
+        }
+        // The spring's ends now lie on both faces: their frontier of the old face bounds both.
+        for (const std::uint32_t end : {i, j}) {
+            for (std::size_t k = 0; k < mFrontiersAt[end].size(); ++k) {
+                const Frontier& f = mFrontiers[mFrontiersAt[end][k]];
+                if (f.alive && f.face == face_id) {
+                    add_frontier(end, small_id, f.bound);
+                    break;
+                }
+            }
+        }
     }
 
     // The candidates of `face` at particle v (strictly on the small side): the ones reaching the
@@ -395,11 +557,19 @@ private:
     std::vector<Face> mFaces;
     std::vector<Candidate> mCandidates;
     std::vector<std::vector<std::uint32_t>> mByParticle; // candidate ids at each particle, lazily pruned
-    std::vector<std::uint32_t> mMark;                    // == mStamp: strictly on the small side
+    std::vector<Frontier> mFrontiers;
+    std::vector<std::vector<std::uint32_t>> mFrontiersAt;             // frontier ids at each particle
+    std::vector<std::unique_ptr<greedy::FaceVisibility>> mVisibility; // per face, built when first needed
+    std::vector<std::vector<std::uint32_t>> mDroppedAt; // partners generated below never_below, never kept
+    std::vector<std::uint32_t> mSeen;                   // expand()'s visible particles
+    std::vector<Entry> mRanked;                         // expand()'s angles, by particle
+    std::vector<std::uint32_t>
+        mMark; // == mStamp: strictly on the small side (split_face), or already paired (expand)
     std::uint32_t mStamp = 0;
-    std::size_t mLive = 0;     // candidates neither chosen nor crossed yet
-    std::vector<Ranked> mHeap; // max-heap by RankedLess
-    std::vector<Ranked> mTied; // pop_best's entries tied at the top, kept to reuse its memory
+    double mNeverBelow = 0.0; // candidates below this minimum angle are never kept
+    std::size_t mLive = 0;    // candidates neither chosen nor crossed yet, and live frontiers
+    std::vector<Entry> mHeap; // max-heap by EntryLess
+    std::vector<Tied> mTied;  // pop_best's candidates tied at the top, kept to reuse its memory
 };
 
 } // namespace

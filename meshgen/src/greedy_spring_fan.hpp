@@ -2,6 +2,7 @@
 
 // The springs at every particle in angular order: the greedy mesh's angle bookkeeping.
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -33,6 +34,12 @@ public:
 
     // Number of springs at a particle: changes exactly when its angles can.
     std::size_t spring_count(std::uint32_t at) const { return mFans[at].size(); }
+
+    // Whether a spring joins `at` and `other` (a scan of the springs at `at`).
+    bool joined(std::uint32_t at, std::uint32_t other) const
+    {
+        return std::find(mFans[at].begin(), mFans[at].end(), other) != mFans[at].end();
+    }
 
 private:
     // The springs at `at` clockwise and counter-clockwise next to the direction towards `towards`.

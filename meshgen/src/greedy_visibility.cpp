@@ -11,6 +11,8 @@ namespace {
 
 constexpr std::uint32_t none = 0xFFFFFFFFu;
 
+} // namespace
+
 // A triangulated face in local vertex indices 0..m-1, with the triangle across each edge.
 struct Triangulation {
     std::vector<std::array<std::uint32_t, 3>> corners;   // counter-clockwise
@@ -18,7 +20,7 @@ struct Triangulation {
     std::vector<std::vector<std::uint32_t>> fan;         // triangles at each vertex
 };
 
-Triangulation triangulate(std::span<const Vec2> points, std::span<const std::uint32_t> cycle)
+static Triangulation triangulate(std::span<const Vec2> points, std::span<const std::uint32_t> cycle)
 {
     std::vector<std::uint32_t> local(points.size(), none);
     for (std::uint32_t k = 0; k < cycle.size(); ++k) local[cycle[k]] = k;
@@ -60,7 +62,7 @@ struct Window {
     std::uint32_t left;
 };
 
-// Walks the triangulation from vertex `viewer`, appending every vertex it sees (larger than it).
+// Walks the triangulation from vertex `viewer`, appending every vertex it sees.
 class VisibilityWalk {
 public:
     VisibilityWalk(std::span<const Vec2> points, std::span<const std::uint32_t> cycle, const Triangulation& t)
@@ -68,7 +70,7 @@ public:
     {
     }
 
-    void run(std::uint32_t viewer, std::vector<ParticlePair>& out)
+    void run(std::uint32_t viewer, std::vector<std::uint32_t>& out)
     {
         mViewer = viewer;
         mSeenBy[viewer] = viewer;
@@ -94,11 +96,11 @@ private:
     int turn(std::uint32_t p, std::uint32_t q) const { return orientation(at(mViewer), at(p), at(q)); }
 
     // Neighbouring triangles of the viewer's fan share a side, seen from both: each vertex once.
-    void see(std::uint32_t k, std::vector<ParticlePair>& out)
+    void see(std::uint32_t k, std::vector<std::uint32_t>& out)
     {
-        if (k <= mViewer || mSeenBy[k] == mViewer) return;
+        if (mSeenBy[k] == mViewer) return;
         mSeenBy[k] = mViewer;
-        out.emplace_back(std::min(mCycle[mViewer], mCycle[k]), std::max(mCycle[mViewer], mCycle[k]));
+        out.push_back(mCycle[k]);
     }
 
     // Corner index e of triangle tri whose edge (corners[e], corners[e+1]) is the edge {a, b}.
@@ -110,7 +112,7 @@ private:
         return 0;
     }
 
-    void step(const Window& w, std::vector<ParticlePair>& out)
+    void step(const Window& w, std::vector<std::uint32_t>& out)
     {
         // Entered across (a, b) with a on the right: the triangle is (b, a, c) counter-clockwise.
         const auto& corners = mT.corners[w.triangle];
@@ -142,15 +144,41 @@ private:
     std::vector<Window> mStack;
 };
 
+namespace {
+
+// Every turn strictly counter-clockwise: every vertex sees every other one.
+bool strictly_convex(std::span<const Vec2> points, std::span<const std::uint32_t> cycle)
+{
+    const std::size_t m = cycle.size();
+    for (std::size_t k = 0; k < m; ++k)
+        if (orientation(points[cycle[k]], points[cycle[(k + 1) % m]], points[cycle[(k + 2) % m]]) <= 0)
+            return false;
+    return true;
+}
+
 } // namespace
 
-std::vector<ParticlePair> visible_pairs(std::span<const Vec2> points, std::span<const std::uint32_t> cycle)
+FaceVisibility::FaceVisibility(std::span<const Vec2> points, std::vector<std::uint32_t> cycle)
+    : mCycle(std::move(cycle))
 {
-    const Triangulation t = triangulate(points, cycle);
-    std::vector<ParticlePair> pairs;
-    VisibilityWalk walk(points, cycle, t);
-    for (std::uint32_t v = 0; v < cycle.size(); ++v) walk.run(v, pairs);
-    return pairs;
+    if (strictly_convex(points, mCycle)) return;
+    mTriangulation = std::make_unique<Triangulation>(triangulate(points, mCycle));
+    mWalk = std::make_unique<VisibilityWalk>(points, mCycle, *mTriangulation);
+}
+
+FaceVisibility::~FaceVisibility() = default;
+
+void FaceVisibility::seen_from(std::uint32_t particle, std::vector<std::uint32_t>& out) const
+{
+    out.clear();
+    if (!mWalk) {
+        for (const std::uint32_t k : mCycle)
+            if (k != particle) out.push_back(k);
+        return;
+    }
+    const auto at =
+        static_cast<std::uint32_t>(std::find(mCycle.begin(), mCycle.end(), particle) - mCycle.begin());
+    mWalk->run(at, out);
 }
 
 } // namespace meko::meshgen::greedy

@@ -3,23 +3,37 @@
 // Which particles of a face see each other: the greedy mesh's initial candidate springs.
 
 #include <cstdint>
+#include <memory>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "meko/vec2.hpp"
 
 namespace meko::meshgen::greedy {
 
-// A pair of particle indices, smaller first.
-using ParticlePair = std::pair<std::uint32_t, std::uint32_t>;
+struct Triangulation;
+class VisibilityWalk;
 
-// Every pair of vertices of the simple counter-clockwise polygon points[cycle[...]] whose segment is
-// a boundary edge or runs through the polygon's interior without touching its boundary or any other
-// vertex. Each pair once, smaller index first, grouped by the face vertex that sees it. Works on an
-// ear-clipping triangulation: from each vertex it walks across diagonals, narrowing the visible wedge with
-// exact orientation tests, so it takes O(m) per vertex (the triangulation's dual is a tree) and O(m^2) in
-// all.
-std::vector<ParticlePair> visible_pairs(std::span<const Vec2> points, std::span<const std::uint32_t> cycle);
+// Which vertices of one face, the simple counter-clockwise polygon points[cycle[...]], a vertex
+// sees: those whose segment to it is a boundary edge or runs through the polygon's interior
+// without touching its boundary or any other vertex. Built on an ear-clipping triangulation of the
+// face: from the viewer it walks across diagonals, narrowing the visible wedge with exact
+// orientation tests, so one viewer takes O(m) (the triangulation's dual is a tree). A strictly
+// convex face (every turn counter-clockwise) needs no walk: every vertex sees every other.
+class FaceVisibility {
+public:
+    FaceVisibility(std::span<const Vec2> points, std::vector<std::uint32_t> cycle);
+    ~FaceVisibility();
+    FaceVisibility(const FaceVisibility&) = delete;
+    FaceVisibility& operator=(const FaceVisibility&) = delete;
+
+    // Replaces `out` with the particles `particle` (a vertex of the face) sees, itself excluded.
+    void seen_from(std::uint32_t particle, std::vector<std::uint32_t>& out) const;
+
+private:
+    std::vector<std::uint32_t> mCycle;
+    std::unique_ptr<Triangulation> mTriangulation; // none for a strictly convex face
+    std::unique_ptr<VisibilityWalk> mWalk;
+};
 
 } // namespace meko::meshgen::greedy
