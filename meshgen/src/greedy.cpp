@@ -1,4 +1,4 @@
-// The source paper's greedy max-min-angle spring mesh (its section 5).
+// The source paper's greedy max-min-angle spring mesh (its section 5, docs/paper.md).
 //
 // Candidates are the particle pairs whose spring crosses no existing spring, touches none except
 // at its own end particles and passes through no other particle. They live in the faces of the

@@ -27,9 +27,10 @@ struct SpringMesh {
     std::vector<AssetTriangle> triangles; // counter-clockwise fill triangles covering the polygon
 };
 
-// The source paper's greedy max-min-angle mesh (its section 5) of a validated counter-clockwise
-// hull; stops when the best candidate's minimum angle is below min_angle_deg, then finishes the
-// interior faces left with more than three particles as `finish` says (none: the paper exactly).
+// The source paper's greedy max-min-angle mesh (its section 5, docs/paper.md) of a validated
+// counter-clockwise hull; stops when the best candidate's minimum angle is below min_angle_deg, then
+// finishes the interior faces left with more than three particles as `finish` says (none: the paper
+// exactly).
 SpringMesh greedy_mesh(std::span<const Vec2> ccw_hull, double min_angle_deg,
                        GreedyFinish finish = GreedyFinish::none);
 

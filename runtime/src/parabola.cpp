@@ -131,7 +131,8 @@ double parabola_arc_excess(double end_slope)
         }
         return sum;
     }
-    // Closed form of eq. (2) divided by 2b, written with hypot so that it cannot overflow.
+    // Closed form of the source paper's eq. (2) (docs/paper.md, section 6) divided by 2b, written
+    // with hypot so that it cannot overflow.
     return 0.5 * std::hypot(1.0, t) + std::asinh(t) / (2.0 * t) - 1.0;
 }
 

@@ -212,7 +212,7 @@ void keep_bends_apart(std::span<const Vec2> points, std::span<double> heights)
     }
 }
 
-// PAPER 7's sums over the hull springs that can hold area.
+// The sums of the source paper's section 7 (docs/paper.md) over the hull springs that can hold area.
 struct PaperSums {
     double stretched = 0.0;  // Si: sum of |L - d| over stretched springs
     double compressed = 0.0; // Sk: sum of |L - d| over compressed springs
@@ -227,7 +227,7 @@ struct PaperSums {
     }
 };
 
-// The area (signed, > 0 outward) PAPER 7 gives one spring: the paper's rule when the springs it
+// The area (signed, > 0 outward) the paper's section 7 gives one spring: its rule when the springs it
 // names exist; otherwise the other kind alone, bent against its habit; otherwise every spring in
 // proportion to its length. The shares sum to dP.
 double paper_area(const PaperSums& sums, double area_error, double chord, double rest)

@@ -33,7 +33,7 @@ class MeshAnalysisTest : public QObject {
 private slots:
     void squareOfHullSpringsShears()
     {
-        // 2V - 3 - rank = 8 - 3 - 4: one floppy mode, the shear of the paper's section 4.
+        // 2V - 3 - rank = 8 - 3 - 4: one floppy mode, the shear of the paper's section 4 (docs/paper.md).
         const auto ring = springs({{0, 1}, {1, 2}, {2, 3}, {3, 0}});
         const RigidityAnalysis analysis = analyseRigidity(square, ring);
         QCOMPARE(analysis.floppyModes, 1);

@@ -1,5 +1,6 @@
 // The paper's greedy max-min-angle spring mesh, checked against exact CGAL predicates, CGAL's
-// constrained Delaunay triangulation and a naive reference implementation of the source paper's section 5.
+// constrained Delaunay triangulation and a naive reference implementation of the source paper's
+// section 5 (docs/paper.md).
 
 #include <gtest/gtest.h>
 
@@ -39,10 +40,10 @@ std::string describe(const std::vector<MeshSpring>& springs)
     return text;
 }
 
-// The paper's figure 5 is a drawing of particles p0..p8 without coordinates, so this is a
-// reconstruction, not the paper's data: nine particles with a shallow dent at p2, placed by hand so
-// that the outcome the paper states holds ({p8, p5} first, then {p2, p8}, and only the external
-// {p1, p3} never added, its minimum angle being too small).
+// The paper's figure 5 (docs/paper.md, section 5) is a drawing of particles p0..p8 without
+// coordinates, so this is a reconstruction, not the paper's data: nine particles with a shallow dent
+// at p2, placed by hand so that the outcome the paper states holds ({p8, p5} first, then {p2, p8},
+// and only the external {p1, p3} never added, its minimum angle being too small).
 const std::vector<Vec2> figure5{{10.6, 0.7},  {8.7, 7.0},   {0.6, 7.1},   {-4.2, 8.2}, {-9.4, 4.3},
                                 {-8.2, -3.9}, {-6.2, -8.4}, {2.9, -10.7}, {6.9, -5.9}};
 

@@ -261,7 +261,7 @@ naive_choice(std::span<const Vec2> hull, std::span<const MeshSpring> springs, bo
     return best;
 }
 
-// The source paper's section 5 done literally, one naive_choice per step.
+// The source paper's section 5 (docs/paper.md) done literally, one naive_choice per step.
 inline std::vector<MeshSpring> naive_greedy_springs(std::span<const Vec2> hull, double min_angle_deg)
 {
     const auto n = static_cast<std::uint32_t>(hull.size());

@@ -10,7 +10,8 @@
 
 namespace {
 
-// Adaptive Simpson quadrature: an oracle independent of the closed form eq. (2) that the runtime solves.
+// Adaptive Simpson quadrature: an oracle independent of the closed form that the runtime solves, the
+// source paper's eq. (2) (docs/paper.md, section 6).
 double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm, double fb,
                double whole, double tolerance, int depth)
 {

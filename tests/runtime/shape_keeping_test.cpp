@@ -118,7 +118,7 @@ protected:
 
 TEST_F(AreaKeeping, SquashedBodyFollowsThePaperWhenAreaIsLost)
 {
-    // Squash vertically: side springs compress, area shrinks (PAPER figure 8).
+    // Squash vertically: side springs compress, area shrinks (the paper's figure 8, docs/paper.md section 7).
     std::vector<Vec2> hull = rest;
     for (Vec2& p : hull) p = {p.x * 1.1, p.y * 0.7};
     ASSERT_LT(meko::polygon_area(hull), shape.rest_area);

@@ -19,8 +19,9 @@ WorldDef weightless(Integrator integrator, double dt)
     return def;
 }
 
-// One forward-Euler step from rest with known velocities exposes the force of the source paper's eq. (1)
-// plus damping: F_0 = (-k (L - d) - c (v_0 - v_1).u) u with u from particle 1 to particle 0.
+// One forward-Euler step from rest with known velocities exposes the force of the source paper's
+// eq. (1) (docs/paper.md, section 3) plus damping: F_0 = (-k (L - d) - c (v_0 - v_1).u) u with u
+// from particle 1 to particle 0.
 TEST(Springs, ForceIsHookePlusDampingAlongTheSpring)
 {
     const double k = 40.0;

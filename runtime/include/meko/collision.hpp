@@ -6,8 +6,8 @@
 
 namespace meko {
 
-// Parameters of the contact response against static segments (the paper's section 2 plus
-// restitution, friction and the robustness margins).
+// Parameters of the contact response against static segments (the source paper's section 2,
+// docs/paper.md, plus restitution, friction and the robustness margins).
 struct ContactModel {
     ContactSettings settings;            // restitution and friction
     double restitution_threshold = 0.25; // normal speeds below this (m/s) do not bounce, so resting

@@ -11,7 +11,8 @@
 
 namespace meko {
 
-// How a body's drawn outline is kept (the source paper, sections 6-7); cosmetic, never changes physics.
+// How a body's drawn outline is kept (the source paper's sections 6-7, docs/paper.md); cosmetic, never
+// changes physics.
 enum class ShapeKeeping : std::uint8_t { none, perimeter, area };
 
 // Time integrators, by the names used in scene files and on the command line. The explicit ones

@@ -26,18 +26,21 @@ double polygon_area(std::span<const Vec2> points);
 // How much each hull spring is bent, for the hull points `hull_points` (the current positions of
 // the hull loop, in order), as signed heights of its parabola (m; > 0 bends outward, away from
 // the body, for a counter-clockwise hull). `heights` has one entry per hull spring.
-// ShapeKeeping::none writes zeros; perimeter and area follow the source paper's sections 6 and 7.
+// ShapeKeeping::none writes zeros; perimeter and area follow the source paper's sections 6 and 7
+// (docs/paper.md).
 void compute_bend_heights(ShapeKeeping keeping, std::span<const Vec2> hull_points, const HullShape& shape,
                           std::span<double> heights);
 
-// Perimeter keeping (PAPER 6): every shortened hull spring bends outward so that its arc length is
-// its rest length; stretched springs stay straight (the physics' stretch limit shortens them).
+// Perimeter keeping (the source paper's section 6, docs/paper.md): every shortened hull spring bends
+// outward so that its arc length is its rest length; stretched springs stay straight (the physics'
+// stretch limit shortens them).
 void perimeter_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape,
                             std::span<double> heights);
 
-// Area keeping (PAPER 7): the area error P0 - P is spread over the stretched (bent inward) and
-// compressed (bent outward) hull springs as the paper gives it, so that the hull polygon plus the
-// parabola areas is exactly P0. Degenerate cases are described in docs/shape-keeping.md.
+// Area keeping (the source paper's section 7, docs/paper.md): the area error P0 - P is spread over
+// the stretched (bent inward) and compressed (bent outward) hull springs as the paper gives it, so
+// that the hull polygon plus the parabola areas is exactly P0. Degenerate cases are described in
+// docs/shape-keeping.md.
 void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape, std::span<double> heights);
 
 } // namespace meko
