@@ -109,7 +109,7 @@ inline constexpr std::size_t max_hull_vertices = 100000;
 
 // Validates a polygon (>= 3 vertices, finite, extent precise relative to its position, no near-duplicates, no
 // crossing or touching edges, non-zero area) and returns it counter-clockwise; throws meko::Error naming
-// `source`.
+// `source` with the first problem check_hull() (hull_check.hpp) finds.
 std::vector<Vec2> normalised_hull(std::span<const Vec2> polygon, std::string_view source);
 
 // Subdivides every edge of a counter-clockwise hull longer than `spacing` into equal parts no
