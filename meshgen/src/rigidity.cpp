@@ -2,7 +2,8 @@
 // entries), R v = 0 being the motions that stretch no spring to first order. The rank is counted
 // combinatorially by the pebble game, which gives it for generic placements; where particles are
 // collinear in a way that can lower it (overlapping springs at a particle, or all of a particle's
-// springs on one line) the numeric rank of R decides instead.
+// springs on one line) the numeric rank of R decides instead. The motions themselves, which only
+// the editor's animation needs, come from an eigen decomposition of R^T R.
 
 #include <Eigen/Dense>
 #include <Eigen/OrderingMethods>
@@ -14,8 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "meko/meshgen/floppy_modes.hpp"
 #include "pebble_game.hpp"
-
 #include "quality.hpp"
 #include "rigidity.hpp"
 
@@ -29,14 +30,22 @@ constexpr double gram_rank_tolerance = 1e-12;
 // Dense factorisation up to this many columns (2 per particle); sparse QR beyond.
 constexpr Eigen::Index dense_columns = 1200;
 
+// Unit direction of a spring from j to i; zero for a zero-length spring, whose row of R would be
+// undefined: to first order it constrains nothing.
+Vec2 spring_direction(const Asset& asset, const AssetSpring& s)
+{
+    const Vec2 d = asset.positions[s.i] - asset.positions[s.j];
+    const double len = length(d);
+    return len > 0.0 ? d / len : Vec2{};
+}
+
 std::vector<Eigen::Triplet<double>> rigidity_entries(const Asset& asset)
 {
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(asset.springs.size() * 4);
     for (std::size_t row = 0; row < asset.springs.size(); ++row) {
         const AssetSpring& s = asset.springs[row];
-        const Vec2 d = asset.positions[s.i] - asset.positions[s.j];
-        const Vec2 u = d / length(d);
+        const Vec2 u = spring_direction(asset, s);
         const auto r = static_cast<Eigen::Index>(row);
         entries.emplace_back(r, 2 * s.i, u.x);
         entries.emplace_back(r, 2 * s.i + 1, u.y);
@@ -143,6 +152,70 @@ std::int32_t numeric_floppy_modes(const Asset& asset)
         rank = qr.rank();
     }
     return static_cast<std::int32_t>(columns - 3 - rank);
+}
+
+namespace {
+
+// The rigid motions as orthonormal columns: the two translations and the rotation about the
+// centroid, which are orthogonal to each other; the rotation is left out when every particle sits
+// at the centroid (it moves nothing).
+Eigen::MatrixXd rigid_motions(const Asset& asset)
+{
+    const auto n = static_cast<Eigen::Index>(asset.positions.size());
+    Vec2 centre;
+    for (Vec2 p : asset.positions) centre += p;
+    centre = centre / static_cast<double>(n);
+    Eigen::MatrixXd motions = Eigen::MatrixXd::Zero(2 * n, 3);
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const Vec2 r = asset.positions[static_cast<std::size_t>(k)] - centre;
+        motions(2 * k, 0) = 1.0;
+        motions(2 * k + 1, 1) = 1.0;
+        motions(2 * k, 2) = -r.y;
+        motions(2 * k + 1, 2) = r.x;
+    }
+    const double turning = motions.col(2).norm();
+    motions.leftCols(2) /= std::sqrt(static_cast<double>(n));
+    if (turning == 0.0) return motions.leftCols(2);
+    motions.col(2) /= turning;
+    return motions;
+}
+
+// The `count` floppy motions: the eigenvectors of the smallest eigenvalues of R^T R once the rigid
+// motions, also in its null space, are lifted above every other eigenvalue (by the trace, which
+// bounds them), so that what is left near zero is the deformations alone.
+Eigen::MatrixXd floppy_motions(const Asset& asset, Eigen::Index count)
+{
+    const auto columns = static_cast<Eigen::Index>(2 * asset.positions.size());
+    Eigen::SparseMatrix<double> r(static_cast<Eigen::Index>(asset.springs.size()), columns);
+    const auto entries = rigidity_entries(asset);
+    r.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixXd gram = Eigen::MatrixXd(r.transpose() * r);
+    const Eigen::MatrixXd rigid = rigid_motions(asset);
+    gram += (gram.trace() + 1.0) * rigid * rigid.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
+    return solver.eigenvectors().leftCols(std::min(count, columns - rigid.cols()));
+}
+
+std::vector<Vec2> per_particle(const Eigen::VectorXd& motion)
+{
+    std::vector<Vec2> velocities(static_cast<std::size_t>(motion.size() / 2));
+    for (std::size_t k = 0; k < velocities.size(); ++k) {
+        const auto at = static_cast<Eigen::Index>(2 * k);
+        velocities[k] = {motion(at), motion(at + 1)};
+    }
+    return velocities;
+}
+
+} // namespace
+
+FloppyModes analyse_floppy_modes(const Asset& asset, FloppyMotions motions)
+{
+    FloppyModes modes;
+    modes.count = std::max(0, floppy_modes(asset));
+    if (motions == FloppyMotions::skip || modes.count == 0) return modes;
+    const Eigen::MatrixXd basis = floppy_motions(asset, modes.count);
+    for (Eigen::Index c = 0; c < basis.cols(); ++c) modes.motions.push_back(per_particle(basis.col(c)));
+    return modes;
 }
 
 } // namespace meko::meshgen
