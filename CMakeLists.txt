@@ -47,6 +47,10 @@ if(MEKO_BUILD_EDITOR)
   endif()
 endif()
 
+if(MEKO_BUILD_BENCH)
+  add_subdirectory(bench) # before tests/, whose bench tests need its targets
+endif()
+
 if(MEKO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -54,10 +58,6 @@ endif()
 
 if(MEKO_BUILD_FUZZ OR MEKO_BUILD_TESTS)
   add_subdirectory(tests/fuzz)
-endif()
-
-if(MEKO_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()
 
 include(MekoInstall)

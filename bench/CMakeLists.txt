@@ -1,33 +1,26 @@
 # Benchmarks (Google Benchmark); peers (Chipmunk2D, Box2D 2.4, Box2D v3) are optional.
 
-# --- bench engineer: `meko bench` peers, build facts and plot script; runtime micro-benchmarks ---
-# The peers are optional: each is compiled into `meko bench` only when its Debian package is found.
-if(TARGET meko)
-  find_path(MEKO_CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
-  find_library(MEKO_CHIPMUNK_LIBRARY chipmunk)
-  if(MEKO_CHIPMUNK_INCLUDE_DIR AND MEKO_CHIPMUNK_LIBRARY)
-    target_include_directories(meko SYSTEM PRIVATE ${MEKO_CHIPMUNK_INCLUDE_DIR})
-    target_link_libraries(meko PRIVATE ${MEKO_CHIPMUNK_LIBRARY})
-    target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_CHIPMUNK=1)
-  else()
-    message(STATUS "meko bench: Chipmunk2D not found (libchipmunk-dev), its peer benchmark is skipped")
-  endif()
-  add_subdirectory(peers/box2d) # Debian's Box2D 2.4; before peers/box2d_v3 (see there)
-  target_compile_definitions(meko PRIVATE
+# The suites behind `meko bench` are a library here (bench/suites), run by the meko-bench executable;
+# `meko bench` finds meko-bench next to itself and hands it its arguments, so the shipped `meko`
+# contains no benchmark and links no peer engine. The peers run in child executables (bench/peers).
+if(TARGET meko_meshgen)
+  find_package(CLI11 2.1 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  file(GLOB MEKO_BENCH_SUITE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cpp")
+  list(REMOVE_ITEM MEKO_BENCH_SUITE_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/suites/bench_main.cpp")
+  add_library(meko_bench_suites STATIC ${MEKO_BENCH_SUITE_SOURCES})
+  target_include_directories(meko_bench_suites PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/suites")
+  target_link_libraries(meko_bench_suites PUBLIC meko::meshgen meko::runtime nlohmann_json::nlohmann_json
+                                          PRIVATE meko::warnings)
+  # Build facts recorded in every result file (of this benchmark binary, not of the shipped meko).
+  target_compile_definitions(meko_bench_suites PRIVATE
+    MEKO_VERSION="${PROJECT_VERSION}"
     MEKO_BENCH_BUILD_TYPE="$<CONFIG>"
-    MEKO_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MEKO_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-endif()
-
-# Box2D v3 is not packaged by Debian: given its source tree, the peer is built into its own
-# executable, meko-bench-box2d-v3, which `meko bench` runs next to itself (see docs/benchmarks.md).
-set(MEKO_BOX2D_V3_DIR "" CACHE PATH "Box2D v3.2 source tree for the box2d-v3 peer benchmark (empty: skipped)")
-if(MEKO_BOX2D_V3_DIR AND TARGET meko)
-  add_subdirectory(peers/box2d_v3)
-  target_compile_definitions(meko PRIVATE MEKO_BENCH_HAVE_BOX2D_V3=1)
-  add_dependencies(meko meko-bench-box2d-v3) # building meko builds the peer it runs
-elseif(MEKO_BOX2D_V3_DIR)
-  message(STATUS "meko bench: MEKO_BOX2D_V3_DIR is set but the meko CLI is not built, box2d-v3 is skipped")
+  add_executable(meko-bench suites/bench_main.cpp)
+  target_link_libraries(meko-bench PRIVATE meko_bench_suites CLI11::CLI11 meko::warnings)
+  target_compile_definitions(meko-bench PRIVATE MEKO_VERSION="${PROJECT_VERSION}")
+  add_subdirectory(peers)
 endif()
 
 find_package(benchmark 1.7 QUIET)

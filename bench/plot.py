@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Draws the PNG plots of `meko bench` from its JSON results (Debian's python3-matplotlib).
 
-Usage: /usr/bin/python3 bench/plot.py --results bench/results --plots docs/bench
+Usage: python3 bench/plot.py --results bench/results --plots docs/bench
 Each result file present (peers.json, work-precision.json, ...) gives its plots; missing ones are skipped.
 """
 import argparse

@@ -7,5 +7,6 @@ add_executable(meko ${MEKO_CLI_SOURCES})
 add_executable(meko::meko ALIAS meko)
 target_link_libraries(meko PRIVATE meko::import meko::meshgen meko::palette meko::raster meko::runtime CLI11::CLI11 nlohmann_json::nlohmann_json
                                    meko::warnings)
+target_compile_definitions(meko PRIVATE MEKO_VERSION="${PROJECT_VERSION}") # meko --version
 # Exported (meko::meko) so that meko_bake() in an installed package runs it.
 install(TARGETS meko EXPORT mekoTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

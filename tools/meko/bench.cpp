@@ -1,177 +1,64 @@
+// `meko bench`: the user's entry point to the benchmarks, which live in their own executable,
+// meko-bench (bench/), so that the shipped meko contains no benchmark and links no peer engine.
+// Every argument after `bench` goes to meko-bench unchanged (`meko bench --help` is its help).
 #include <CLI/CLI.hpp>
-#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
-#include "bench_suites.hpp"
 #include "commands.hpp"
 #include "meko/error.hpp"
-
-#ifndef MEKO_BENCH_SOURCE_DIR
-#define MEKO_BENCH_SOURCE_DIR "."
-#endif
 
 namespace meko::cli {
 
 namespace {
 
-struct BenchOptions {
-    bool quick = false;
-    bool smoke = false;
-    std::string out;
-    std::string plots;
-    bool no_plots = false;
-    std::vector<std::string> only;
-    std::string samples = std::string(MEKO_BENCH_SOURCE_DIR) + "/samples/hulls";
-    std::string python = "/usr/bin/python3";
-    std::string plot_script = std::string(MEKO_BENCH_SOURCE_DIR) + "/bench/plot.py";
-};
+constexpr const char* bench_executable = "meko-bench";
+constexpr const char* bench_variable = "MEKO_BENCH"; // names meko-bench when it is elsewhere
 
-std::string quoted(const std::string& text)
+// $MEKO_BENCH, else meko-bench in the folder of this meko.
+std::filesystem::path find_bench()
 {
-    std::string q = "'";
-    for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
+    const char* named = std::getenv(bench_variable);
+    if (named != nullptr && *named != '\0') return named;
+    std::error_code error;
+    return std::filesystem::read_symlink("/proc/self/exe", error).parent_path() / bench_executable;
 }
 
-std::vector<const bench::Suite*> chosen_suites(const BenchOptions& options, bench::Scale scale)
+// Replaces this process with meko-bench; returns only by throwing.
+[[noreturn]] void run_bench(const std::vector<std::string>& arguments)
 {
-    std::vector<const bench::Suite*> chosen;
-    for (const std::string& name : options.only) {
-        const auto& suites = bench::all_suites();
-        const auto found =
-            std::find_if(suites.begin(), suites.end(), [&](const auto& s) { return s.name == name; });
-        if (found == suites.end()) {
-            std::string known;
-            for (const auto& s : suites) known += (known.empty() ? "" : ", ") + s.name;
-            throw Error("--only", name, "unknown suite (known: " + known + ")");
-        }
+    const std::filesystem::path bench = find_bench();
+    if (!std::filesystem::is_regular_file(bench)) {
+        throw Error(bench.string(), "",
+                    "meko-bench is not there: the benchmarks are built with MEKO_BUILD_BENCH=ON (set "
+                    "MEKO_BENCH to run one from elsewhere)");
     }
-    for (const bench::Suite& suite : bench::all_suites()) {
-        const bool named =
-            std::find(options.only.begin(), options.only.end(), suite.name) != options.only.end();
-        // The Google Benchmark binaries take minutes: a full run includes them, others only on request.
-        const bool micro = suite.name == "micro" || suite.name == "meshgen-micro";
-        const bool wanted = options.only.empty() ? (!micro || scale == bench::Scale::full) : named;
-        if (wanted) chosen.push_back(&suite);
-    }
-    return chosen;
-}
-
-// The 1, 5 and 15 minute load averages from /proc/loadavg (null when it cannot be read): how busy
-// the machine was, recorded in every result file next to its timings.
-nlohmann::json load_average()
-{
-    std::ifstream in("/proc/loadavg");
-    double one = 0.0;
-    double five = 0.0;
-    double fifteen = 0.0;
-    if (!(in >> one >> five >> fifteen)) return nullptr;
-    return nlohmann::json::array({one, five, fifteen});
-}
-
-void print_summary(const std::vector<bench::SummaryRow>& rows)
-{
-    std::size_t suite_width = 5;
-    std::size_t metric_width = 6;
-    for (const auto& row : rows) {
-        suite_width = std::max(suite_width, row.suite.size());
-        metric_width = std::max(metric_width, row.metric.size());
-    }
-    std::cout << std::left << std::setw(static_cast<int>(suite_width)) << "suite"
-              << "  " << std::setw(static_cast<int>(metric_width)) << "metric"
-              << "  value\n";
-    for (const auto& row : rows) {
-        std::cout << std::setw(static_cast<int>(suite_width)) << row.suite << "  "
-                  << std::setw(static_cast<int>(metric_width)) << row.metric << "  " << row.value << '\n';
-    }
-}
-
-// Runs bench/plot.py when Debian's matplotlib is there; says plainly when it is not.
-void write_plots(const BenchOptions& options, const std::filesystem::path& out,
-                 const std::filesystem::path& plots)
-{
-    const std::string probe = quoted(options.python) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) != 0) {
-        std::cout << "plots: skipped, " << options.python
-                  << " cannot import matplotlib (install python3-matplotlib); results are in " << out.string()
-                  << '\n';
-        return;
-    }
-    const std::string command = quoted(options.python) + " " + quoted(options.plot_script) + " --results " +
-                                quoted(out.string()) + " --plots " + quoted(plots.string());
-    if (std::system(command.c_str()) != 0) {
-        throw Error(options.plot_script, "", "the plot script failed (command: " + command + ")");
-    }
-    std::cout << "plots: written to " << plots.string() << '\n';
-}
-
-void run_bench(const BenchOptions& options, const std::filesystem::path& bin)
-{
-    if (options.quick && options.smoke) throw Error("--smoke", "", "cannot be combined with --quick");
-    const bench::Scale scale = options.smoke   ? bench::Scale::smoke
-                               : options.quick ? bench::Scale::quick
-                                               : bench::Scale::full;
-    const std::filesystem::path default_root = scale == bench::Scale::full ? "." : "meko-bench-quick";
-    const std::filesystem::path out =
-        options.out.empty() ? default_root / "bench" / "results" : std::filesystem::path(options.out);
-    const std::filesystem::path plots =
-        options.plots.empty()
-            ? (scale == bench::Scale::full ? std::filesystem::path("docs/bench") : default_root / "plots")
-            : std::filesystem::path(options.plots);
-    if (!std::filesystem::is_directory(options.samples)) {
-        throw Error(options.samples, "--samples", "not a folder of sample hulls");
-    }
-
-    const bench::SuiteContext context{scale, options.samples, out, bin};
-    std::vector<bench::SummaryRow> summary;
-    for (const bench::Suite* suite : chosen_suites(options, scale)) {
-        std::cerr << "[bench] " << suite->name << " (" << bench::to_string(scale) << ")\n";
-        const nlohmann::json load_before = load_average();
-        bench::SuiteResult result = suite->run(context);
-        if (!result.document.is_null()) {
-            // The load around the suite's run: timings are only comparable from quiet runs.
-            result.document["machine"]["load_average_start"] = load_before;
-            result.document["machine"]["load_average_end"] = load_average();
-            std::cout << "wrote " << bench::write_result(out, result.document).string() << '\n';
-        }
-        summary.insert(summary.end(), result.summary.begin(), result.summary.end());
-    }
-    print_summary(summary);
-    if (!options.no_plots) write_plots(options, out, plots);
+    std::vector<std::string> args{bench.string()};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    throw Error(bench.string(), "", std::string("cannot run it: ") + std::strerror(errno));
 }
 
 } // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code)
 {
-    auto options = std::make_shared<BenchOptions>();
-    auto* sub = app.add_subcommand(
-        "bench", "Run the benchmark suite: writes JSON results, then PNG plots through bench/plot.py.");
-    sub->add_flag("--quick", options->quick,
-                  "the quick subset: under two minutes, results in meko-bench-quick/");
-    sub->add_flag("--smoke", options->smoke, "a seconds-long run of the harness itself (for tests)");
-    sub->add_option("--out", options->out, "results folder (full run default: bench/results)");
-    sub->add_option("--plots", options->plots, "plots folder (full run default: docs/bench)");
-    sub->add_flag("--no-plots", options->no_plots, "write the JSON results only");
-    std::string names;
-    for (const auto& s : bench::all_suites()) names += "\n  " + s.name + ": " + s.description;
-    sub->add_option("--only", options->only, "run only these suites (separated by spaces or commas):" + names)
-        ->delimiter(',');
-    sub->add_option("--samples", options->samples, "folder of sample hulls")->capture_default_str();
-    sub->add_option("--python", options->python, "Python with matplotlib")->capture_default_str();
-    sub->add_option("--plot-script", options->plot_script, "the plot script")->capture_default_str();
-    sub->callback([options, &exit_code] {
-        const char* self = "/proc/self/exe";
-        std::error_code error;
-        const auto bin = std::filesystem::read_symlink(self, error).parent_path();
-        run_bench(*options, bin);
-        exit_code = 0;
+    auto* sub =
+        app.add_subcommand("bench", "Run the benchmark suites (meko-bench, built with the benchmarks; "
+                                    "`meko bench --help` lists its options).");
+    sub->prefix_command();
+    sub->set_help_flag(); // --help goes to meko-bench
+    sub->callback([sub, &exit_code] {
+        run_bench(sub->remaining());
+        exit_code = 1; // not reached: run_bench replaces the process or throws
     });
 }
 

@@ -9,7 +9,7 @@ int main(int argc, char** argv)
     CLI::App app{"meko: bake 2D soft-body spring meshes from hulls, compare mesh algorithms, inspect "
                  "baked assets, simulate scenes headless and run the benchmarks.",
                  "meko"};
-    app.set_version_flag("--version", "meko 0.1.0");
+    app.set_version_flag("--version", "meko " MEKO_VERSION);
     app.require_subcommand(1);
     int exit_code = 0;
     meko::cli::add_bake_command(app, exit_code);

@@ -1,11 +1,11 @@
 // meko-bench-box2d-v3: the peers benchmark's drop problem on Box2D v3, in an executable of its own
-// (Box2D v3's headers and CMake target clash with Debian's Box2D 2.4, which `meko` links).
+// (Box2D v3's headers and CMake target clash with Debian's Box2D 2.4, which meko-bench-peers links).
 //
 //   meko-bench-box2d-v3 PROBLEM_FILE RUN_FILE   simulates the problem, writes the run
 //   meko-bench-box2d-v3 --version               prints the Box2D version, e.g. "3.2.0"
 //
 // `meko bench --only peers` writes the problem file, runs this and reads the run file back; both
-// formats are described in tools/meko/bench_peers_child.hpp. Errors are one line on stderr, exit 1.
+// formats are described in bench/suites/bench_peers_child.hpp. Errors are one line on stderr, exit 1.
 //
 // The scene: one dynamic circle body per particle (fixed rotation, the problem's particle radius,
 // density giving the particle's mass), a distance joint per spring as a spring (no length limits),

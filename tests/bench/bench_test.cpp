@@ -2,6 +2,7 @@
 // plot script and docs rely on, and bad arguments fail with one line. No timing is asserted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -21,9 +22,9 @@ struct Outcome {
     std::string output; // stdout and stderr together
 };
 
-Outcome run(const std::string& arguments)
+Outcome run(const std::string& arguments, const std::string& environment = "")
 {
-    const std::string command = std::string("'") + MEKO_CLI + "' " + arguments + " 2>&1";
+    const std::string command = environment + " '" + MEKO_CLI + "' " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     Outcome outcome;
     if (pipe == nullptr) return outcome;
@@ -105,6 +106,8 @@ void check_peers_schema_and_meko_never_tunnels()
     EXPECT_TRUE(saw_meko);
     // Bodies collide with each other in every engine.
     EXPECT_EQ(doc["parameters"].value("body_contact", false), true);
+    // The peers run in meko-bench-peers, a child process: when it is built, they are in the results.
+    if (MEKO_BENCH_PEERS_BUILT) EXPECT_GE(doc["parameters"]["peers"].size(), 2u) << doc["parameters"].dump();
     for (const auto& engine : doc["parameters"]["peers"]) {
         bool found = false;
         for (const auto& r : doc["records"]) found = found || r["engine"] == engine;
@@ -293,6 +296,23 @@ TEST(bench_arguments, MissingSamplesFolderIsRejected)
     const Outcome outcome = run("bench --smoke --no-plots --samples /nonexistent-meko-samples");
     EXPECT_NE(outcome.status, 0);
     EXPECT_NE(outcome.output.find("/nonexistent-meko-samples"), std::string::npos) << outcome.output;
+}
+
+TEST(bench_arguments, MissingBenchExecutableIsOneLineNamingIt)
+{
+    const Outcome outcome = run("bench --smoke", "MEKO_BENCH=/nonexistent-meko-bench");
+    EXPECT_NE(outcome.status, 0);
+    EXPECT_NE(outcome.output.find("/nonexistent-meko-bench"), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find("MEKO_BUILD_BENCH"), std::string::npos) << outcome.output;
+    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
+}
+
+TEST(bench_arguments, HelpIsMekoBenchsHelp)
+{
+    const Outcome outcome = run("bench --help");
+    EXPECT_EQ(outcome.status, 0) << outcome.output;
+    EXPECT_NE(outcome.output.find("--only"), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find("--quick"), std::string::npos) << outcome.output;
 }
 
 } // namespace

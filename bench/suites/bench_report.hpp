@@ -30,9 +30,6 @@ nlohmann::json machine_facts();
 nlohmann::json result_document(const std::string& suite, Scale scale, nlohmann::json parameters,
                                nlohmann::json records);
 
-// Checks a result document's envelope; returns the problems found (empty when valid).
-std::vector<std::string> envelope_problems(const nlohmann::json& document);
-
 // Writes a result document as <dir>/<suite>.json, atomically; returns the path.
 std::filesystem::path write_result(const std::filesystem::path& dir, const nlohmann::json& document);
 

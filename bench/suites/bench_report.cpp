@@ -17,9 +17,6 @@
 #ifndef MEKO_BENCH_COMPILER
 #define MEKO_BENCH_COMPILER "unknown"
 #endif
-#ifndef MEKO_BENCH_SOURCE_DIR
-#define MEKO_BENCH_SOURCE_DIR "."
-#endif
 
 namespace meko::bench {
 
@@ -75,7 +72,9 @@ const char* to_string(Scale scale)
 
 nlohmann::json machine_facts()
 {
-    const std::string git = std::string("git -C '") + MEKO_BENCH_SOURCE_DIR + "' ";
+    // The commit of the working directory's checkout (the results land there by default): found
+    // when the run starts, not compiled in.
+    const std::string git = "git ";
     return {
         {"cpu", cpu_model()},
         {"nproc", std::thread::hardware_concurrency()},
@@ -101,31 +100,6 @@ nlohmann::json result_document(const std::string& suite, Scale scale, nlohmann::
         {"parameters", std::move(parameters)},
         {"records", std::move(records)},
     };
-}
-
-std::vector<std::string> envelope_problems(const nlohmann::json& document)
-{
-    std::vector<std::string> problems;
-    if (!document.is_object()) return {"document is not a JSON object"};
-    if (document.value("format", "") != "meko-bench") problems.emplace_back("format is not \"meko-bench\"");
-    if (!document.contains("version") || document["version"] != 1) problems.emplace_back("version is not 1");
-    for (const char* key : {"suite", "scale"}) {
-        if (!document.contains(key) || !document[key].is_string())
-            problems.emplace_back(std::string(key) + " is not a string");
-    }
-    if (!document.contains("parameters") || !document["parameters"].is_object())
-        problems.emplace_back("parameters is not an object");
-    if (!document.contains("records") || !document["records"].is_array())
-        problems.emplace_back("records is not an array");
-    const auto machine = document.find("machine");
-    if (machine == document.end() || !machine->is_object()) {
-        problems.emplace_back("machine is not an object");
-    } else {
-        for (const char* key : {"cpu", "nproc", "build_type", "date", "git_commit"}) {
-            if (!machine->contains(key)) problems.emplace_back(std::string("machine.") + key + " is missing");
-        }
-    }
-    return problems;
 }
 
 std::filesystem::path write_result(const std::filesystem::path& dir, const nlohmann::json& document)

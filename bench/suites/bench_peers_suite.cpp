@@ -39,7 +39,8 @@ PeerPlan plan_for(Scale scale)
 std::vector<PeerEngine> engines(const std::filesystem::path& bin)
 {
     std::vector<PeerEngine> list;
-    PeerEngine meko{"meko", "0.1.0", [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }};
+    PeerEngine meko{"meko", MEKO_VERSION,
+                    [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }};
     meko.sleeping = default_world_def().sleeping; // the drop runs a default world: sleeping on, one worker
     list.push_back(meko);
     for (const PeerEngine& peer : available_peers(bin)) {

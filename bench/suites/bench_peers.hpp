@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +9,7 @@
 
 namespace meko::bench {
 
-// A peer physics engine the drop problem can run on (built only when its library is found).
+// A peer physics engine the drop problem can run on.
 struct PeerEngine {
     std::string name;                               // "chipmunk2d", "box2d" or "box2d-v3"
     std::string version;                            // library version as reported by the library
@@ -20,16 +19,9 @@ struct PeerEngine {
     bool sleeping = false;   // bodies at rest may fall asleep (skipped until woken)
 };
 
-// The peer engines this meko can run (may be empty); `bin` is the folder of the meko executable,
-// where peers built into their own executables are looked for.
+// The peer engines found (may be empty), each run in its child executable (bench_peers_child.hpp):
+// those of meko-bench-peers, then Box2D v3. `bin` is the folder of meko-bench, where the children
+// are looked for unless $MEKO_BENCH_PEERS or $MEKO_BENCH_BOX2D_V3 names one.
 std::vector<PeerEngine> available_peers(const std::filesystem::path& bin);
-
-// Chipmunk2D 7: one circle body per particle (infinite moment), a cpDampedSpring per spring.
-std::optional<PeerEngine> chipmunk_engine();
-// Box2D 2.4: one fixed-rotation circle body per particle, a soft b2DistanceJoint per spring.
-std::optional<PeerEngine> box2d_engine();
-// Box2D v3, run in its own executable (bench/peers/box2d_v3/): $MEKO_BENCH_BOX2D_V3, else
-// meko-bench-box2d-v3 in `bin` when meko was configured with MEKO_BOX2D_V3_DIR. Empty when neither.
-std::optional<PeerEngine> box2d_v3_engine(const std::filesystem::path& bin);
 
 } // namespace meko::bench

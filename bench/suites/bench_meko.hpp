@@ -43,21 +43,6 @@ Asset bake_sample(const std::filesystem::path& hull_file, meshgen::Algorithm alg
 // the area) while its springs keep their rest lengths: a body that oscillates when released.
 Asset deformed_start(const Asset& asset, double stretch);
 
-// Seconds per call of `work`, the minimum of `repeats` timed calls after one warm-up call.
-template <typename Work>
-double min_wall_seconds(int repeats, const Work& work)
-{
-    work();
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < repeats; ++k) {
-        const auto start = std::chrono::steady_clock::now();
-        work();
-        best =
-            std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    return best;
-}
-
 } // namespace meko::bench
 
 namespace meko::bench {

@@ -4,12 +4,18 @@
 
 #include "bench_drop_problem.hpp"
 
-// A peer engine that runs in a child process: the drop problem goes to it in a file and its run
-// comes back in another. Box2D v3 is such a peer: its headers and CMake target clash with Debian's
-// Box2D 2.4, which `meko` links, so it is built into its own executable, `meko-bench-box2d-v3`
-// (bench/peers/box2d_v3/), run as `meko-bench-box2d-v3 PROBLEM_FILE RUN_FILE`. This header and its
-// source are compiled into both `meko` and that executable, so the two sides share one reader and one
-// writer of each file.
+// The peer engines run in child processes of their own, so that neither `meko` nor `meko-bench`
+// links a peer library: the drop problem goes to the child in a file and its run comes back in
+// another. Two executables, each built only when its libraries are found:
+//
+//   meko-bench-peers --list                    the engines it holds, one per line: "NAME VERSION"
+//   meko-bench-peers ENGINE PROBLEM RUN        Chipmunk2D ("chipmunk2d") or Box2D 2.4 ("box2d")
+//   meko-bench-box2d-v3 --version              e.g. "3.2.0"
+//   meko-bench-box2d-v3 PROBLEM RUN            Box2D v3, whose headers and CMake target clash
+//                                              with Box2D 2.4's, hence an executable of its own
+//
+// This header and its source are compiled into `meko-bench` and both children, so the sides share
+// one reader and one writer of each file.
 //
 // Both files are text, one item per line: a keyword and its values separated by single spaces.
 // Numbers are written in the shortest form that reads back to the same double (std::to_chars);
@@ -40,10 +46,15 @@
 
 namespace meko::bench {
 
+// The peer executables, looked for next to `meko-bench` unless an environment variable names one.
+namespace peers_executable {
+inline constexpr const char* name = "meko-bench-peers";
+inline constexpr const char* variable = "MEKO_BENCH_PEERS";
+} // namespace peers_executable
+
 // How the Box2D v3 peer runs, shared by its executable and the suite that records it.
 namespace box2d_v3 {
 inline constexpr const char* executable = "meko-bench-box2d-v3";
-// Environment variable naming the executable; when unset, it is looked for next to `meko`.
 inline constexpr const char* executable_variable = "MEKO_BENCH_BOX2D_V3";
 inline constexpr int substeps = 4;     // b2World_Step's sub-steps per step: Box2D v3's default
 inline constexpr bool sleeping = true; // Box2D v3's default (b2WorldDef::enableSleep), kept

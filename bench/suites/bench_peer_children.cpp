@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 #include <spawn.h>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +19,13 @@
 
 extern char** environ;
 
+#ifndef MEKO_BENCH_HAVE_PEERS
+#define MEKO_BENCH_HAVE_PEERS 0
+#endif
+#ifndef MEKO_BENCH_HAVE_BOX2D_V3
+#define MEKO_BENCH_HAVE_BOX2D_V3 0
+#endif
+
 namespace meko::bench {
 
 namespace {
@@ -28,8 +36,8 @@ public:
     ChildFiles()
     {
         static int runs = 0;
-        const std::string stem = std::string(box2d_v3::executable) + "-" + std::to_string(::getpid()) + "-" +
-                                 std::to_string(++runs);
+        const std::string stem =
+            std::string("meko-bench-child-") + std::to_string(::getpid()) + "-" + std::to_string(++runs);
         const auto folder = std::filesystem::temp_directory_path();
         problem = folder / (stem + ".problem");
         run = folder / (stem + ".run");
@@ -93,59 +101,85 @@ void run_child(const std::vector<std::string>& args, const std::filesystem::path
     wait_for_child(start_child(args, output), args);
 }
 
-// The Box2D version the child reports with --version, e.g. "3.2.0".
-std::string child_version(const std::filesystem::path& child)
+// The child's standard output, without its last line end; `args` ends with the child's query flag.
+std::string child_output(const std::vector<std::string>& args)
 {
     const ChildFiles files;
-    run_child({child.string(), "--version"}, files.output);
+    run_child(args, files.output);
     const std::vector<std::byte> bytes = read_file_bytes(files.output);
-    std::string version(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    while (!version.empty() && (version.back() == '\n' || version.back() == '\r')) version.pop_back();
-    if (version.empty()) throw Error(child.string(), "--version", "printed nothing");
-    return version;
+    std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    if (text.empty()) throw Error(args[0], args.back(), "printed nothing");
+    return text;
 }
 
-DropRun run_in_child(const std::filesystem::path& child, const DropProblem& problem)
+// A PeerEngine whose runs are `command PROBLEM RUN` in a child process.
+PeerEngine child_engine(std::string name, std::string version, std::vector<std::string> command)
 {
-    const ChildFiles files;
-    write_drop_problem(files.problem, problem);
-    run_child({child.string(), files.problem.string(), files.run.string()});
-    return read_drop_run(files.run);
+    auto run = [command = std::move(command)](const DropProblem& problem) {
+        const ChildFiles files;
+        write_drop_problem(files.problem, problem);
+        std::vector<std::string> args = command;
+        args.push_back(files.problem.string());
+        args.push_back(files.run.string());
+        run_child(args);
+        return read_drop_run(files.run);
+    };
+    return PeerEngine{std::move(name), std::move(version), std::move(run)};
 }
 
-// $MEKO_BENCH_BOX2D_V3 when set (it must name a file), else the executable next to meko when this
-// meko was configured with MEKO_BOX2D_V3_DIR (a stale one from an earlier configuration is ignored).
-std::optional<std::filesystem::path> find_child(const std::filesystem::path& bin)
+// The executable $variable names (it must be a file), else `name` in `bin` when this meko-bench was
+// configured to build it (a stale one from an earlier configuration is ignored).
+std::optional<std::filesystem::path> find_child(const std::filesystem::path& bin, const char* name,
+                                                const char* variable, bool built)
 {
-    const char* named = std::getenv(box2d_v3::executable_variable);
+    const char* named = std::getenv(variable);
     if (named != nullptr && *named != '\0') {
         if (!std::filesystem::is_regular_file(named))
-            throw Error(box2d_v3::executable_variable, named, "not a file (unset it to look next to meko)");
+            throw Error(variable, named, "not a file (unset it to look next to meko-bench)");
         return std::filesystem::path(named);
     }
-#if MEKO_BENCH_HAVE_BOX2D_V3
-    const auto beside = bin / box2d_v3::executable;
+    if (!built) return std::nullopt;
+    const auto beside = bin / name;
     if (std::filesystem::is_regular_file(beside)) return beside;
-    std::cerr << "[bench] peers: box2d-v3 skipped, " << beside.string()
-              << " is not built (cmake --build ... --target " << box2d_v3::executable << ")\n";
-#else
-    (void)bin;
-#endif
+    std::cerr << "[bench] peers: " << name << " skipped, " << beside.string()
+              << " is not built (cmake --build ... --target " << name << ")\n";
     return std::nullopt;
 }
 
-} // namespace
-
-std::optional<PeerEngine> box2d_v3_engine(const std::filesystem::path& bin)
+// Chipmunk2D and Box2D 2.4, as meko-bench-peers lists them ("NAME VERSION" lines).
+std::vector<PeerEngine> listed_engines(const std::filesystem::path& child)
 {
-    const std::optional<std::filesystem::path> child = find_child(bin);
-    if (!child) return std::nullopt;
-    PeerEngine engine{"box2d-v3", child_version(*child),
-                      [path = *child](const DropProblem& problem) { return run_in_child(path, problem); }};
+    std::vector<PeerEngine> engines;
+    std::istringstream lines(child_output({child.string(), "--list"}));
+    std::string name;
+    std::string version;
+    while (lines >> name >> version) engines.push_back(child_engine(name, version, {child.string(), name}));
+    return engines;
+}
+
+PeerEngine box2d_v3_engine(const std::filesystem::path& child)
+{
+    PeerEngine engine =
+        child_engine("box2d-v3", child_output({child.string(), "--version"}), {child.string()});
     engine.frame_step = true; // Box2D v3 steps at the frame and sub-steps inside
     engine.substeps = box2d_v3::substeps;
     engine.sleeping = box2d_v3::sleeping;
     return engine;
+}
+
+} // namespace
+
+std::vector<PeerEngine> available_peers(const std::filesystem::path& bin)
+{
+    std::vector<PeerEngine> peers;
+    if (const auto child =
+            find_child(bin, peers_executable::name, peers_executable::variable, MEKO_BENCH_HAVE_PEERS))
+        peers = listed_engines(*child);
+    if (const auto child =
+            find_child(bin, box2d_v3::executable, box2d_v3::executable_variable, MEKO_BENCH_HAVE_BOX2D_V3))
+        peers.push_back(box2d_v3_engine(*child));
+    return peers;
 }
 
 } // namespace meko::bench

@@ -1,4 +1,4 @@
-#include "bench_peers.hpp"
+#include "peer_engines.hpp"
 
 #if MEKO_BENCH_HAVE_CHIPMUNK
 #include <chipmunk/chipmunk.h>

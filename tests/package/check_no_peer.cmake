@@ -1,0 +1,16 @@
+# Fails when BINARY (the shipped meko) links a peer engine of the benchmarks (Chipmunk2D, Box2D), as
+# a shared library (ldd) or statically (their API's names among the binary's strings).
+execute_process(COMMAND ldd ${BINARY} OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${BINARY} failed")
+endif()
+string(REGEX MATCH "[^\n]*(chipmunk|box2d)[^\n]*" hit "${libs}")
+if(hit)
+  message(FATAL_ERROR "${BINARY} loads a peer engine: ${hit}")
+endif()
+file(STRINGS ${BINARY} symbols REGEX "cpSpaceNew|cpDampedSpring|b2World|b2DistanceJoint|b2CreateWorld")
+if(symbols)
+  list(GET symbols 0 first)
+  message(FATAL_ERROR "${BINARY} contains a peer engine: ${first}")
+endif()
+message(STATUS "${BINARY}: no Chipmunk2D or Box2D")
