@@ -18,3 +18,5 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
 install(FILES "${PROJECT_BINARY_DIR}/mekoConfig.cmake" "${PROJECT_BINARY_DIR}/mekoConfigVersion.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/MekoBake.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meko)
+# The runtime's licence (MIT) travels with the library a game ships.
+install(FILES "${PROJECT_SOURCE_DIR}/runtime/LICENSE" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/meko)
