@@ -138,7 +138,7 @@ const std::vector<Vec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
 TEST(FloppyModes, SquareOfHullSpringsShears)
 {
-    // 2V - 3 - rank = 8 - 3 - 4: one mode, the shear of the paper's section 4.
+    // 2V - 3 - rank = 8 - 3 - 4: one mode, the shear of the paper's section 4 (docs/paper.md).
     const Asset ring = test::asset_of(square, {{0, 1}, {1, 2}, {2, 3}, {3, 0}});
     const FloppyModes modes = analyse_floppy_modes(ring, FloppyMotions::compute);
     EXPECT_EQ(modes.count, 1);
