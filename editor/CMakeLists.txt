@@ -1,17 +1,28 @@
-# meko-editor: model and commands in meko_editor_lib (linked by the GUI tests), thin main.cpp.
+# meko-editor, split as Tiled is: a document library (the model, its undo commands, project files,
+# background meshing, the import session) that needs no widgets, a widgets library (canvas, panes,
+# docks, preview, main window) over it, and a thin main.cpp. The GUI tests link what they need.
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE) # the floppy-mode analysis (null space of the rigidity matrix)
 
-file(GLOB MEKO_EDITOR_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp"
-                                                "${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp")
-add_library(meko_editor_lib STATIC ${MEKO_EDITOR_SOURCES})
+file(GLOB MEKO_EDITOR_DOCUMENT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/document/*.cpp"
+                                                         "${CMAKE_CURRENT_SOURCE_DIR}/src/document/*.hpp")
+add_library(meko_editor_document STATIC ${MEKO_EDITOR_DOCUMENT_SOURCES})
 # moc needs no other target built first: the editor compiles while meshgen is being rebuilt.
-set_target_properties(meko_editor_lib PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
-target_include_directories(meko_editor_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(meko_editor_lib PUBLIC meko::import meko::meshgen meko::palette meko::runtime Qt6::Widgets Qt6::Charts
-                                             Qt6::Concurrent PRIVATE Eigen3::Eigen meko::warnings)
+set_target_properties(meko_editor_document PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
+target_include_directories(meko_editor_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/document)
+# Qt Gui for QUndoStack and QImage in the headers (it brings Core); QtConcurrent runs the jobs.
+target_link_libraries(meko_editor_document PUBLIC meko::import meko::meshgen meko::runtime Qt6::Gui
+                                           PRIVATE Qt6::Concurrent meko::warnings)
+
+file(GLOB MEKO_EDITOR_WIDGETS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/widgets/*.cpp"
+                                                        "${CMAKE_CURRENT_SOURCE_DIR}/src/widgets/*.hpp")
+add_library(meko_editor_widgets STATIC ${MEKO_EDITOR_WIDGETS_SOURCES})
+set_target_properties(meko_editor_widgets PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
+target_include_directories(meko_editor_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/widgets)
+# The headers declare widgets; the charts (the angle histogram) stay inside mesh_pane.cpp.
+target_link_libraries(meko_editor_widgets PUBLIC meko_editor_document Qt6::Widgets
+                                          PRIVATE Qt6::Charts meko::palette meko::warnings)
 
 add_executable(meko-editor main.cpp)
-target_link_libraries(meko-editor PRIVATE meko_editor_lib meko::warnings)
+target_link_libraries(meko-editor PRIVATE meko_editor_widgets meko::warnings)
 install(TARGETS meko-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

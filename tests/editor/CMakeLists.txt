@@ -1,10 +1,16 @@
-# Editor GUI tests: QtTest, run under QT_QPA_PLATFORM=offscreen.
+# Editor GUI tests: QtTest, run under QT_QPA_PLATFORM=offscreen. The tests of the document library
+# link only it, so that it is checked to work without Qt Widgets and Charts.
+set(MEKO_EDITOR_DOCUMENT_TESTS document_test mesh_analysis_test)
 file(GLOB MEKO_EDITOR_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(src IN LISTS MEKO_EDITOR_TESTS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(editor_${name} ${src})
   set_target_properties(editor_${name} PROPERTIES AUTOMOC ON AUTOGEN_ORIGIN_DEPENDS OFF)
-  target_link_libraries(editor_${name} PRIVATE meko_editor_lib Qt6::Test meko::warnings)
+  if(name IN_LIST MEKO_EDITOR_DOCUMENT_TESTS)
+    target_link_libraries(editor_${name} PRIVATE meko_editor_document Qt6::Test meko::warnings)
+  else()
+    target_link_libraries(editor_${name} PRIVATE meko_editor_widgets Qt6::Test meko::warnings)
+  endif()
   target_compile_definitions(editor_${name} PRIVATE MEKO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
   add_test(NAME editor.${name} COMMAND editor_${name})
   set_tests_properties(editor.${name} PROPERTIES LABELS gui

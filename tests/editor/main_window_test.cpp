@@ -20,6 +20,7 @@
 #include "mesh_pane.hpp"
 #include "mesh_view.hpp"
 #include "preview.hpp"
+#include "stretch_rate.hpp"
 
 using namespace meko;
 using namespace meko::editor;
@@ -267,13 +268,13 @@ private slots:
         QVERIFY2(greedy->result().asset.has_value(), qPrintable(greedy->result().error));
         const Asset& asset = *greedy->result().asset;
         QCOMPARE(asset.metrics.floppy_modes, 1);
-        QCOMPARE(greedy->result().rigidity.floppyModes, 1);
-        QVERIFY(rigidityResidual(asset.positions, asset.springs, greedy->result().rigidity.mode) < 1e-9);
+        QCOMPARE(greedy->result().floppyMode.size(), asset.positions.size());
+        QVERIFY(test::stretchRate(asset, greedy->result().floppyMode) < 1e-9);
         greedy->setAnimateFloppy(true);
         QVERIFY(greedy->view()->isAnimating());
         // The CDT pane of the same square is rigid: nothing to animate.
-        QCOMPARE(mWindow->panes()[1]->result().rigidity.floppyModes, 0);
-        QVERIFY(mWindow->panes()[1]->result().rigidity.mode.empty());
+        QCOMPARE(mWindow->panes()[1]->result().asset->metrics.floppy_modes, 0);
+        QVERIFY(mWindow->panes()[1]->result().floppyMode.empty());
     }
 
     void greedyFinishIsChosenInThePane()

@@ -1,26 +1,32 @@
-// The floppy-mode analysis and the angle histogram, against frameworks whose answers are known.
+// What the editor derives from a mesh for its panes, against answers known by hand: the floppy
+// mode it animates (meshgen's analysis, scaled), the angle histogram, and the background job that
+// discards stale results. meshgen's floppy motions themselves are tested in tests/meshgen.
 #include <QTest>
 
 #include <cmath>
 
 #include "angle_histogram.hpp"
-#include "rigidity.hpp"
+#include "document.hpp"
+#include "mesh_job.hpp"
+#include "stretch_rate.hpp"
 
 using namespace meko;
 using namespace meko::editor;
 
 namespace {
 
-std::vector<AssetSpring> springs(std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> pairs)
+Asset framework(std::vector<Vec2> positions,
+                std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> pairs)
 {
-    std::vector<AssetSpring> out;
+    Asset asset;
+    asset.positions = std::move(positions);
     for (auto [i, j] : pairs) {
         AssetSpring s;
         s.i = i;
         s.j = j;
-        out.push_back(s);
+        asset.springs.push_back(s);
     }
-    return out;
+    return asset;
 }
 
 const std::vector<Vec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -33,47 +39,58 @@ class MeshAnalysisTest : public QObject {
 private slots:
     void squareOfHullSpringsShears()
     {
-        // 2V - 3 - rank = 8 - 3 - 4: one floppy mode, the shear of the paper's section 4 (docs/paper.md).
-        const auto ring = springs({{0, 1}, {1, 2}, {2, 3}, {3, 0}});
-        const RigidityAnalysis analysis = analyseRigidity(square, ring);
-        QCOMPARE(analysis.floppyModes, 1);
-        QCOMPARE(analysis.mode.size(), std::size_t{4});
-        QVERIFY(rigidityResidual(square, ring, analysis.mode) < 1e-9);
+        // 2V - 3 - rank = 8 - 3 - 4: one floppy mode, the shear of the paper's section 4.
+        const Asset ring = framework(square, {{0, 1}, {1, 2}, {2, 3}, {3, 0}});
+        const std::vector<Vec2> mode = floppyModeToAnimate(ring);
+        QCOMPARE(mode.size(), std::size_t{4});
+        QVERIFY(test::stretchRate(ring, mode) < 1e-9);
         // Not a rigid motion: the diagonal 0-2 changes length under it.
         const Vec2 d = square[2] - square[0];
-        const double diagonalRate = dot(d, analysis.mode[2] - analysis.mode[0]);
-        QVERIFY(std::abs(diagonalRate) > 1e-3);
-        double largest = 0.0;
-        for (Vec2 v : analysis.mode) largest = std::max(largest, length(v));
-        QCOMPARE(largest, 1.0);
+        QVERIFY(std::abs(dot(d, mode[2] - mode[0])) > 1e-3);
+        double fastest = 0.0;
+        for (Vec2 v : mode) fastest = std::max(fastest, length(v));
+        QCOMPARE(fastest, 1.0);
     }
 
-    void diagonalMakesTheSquareRigid()
+    void rigidMeshesHaveNothingToAnimate()
     {
-        const auto braced = springs({{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 2}});
-        const RigidityAnalysis analysis = analyseRigidity(square, braced);
-        QCOMPARE(analysis.floppyModes, 0);
-        QVERIFY(analysis.mode.empty());
-    }
-
-    void chainOfFourHasThreeModes()
-    {
-        // A path 0-1-2-3 of three springs: 8 - 3 - 3 = 2 modes; with one more free particle, 3.
-        std::vector<Vec2> points = square;
-        points.push_back({3, 3});
-        const auto path = springs({{0, 1}, {1, 2}, {2, 3}});
-        QCOMPARE(analyseRigidity(std::span(points).first(4), path).floppyModes, 2);
-        QCOMPARE(analyseRigidity(points, path).floppyModes, 4);
+        QVERIFY(floppyModeToAnimate(framework(square, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 2}})).empty());
     }
 
     void collinearTriangleIsInfinitesimallyFloppy()
     {
         // Three collinear particles, all pairs joined: the middle one can move sideways.
-        const std::vector<Vec2> line{{0, 0}, {1, 0}, {2, 0}};
-        const auto all = springs({{0, 1}, {1, 2}, {0, 2}});
-        const RigidityAnalysis analysis = analyseRigidity(line, all);
-        QCOMPARE(analysis.floppyModes, 1);
-        QVERIFY(rigidityResidual(line, all, analysis.mode) < 1e-9);
+        const Asset line = framework({{0, 0}, {1, 0}, {2, 0}}, {{0, 1}, {1, 2}, {0, 2}});
+        const std::vector<Vec2> mode = floppyModeToAnimate(line);
+        QCOMPARE(mode.size(), std::size_t{3});
+        QVERIFY(test::stretchRate(line, mode) < 1e-9);
+    }
+
+    void staleJobResultsAreDiscarded()
+    {
+        // A request while the square is meshed makes that result stale: the one result that
+        // arrives is the triangle's.
+        Document document;
+        meshgen::HullSource source;
+        source.hull = square;
+        document.reset(source, true, QString());
+        MeshJob job(&document);
+        std::vector<MeshResult> results;
+        QObject::connect(&job, &MeshJob::finished, [&](const MeshResult& r) { results.push_back(r); });
+        job.request(meshgen::Algorithm::cdt);
+        QVERIFY(job.isBusy());
+        document.setHull({{0, 0}, {2, 0}, {0, 2}}, true);
+        job.request(meshgen::Algorithm::cdt);
+        QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), 60000);
+        QCOMPARE(results.size(), std::size_t{1});
+        QVERIFY2(results[0].asset.has_value(), qPrintable(results[0].error));
+        QCOMPARE(results[0].asset->positions.size(), std::size_t{3});
+        // An unmeshable hull answers at once, with the validation's reason.
+        document.setHull({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, true);
+        job.request(meshgen::Algorithm::cdt);
+        QCOMPARE(results.size(), std::size_t{2});
+        QVERIFY(!results[1].asset);
+        QCOMPARE(results[1].error, document.validation().reason);
     }
 
     void histogramOfKnownTriangles()

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "meko/meshgen/hull_check.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko::editor {
@@ -17,13 +18,15 @@ struct HullCheck {
     bool ok() const { return reason.isEmpty(); }
 };
 
-// Validates a drawn hull. A closed hull is checked by meshgen::normalised_hull (its error gives
-// the reason); the offending edges are found here by exact segment tests. An open hull is not
-// meshable yet but still reports crossing edges.
+// Validates a drawn hull with meshgen::check_hull, which normalised_hull and so every bake use: a
+// closed hull's reason is the first problem, worded as meshgen's error; an open hull is not
+// meshable yet but still shows its crossing edges.
 HullCheck checkHull(std::span<const Vec2> points, bool closed);
 
-// Edges of the polyline (closed: also the last-to-first edge) that cross or touch a non-adjacent
-// edge or have (nearly) zero length.
+// The edges of meshgen's problems, and both edges at each vertex they name (a repeated vertex
+// offends with its edges). Open, the polyline is checked as the polygon its closing edge would
+// make, and the problems of that edge, which is not drawn, are left out.
+std::vector<int> offendingEdges(const meshgen::HullReport& report, std::size_t vertexCount, bool closed);
 std::vector<int> offendingEdges(std::span<const Vec2> points, bool closed);
 
 } // namespace meko::editor

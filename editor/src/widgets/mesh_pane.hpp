@@ -1,7 +1,6 @@
 #pragma once
 
 #include <QFrame>
-#include <QFutureWatcher>
 
 #include <functional>
 
@@ -25,14 +24,12 @@ class MeshView;
 
 // One mesh comparison pane: an algorithm and its parameters, the mesh drawn with springs by kind,
 // the metrics of `meko compare` and a histogram of fill-triangle angles. The mesh is regenerated
-// on a worker thread whenever the hull, the material or a parameter changes; a result that
-// arrives after a newer request is discarded.
+// by a MeshJob (on a worker thread) whenever the hull, the material or a parameter changes.
 class MeshPane : public QFrame {
     Q_OBJECT
 
 public:
     MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* parent = nullptr);
-    ~MeshPane() override;
 
     meshgen::Algorithm algorithm() const { return mAlgorithm; }
     void setAlgorithm(meshgen::Algorithm algorithm);
@@ -63,8 +60,7 @@ signals:
     void keepingChanged();
 
 private:
-    void startJob();
-    void applyResult(MeshResult result);
+    void applyResult(const MeshResult& result);
     void showMetrics();
     void showHistogram();
     void syncParameters();
@@ -76,9 +72,7 @@ private:
 
     Document* mDocument;
     meshgen::Algorithm mAlgorithm;
-    QFutureWatcher<MeshResult> mWatcher;
-    bool mPending = false;   // a regeneration was asked for since the running job started
-    bool mJobActive = false; // a job was started and its finished signal has not arrived yet
+    MeshJob mJob;
     int mApplied = 0;
     MeshResult mResult;
 

@@ -17,7 +17,6 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QValueAxis>
-#include <QtConcurrent>
 
 #include <algorithm>
 
@@ -67,7 +66,7 @@ QString number(double value, int decimals)
 } // namespace
 
 MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* parent)
-    : QFrame(parent), mDocument(document), mAlgorithm(algorithm)
+    : QFrame(parent), mDocument(document), mAlgorithm(algorithm), mJob(document)
 {
     setFrameShape(QFrame::StyledPanel);
     auto* layout = new QVBoxLayout(this);
@@ -206,16 +205,8 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     splitter->setStretchFactor(1, 2);
     layout->addWidget(splitter, 1);
 
-    connect(&mWatcher, &QFutureWatcher<MeshResult>::finished, this, [this] {
-        mJobActive = false;
-        MeshResult result = mWatcher.result();
-        if (mPending) {
-            // Something changed while this ran: the result is stale, start over.
-            startJob();
-            return;
-        }
-        applyResult(std::move(result));
-    });
+    connect(&mJob, &MeshJob::started, this, [this] { mStatus->setText(tr("generating…")); });
+    connect(&mJob, &MeshJob::finished, this, &MeshPane::applyResult);
     connect(mAlgorithmBox, &QComboBox::currentIndexChanged, this,
             [this] { setAlgorithm(static_cast<meshgen::Algorithm>(mAlgorithmBox->currentData().toInt())); });
     using Options = meshgen::MeshOptions;
@@ -257,12 +248,6 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     requestMesh();
 }
 
-MeshPane::~MeshPane()
-{
-    // The worker holds only its own copy of the hull, but the watcher must not outlive the pane.
-    mWatcher.waitForFinished();
-}
-
 void MeshPane::setAlgorithm(meshgen::Algorithm algorithm)
 {
     if (algorithm == mAlgorithm) return;
@@ -275,35 +260,20 @@ void MeshPane::setAlgorithm(meshgen::Algorithm algorithm)
 
 bool MeshPane::isGenerating() const
 {
-    return mPending || mJobActive;
+    return mJob.isBusy();
 }
 
 void MeshPane::requestMesh()
 {
-    mPending = true;
-    if (!mJobActive) startJob();
+    mJob.request(mAlgorithm);
 }
 
-void MeshPane::startJob()
+void MeshPane::applyResult(const MeshResult& result)
 {
-    mPending = false;
-    if (!mDocument->isMeshable()) {
-        MeshResult result;
-        result.error = mDocument->validation().reason;
-        applyResult(std::move(result));
-        return;
-    }
-    mStatus->setText(tr("generating…"));
-    mJobActive = true;
-    mWatcher.setFuture(QtConcurrent::run(generateMesh, mDocument->toSource(), mAlgorithm));
-}
-
-void MeshPane::applyResult(MeshResult result)
-{
-    mResult = std::move(result);
+    mResult = result;
     ++mApplied;
-    const bool floppy = !mResult.rigidity.mode.empty();
-    mView->setFloppyMode(mResult.rigidity.mode);
+    const bool floppy = !mResult.floppyMode.empty();
+    mView->setFloppyMode(mResult.floppyMode);
     mFloppyButton->setEnabled(floppy);
     if (!floppy) {
         const QSignalBlocker blocker(mFloppyButton);
