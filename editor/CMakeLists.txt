@@ -10,8 +10,9 @@ add_library(meko_editor_document STATIC ${MEKO_EDITOR_DOCUMENT_SOURCES})
 # moc needs no other target built first: the editor compiles while meshgen is being rebuilt.
 set_target_properties(meko_editor_document PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
 target_include_directories(meko_editor_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/document)
-# Qt Gui for QUndoStack and QImage in the headers (it brings Core); QtConcurrent runs the jobs.
-target_link_libraries(meko_editor_document PUBLIC meko::import meko::meshgen meko::runtime Qt6::Gui
+# The headers need Qt Core (QObject, QFutureWatcher) and Gui (QUndoStack, QImage); QtConcurrent
+# only runs the jobs inside mesh_job.cpp.
+target_link_libraries(meko_editor_document PUBLIC meko::import meko::meshgen meko::runtime Qt6::Core Qt6::Gui
                                            PRIVATE Qt6::Concurrent meko::warnings)
 
 file(GLOB MEKO_EDITOR_WIDGETS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/widgets/*.cpp"
