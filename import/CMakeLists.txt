@@ -19,4 +19,4 @@ target_include_directories(meko_import SYSTEM PRIVATE ${SVGPP_INCLUDE_DIR})
 target_link_libraries(meko_import PUBLIC meko::meshgen
                                   PRIVATE CGAL::CGAL Boost::headers PkgConfig::STB ${POTRACE_LIBRARY} meko::warnings)
 # Optimised, GCC's -Wnull-dereference fires inside CGAL's triangulation headers (as in meshgen).
-set_source_files_properties(src/simplify.cpp PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
+set_source_files_properties(src/simplify.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>")

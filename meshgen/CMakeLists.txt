@@ -18,6 +18,6 @@ target_link_libraries(meko_meshgen PUBLIC meko::runtime
 # storage (false positives on inlined third-party headers), so it is silenced for the files that
 # include them.
 set_source_files_properties(src/cdt_mesh.cpp src/refined_mesh.cpp src/hull_validation.cpp
-                            PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
+                            PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>")
 set_source_files_properties(src/rigidity.cpp src/stable_step.cpp
-                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>;-Wno-null-dereference")
+                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>;$<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>")

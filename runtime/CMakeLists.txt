@@ -15,7 +15,9 @@ target_include_directories(meko_runtime PUBLIC
 target_include_directories(meko_runtime SYSTEM PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUBLIC Threads::Threads)
-# Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
-target_compile_options(meko_runtime PRIVATE -ffp-contract=off)
-# sqrt without errno: a plain instruction, so that the spring and particle loops vectorise.
-target_compile_options(meko_runtime PRIVATE -fno-math-errno)
+# Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice
+# (MSVC's /fp:precise contracts nothing). sqrt without errno: a plain instruction, so that the
+# spring and particle loops vectorise.
+target_compile_options(meko_runtime PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off;-fno-math-errno>"
+  "$<$<CXX_COMPILER_ID:MSVC>:/fp:precise>")

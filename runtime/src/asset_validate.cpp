@@ -177,7 +177,11 @@ private:
 
     bool particle_is_valid(std::size_t k) const
     {
-        return is_finite(a.positions[k].x) & is_finite(a.positions[k].y) & is_positive_finite(a.masses[k]);
+        // Named first: `&` of plain bools, with no call on its right, stays branch-free and unwarned.
+        const bool x = is_finite(a.positions[k].x);
+        const bool y = is_finite(a.positions[k].y);
+        const bool mass = is_positive_finite(a.masses[k]);
+        return x & y & mass;
     }
 
     // The fast pass over a whole array: counting the valid records (rather than stopping at the
@@ -252,10 +256,15 @@ private:
     bool spring_is_valid(const AssetSpring& s) const
     {
         const std::uint32_t n = particle_count();
-        return (s.i < n) & (s.j < n) & (s.i != s.j) & is_positive_finite(s.rest_length) &
-               is_non_negative_finite(s.stiffness) & is_non_negative_finite(s.damping) &
-               is_non_negative_finite(s.stretch_stiffness) & is_non_negative_finite(s.stretch_damping) &
-               (static_cast<int>(s.kind) < spring_kind_count);
+        // Named first, as for particles: `&` of plain bools stays branch-free and unwarned.
+        const bool ends = (s.i < n) & (s.j < n) & (s.i != s.j);
+        const bool rest = is_positive_finite(s.rest_length);
+        const bool stiffness = is_non_negative_finite(s.stiffness);
+        const bool damping = is_non_negative_finite(s.damping);
+        const bool stretch_stiffness = is_non_negative_finite(s.stretch_stiffness);
+        const bool stretch_damping = is_non_negative_finite(s.stretch_damping);
+        const bool kind = static_cast<int>(s.kind) < spring_kind_count;
+        return ends & rest & stiffness & damping & stretch_stiffness & stretch_damping & kind;
     }
 
     bool all_springs_valid() const

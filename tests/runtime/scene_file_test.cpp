@@ -279,7 +279,8 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
     };
     std::map<std::string, std::string> seen;
     for (const auto& [text, message] : cases) {
-        const Error e = expect_error([&] { decode_scene_json(text, "s.scene.json"); });
+        const std::string& input = text; // a named variable: Clang 14 cannot capture a binding
+        const Error e = expect_error([&] { decode_scene_json(input, "s.scene.json"); });
         EXPECT_EQ(std::string(e.what()), "s.scene.json: " + message) << text;
         const auto [it, fresh] = seen.emplace(e.what(), text);
         EXPECT_TRUE(fresh) << text << " has the same message as " << it->second;
