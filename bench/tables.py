@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
 
-    python3 bench/tables.py --results bench/results work-precision stability models
+    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes
 
 Each table is computed from the JSON records only, so the document's numbers can be re-derived.
 """
@@ -115,14 +115,51 @@ def models(doc):
         print("| %s | %s | %s |" % (hull, algorithm, " | ".join(cells)))
 
 
+def meshgen(doc):
+    """Google Benchmark's JSON (meshgen.json): CPU ms per hull size, and the 1,000-vertex circle."""
+    times = {b["name"]: b["cpu_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+             for b in doc["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    context = doc["context"]
+    print("(%s, load average %s at the start)\n" % (context.get("date", "?"), fmt(context["load_avg"][0], 2)))
+    sizes = [10, 30, 100, 300, 1000]
+    print("| benchmark (CPU ms) | " + " | ".join("%d vertices" % n for n in sizes) + " |")
+    print("| --- |" + " ---: |" * len(sizes))
+    for kind in ("build", "measure"):
+        for algorithm in ("greedy", "cdt", "cdt_hull", "refined", "all_pairs"):
+            cells = [times.get("%s/%s/%d" % (kind, algorithm, n)) for n in sizes]
+            if any(c is not None for c in cells):
+                print("| %s %s | %s |" % (kind, algorithm, " | ".join(fmt(c) if c is not None else "" for c in cells)))
+    print("\n| benchmark (1,000-vertex circle) | CPU ms |\n| --- | ---: |")
+    for name in sorted(n for n in times if "_circle/" in n and n.endswith("/1000")):
+        print("| %s | %s |" % (name[:-len("/1000")].replace("/", " "), fmt(times[name])))
+
+
+def meshes(doc):
+    """Time per step and worst area deviation per hull and mesh (meshes.json)."""
+    labels = ["greedy-paper", "greedy", "cdt", "cdt-hull", "refined-30", "all-pairs"]
+    print("Time per step and worst area deviation, per hull and mesh %s:\n" % machine_line(doc))
+    print("| hull | " + " | ".join(labels) + " |")
+    print("|---|" + "---:|" * len(labels))
+    hulls = []
+    for r in doc["records"]:
+        if r["hull"] not in hulls:
+            hulls.append(r["hull"])
+    for hull in hulls:
+        cells = []
+        for label in labels:
+            r = next(x for x in doc["records"] if x["hull"] == hull and x["algorithm"] == label)
+            cells.append("%s us, %s%%" % (fmt(r["step_s"] * 1e6), fmt(100 * r["area_error"])))
+        print("| %s | %s |" % (hull, " | ".join(cells)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="bench/results", help="folder of result files")
-    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models"])
+    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models", "meshgen", "meshes"])
     args = parser.parse_args()
     for suite in args.suites:
         print("### %s\n" % suite)
-        {"work-precision": work_precision, "stability": stability, "models": models}[suite](
+        {"work-precision": work_precision, "stability": stability, "models": models, "meshgen": meshgen, "meshes": meshes}[suite](
             load(args.results, suite))
         print()
 

@@ -271,7 +271,6 @@ void MeshPane::requestMesh()
 void MeshPane::applyResult(const MeshResult& result)
 {
     mResult = result;
-    ++mApplied;
     const bool floppy = !mResult.floppyMode.empty();
     mView->setFloppyMode(mResult.floppyMode);
     mFloppyButton->setEnabled(floppy);

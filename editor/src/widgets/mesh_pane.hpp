@@ -42,8 +42,6 @@ public:
     ShapeKeeping keeping() const;
     void setKeeping(ShapeKeeping keeping);
     QTableWidget* metricsTable() const { return mMetrics; }
-    // Number of generations applied so far (stale ones are not counted).
-    int appliedCount() const { return mApplied; }
 
 public slots:
     // Queues a regeneration from the document's current state.
@@ -73,7 +71,6 @@ private:
     Document* mDocument;
     meshgen::Algorithm mAlgorithm;
     MeshJob mJob;
-    int mApplied = 0;
     MeshResult mResult;
 
     QComboBox* mAlgorithmBox = nullptr;
