@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -46,7 +47,7 @@ struct BenchOptions {
     bool no_plots = false;
     std::vector<std::string> only;
     std::string samples = source_path("samples/hulls").string();
-    std::string python = "python3"; // looked up in PATH
+    std::string python; // empty: the first of python_candidates that has matplotlib
     std::string plot_script = source_path("bench/plot.py").string();
 };
 
@@ -110,18 +111,41 @@ void print_summary(const std::vector<SummaryRow>& rows)
     }
 }
 
-// Runs bench/plot.py when Debian's matplotlib is there; says plainly when it is not.
+// Pythons tried when --python is not given: the one on PATH, then Debian's (a PATH python from
+// pyenv or a virtual environment often lacks python3-matplotlib).
+constexpr std::array<const char*, 2> python_candidates{"python3", "/usr/bin/python3"};
+
+bool has_matplotlib(const std::string& python)
+{
+    const std::string probe = quoted(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+    return std::system(probe.c_str()) == 0;
+}
+
+// The python to draw with: --python when given, else the first candidate with matplotlib; empty
+// when none has it.
+std::string plotting_python(const BenchOptions& options)
+{
+    if (!options.python.empty()) return has_matplotlib(options.python) ? options.python : "";
+    for (const char* candidate : python_candidates)
+        if (has_matplotlib(candidate)) return candidate;
+    return "";
+}
+
+// Runs bench/plot.py when a python with matplotlib is there; says plainly when none is.
 void write_plots(const BenchOptions& options, const std::filesystem::path& out,
                  const std::filesystem::path& plots)
 {
-    const std::string probe = quoted(options.python) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) != 0) {
-        std::cout << "plots: skipped, " << options.python
-                  << " cannot import matplotlib (install python3-matplotlib); results are in " << out.string()
+    const std::string python = plotting_python(options);
+    if (python.empty()) {
+        const std::string who = options.python.empty()
+                                    ? std::string("neither python3 on PATH nor /usr/bin/python3 can")
+                                    : options.python + " cannot";
+        std::cout << "plots: skipped, " << who
+                  << " import matplotlib (install python3-matplotlib); results are in " << out.string()
                   << '\n';
         return;
     }
-    const std::string command = quoted(options.python) + " " + quoted(options.plot_script) + " --results " +
+    const std::string command = quoted(python) + " " + quoted(options.plot_script) + " --results " +
                                 quoted(out.string()) + " --plots " + quoted(plots.string());
     if (std::system(command.c_str()) != 0) {
         throw Error(options.plot_script, "", "the plot script failed (command: " + command + ")");
@@ -177,7 +201,9 @@ void add_options(CLI::App& app, BenchOptions& options)
     app.add_option("--only", options.only, "run only these suites (separated by spaces or commas):" + names)
         ->delimiter(',');
     app.add_option("--samples", options.samples, "folder of sample hulls")->capture_default_str();
-    app.add_option("--python", options.python, "Python with matplotlib")->capture_default_str();
+    app.add_option(
+        "--python", options.python,
+        "Python with matplotlib (default: python3 on PATH, else /usr/bin/python3, whichever has it)");
     app.add_option("--plot-script", options.plot_script, "the plot script")->capture_default_str();
 }
 
