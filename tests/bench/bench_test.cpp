@@ -107,7 +107,9 @@ void check_peers_schema_and_meko_never_tunnels()
     // Bodies collide with each other in every engine.
     EXPECT_EQ(doc["parameters"].value("body_contact", false), true);
     // The peers run in meko-bench-peers, a child process: when it is built, they are in the results.
-    if (MEKO_BENCH_PEERS_BUILT) EXPECT_GE(doc["parameters"]["peers"].size(), 2u) << doc["parameters"].dump();
+    if (MEKO_BENCH_PEERS_BUILT) {
+        EXPECT_GE(doc["parameters"]["peers"].size(), 2u) << doc["parameters"].dump();
+    }
     for (const auto& engine : doc["parameters"]["peers"]) {
         bool found = false;
         for (const auto& r : doc["records"]) found = found || r["engine"] == engine;
