@@ -17,7 +17,7 @@ struct Resting {
     double area_ratio = 0.0; // hull area over rest area
 };
 
-// A 1 m, 5 x 5 particle square at 100x the paper's default stiffness (raw, 2000 N/m), dropped
+// A 1 m, 5 x 5 particle square at 100x meko's default raw stiffness (2000 N/m), dropped
 // onto a floor and stepped `steps` times at one 1/30 s step per frame.
 Resting rest_on_floor(Integrator integrator, int steps)
 {

@@ -48,8 +48,9 @@ std::optional<TimeStepping> parse_time_stepping(std::string_view name);
 
 // Contact response against static obstacles.
 struct ContactSettings {
-    double restitution =
-        0.0;               // normal velocity kept after a bounce, in [0, 1]; 1 = the paper's elastic bounce
+    // Normal velocity kept after a bounce, in [0, 1]; 1 = the paper's elastic bounce, for hits faster
+    // than 0.25 m/s (slower ones do not bounce, so resting contact stays at rest).
+    double restitution = 0.0;
     double friction = 0.5; // Coulomb-like tangential velocity loss on contact, in [0, 1]
     bool bodies = true;    // bodies collide with each other (hull particles against hull edges)
     bool self = false;     // a body's hull particles also collide with its own hull edges
