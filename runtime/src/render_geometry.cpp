@@ -62,6 +62,9 @@ void RenderGeometryBuilder::clear()
     for (auto& lines : mGeometry.spring_indices) lines.clear();
     mGeometry.bodies.clear();
     mOutlines.clear();
+    mFirstWorldBody = 0;
+    mWorldBodies = 0;
+    mFollowsWorld = false;
 }
 
 } // namespace meko

@@ -1,5 +1,7 @@
+#include <string>
 #include <utility>
 
+#include "meko/error.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 
@@ -7,8 +9,12 @@ namespace meko {
 
 void RenderGeometryBuilder::add_world(const World& world)
 {
+    if (mFollowsWorld)
+        throw Error("RenderGeometryBuilder", "add_world", "already follows a world: call clear() first");
     RenderGeometry& g = mGeometry;
     mFirstWorldBody = mOutlines.size();
+    mWorldBodies = world.bodies().size();
+    mFollowsWorld = true;
     const std::span<const std::uint32_t> spring_i = world.spring_i();
     const std::span<const std::uint32_t> spring_j = world.spring_j();
     const std::span<const SpringKind> kinds = world.spring_kinds();
@@ -63,6 +69,12 @@ void RenderGeometryBuilder::add_world(const World& world)
 
 void RenderGeometryBuilder::update(const World& world)
 {
+    if (!mFollowsWorld) throw Error("RenderGeometryBuilder", "update", "add_world was not called");
+    if (world.bodies().size() != mWorldBodies) {
+        throw Error("RenderGeometryBuilder", "update",
+                    "the world has " + std::to_string(world.bodies().size()) + " bodies, add_world took " +
+                        std::to_string(mWorldBodies) + ": call clear() and add_world again");
+    }
     const std::span<const double> x = world.positions_x();
     const std::span<const double> y = world.positions_y();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {

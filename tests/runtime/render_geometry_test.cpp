@@ -2,7 +2,9 @@
 
 #include <vector>
 
+#include "meko/error.hpp"
 #include "meko/render_geometry.hpp"
+#include "meko/world.hpp"
 
 namespace {
 
@@ -102,6 +104,37 @@ TEST(RenderGeometry, ClearKeepsNothing)
     EXPECT_EQ(builder.body_count(), 0u);
     EXPECT_TRUE(builder.geometry().particles.empty());
     EXPECT_TRUE(builder.geometry().bodies.empty());
+}
+
+// The builder follows one world's bodies: a world that gained a body since add_world, a second
+// add_world and an update without add_world are clear errors, not reads past the buffers.
+TEST(RenderGeometry, FollowsOneWorldOrSaysWhy)
+{
+    meko::World world;
+    world.add_body(square_asset());
+    meko::RenderGeometryBuilder builder;
+    EXPECT_THROW(builder.update(world), meko::Error);
+    builder.add_world(world);
+    builder.update(world);
+    EXPECT_EQ(builder.body_count(), 1u);
+    EXPECT_THROW(builder.add_world(world), meko::Error);
+    EXPECT_EQ(builder.body_count(), 1u); // nothing duplicated
+
+    meko::BodyDef def;
+    def.position = {3.0, 0.0};
+    world.add_body(square_asset(), def);
+    try {
+        builder.update(world);
+        ADD_FAILURE() << "update of a world that gained a body did not throw";
+    } catch (const meko::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("the world has 2 bodies, add_world took 1"), std::string::npos)
+            << e.what();
+    }
+    builder.clear();
+    builder.add_world(world);
+    builder.update(world);
+    ASSERT_EQ(builder.body_count(), 2u);
+    EXPECT_NEAR(builder.geometry().particles[builder.geometry().bodies[1].first_particle + 4].x, 3.0, 1e-12);
 }
 
 } // namespace

@@ -97,12 +97,15 @@ public:
     std::size_t add_body(const Asset& asset, double scale, ShapeKeeping keeping);
     // Copies body `body`'s current particle positions (asset order) and rebuilds its outline.
     void update_body(std::size_t body, std::span<const Vec2> particles);
-    // Adds every body of `world`, in creation order, with its shape_keeping setting.
+    // Adds every body of `world`, in creation order, with its shape_keeping setting. Once per
+    // builder: a second call throws meko::Error (clear() first).
     void add_world(const World& world);
     // Copies the positions of the bodies added by add_world and rebuilds their outlines; call once
     // per drawn frame (shape keeping is cosmetic, so it is computed here, not inside World::step).
+    // Throws meko::Error when add_world was not called, or the world's body count has changed since
+    // (bodies added to the world join after clear() and add_world again).
     void update(const World& world);
-    // Removes every body (keeps the buffers' capacity).
+    // Removes every body (keeps the buffers' capacity); add_world may follow again.
     void clear();
 
     const RenderGeometry& geometry() const { return mGeometry; }
@@ -113,6 +116,8 @@ public:
 private:
     int mSegments;
     std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
+    std::size_t mWorldBodies = 0;    // bodies add_world took from the world
+    bool mFollowsWorld = false;      // add_world was called since construction or clear()
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
 };
