@@ -90,6 +90,24 @@ inline ChildEnd run_and_kill(const std::vector<std::string>& argv, const fs::pat
     return wait_for(pid, dir);
 }
 
+// Starts `argv`, waits until `ready()` holds (polled every millisecond) or the child has ended,
+// then kills it with SIGKILL: the kill lands at a given point of the child's work however fast or
+// loaded the machine is.
+template <typename Ready>
+ChildEnd run_and_kill_when(const std::vector<std::string>& argv, const fs::path& dir, Ready ready)
+{
+    const pid_t pid = start(argv, dir);
+    while (!ready()) {
+        siginfo_t info{};
+        const bool ended = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+                           info.si_pid != 0;
+        if (ended) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ::kill(pid, SIGKILL);
+    return wait_for(pid, dir);
+}
+
 // A full disk, as the child sees it: files may not grow beyond `bytes`, and writing past that
 // fails with EFBIG instead of killing the process with SIGXFSZ.
 inline ChildSetup file_size_limit(rlim_t bytes)

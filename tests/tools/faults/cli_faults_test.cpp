@@ -141,7 +141,15 @@ TEST(CliFaults, KilledSimulateLeavesOnlyWholeStateTraceAndFrames)
         const fs::path out = dir / ("killed" + std::to_string(k));
         fs::create_directories(out / "frames");
         std::ofstream(out / "state.json", std::ios::binary) << earlier_state;
-        const ChildEnd end = run_and_kill(simulate_pile(out), dir, whole * k / 7);
+        // Killed once 4k frames are written (the full run writes 31): mid-run on any machine.
+        const auto frames_written = [&out, k] {
+            std::size_t pngs = 0;
+            std::error_code error;
+            for (const auto& entry : fs::directory_iterator(out / "frames", error))
+                pngs += entry.path().extension() == ".png";
+            return pngs >= static_cast<std::size_t>(4 * k);
+        };
+        const ChildEnd end = run_and_kill_when(simulate_pile(out), dir, frames_written);
         const Outputs state = inspect(out, valid_json);
         const Outputs frames = inspect(out / "frames", valid_png);
         EXPECT_EQ(state.invalid, 0) << "kill " << k << ": " << (state.bad.empty() ? "" : state.bad[0]);
