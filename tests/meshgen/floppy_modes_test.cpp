@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <random>
-#include <set>
 #include <vector>
 
 #include "../../meshgen/src/pebble_game.hpp"
@@ -109,22 +108,6 @@ void expect_floppy_motions(const Asset& asset, const FloppyModes& modes)
     EXPECT_EQ(coordinates - rank(rigidity_matrix(asset)), static_cast<std::size_t>(modes.count) + 3);
 }
 
-Asset random_framework(std::mt19937& rng, std::uint32_t particles, std::size_t count)
-{
-    std::uniform_real_distribution<double> coord(-1.0, 1.0);
-    std::uniform_int_distribution<std::uint32_t> pick(0, particles - 1);
-    std::vector<Vec2> positions;
-    for (std::uint32_t k = 0; k < particles; ++k) positions.push_back({coord(rng), coord(rng)});
-    std::set<Pair> chosen;
-    const std::size_t possible = std::size_t{particles} * (particles - 1) / 2;
-    while (chosen.size() < std::min(count, possible)) {
-        const std::uint32_t a = pick(rng);
-        const std::uint32_t b = pick(rng);
-        if (a != b) chosen.insert({std::min(a, b), std::max(a, b)});
-    }
-    return test::asset_of(positions, {chosen.begin(), chosen.end()});
-}
-
 std::int32_t pebble_game_count(const Asset& asset)
 {
     std::vector<Pair> springs;
@@ -194,7 +177,7 @@ TEST(FloppyModes, AgreeWithThePebbleGameOnRandomFrameworks)
     for (int round = 0; round < 100; ++round) {
         const auto particles = static_cast<std::uint32_t>(3 + round % 15);
         std::uniform_int_distribution<std::size_t> springs(1, 3 * std::size_t{particles});
-        const Asset asset = random_framework(rng, particles, springs(rng));
+        const Asset asset = test::random_framework(rng, particles, springs(rng));
         SCOPED_TRACE("round " + std::to_string(round));
         const FloppyModes modes = analyse_floppy_modes(asset, FloppyMotions::compute);
         EXPECT_EQ(modes.count, std::max(0, pebble_game_count(asset)));

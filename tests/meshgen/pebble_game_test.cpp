@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <random>
-#include <set>
 
 #include "../../meshgen/src/pebble_game.hpp"
 #include "../../meshgen/src/rigidity.hpp"
@@ -16,23 +15,6 @@ namespace meko::meshgen {
 namespace {
 
 using Pair = std::pair<std::uint32_t, std::uint32_t>;
-
-// `count` distinct random springs between `particles` particles at random positions.
-Asset random_framework(std::mt19937& rng, std::uint32_t particles, std::size_t count)
-{
-    std::uniform_real_distribution<double> coord(-1.0, 1.0);
-    std::uniform_int_distribution<std::uint32_t> pick(0, particles - 1);
-    std::vector<Vec2> positions;
-    for (std::uint32_t k = 0; k < particles; ++k) positions.push_back({coord(rng), coord(rng)});
-    std::set<Pair> chosen;
-    const std::size_t possible = std::size_t{particles} * (particles - 1) / 2;
-    while (chosen.size() < std::min(count, possible)) {
-        const std::uint32_t a = pick(rng);
-        const std::uint32_t b = pick(rng);
-        if (a != b) chosen.insert({std::min(a, b), std::max(a, b)});
-    }
-    return test::asset_of(positions, {chosen.begin(), chosen.end()});
-}
 
 TEST(PebbleGame, LamanCountsOfSmallFrameworks)
 {
@@ -55,7 +37,7 @@ TEST(PebbleGame, AgreesWithTheNumericRankOnRandomFrameworks)
     for (int round = 0; round < 200; ++round) {
         const auto particles = static_cast<std::uint32_t>(3 + round % 25);
         std::uniform_int_distribution<std::size_t> springs(1, 3 * std::size_t{particles});
-        const Asset asset = random_framework(rng, particles, springs(rng));
+        const Asset asset = test::random_framework(rng, particles, springs(rng));
         ASSERT_FALSE(has_degenerate_placement(asset)) << round;
         EXPECT_EQ(generic_floppy_modes(asset), numeric_floppy_modes(asset)) << "round " << round;
     }

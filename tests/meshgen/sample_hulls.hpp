@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,23 @@ inline Asset asset_of(std::vector<Vec2> positions,
     }
     asset.triangles = std::move(triangles);
     return asset;
+}
+
+// `count` distinct random springs between `particles` particles at random positions.
+inline Asset random_framework(std::mt19937& rng, std::uint32_t particles, std::size_t count)
+{
+    std::uniform_real_distribution<double> coord(-1.0, 1.0);
+    std::uniform_int_distribution<std::uint32_t> pick(0, particles - 1);
+    std::vector<Vec2> positions;
+    for (std::uint32_t k = 0; k < particles; ++k) positions.push_back({coord(rng), coord(rng)});
+    std::set<std::pair<std::uint32_t, std::uint32_t>> chosen;
+    const std::size_t possible = std::size_t{particles} * (particles - 1) / 2;
+    while (chosen.size() < std::min(count, possible)) {
+        const std::uint32_t a = pick(rng);
+        const std::uint32_t b = pick(rng);
+        if (a != b) chosen.insert({std::min(a, b), std::max(a, b)});
+    }
+    return asset_of(positions, {chosen.begin(), chosen.end()});
 }
 
 } // namespace meko::meshgen::test
