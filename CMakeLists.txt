@@ -47,6 +47,10 @@ if(MEKO_BUILD_EDITOR)
   endif()
 endif()
 
+if(MEKO_BUILD_BENCH OR MEKO_BUILD_TESTS)
+  add_subdirectory(tests/fixtures) # what tests and benchmarks share
+endif()
+
 if(MEKO_BUILD_BENCH)
   add_subdirectory(bench) # before tests/, whose bench tests need its targets
 endif()

@@ -10,7 +10,7 @@ if(TARGET meko_meshgen)
   list(REMOVE_ITEM MEKO_BENCH_SUITE_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/suites/bench_main.cpp")
   add_library(meko_bench_suites STATIC ${MEKO_BENCH_SUITE_SOURCES})
   target_include_directories(meko_bench_suites PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/suites")
-  target_link_libraries(meko_bench_suites PUBLIC meko::meshgen meko::runtime nlohmann_json::nlohmann_json
+  target_link_libraries(meko_bench_suites PUBLIC meko::meshgen meko::runtime_internal nlohmann_json::nlohmann_json
                                           PRIVATE meko::warnings)
   # Build facts recorded in every result file (of this benchmark binary, not of the shipped meko).
   target_compile_definitions(meko_bench_suites PRIVATE
@@ -26,7 +26,7 @@ endif()
 find_package(benchmark 1.7 QUIET)
 if(benchmark_FOUND)
   add_executable(meko_bench_runtime ${CMAKE_CURRENT_SOURCE_DIR}/runtime_bench.cpp)
-  target_link_libraries(meko_bench_runtime PRIVATE meko::runtime benchmark::benchmark meko::warnings)
+  target_link_libraries(meko_bench_runtime PRIVATE meko::runtime_internal meko::fixtures benchmark::benchmark meko::warnings)
 else()
   message(STATUS "meko bench: Google Benchmark not found (libbenchmark-dev), meko_bench_runtime is skipped")
 endif()
@@ -34,7 +34,7 @@ endif()
 # A fixed number of steps of one world, for instruction counters (callgrind): what a change costs a
 # scene that does not use it, measured exactly whatever the machine's load (docs/benchmarks.md).
 add_executable(meko_step_cost ${CMAKE_CURRENT_SOURCE_DIR}/step_cost.cpp)
-target_link_libraries(meko_step_cost PRIVATE meko::runtime meko::warnings)
+target_link_libraries(meko_step_cost PRIVATE meko::runtime meko::fixtures meko::warnings)
 
 # --- meshgen: every mesh algorithm on hulls of 10 to 1,000 vertices (results: bench/results/meshgen.json) ---
 find_package(benchmark QUIET)

@@ -9,16 +9,19 @@
 #include <random>
 #include <vector>
 
-#include "bench_grid.hpp"
 #include "meko/asset.hpp"
-#include "meko/asset_io.hpp"
-#include "meko/collision.hpp"
+#include "meko/fixtures/grid_body.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/obstacle.hpp"
 #include "meko/world.hpp"
 
 namespace {
 
-using meko::bench::grid_asset;
+// The benchmarks' grid body (fixtures/grid_body.hpp): n x n particles 0.1 m apart.
+meko::Asset grid_asset(std::uint32_t n, bool with_springs)
+{
+    return meko::fixtures::grid_body(meko::fixtures::benchmark_grid(n, with_springs));
+}
 
 // A weightless world of `bodies` 8 x 8 grids, far apart, no obstacles.
 meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrator, bool body_contact = true,
@@ -29,7 +32,7 @@ meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrato
     def.gravity = {0.0, 0.0};
     def.integrator = integrator;
     def.dt = 1.0 / 240.0;
-    def.contact.settings.bodies = body_contact;
+    def.contact.bodies = body_contact;
     def.workers = workers;
     meko::World world(def);
     const meko::Asset asset = grid_asset(8, with_springs);

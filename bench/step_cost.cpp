@@ -17,8 +17,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "bench_grid.hpp"
 #include "meko/asset.hpp"
+#include "meko/fixtures/grid_body.hpp"
 #include "meko/world.hpp"
 
 namespace {
@@ -33,6 +33,18 @@ bool set_model(Def& def, bool pressure, bool shape)
         return true;
     } else {
         return !pressure && !shape;
+    }
+}
+
+// Turns body contact off, in either form WorldDef has had (contact.settings.bodies before the
+// contact settings were folded into ContactModel).
+template <class Contact>
+void turn_body_contact_off(Contact& contact)
+{
+    if constexpr (requires { contact.bodies = false; }) {
+        contact.bodies = false;
+    } else {
+        contact.settings.bodies = false;
     }
 }
 
@@ -51,9 +63,9 @@ int main(int argc, char** argv)
     def.sleeping = false;
     def.gravity = {0.0, 0.0};
     def.dt = 1.0 / 240.0;
-    def.contact.settings.bodies = false;
+    turn_body_contact_off(def.contact);
     meko::World world(def);
-    const meko::Asset asset = meko::bench::grid_asset(8, true);
+    const meko::Asset asset = meko::fixtures::grid_body(meko::fixtures::benchmark_grid(8));
     for (int b = 0; b < 64; ++b) {
         meko::BodyDef body;
         body.position = {2.0 * b, 0.0};

@@ -13,7 +13,7 @@ target_include_directories(meko_editor_document PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 # The headers need Qt Core (QObject, QFutureWatcher) and Gui (QUndoStack, QImage); QtConcurrent
 # only runs the jobs inside mesh_job.cpp.
 target_link_libraries(meko_editor_document PUBLIC meko::import meko::meshgen meko::runtime Qt6::Core Qt6::Gui
-                                           PRIVATE Qt6::Concurrent meko::warnings)
+                                           PRIVATE meko::runtime_internal Qt6::Concurrent meko::warnings)
 
 file(GLOB MEKO_EDITOR_WIDGETS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/widgets/*.cpp"
                                                         "${CMAKE_CURRENT_SOURCE_DIR}/src/widgets/*.hpp")

@@ -11,7 +11,8 @@ add_library(meko::meshgen ALIAS meko_meshgen)
 target_include_directories(meko_meshgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meko_meshgen PUBLIC meko::runtime
-                                   PRIVATE CGAL::CGAL Eigen3::Eigen Spectra::Spectra nlohmann_json::nlohmann_json meko::warnings)
+                                   PRIVATE meko::runtime_internal CGAL::CGAL Eigen3::Eigen Spectra::Spectra nlohmann_json::nlohmann_json
+                                           meko::warnings)
 # Eigen at -O0 is tens of times slower; the metrics' linear algebra stays optimised in Debug builds
 # so that the test suite (which measures every sample) runs in seconds.
 # Optimised, GCC's -Wnull-dereference fires inside CGAL's Compact_container and Eigen's sparse

@@ -12,6 +12,7 @@ target_compile_features(meko_runtime PUBLIC cxx_std_20)
 target_include_directories(meko_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(meko_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(meko_runtime SYSTEM PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUBLIC Threads::Threads)
@@ -21,3 +22,12 @@ target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUB
 target_compile_options(meko_runtime PRIVATE
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off;-fno-math-errno>"
   "$<$<CXX_COMPILER_ID:MSVC>:/fp:precise>")
+
+# meko::runtime_internal: the runtime plus its internal headers (runtime/src/meko/internal: exact
+# predicates, shape-keeping geometry, file and checksum helpers), for meshgen, raster, the editor,
+# the tests and the benchmarks, as Box2D's tests reach its src/. Never installed or exported: a game
+# sees only include/meko.
+add_library(meko_runtime_internal INTERFACE)
+add_library(meko::runtime_internal ALIAS meko_runtime_internal)
+target_include_directories(meko_runtime_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(meko_runtime_internal INTERFACE meko_runtime)

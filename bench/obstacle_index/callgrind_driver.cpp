@@ -1,7 +1,7 @@
 // Callgrind driver for the broad-phase comparison (compare.sh): builds the terrain of
 // BM_CollisionPerParticle with argv[1] segments (build()) and resolves the same 1,024 falling
 // particle moves 10 times (run()), so instruction counts per function are repeatable.
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/obstacle.hpp"
 #include <cmath>
 #include <cstdio>

@@ -16,10 +16,10 @@ DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
     def.gravity = problem.gravity;
     def.integrator = integrator;
     def.dt = problem.step_dt;
-    def.contact.settings.friction = problem.friction;
-    def.contact.settings.restitution = problem.restitution;
-    def.contact.settings.bodies = problem.body_contact;
-    def.contact.settings.self = false;
+    def.contact.friction = problem.friction;
+    def.contact.restitution = problem.restitution;
+    def.contact.bodies = problem.body_contact;
+    def.contact.self = false;
     World world(def);
     for (const auto& line : problem.obstacles) world.add_obstacle(line);
     for (const Vec2 origin : problem.body_origins) {

@@ -14,8 +14,9 @@
 
 #include "bench_peers.hpp"
 #include "bench_peers_child.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 extern char** environ;
 

@@ -10,8 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko::bench {
 

@@ -75,8 +75,8 @@ World make_world(const PileBodies& pile, const Layout& layout, bool body_contact
     def.integrator = Integrator::symplectic_euler;
     def.dt = frame_dt;
     def.substeps = pile.substeps;
-    def.contact.settings.bodies = body_contact;
-    def.contact.settings.self = false;
+    def.contact.bodies = body_contact;
+    def.contact.self = false;
     World world(def);
     for (const auto& line : layout.obstacles) world.add_obstacle(line);
     for (const Placement& b : layout.bodies) world.add_body(pile.assets[b.asset], b.def);

@@ -61,8 +61,8 @@ BodyScene realtime_scene(const Asset& body, std::size_t count, int workers, bool
     scene.world.substeps = substeps;
     scene.world.workers = workers;
     scene.world.sleeping = sleeping;
-    scene.world.contact.settings.friction = 0.5;
-    scene.world.contact.settings.bodies = true;
+    scene.world.contact.friction = 0.5;
+    scene.world.contact.bodies = true;
     const std::size_t columns = (count + rows - 1) / rows;
     const double width = body_spacing * static_cast<double>(columns) + 2.0;
     const double left = -0.5 * width;

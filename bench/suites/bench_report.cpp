@@ -8,8 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 #ifndef MEKO_BENCH_BUILD_TYPE
 #define MEKO_BENCH_BUILD_TYPE "unknown"

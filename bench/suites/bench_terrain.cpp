@@ -16,9 +16,10 @@
 #include "bench_drop_problem.hpp"
 #include "bench_meko.hpp"
 #include "bench_suites.hpp"
-#include "meko/asset_io.hpp"
-#include "meko/collision.hpp"
-#include "meko/scene_loader.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/collision.hpp"
+#include "meko/internal/file_io.hpp"
+#include "meko/scene.hpp"
 
 namespace meko::bench {
 
@@ -104,12 +105,12 @@ std::size_t corner_count(const std::vector<Vec2>& line)
 Scene terrain_scene(int bodies, int segments, int substeps)
 {
     Scene scene;
-    scene.integrator = Integrator::symplectic_euler;
-    scene.stepping = TimeStepping::fixed;
-    scene.dt = frame_dt;
-    scene.substeps = substeps;
-    scene.contact.bodies = true;
-    scene.contact.self = false;
+    scene.world.integrator = Integrator::symplectic_euler;
+    scene.world.stepping = TimeStepping::fixed;
+    scene.world.dt = frame_dt;
+    scene.world.substeps = substeps;
+    scene.world.contact.bodies = true;
+    scene.world.contact.self = false;
     scene.obstacles.push_back(box_polyline(floor_points(segments)));
     const int columns = std::clamp((bodies + 3) / 4, 1, 20);
     for (int k = 0; k < bodies; ++k) {
@@ -117,9 +118,9 @@ Scene terrain_scene(int bodies, int segments, int substeps)
         const int row = k / columns;
         SceneBody body;
         body.asset = (column + row) % 2 == 0 ? "star.meko" : "square.meko";
-        body.position = {spacing * (column - 0.5 * (columns - 1)), lowest_row + spacing * row};
-        body.rotation = 0.37 * k;
-        body.stiffness_scale = stiffness_scale;
+        body.def.position = {spacing * (column - 0.5 * (columns - 1)), lowest_row + spacing * row};
+        body.def.rotation = 0.37 * k;
+        body.def.stiffness_scale = stiffness_scale;
         scene.bodies.push_back(body);
     }
     return scene;
@@ -155,7 +156,7 @@ void time_simulate(const fs::path& scene_file, int frames, const std::vector<Vec
 {
     const auto load_start = std::chrono::steady_clock::now();
     Scene scene = read_scene(scene_file);
-    scene.sleeping = false; // the cost of the steps, not of bodies at rest
+    scene.world.sleeping = false; // the cost of the steps, not of bodies at rest
     World world = load_world(scene);
     const auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) world.step();

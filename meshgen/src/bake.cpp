@@ -6,7 +6,7 @@
 #include <string>
 
 #include "coefficients.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/meshgen/meshgen.hpp"
 #include "mesh_algorithms.hpp"

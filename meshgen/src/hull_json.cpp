@@ -6,8 +6,10 @@
 #include <set>
 #include <string>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/checksum.hpp"
+#include "meko/internal/file_io.hpp"
 #include "meko/meshgen/meshgen.hpp"
 
 namespace meko::meshgen {

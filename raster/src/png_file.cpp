@@ -1,4 +1,5 @@
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/file_io.hpp"
 #include "meko/raster/png.hpp"
 
 namespace meko::raster {

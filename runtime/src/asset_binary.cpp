@@ -10,8 +10,9 @@
 
 #include "asset_binary_detail.hpp"
 #include "little_endian.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/checksum.hpp"
 
 namespace meko {
 namespace {

@@ -1,7 +1,8 @@
 #include <cctype>
 
 #include "asset_binary_detail.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko {
 

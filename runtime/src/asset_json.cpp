@@ -4,7 +4,7 @@
 
 #include "asset_binary_detail.hpp"
 #include "json_fields.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 
 namespace meko {

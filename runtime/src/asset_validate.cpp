@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "json_fields.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 
 namespace meko {

@@ -1,7 +1,8 @@
 #include <array>
 
 #include "little_endian.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/checksum.hpp"
 
 namespace meko {
 namespace {

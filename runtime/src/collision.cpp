@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "orientation_filter.hpp"
 
 namespace meko {
@@ -161,12 +161,12 @@ Vec2 settle_on(const Segment& s, const ContactModel& model, Vec2 p, Vec2 v)
                                               : away / distance;
     const double vn = dot(v, n);
     if (vn >= 0.0) return v;
-    const double restitution = -vn >= model.restitution_threshold ? model.settings.restitution : 0.0;
+    const double restitution = -vn >= model.restitution_threshold ? model.restitution : 0.0;
     const Vec2 vt = v - n * vn;
     const double vt_len = length(vt);
     const double normal_change = -(1.0 + restitution) * vn;
     const double tangential =
-        vt_len > 0.0 ? std::max(0.0, 1.0 - model.settings.friction * normal_change / vt_len) : 0.0;
+        vt_len > 0.0 ? std::max(0.0, 1.0 - model.friction * normal_change / vt_len) : 0.0;
     return vt * tangential - n * (restitution * vn);
 }
 
@@ -226,12 +226,11 @@ ParticleMove resolve_particle_move(const Obstacles& obstacles, const ContactMode
         double restitution = 0.0;
         double tangential = 1.0;
         if (vn < 0.0) {
-            if (-vn >= model.restitution_threshold) restitution = model.settings.restitution;
+            if (-vn >= model.restitution_threshold) restitution = model.restitution;
             // Coulomb: the tangential speed drops by friction times the normal speed change.
             const double normal_change = -(1.0 + restitution) * vn;
             const double vt_len = length(vt);
-            tangential =
-                vt_len > 0.0 ? std::max(0.0, 1.0 - model.settings.friction * normal_change / vt_len) : 0.0;
+            tangential = vt_len > 0.0 ? std::max(0.0, 1.0 - model.friction * normal_change / vt_len) : 0.0;
             v = vt * tangential - n * (restitution * vn);
         }
         const Vec2 r = target - h;

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "orientation_filter.hpp"
 
 // Exact orientation for double inputs: a floating-point filter with Shewchuk's error bound, and an

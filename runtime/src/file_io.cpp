@@ -6,8 +6,9 @@
 #include <random>
 #include <system_error>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko {
 namespace {

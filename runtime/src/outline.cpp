@@ -1,6 +1,7 @@
 #include <cmath>
 #include <utility>
 
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
 
 namespace meko {

@@ -1,4 +1,4 @@
-#include "meko/parabola.hpp"
+#include "meko/internal/parabola.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "meko/error.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 

@@ -3,8 +3,9 @@
 #include <string>
 
 #include "json_fields.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 #include "meko/scene.hpp"
 
 namespace meko {
@@ -35,17 +36,17 @@ public:
                                "stepping", "dt", "substeps", "workers", "sleeping", "contact"},
                               "");
         Scene scene;
-        if (const Json* v = f.find(doc, "gravity")) scene.gravity = f.vec2(*v, "gravity");
+        if (const Json* v = f.find(doc, "gravity")) scene.world.gravity = f.vec2(*v, "gravity");
         if (const Json* v = f.find(doc, "obstacles")) scene.obstacles = read_obstacles(*v);
         scene.bodies = read_bodies(f.require(doc, "bodies", ""));
-        if (const Json* v = f.find(doc, "integrator")) scene.integrator = read_integrator(*v);
-        if (const Json* v = f.find(doc, "stepping")) scene.stepping = read_stepping(*v);
-        if (const Json* v = f.find(doc, "dt")) scene.dt = positive(*v, "dt");
-        if (const Json* v = f.find(doc, "substeps")) scene.substeps = read_substeps(*v);
+        if (const Json* v = f.find(doc, "integrator")) scene.world.integrator = read_integrator(*v);
+        if (const Json* v = f.find(doc, "stepping")) scene.world.stepping = read_stepping(*v);
+        if (const Json* v = f.find(doc, "dt")) scene.world.dt = positive(*v, "dt");
+        if (const Json* v = f.find(doc, "substeps")) scene.world.substeps = read_substeps(*v);
         if (const Json* v = f.find(doc, "workers"))
-            scene.workers = static_cast<int>(f.integer(*v, "workers", 0, max_workers));
-        if (const Json* v = f.find(doc, "sleeping")) scene.sleeping = f.boolean(*v, "sleeping");
-        if (const Json* v = f.find(doc, "contact")) scene.contact = read_contact(*v);
+            scene.world.workers = static_cast<int>(f.integer(*v, "workers", 0, max_workers));
+        if (const Json* v = f.find(doc, "sleeping")) scene.world.sleeping = f.boolean(*v, "sleeping");
+        if (const Json* v = f.find(doc, "contact")) read_contact(*v, scene.world.contact);
         return scene;
     }
 
@@ -132,32 +133,35 @@ private:
         const std::string asset = f.string(f.require(v, "asset", at), member_path(at, "asset"));
         if (asset.empty()) f.fail(member_path(at, "asset"), "must not be empty");
         body.asset = std::filesystem::path(asset);
-        if (const Json* m = f.find(v, "position")) body.position = f.vec2(*m, member_path(at, "position"));
-        if (const Json* m = f.find(v, "velocity")) body.velocity = f.vec2(*m, member_path(at, "velocity"));
-        if (const Json* m = f.find(v, "rotation")) body.rotation = f.number(*m, member_path(at, "rotation"));
-        if (const Json* m = f.find(v, "scale")) body.scale = positive(*m, member_path(at, "scale"));
+        if (const Json* m = f.find(v, "position"))
+            body.def.position = f.vec2(*m, member_path(at, "position"));
+        if (const Json* m = f.find(v, "velocity"))
+            body.def.velocity = f.vec2(*m, member_path(at, "velocity"));
+        if (const Json* m = f.find(v, "rotation"))
+            body.def.rotation = f.number(*m, member_path(at, "rotation"));
+        if (const Json* m = f.find(v, "scale")) body.def.scale = positive(*m, member_path(at, "scale"));
         if (const Json* m = f.find(v, "shape_keeping")) {
             const std::string field = member_path(at, "shape_keeping");
             const std::string name = f.string(*m, field);
             const auto parsed = parse_shape_keeping(name);
             if (!parsed)
                 f.fail(field, "unknown shape keeping \"" + name + "\" (expected none, perimeter or area)");
-            body.shape_keeping = *parsed;
+            body.def.shape_keeping = *parsed;
         }
         if (const Json* m = f.find(v, "stretch_limit"))
-            body.stretch_limit = f.boolean(*m, member_path(at, "stretch_limit"));
+            body.def.stretch_limit = f.boolean(*m, member_path(at, "stretch_limit"));
         if (const Json* m = f.find(v, "stiffness_scale"))
-            body.stiffness_scale = positive(*m, member_path(at, "stiffness_scale"));
+            body.def.stiffness_scale = positive(*m, member_path(at, "stiffness_scale"));
         if (const Json* m = f.find(v, "damping_scale"))
-            body.damping_scale = non_negative(*m, member_path(at, "damping_scale"));
-        if (const Json* m = f.find(v, "category")) body.category = f.u32(*m, member_path(at, "category"));
-        if (const Json* m = f.find(v, "mask")) body.mask = f.u32(*m, member_path(at, "mask"));
+            body.def.damping_scale = non_negative(*m, member_path(at, "damping_scale"));
+        if (const Json* m = f.find(v, "category")) body.def.category = f.u32(*m, member_path(at, "category"));
+        if (const Json* m = f.find(v, "mask")) body.def.mask = f.u32(*m, member_path(at, "mask"));
         if (const Json* m = f.find(v, "pressure"))
-            body.pressure = non_negative(*m, member_path(at, "pressure"));
+            body.def.pressure = non_negative(*m, member_path(at, "pressure"));
         if (const Json* m = f.find(v, "shape_stiffness"))
-            body.shape_stiffness = unit_interval(*m, member_path(at, "shape_stiffness"));
+            body.def.shape_stiffness = unit_interval(*m, member_path(at, "shape_stiffness"));
         if (const Json* m = f.find(v, "shape_linear"))
-            body.shape_linear = unit_interval(*m, member_path(at, "shape_linear"));
+            body.def.shape_linear = unit_interval(*m, member_path(at, "shape_linear"));
         return body;
     }
 
@@ -180,17 +184,15 @@ private:
         return *parsed;
     }
 
-    ContactSettings read_contact(const Json& v) const
+    void read_contact(const Json& v, ContactModel& contact) const
     {
         f.expect_object(v, "contact");
         f.reject_unknown_keys(v, {"restitution", "friction", "bodies", "self"}, "contact");
-        ContactSettings contact;
         if (const Json* m = f.find(v, "restitution"))
             contact.restitution = unit_interval(*m, "contact.restitution");
         if (const Json* m = f.find(v, "friction")) contact.friction = unit_interval(*m, "contact.friction");
         if (const Json* m = f.find(v, "bodies")) contact.bodies = f.boolean(*m, "contact.bodies");
         if (const Json* m = f.find(v, "self")) contact.self = f.boolean(*m, "contact.self");
-        return contact;
     }
 
     detail::JsonFields f;
@@ -204,19 +206,19 @@ Json vec2_json(Vec2 v)
 Json body_json(const SceneBody& b)
 {
     Json body{{"asset", b.asset.generic_string()},
-              {"position", vec2_json(b.position)},
-              {"velocity", vec2_json(b.velocity)},
-              {"rotation", b.rotation},
-              {"scale", b.scale},
-              {"shape_keeping", to_string(b.shape_keeping)}};
-    if (b.stretch_limit) body["stretch_limit"] = *b.stretch_limit;
-    body["stiffness_scale"] = b.stiffness_scale;
-    body["damping_scale"] = b.damping_scale;
-    body["category"] = b.category;
-    body["mask"] = b.mask;
-    if (b.pressure) body["pressure"] = *b.pressure;
-    if (b.shape_stiffness) body["shape_stiffness"] = *b.shape_stiffness;
-    if (b.shape_linear) body["shape_linear"] = *b.shape_linear;
+              {"position", vec2_json(b.def.position)},
+              {"velocity", vec2_json(b.def.velocity)},
+              {"rotation", b.def.rotation},
+              {"scale", b.def.scale},
+              {"shape_keeping", to_string(b.def.shape_keeping)}};
+    if (b.def.stretch_limit) body["stretch_limit"] = *b.def.stretch_limit;
+    body["stiffness_scale"] = b.def.stiffness_scale;
+    body["damping_scale"] = b.def.damping_scale;
+    body["category"] = b.def.category;
+    body["mask"] = b.def.mask;
+    if (b.def.pressure) body["pressure"] = *b.def.pressure;
+    if (b.def.shape_stiffness) body["shape_stiffness"] = *b.def.shape_stiffness;
+    if (b.def.shape_linear) body["shape_linear"] = *b.def.shape_linear;
     return body;
 }
 
@@ -230,22 +232,23 @@ Json scene_json(const Scene& scene)
     }
     Json bodies = Json::array();
     for (const SceneBody& b : scene.bodies) bodies.push_back(body_json(b));
-    const Json contact{{"restitution", scene.contact.restitution},
-                       {"friction", scene.contact.friction},
-                       {"bodies", scene.contact.bodies},
-                       {"self", scene.contact.self}};
-    return Json{{"format", format_name},
-                {"version", scene_version},
-                {"gravity", vec2_json(scene.gravity)},
-                {"integrator", to_string(scene.integrator)},
-                {"stepping", to_string(scene.stepping)},
-                {"dt", scene.dt},
-                {"substeps", scene.substeps == auto_substeps ? Json("auto") : Json(scene.substeps)},
-                {"workers", scene.workers},
-                {"sleeping", scene.sleeping},
-                {"contact", contact},
-                {"obstacles", obstacles},
-                {"bodies", bodies}};
+    const Json contact{{"restitution", scene.world.contact.restitution},
+                       {"friction", scene.world.contact.friction},
+                       {"bodies", scene.world.contact.bodies},
+                       {"self", scene.world.contact.self}};
+    return Json{
+        {"format", format_name},
+        {"version", scene_version},
+        {"gravity", vec2_json(scene.world.gravity)},
+        {"integrator", to_string(scene.world.integrator)},
+        {"stepping", to_string(scene.world.stepping)},
+        {"dt", scene.world.dt},
+        {"substeps", scene.world.substeps == auto_substeps ? Json("auto") : Json(scene.world.substeps)},
+        {"workers", scene.world.workers},
+        {"sleeping", scene.world.sleeping},
+        {"contact", contact},
+        {"obstacles", obstacles},
+        {"bodies", bodies}};
 }
 
 } // namespace

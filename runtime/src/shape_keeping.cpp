@@ -1,4 +1,4 @@
-#include "meko/shape_keeping.hpp"
+#include "meko/internal/shape_keeping.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "meko/collision.hpp"
-#include "meko/parabola.hpp"
+#include "meko/internal/collision.hpp"
+#include "meko/internal/parabola.hpp"
 
 namespace meko {
 namespace {

@@ -4,7 +4,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/world.hpp"
 #include "task_pool.hpp"
@@ -32,9 +32,9 @@ void check_world_def(const WorldDef& def)
         throw Error(source, "max_frame_seconds", "must be a finite number > 0");
     if (def.max_steps_per_update < 1) throw Error(source, "max_steps_per_update", "must be >= 1");
     const ContactModel& c = def.contact;
-    if (!(c.settings.restitution >= 0.0 && c.settings.restitution <= 1.0))
+    if (!(c.restitution >= 0.0 && c.restitution <= 1.0))
         throw Error(source, "contact.restitution", "must be in [0, 1]");
-    if (!(c.settings.friction >= 0.0 && c.settings.friction <= 1.0))
+    if (!(c.friction >= 0.0 && c.friction <= 1.0))
         throw Error(source, "contact.friction", "must be in [0, 1]");
     if (!(c.restitution_threshold >= 0.0))
         throw Error(source, "contact.restitution_threshold", "must be >= 0");
@@ -227,7 +227,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mPinned.resize(mX.size(), 0);
     // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.
     reserve_room(mEdgeContacts, 2 * mHull.size());
-    const ContactSettings& contact = mDef.contact.settings;
+    const ContactModel& contact = mDef.contact;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();
     return BodyId{static_cast<std::uint32_t>(mBodies.size() - 1)};

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "edge_contact.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
 #include "task_pool.hpp"
 
@@ -367,7 +368,7 @@ void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Ve
 
 void World::solve_edge_contact_positions()
 {
-    const double friction = mDef.contact.settings.friction;
+    const double friction = mDef.contact.friction;
     const std::size_t count = mEdgeContacts.size();
     for (int iteration = 0; iteration < position_iterations; ++iteration) {
         // Forward, then backward: symmetric Gauss-Seidel, so the order of contacts biases no direction.
@@ -441,11 +442,11 @@ void World::solve_edge_contact_velocities()
         const double w = wp + (1.0 - c.s) * (1.0 - c.s) * mInvMass[c.a] + c.s * c.s * mInvMass[c.b];
         c.mass = w > 0.0 ? 1.0 / w : 0.0;
         const double vn = dot(relative_velocity(c), c.normal);
-        c.target = -vn >= model.restitution_threshold ? -model.settings.restitution * vn : 0.0;
+        c.target = -vn >= model.restitution_threshold ? -model.restitution * vn : 0.0;
         c.normal_impulse = 0.0;
         c.tangent_impulse = 0.0;
     }
-    const double friction = model.settings.friction;
+    const double friction = model.friction;
     const std::size_t count = mEdgeContacts.size();
     for (int iteration = 0; iteration < velocity_iterations; ++iteration) {
         for (std::size_t k = 0; k < count; ++k) {
@@ -516,7 +517,7 @@ void World::resolve_body_contacts()
 void World::find_body_pairs()
 {
     mBodyPairs.clear();
-    const bool self = mDef.contact.settings.self;
+    const bool self = mDef.contact.self;
     for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
         const std::uint32_t a = mBodyOrder[i];
         const Box& box = mBodyBoxes[a];

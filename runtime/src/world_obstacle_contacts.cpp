@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
 #include "task_pool.hpp"
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include <meko/asset_io.hpp>
+#include <meko/asset.hpp>
 #include <meko/world.hpp>
 
 int main(int argc, char** argv)

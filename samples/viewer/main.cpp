@@ -21,7 +21,7 @@
 #include "meko/raster/camera.hpp"
 #include "meko/raster/png.hpp"
 #include "meko/render_geometry.hpp"
-#include "meko/scene_loader.hpp"
+#include "meko/scene.hpp"
 #include "meko/world.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include "canvas.hpp"
 #include "document.hpp"
 #include "main_window.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 #include "mesh_pane.hpp"
 #include "mesh_view.hpp"
@@ -327,7 +327,7 @@ private slots:
         drop->trigger();
         QCOMPARE(preview->world()->bodies().size(), std::size_t{6});
         QCOMPARE(preview->copies(), 3);
-        QVERIFY(preview->world()->def().contact.settings.bodies);
+        QVERIFY(preview->world()->def().contact.bodies);
     }
 };
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 #include "preview.hpp"
 
@@ -158,14 +158,14 @@ private slots:
         preview.setBodies({mSquare});
         QVERIFY(preview.world());
         QVERIFY(preview.bodyContact());
-        QVERIFY(preview.world()->def().contact.settings.bodies);
+        QVERIFY(preview.world()->def().contact.bodies);
         auto* box = preview.findChild<QCheckBox*>("bodyContactBox");
         QVERIFY(box && box->isChecked());
         box->setChecked(false);
-        QVERIFY(!preview.world()->def().contact.settings.bodies);
+        QVERIFY(!preview.world()->def().contact.bodies);
         preview.setBodyContact(true);
         QVERIFY(box->isChecked());
-        QVERIFY(preview.world()->def().contact.settings.bodies);
+        QVERIFY(preview.world()->def().contact.bodies);
     }
 
     void dropAnotherAddsACopyAboveThePile()

@@ -10,7 +10,7 @@ endif()
 list(APPEND MEKO_FUZZ_TARGETS simulate)
 
 function(meko_fuzz_libs name out)
-  set(libs meko::runtime)
+  set(libs meko::runtime_internal)
   if(name STREQUAL "hull" OR name STREQUAL "mesh")
     list(APPEND libs meko::meshgen)
   endif()

@@ -14,10 +14,10 @@
 
 #include "fuzz_mesh_input.hpp"
 #include "fuzz_support.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/meshgen/meshgen.hpp"
-#include "meko/shape_keeping.hpp"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
@@ -59,8 +59,8 @@ meko::WorldDef world_def(std::uint8_t choice)
 {
     meko::WorldDef def;
     def.integrator = static_cast<meko::Integrator>(choice % 8);
-    def.contact.settings.bodies = (choice & 0x08u) != 0;
-    def.contact.settings.self = (choice & 0x10u) != 0;
+    def.contact.bodies = (choice & 0x08u) != 0;
+    def.contact.self = (choice & 0x10u) != 0;
     return def;
 }
 

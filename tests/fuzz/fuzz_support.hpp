@@ -10,7 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/checksum.hpp"
 
 namespace meko::fuzz {
 

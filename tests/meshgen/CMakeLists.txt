@@ -1,3 +1,3 @@
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
-meko_add_module_tests(meshgen LIBS meko::meshgen meko::runtime CGAL::CGAL nlohmann_json::nlohmann_json)
+meko_add_module_tests(meshgen LIBS meko::meshgen meko::runtime_internal CGAL::CGAL nlohmann_json::nlohmann_json)

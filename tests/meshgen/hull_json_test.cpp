@@ -3,8 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/checksum.hpp"
 #include "meko/meshgen/meshgen.hpp"
 #include "sample_hulls.hpp"
 

@@ -1,13 +1,13 @@
 # CGAL's exact kernel is a test oracle only (collision and tunneling tests); it never reaches meko_runtime.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE BOOL "CGAL is a test oracle here; Debug builds are intended")
 find_package(CGAL REQUIRED)
-meko_add_module_tests(runtime LIBS meko::runtime nlohmann_json::nlohmann_json CGAL::CGAL)
+meko_add_module_tests(runtime LIBS meko::runtime_internal meko::fixtures nlohmann_json::nlohmann_json CGAL::CGAL)
 # task_pool_test.cpp checks a private part of the runtime.
 target_include_directories(meko_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 
 # Counting allocations replaces the global operator new, so that test gets an executable of its own.
 meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
-                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/step_allocation_test.cpp" LIBS meko::runtime)
+                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/step_allocation_test.cpp" LIBS meko::runtime_internal meko::fixtures)
 
 # GCC 12 at -O1 (the ci preset) reports a -Wmaybe-uninitialized false positive inside CGAL's
 # Epic_converter (a default-constructed Segment_2 it returns with `false`), reached through the
@@ -20,10 +20,10 @@ set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling
 file(GLOB MEKO_RELIABILITY_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/reliability/*_test.cpp")
 list(FILTER MEKO_RELIABILITY_TESTS EXCLUDE REGEX "_slow_test\\.cpp$")
 meko_add_test_suite(meko_runtime_reliability_tests LABEL unit SOURCES ${MEKO_RELIABILITY_TESTS}
-                    LIBS meko::runtime CGAL::CGAL)
+                    LIBS meko::runtime_internal meko::fixtures CGAL::CGAL)
 # The soak (label slow: ctest --preset ci leaves it out; ctest --preset ci -L slow runs it).
 meko_add_test_suite(meko_runtime_reliability_slow_tests LABEL slow SOURCES
-                    "${CMAKE_CURRENT_SOURCE_DIR}/reliability/soak_slow_test.cpp" LIBS meko::runtime)
+                    "${CMAKE_CURRENT_SOURCE_DIR}/reliability/soak_slow_test.cpp" LIBS meko::runtime_internal meko::fixtures)
 # Tracking every allocated byte replaces operator new too: the decoders' allocation bound.
 meko_add_test_suite(meko_runtime_decode_allocation_tests LABEL unit SOURCES
-                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/decode_allocation_test.cpp" LIBS meko::runtime)
+                    "${CMAKE_CURRENT_SOURCE_DIR}/allocation/decode_allocation_test.cpp" LIBS meko::runtime_internal meko::fixtures)

@@ -8,6 +8,8 @@
 
 #include "asset_test_support.hpp"
 
+#include "meko/internal/checksum.hpp"
+
 namespace meko::format_test {
 namespace {
 

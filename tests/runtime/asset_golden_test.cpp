@@ -4,6 +4,8 @@
 
 #include "asset_test_support.hpp"
 
+#include "meko/internal/file_io.hpp"
+
 namespace meko::format_test {
 namespace {
 

@@ -12,8 +12,10 @@
 #include <string_view>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/checksum.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko::format_test {
 

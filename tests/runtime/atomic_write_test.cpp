@@ -9,6 +9,8 @@
 
 #include "asset_test_support.hpp"
 
+#include "meko/internal/file_io.hpp"
+
 namespace meko::format_test {
 namespace {
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 #include "test_assets.hpp"
 
@@ -243,7 +243,7 @@ TEST(BodyContact, EnergyNeverGrowsInADampedPile)
 TEST(BodyContact, BodiesPassThroughWhenContactIsOff)
 {
     WorldDef def = contact_world({0.0, 0.0}, 1.0 / 60.0, 1);
-    def.contact.settings.bodies = false;
+    def.contact.bodies = false;
     World world(def);
     const Asset square = jelly_square();
     const BodyId left = world.add_body(square, test::body_at({-1.0, 0.0}, {5.0, 0.0}));
@@ -299,7 +299,7 @@ TEST(BodyContact, ObstacleSpikeDoesNotPierceABodyBetweenParticles)
 bool horseshoe_hull_stays_simple(bool self)
 {
     WorldDef def = contact_world({0.0, 0.0}, 1.0 / 120.0, 4);
-    def.contact.settings.self = self;
+    def.contact.self = self;
     World world(def);
     const BodyId body =
         world.add_body(read_asset(std::string(MEKO_SAMPLES_DIR) + "/assets/horseshoe.greedy.meko"));

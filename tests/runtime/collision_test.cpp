@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
 #include "test_assets.hpp"
 
@@ -38,8 +38,8 @@ constexpr Vec2 above{0.0, 0.5};
 ContactModel model(double restitution, double friction)
 {
     ContactModel m;
-    m.settings.restitution = restitution;
-    m.settings.friction = friction;
+    m.restitution = restitution;
+    m.friction = friction;
     return m;
 }
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 #include "meko/obstacle.hpp"
 #include "meko/world.hpp"
 #include "test_assets.hpp"
@@ -122,8 +122,8 @@ TEST(ObstacleGrid, ContactResultsDoNotDependOnTheGrid)
     std::uniform_real_distribution<double> x(-4.0, 4.0);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     ContactModel model;
-    model.settings.restitution = 0.4;
-    model.settings.friction = 0.3;
+    model.restitution = 0.4;
+    model.friction = 0.3;
     for (int k = 0; k < 20000; ++k) {
         const Vec2 from{x(rng), 0.3 + 0.3 * unit(rng)};
         const Vec2 v{5.0 * unit(rng), -10.0 + 5.0 * unit(rng)};

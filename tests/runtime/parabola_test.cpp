@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "meko/parabola.hpp"
+#include "meko/internal/parabola.hpp"
 
 namespace {
 

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "meko/error.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 

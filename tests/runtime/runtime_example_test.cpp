@@ -4,7 +4,7 @@
 
 // The walkthrough example of docs/runtime.md, compiled and run here so the document stays true.
 // [example]
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 
 double drop_on_floor(const meko::Asset& asset)

@@ -9,9 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/scene.hpp"
-#include "meko/scene_loader.hpp"
 #include "meko/world.hpp"
 
 namespace meko {
@@ -32,7 +31,7 @@ std::vector<std::filesystem::path> sample_files(const char* folder, const char* 
 // greedy circle of 200 hull particles has no inner particle; crumpling is not an explosion.)
 std::string blow_up(Scene scene, double hz, double seconds)
 {
-    scene.dt = 1.0 / hz;
+    scene.world.dt = 1.0 / hz;
     World world = load_world(scene);
     const auto frames = static_cast<int>(std::lround(seconds * hz));
     for (int k = 0; k < frames; ++k) world.step();
@@ -57,7 +56,7 @@ TEST_P(AtFrameRate, NoSampleSceneBlowsUp)
 {
     for (const auto& path : sample_files("scenes", ".scene.json")) {
         const Scene scene = read_scene(path);
-        ASSERT_EQ(scene.substeps, auto_substeps) << path << ": sample scenes use the default";
+        ASSERT_EQ(scene.world.substeps, auto_substeps) << path << ": sample scenes use the default";
         EXPECT_EQ(blow_up(scene, GetParam(), 2.0), "") << path.filename();
     }
 }

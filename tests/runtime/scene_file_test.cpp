@@ -12,35 +12,35 @@ namespace {
 
 void expect_same_scene(const Scene& a, const Scene& b)
 {
-    EXPECT_EQ(a.gravity, b.gravity);
+    EXPECT_EQ(a.world.gravity, b.world.gravity);
     EXPECT_EQ(a.obstacles, b.obstacles);
-    EXPECT_EQ(a.integrator, b.integrator);
-    EXPECT_EQ(a.stepping, b.stepping);
-    EXPECT_EQ(a.dt, b.dt);
-    EXPECT_EQ(a.substeps, b.substeps);
-    EXPECT_EQ(a.workers, b.workers);
-    EXPECT_EQ(a.sleeping, b.sleeping);
-    EXPECT_EQ(a.contact.restitution, b.contact.restitution);
-    EXPECT_EQ(a.contact.friction, b.contact.friction);
-    EXPECT_EQ(a.contact.bodies, b.contact.bodies);
-    EXPECT_EQ(a.contact.self, b.contact.self);
+    EXPECT_EQ(a.world.integrator, b.world.integrator);
+    EXPECT_EQ(a.world.stepping, b.world.stepping);
+    EXPECT_EQ(a.world.dt, b.world.dt);
+    EXPECT_EQ(a.world.substeps, b.world.substeps);
+    EXPECT_EQ(a.world.workers, b.world.workers);
+    EXPECT_EQ(a.world.sleeping, b.world.sleeping);
+    EXPECT_EQ(a.world.contact.restitution, b.world.contact.restitution);
+    EXPECT_EQ(a.world.contact.friction, b.world.contact.friction);
+    EXPECT_EQ(a.world.contact.bodies, b.world.contact.bodies);
+    EXPECT_EQ(a.world.contact.self, b.world.contact.self);
     ASSERT_EQ(a.bodies.size(), b.bodies.size());
     for (std::size_t k = 0; k < a.bodies.size(); ++k) {
         const SceneBody &x = a.bodies[k], &y = b.bodies[k];
         EXPECT_EQ(x.asset, y.asset);
-        EXPECT_EQ(x.position, y.position);
-        EXPECT_EQ(x.velocity, y.velocity);
-        EXPECT_EQ(x.rotation, y.rotation);
-        EXPECT_EQ(x.scale, y.scale);
-        EXPECT_EQ(x.shape_keeping, y.shape_keeping);
-        EXPECT_EQ(x.stretch_limit, y.stretch_limit);
-        EXPECT_EQ(x.stiffness_scale, y.stiffness_scale);
-        EXPECT_EQ(x.damping_scale, y.damping_scale);
-        EXPECT_EQ(x.category, y.category);
-        EXPECT_EQ(x.mask, y.mask);
-        EXPECT_EQ(x.pressure, y.pressure);
-        EXPECT_EQ(x.shape_stiffness, y.shape_stiffness);
-        EXPECT_EQ(x.shape_linear, y.shape_linear);
+        EXPECT_EQ(x.def.position, y.def.position);
+        EXPECT_EQ(x.def.velocity, y.def.velocity);
+        EXPECT_EQ(x.def.rotation, y.def.rotation);
+        EXPECT_EQ(x.def.scale, y.def.scale);
+        EXPECT_EQ(x.def.shape_keeping, y.def.shape_keeping);
+        EXPECT_EQ(x.def.stretch_limit, y.def.stretch_limit);
+        EXPECT_EQ(x.def.stiffness_scale, y.def.stiffness_scale);
+        EXPECT_EQ(x.def.damping_scale, y.def.damping_scale);
+        EXPECT_EQ(x.def.category, y.def.category);
+        EXPECT_EQ(x.def.mask, y.def.mask);
+        EXPECT_EQ(x.def.pressure, y.def.pressure);
+        EXPECT_EQ(x.def.shape_stiffness, y.def.shape_stiffness);
+        EXPECT_EQ(x.def.shape_linear, y.def.shape_linear);
     }
 }
 
@@ -49,33 +49,33 @@ TEST(SceneFile, LoadsTheDocumentedExample)
     const std::filesystem::path path = data_path("scenes/example.scene.json");
     const Scene s = read_scene(path);
     EXPECT_EQ(s.directory, path.parent_path());
-    EXPECT_EQ(s.gravity, (Vec2{0.0, -9.81}));
-    EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
-    EXPECT_EQ(s.stepping, TimeStepping::fixed);
-    EXPECT_EQ(s.dt, 1.0 / 120.0);
-    EXPECT_EQ(s.substeps, 4);
-    EXPECT_EQ(s.contact.restitution, 0.2);
-    EXPECT_EQ(s.contact.friction, 0.5);
-    EXPECT_TRUE(s.contact.bodies);
-    EXPECT_FALSE(s.contact.self);
+    EXPECT_EQ(s.world.gravity, (Vec2{0.0, -9.81}));
+    EXPECT_EQ(s.world.integrator, Integrator::symplectic_euler);
+    EXPECT_EQ(s.world.stepping, TimeStepping::fixed);
+    EXPECT_EQ(s.world.dt, 1.0 / 120.0);
+    EXPECT_EQ(s.world.substeps, 4);
+    EXPECT_EQ(s.world.contact.restitution, 0.2);
+    EXPECT_EQ(s.world.contact.friction, 0.5);
+    EXPECT_TRUE(s.world.contact.bodies);
+    EXPECT_FALSE(s.world.contact.self);
     ASSERT_EQ(s.obstacles.size(), 3u);
     EXPECT_EQ(s.obstacles[2], (std::vector<Vec2>{{3.0, 2.0}, {6.0, 1.0}, {9.0, 2.5}}));
     ASSERT_EQ(s.bodies.size(), 2u);
     EXPECT_EQ(s.bodies[0].asset, "../assets/square.meko");
-    EXPECT_EQ(s.bodies[0].velocity, (Vec2{1.5, 0.0}));
-    EXPECT_EQ(s.bodies[0].rotation, 0.3);
-    EXPECT_EQ(s.bodies[0].shape_keeping, ShapeKeeping::area);
-    EXPECT_EQ(s.bodies[0].stretch_limit, std::nullopt);
-    EXPECT_EQ(s.bodies[0].category, 1u);
-    EXPECT_EQ(s.bodies[0].mask, 0xffffffffu);
-    EXPECT_EQ(s.bodies[1].position, (Vec2{4.0, 5.0}));
-    EXPECT_EQ(s.bodies[1].scale, 0.5);
-    EXPECT_EQ(s.bodies[1].shape_keeping, ShapeKeeping::perimeter);
-    EXPECT_EQ(s.bodies[1].stretch_limit, false);
-    EXPECT_EQ(s.bodies[1].stiffness_scale, 2.0);
-    EXPECT_EQ(s.bodies[1].damping_scale, 0.5);
-    EXPECT_EQ(s.bodies[1].category, 2u);
-    EXPECT_EQ(s.bodies[1].mask, 5u);
+    EXPECT_EQ(s.bodies[0].def.velocity, (Vec2{1.5, 0.0}));
+    EXPECT_EQ(s.bodies[0].def.rotation, 0.3);
+    EXPECT_EQ(s.bodies[0].def.shape_keeping, ShapeKeeping::area);
+    EXPECT_EQ(s.bodies[0].def.stretch_limit, std::nullopt);
+    EXPECT_EQ(s.bodies[0].def.category, 1u);
+    EXPECT_EQ(s.bodies[0].def.mask, 0xffffffffu);
+    EXPECT_EQ(s.bodies[1].def.position, (Vec2{4.0, 5.0}));
+    EXPECT_EQ(s.bodies[1].def.scale, 0.5);
+    EXPECT_EQ(s.bodies[1].def.shape_keeping, ShapeKeeping::perimeter);
+    EXPECT_EQ(s.bodies[1].def.stretch_limit, false);
+    EXPECT_EQ(s.bodies[1].def.stiffness_scale, 2.0);
+    EXPECT_EQ(s.bodies[1].def.damping_scale, 0.5);
+    EXPECT_EQ(s.bodies[1].def.category, 2u);
+    EXPECT_EQ(s.bodies[1].def.mask, 5u);
     // Asset paths are relative to the scene file, and both forms of the golden asset load.
     for (const SceneBody& body : s.bodies)
         expect_same_asset(read_asset(resolve_asset_path(s, body)), square_asset());
@@ -94,17 +94,17 @@ TEST(SceneFile, OmittedFieldsTakeTheHeaderDefaults)
     expected.bodies.resize(1);
     expected.bodies[0].asset = "../assets/square.meko";
     expect_same_scene(s, expected);
-    EXPECT_EQ(s.gravity, (Vec2{0.0, -9.81}));
-    EXPECT_EQ(s.integrator, Integrator::symplectic_euler);
-    EXPECT_EQ(s.dt, 1.0 / 120.0);
-    EXPECT_EQ(s.substeps, auto_substeps);
-    EXPECT_EQ(s.contact.friction, 0.5);
-    EXPECT_EQ(s.bodies[0].scale, 1.0);
+    EXPECT_EQ(s.world.gravity, (Vec2{0.0, -9.81}));
+    EXPECT_EQ(s.world.integrator, Integrator::symplectic_euler);
+    EXPECT_EQ(s.world.dt, 1.0 / 120.0);
+    EXPECT_EQ(s.world.substeps, auto_substeps);
+    EXPECT_EQ(s.world.contact.friction, 0.5);
+    EXPECT_EQ(s.bodies[0].def.scale, 1.0);
     // Bodies collide with each other but not with themselves, and every body touches every other.
-    EXPECT_TRUE(s.contact.bodies);
-    EXPECT_FALSE(s.contact.self);
-    EXPECT_EQ(s.bodies[0].category, default_category);
-    EXPECT_EQ(s.bodies[0].mask, default_mask);
+    EXPECT_TRUE(s.world.contact.bodies);
+    EXPECT_FALSE(s.world.contact.self);
+    EXPECT_EQ(s.bodies[0].def.category, default_category);
+    EXPECT_EQ(s.bodies[0].def.mask, default_mask);
     EXPECT_EQ(default_category, 1u);
     EXPECT_EQ(default_mask, 0xffffffffu);
     // An empty scene is allowed: obstacles alone, bodies to be added later (e.g. in the editor).
@@ -115,31 +115,31 @@ TEST(SceneFile, OmittedFieldsTakeTheHeaderDefaults)
 TEST(SceneFile, RoundTripsEveryField)
 {
     Scene s;
-    s.gravity = {0.25, -3.5};
+    s.world.gravity = {0.25, -3.5};
     s.obstacles = {{{0.0, 0.0}, {1.0, 0.1}}, {{-1.0, 2.0}, {0.0, 3.0}, {1.0 / 3.0, 4.0}}};
-    s.integrator = Integrator::rk4;
-    s.stepping = TimeStepping::variable;
-    s.dt = 1.0 / 60.0;
-    s.substeps = 8;
-    s.workers = 3;
-    s.sleeping = false;
-    s.contact = {1.0, 0.0, false, true};
+    s.world.integrator = Integrator::rk4;
+    s.world.stepping = TimeStepping::variable;
+    s.world.dt = 1.0 / 60.0;
+    s.world.substeps = 8;
+    s.world.workers = 3;
+    s.world.sleeping = false;
+    s.world.contact = {1.0, 0.0, false, true};
     for (int k = 0; k < 3; ++k) {
         SceneBody b;
         b.asset = "bodies/b" + std::to_string(k) + ".meko";
-        b.position = {0.1 * k, -0.7 * k};
-        b.velocity = {3.0, -k / 7.0};
-        b.rotation = -1.25 * k;
-        b.scale = 1.0 + k;
-        b.shape_keeping = static_cast<ShapeKeeping>(k);
-        if (k > 0) b.stretch_limit = k == 2;
-        b.stiffness_scale = 0.5 + k;
-        b.damping_scale = 0.0;
-        b.category = k == 0 ? 0u : 1u << (15 * k + 1); // 0 (touches nothing), bit 16, bit 31
-        b.mask = k == 1 ? 0xffffffffu : 0x8000000fu * static_cast<std::uint32_t>(k);
-        if (k > 0) b.pressure = 100.0 * k;
-        if (k != 1) b.shape_stiffness = 0.25 * k;
-        if (k == 2) b.shape_linear = 0.75;
+        b.def.position = {0.1 * k, -0.7 * k};
+        b.def.velocity = {3.0, -k / 7.0};
+        b.def.rotation = -1.25 * k;
+        b.def.scale = 1.0 + k;
+        b.def.shape_keeping = static_cast<ShapeKeeping>(k);
+        if (k > 0) b.def.stretch_limit = k == 2;
+        b.def.stiffness_scale = 0.5 + k;
+        b.def.damping_scale = 0.0;
+        b.def.category = k == 0 ? 0u : 1u << (15 * k + 1); // 0 (touches nothing), bit 16, bit 31
+        b.def.mask = k == 1 ? 0xffffffffu : 0x8000000fu * static_cast<std::uint32_t>(k);
+        if (k > 0) b.def.pressure = 100.0 * k;
+        if (k != 1) b.def.shape_stiffness = 0.25 * k;
+        if (k == 2) b.def.shape_linear = 0.75;
         s.bodies.push_back(b);
     }
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
@@ -151,14 +151,14 @@ TEST(SceneFile, ContactSwitchesAndFilterBitsAreRead)
         R"({"format": "meko-scene", "version": 1, "contact": {"bodies": false, "self": true}, "bodies": [)"
         R"({"asset": "a.meko", "category": 0, "mask": 0}, {"asset": "b.meko", "category": 4294967295, "mask": 6}]})",
         "f");
-    EXPECT_FALSE(s.contact.bodies);
-    EXPECT_TRUE(s.contact.self);
-    EXPECT_EQ(s.contact.friction, 0.5); // the other contact keys keep their defaults
+    EXPECT_FALSE(s.world.contact.bodies);
+    EXPECT_TRUE(s.world.contact.self);
+    EXPECT_EQ(s.world.contact.friction, 0.5); // the other contact keys keep their defaults
     ASSERT_EQ(s.bodies.size(), 2u);
-    EXPECT_EQ(s.bodies[0].category, 0u);
-    EXPECT_EQ(s.bodies[0].mask, 0u);
-    EXPECT_EQ(s.bodies[1].category, 0xffffffffu);
-    EXPECT_EQ(s.bodies[1].mask, 6u);
+    EXPECT_EQ(s.bodies[0].def.category, 0u);
+    EXPECT_EQ(s.bodies[0].def.mask, 0u);
+    EXPECT_EQ(s.bodies[1].def.category, 0xffffffffu);
+    EXPECT_EQ(s.bodies[1].def.mask, 6u);
     // Encoding writes both switches and both filters of every body, so the file says what it does.
     const std::string text = encode_scene_json(s);
     EXPECT_NE(text.find(R"("bodies": false)"), std::string::npos) << text;
@@ -290,9 +290,9 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
 TEST(SceneFile, EncodingRefusesAnInvalidScene)
 {
     Scene s;
-    s.dt = std::numeric_limits<double>::quiet_NaN();
+    s.world.dt = std::numeric_limits<double>::quiet_NaN();
     EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).field(), "dt");
-    s.dt = 0.01;
+    s.world.dt = 0.01;
     s.obstacles = {{{1.0, 1.0}}};
     EXPECT_EQ(expect_error([&] { encode_scene_json(s); }).field(), "obstacles[0]");
     s.obstacles.clear();

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 #include "meko/scene.hpp"
-#include "meko/scene_loader.hpp"
 #include "test_assets.hpp"
 
 namespace meko {
@@ -35,26 +35,26 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     const Asset square = test::grid_square(2.0, 3, 0.5, {100.0, 1.0, 900.0, 9.0});
     write_asset(square, dir / "assets" / "square.meko", AssetFormat::binary);
     Scene scene;
-    scene.gravity = {0.0, -3.0};
-    scene.integrator = Integrator::rk4;
-    scene.dt = 0.01;
-    scene.substeps = 3;
-    scene.contact = {0.4, 0.2, false, true};
+    scene.world.gravity = {0.0, -3.0};
+    scene.world.integrator = Integrator::rk4;
+    scene.world.dt = 0.01;
+    scene.world.substeps = 3;
+    scene.world.contact = {0.4, 0.2, false, true};
     scene.obstacles = {{{-5.0, 0.0}, {5.0, 0.0}}, {{-5.0, 5.0}, {-5.0, 0.0}, {-6.0, -1.0}}};
     SceneBody a;
     a.asset = "assets/square.meko";
-    a.position = {1.0, 2.0};
-    a.velocity = {0.5, -0.25};
-    a.rotation = std::acos(-1.0); // half a turn
-    a.scale = 0.5;
-    a.stiffness_scale = 2.0;
-    a.damping_scale = 3.0;
-    a.shape_keeping = ShapeKeeping::area;
+    a.def.position = {1.0, 2.0};
+    a.def.velocity = {0.5, -0.25};
+    a.def.rotation = std::acos(-1.0); // half a turn
+    a.def.scale = 0.5;
+    a.def.stiffness_scale = 2.0;
+    a.def.damping_scale = 3.0;
+    a.def.shape_keeping = ShapeKeeping::area;
     SceneBody b = a;
-    b.position = {-1.0, 4.0};
-    b.stretch_limit = false;
-    b.category = 0x4u;
-    b.mask = 0x3u;
+    b.def.position = {-1.0, 4.0};
+    b.def.stretch_limit = false;
+    b.def.category = 0x4u;
+    b.def.mask = 0x3u;
     scene.bodies = {a, b};
     write_file_atomically(dir / "drop.scene.json", encode_scene_json(scene));
 
@@ -63,9 +63,9 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_EQ(world.def().integrator, Integrator::rk4);
     EXPECT_EQ(world.def().substeps, 3);
     EXPECT_DOUBLE_EQ(world.def().gravity.y, -3.0);
-    EXPECT_DOUBLE_EQ(world.def().contact.settings.restitution, 0.4);
-    EXPECT_FALSE(world.def().contact.settings.bodies);
-    EXPECT_TRUE(world.def().contact.settings.self);
+    EXPECT_DOUBLE_EQ(world.def().contact.restitution, 0.4);
+    EXPECT_FALSE(world.def().contact.bodies);
+    EXPECT_TRUE(world.def().contact.self);
     EXPECT_EQ(world.obstacles().size(), 3u);
     ASSERT_EQ(world.bodies().size(), 2u);
     const Vec2 com = world.center_of_mass(BodyId{0});
@@ -90,20 +90,25 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_EQ(world.body(BodyId{1}).mask, 0x3u);
 }
 
-TEST_F(SceneLoading, BodyDefsCarryTheCollisionFilter)
+TEST_F(SceneLoading, DefaultsAreTheWorldAndBodyDefaults)
 {
-    SceneBody body;
-    body.category = 0x80000000u;
-    body.mask = 0x7fffffffu;
-    const BodyDef def = body_def_from_scene(body);
-    EXPECT_EQ(def.category, 0x80000000u);
-    EXPECT_EQ(def.mask, 0x7fffffffu);
-    EXPECT_EQ(body_def_from_scene(SceneBody{}).category, default_body_def().category);
-    EXPECT_EQ(body_def_from_scene(SceneBody{}).mask, default_body_def().mask);
-    Scene scene;
-    EXPECT_TRUE(world_def_from_scene(scene).contact.settings.bodies); // on unless the scene says off
-    scene.contact.bodies = false;
-    EXPECT_FALSE(world_def_from_scene(scene).contact.settings.bodies);
+    // A scene holds a WorldDef and each body a BodyDef: what a file leaves out is their default.
+    const Scene scene = decode_scene_json(
+        R"({"format": "meko-scene", "version": 1, "bodies": [{"asset": "a.meko"}]})", "minimal.scene.json");
+    const WorldDef world = default_world_def();
+    EXPECT_EQ(scene.world.gravity, world.gravity);
+    EXPECT_EQ(scene.world.integrator, world.integrator);
+    EXPECT_EQ(scene.world.dt, world.dt);
+    EXPECT_EQ(scene.world.substeps, world.substeps);
+    EXPECT_EQ(scene.world.max_steps_per_update, world.max_steps_per_update);
+    EXPECT_EQ(scene.world.contact.bodies, world.contact.bodies); // on unless the scene says off
+    EXPECT_EQ(scene.world.contact.offset, world.contact.offset);
+    ASSERT_EQ(scene.bodies.size(), 1u);
+    const BodyDef body = default_body_def();
+    EXPECT_EQ(scene.bodies[0].def.category, body.category);
+    EXPECT_EQ(scene.bodies[0].def.mask, body.mask);
+    EXPECT_EQ(scene.bodies[0].def.scale, body.scale);
+    EXPECT_EQ(scene.bodies[0].def.stretch_limit, body.stretch_limit);
 }
 
 TEST_F(SceneLoading, MissingAssetNamesTheFile)
@@ -128,8 +133,8 @@ TEST_F(SceneLoading, LoadsTheDocumentedExampleScene)
     ASSERT_EQ(world.bodies().size(), scene.bodies.size());
     for (std::uint32_t k = 0; k < scene.bodies.size(); ++k) {
         const Vec2 com = world.center_of_mass(BodyId{k});
-        EXPECT_NEAR(com.x, scene.bodies[k].position.x, 1e-9);
-        EXPECT_NEAR(com.y, scene.bodies[k].position.y, 1e-9);
+        EXPECT_NEAR(com.x, scene.bodies[k].def.position.x, 1e-9);
+        EXPECT_NEAR(com.y, scene.bodies[k].def.position.y, 1e-9);
     }
     for (int s = 0; s < 240; ++s) world.step();
     for (std::size_t p = 0; p < world.particle_count(); ++p) EXPECT_GT(world.positions_y()[p], 0.0);
@@ -148,9 +153,9 @@ TEST_F(SceneLoading, EverySampleSceneLoads)
     EXPECT_GE(scenes, 4);
     // The pile sample drops its bodies on each other: body contact on, every pair may touch.
     const Scene pile = read_scene(fs::path(MEKO_SAMPLES_DIR) / "scenes" / "pile.scene.json");
-    EXPECT_TRUE(pile.contact.bodies);
+    EXPECT_TRUE(pile.world.contact.bodies);
     EXPECT_GE(pile.bodies.size(), 4u);
-    for (const SceneBody& body : pile.bodies) EXPECT_EQ(body.category & body.mask, body.category);
+    for (const SceneBody& body : pile.bodies) EXPECT_EQ(body.def.category & body.def.mask, body.def.category);
 }
 
 } // namespace

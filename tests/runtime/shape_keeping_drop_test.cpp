@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 #include "test_assets.hpp"

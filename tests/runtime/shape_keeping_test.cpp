@@ -4,9 +4,9 @@
 #include <numbers>
 #include <vector>
 
-#include "meko/parabola.hpp"
+#include "meko/internal/parabola.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
-#include "meko/shape_keeping.hpp"
 
 namespace {
 

@@ -1,12 +1,14 @@
 #pragma once
 
-// Small assets built in code for the physics tests: a grid square and a lone spring.
+// Small assets built in code for the physics tests: a grid square (the shared grid body) and a lone
+// spring.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "meko/asset.hpp"
+#include "meko/fixtures/grid_body.hpp"
 #include "meko/world.hpp"
 
 namespace meko::test {
@@ -62,83 +64,21 @@ WorldDef world_with(Change change)
     return def;
 }
 
-// Coefficients for every spring of a test asset.
-struct SpringCoefficients {
-    double stiffness = 1000.0;      // N/m
-    double damping = 1.0;           // N*s/m
-    double stretch_stiffness = 0.0; // N/m
-    double stretch_damping = 0.0;   // N*s/m
-};
+using fixtures::add_spring;
+using fixtures::centre_on_mass;
+using fixtures::SpringCoefficients;
 
-// Moves rest positions so the centre of mass is at the origin, as baked assets are.
-inline void centre_on_mass(Asset& asset)
-{
-    Vec2 sum;
-    double mass = 0.0;
-    for (std::size_t k = 0; k < asset.positions.size(); ++k) {
-        sum += asset.positions[k] * asset.masses[k];
-        mass += asset.masses[k];
-    }
-    for (Vec2& p : asset.positions) p -= sum / mass;
-}
-
-inline void add_spring(Asset& asset, std::uint32_t i, std::uint32_t j, SpringKind kind,
-                       const SpringCoefficients& c)
-{
-    AssetSpring s;
-    s.i = i;
-    s.j = j;
-    s.rest_length = length(asset.positions[i] - asset.positions[j]);
-    s.stiffness = c.stiffness;
-    s.damping = c.damping;
-    s.stretch_stiffness = c.stretch_stiffness;
-    s.stretch_damping = c.stretch_damping;
-    s.kind = kind;
-    asset.springs.push_back(s);
-}
-
-// A square of side `side` as an n x n particle grid (n >= 2): hull springs round the border,
-// internal springs along inner grid lines and both diagonals of each cell, two fill triangles per cell.
+// A square of side `side` as an n x n particle grid (n >= 2): the grid body (fixtures/grid_body.hpp)
+// with both diagonals of each cell, and the stretch limit on when `c` has stretch coefficients.
 inline Asset grid_square(double side, int n, double particle_mass, const SpringCoefficients& c = {})
 {
-    Asset asset;
-    asset.name = "grid-square";
-    asset.generator = "test";
-    const auto id = [n](int row, int col) { return static_cast<std::uint32_t>(row * n + col); };
-    for (int row = 0; row < n; ++row) {
-        for (int col = 0; col < n; ++col) {
-            asset.positions.push_back({side * col / (n - 1), side * row / (n - 1)});
-            asset.masses.push_back(particle_mass);
-        }
-    }
-    for (int row = 0; row < n; ++row) {
-        for (int col = 0; col < n; ++col) {
-            if (col + 1 < n) {
-                const bool hull = (row == 0 || row == n - 1);
-                add_spring(asset, id(row, col), id(row, col + 1),
-                           hull ? SpringKind::hull : SpringKind::internal, c);
-            }
-            if (row + 1 < n) {
-                const bool hull = (col == 0 || col == n - 1);
-                add_spring(asset, id(row, col), id(row + 1, col),
-                           hull ? SpringKind::hull : SpringKind::internal, c);
-            }
-            if (row + 1 < n && col + 1 < n) {
-                add_spring(asset, id(row, col), id(row + 1, col + 1), SpringKind::internal, c);
-                add_spring(asset, id(row, col + 1), id(row + 1, col), SpringKind::internal, c);
-                asset.triangles.push_back({id(row, col), id(row, col + 1), id(row + 1, col + 1)});
-                asset.triangles.push_back({id(row, col), id(row + 1, col + 1), id(row + 1, col)});
-            }
-        }
-    }
-    // Counter-clockwise border: bottom left to right, right side up, top right to left, left side down.
-    for (int col = 0; col < n - 1; ++col) asset.hull.push_back(id(0, col));
-    for (int row = 0; row < n - 1; ++row) asset.hull.push_back(id(row, n - 1));
-    for (int col = n - 1; col > 0; --col) asset.hull.push_back(id(n - 1, col));
-    for (int row = n - 1; row > 0; --row) asset.hull.push_back(id(row, 0));
-    if (c.stretch_stiffness > 0.0) asset.features = feature::stretch_limit;
-    centre_on_mass(asset);
-    return asset;
+    fixtures::GridBody grid;
+    grid.n = static_cast<std::uint32_t>(n);
+    grid.side = side;
+    grid.particle_mass = particle_mass;
+    grid.springs = c;
+    grid.stretch_limit = c.stretch_stiffness > 0.0;
+    return fixtures::grid_body(grid);
 }
 
 // Two particles of masses m1, m2 joined by one spring of rest length `rest`, stretched to

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 
 namespace meko::test {
 
@@ -230,8 +230,8 @@ inline void check_move(TunnelingReport& report, const Obstacles& obstacles, Vec2
 inline ContactModel trajectory_model(long t)
 {
     ContactModel model;
-    model.settings.restitution = (t % 3 == 0) ? 1.0 : (t % 3 == 1 ? 0.0 : 0.5);
-    model.settings.friction = (t % 2 == 0) ? 0.0 : 0.7;
+    model.restitution = (t % 3 == 0) ? 1.0 : (t % 3 == 1 ? 0.0 : 0.5);
+    model.friction = (t % 2 == 0) ? 0.0 : 0.7;
     return model;
 }
 

@@ -4,6 +4,8 @@
 
 #include "tunneling_oracle.hpp"
 
+#include "meko/internal/collision.hpp"
+
 namespace meko {
 namespace {
 
@@ -52,7 +54,7 @@ TEST(Tunneling, OracleFlagsTheOldRuleForBodiesStartingOnTheFloor)
     floor.add_polyline(line);
     const Vec2 centre{0.5, 0.5};
     ContactModel model;
-    model.settings.restitution = 0.5;
+    model.restitution = 0.5;
     int moves = 0, flagged = 0, old_flagged = 0;
     for (const Vec2 from : {Vec2{0.5, 0.0}, Vec2{0.0, 0.0}, Vec2{-3.25, 0.0}}) {
         for (int k = 0; k < 16; ++k) {

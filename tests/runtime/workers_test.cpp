@@ -24,7 +24,7 @@ Snapshot run_pile(Integrator integrator, int workers)
 {
     WorldDef def = test::world_def({0.0, -9.81}, integrator, 1.0 / 240.0);
     def.workers = workers;
-    def.contact.settings.friction = 0.4;
+    def.contact.friction = 0.4;
     World world(def);
     const std::vector<Vec2> valley{{-4.0, 2.0}, {-3.0, 0.0}, {0.0, -0.3}, {3.0, 0.0}, {4.0, 2.0}};
     world.add_obstacle(valley);

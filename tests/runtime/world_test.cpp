@@ -111,7 +111,7 @@ TEST(World, RejectsBadDefinitions)
     EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.substeps = -1; })), Error);
     EXPECT_THROW(World(test::world_with([](WorldDef& d) { d.max_frame_seconds = 0.0; })), Error);
     WorldDef bad_contact;
-    bad_contact.contact.settings.friction = 2.0;
+    bad_contact.contact.friction = 2.0;
     EXPECT_THROW(World{bad_contact}, Error);
     World world;
     const Asset square = test::grid_square(1.0, 2, 1.0);

@@ -1,5 +1,5 @@
 # CLI tests run the real `meko` binary and check its outputs and exit codes.
-meko_add_module_tests(tools LIBS meko::runtime meko::meshgen meko::raster nlohmann_json::nlohmann_json)
+meko_add_module_tests(tools LIBS meko::runtime_internal meko::meshgen meko::raster nlohmann_json::nlohmann_json)
 foreach(t meko_tools_tests meko_tools_golden_tests meko_tools_slow_tests)
   if(TARGET ${t})
     add_dependencies(${t} meko)
@@ -11,6 +11,6 @@ endforeach()
 # real `meko` binary, in an executable of their own.
 meko_add_test_suite(meko_tools_fault_tests LABEL unit SOURCES
                     "${CMAKE_CURRENT_SOURCE_DIR}/faults/cli_faults_test.cpp"
-                    LIBS meko::runtime meko::raster nlohmann_json::nlohmann_json)
+                    LIBS meko::runtime_internal meko::raster nlohmann_json::nlohmann_json)
 add_dependencies(meko_tools_fault_tests meko)
 target_compile_definitions(meko_tools_fault_tests PRIVATE MEKO_CLI="$<TARGET_FILE:meko>")

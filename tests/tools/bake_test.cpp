@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "bake_cli.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 
 namespace meko::cli::test {
 namespace {

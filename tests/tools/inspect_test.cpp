@@ -2,7 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake_cli.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 
 namespace meko::cli::test {

@@ -11,7 +11,7 @@
 
 #include "bake_preview.hpp"
 #include "commands.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/meshgen/meshgen.hpp"
 #include "mesh_flags.hpp"

@@ -7,9 +7,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/import/import.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/world.hpp"
 #include "metric_rows.hpp"
 #include "table.hpp"

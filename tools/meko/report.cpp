@@ -5,8 +5,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko::cli {
 namespace {

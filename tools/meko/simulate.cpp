@@ -7,10 +7,10 @@
 #include <string>
 
 #include "commands.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 #include "meko/scene.hpp"
-#include "meko/scene_loader.hpp"
 #include "meko/world.hpp"
 #include "simulate_frames.hpp"
 
@@ -66,9 +66,9 @@ void apply_body_model_overrides(const SimulateSettings& s, Scene& scene)
         if (value && !(*value >= 0.0 && *value <= 1.0)) throw Error(flag, "", "must be in [0, 1]");
     }
     for (SceneBody& body : scene.bodies) {
-        if (s.pressure) body.pressure = *s.pressure;
-        if (s.shape_stiffness) body.shape_stiffness = *s.shape_stiffness;
-        if (s.shape_linear) body.shape_linear = *s.shape_linear;
+        if (s.pressure) body.def.pressure = *s.pressure;
+        if (s.shape_stiffness) body.def.shape_stiffness = *s.shape_stiffness;
+        if (s.shape_linear) body.def.shape_linear = *s.shape_linear;
     }
 }
 
@@ -81,27 +81,27 @@ Scene scene_with_overrides(const SimulateSettings& s)
         if (!parsed)
             throw Error("--integrator", "",
                         "unknown integrator '" + *s.integrator + "' (known: " + integrator_names + ")");
-        scene.integrator = *parsed;
+        scene.world.integrator = *parsed;
     }
     if (s.dt) {
         if (!(*s.dt > 0.0) || !std::isfinite(*s.dt)) throw Error("--dt", "", "must be a finite number > 0");
-        scene.dt = *s.dt;
+        scene.world.dt = *s.dt;
     }
-    if (s.substeps) scene.substeps = parse_substeps(*s.substeps);
+    if (s.substeps) scene.world.substeps = parse_substeps(*s.substeps);
     if (s.workers) {
         if (*s.workers < 0 || *s.workers > 256)
             throw Error("--workers", "", "must be in [0, 256] (0 = one per core)");
-        scene.workers = *s.workers;
+        scene.world.workers = *s.workers;
     }
     if (s.sleeping) {
         if (*s.sleeping != "on" && *s.sleeping != "off")
             throw Error("--sleeping", "", "expected on or off, got '" + *s.sleeping + "'");
-        scene.sleeping = *s.sleeping == "on";
+        scene.world.sleeping = *s.sleeping == "on";
     }
     if (s.body_contact) {
         if (*s.body_contact != "on" && *s.body_contact != "off")
             throw Error("--body-contact", "", "expected on or off, got '" + *s.body_contact + "'");
-        scene.contact.bodies = *s.body_contact == "on";
+        scene.world.contact.bodies = *s.body_contact == "on";
     }
     apply_body_model_overrides(s, scene);
     return scene;
@@ -156,9 +156,9 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     nlohmann::ordered_json state = nlohmann::ordered_json::object();
     state["time"] = world.time();
     state["steps"] = frames;
-    state["integrator"] = to_string(scene.integrator);
+    state["integrator"] = to_string(scene.world.integrator);
     state["substeps"] = world.substeps();
-    state["body_contact"] = scene.contact.bodies;
+    state["body_contact"] = scene.world.contact.bodies;
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
@@ -208,7 +208,7 @@ void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
     line.precision(3); // milliseconds to 3 significant digits
     line << "meko simulate: warning: body " << w->body.index << " ("
          << scene.bodies[w->body.index].asset.generic_string() << ") is stable up to a step of "
-         << w->stable_step * 1e3 << " ms with " << to_string(scene.integrator) << ", the world steps "
+         << w->stable_step * 1e3 << " ms with " << to_string(scene.world.integrator) << ", the world steps "
          << w->step * 1e3 << " ms: it will blow up; " << needed
          << " substeps (or --substeps auto) would be stable\n";
     out << line.str();
@@ -217,7 +217,7 @@ void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
 void run_simulate(const SimulateSettings& s)
 {
     const Scene scene = scene_with_overrides(s);
-    const long long frames = frame_count(s, scene.dt);
+    const long long frames = frame_count(s, scene.world.dt);
     World world = load_world(scene);
     warn_if_unstable(world, scene, std::cerr);
     FrameWriter frame_writer(s.frames, scene, world);
@@ -225,8 +225,8 @@ void run_simulate(const SimulateSettings& s)
     std::string trace;
     for (long long frame = 1; frame <= frames; ++frame) {
         // Headless there is no wall clock: in variable mode every frame lasts dt.
-        if (scene.stepping == TimeStepping::variable) {
-            world.update(scene.dt);
+        if (scene.world.stepping == TimeStepping::variable) {
+            world.update(scene.world.dt);
         } else {
             world.step();
         }

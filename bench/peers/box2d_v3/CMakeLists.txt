@@ -18,4 +18,4 @@ add_subdirectory("${MEKO_BOX2D_V3_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/box2d-v3" E
 
 add_executable(meko-bench-box2d-v3 main.cpp ${MEKO_BENCH_CHILD_SOURCES})
 target_include_directories(meko-bench-box2d-v3 PRIVATE "${MEKO_BENCH_SUITES_DIR}")
-target_link_libraries(meko-bench-box2d-v3 PRIVATE box2d::box2d meko::runtime meko::warnings)
+target_link_libraries(meko-bench-box2d-v3 PRIVATE box2d::box2d meko::runtime_internal meko::warnings)

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "meko/internal/file_io.hpp"
+
 namespace meko::editor {
 namespace {
 

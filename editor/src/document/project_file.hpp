@@ -3,7 +3,6 @@
 #include <QString>
 
 #include "meko/asset.hpp"
-#include "meko/asset_io.hpp"
 #include "meko/meshgen/meshgen.hpp"
 
 namespace meko::editor {

@@ -256,7 +256,7 @@ void Preview::showTime(int decimals)
     // Substeps are automatic (the world's default): show how many the bodies need.
     const QString time =
         tr("t = %1 s, %2 substeps").arg(mWorld->time(), 0, 'f', decimals).arg(mWorld->substeps());
-    mStatus->setText(mWorld->def().contact.settings.bodies
+    mStatus->setText(mWorld->def().contact.bodies
                          ? tr("%1, %2 body contacts").arg(time).arg(mWorld->last_body_contacts())
                          : time);
 }
@@ -294,7 +294,7 @@ void Preview::reset()
         def.integrator = mIntegrator;
         def.dt = mDt;
         // The copies in a column land on each other: body contact is the point of the pile.
-        def.contact.settings.bodies = mBodyContact;
+        def.contact.bodies = mBodyContact;
         mWorld = std::make_unique<World>(def);
         double x = 0.0;
         for (const Asset* a : mColumns) {

@@ -52,7 +52,7 @@ public:
     // Bodies stacked in each pane's column (>= 1); rebuilds the world (a reset).
     void setCopies(int copies);
     int copies() const { return mCopies; }
-    // Bodies collide with each other (WorldDef contact.settings.bodies); rebuilds the world.
+    // Bodies collide with each other (WorldDef contact.bodies); rebuilds the world.
     void setBodyContact(bool on);
     bool bodyContact() const { return mBodyContact; }
     // The scene rectangle the view frames (m): the ground, the drop positions and every body.

@@ -7,24 +7,20 @@
 #include <vector>
 
 #include "meko/asset.hpp"
-#include "meko/scene.hpp"
-#include "meko/shape_keeping.hpp"
 #include "meko/vec2.hpp"
+#include "meko/world.hpp"
 
 namespace meko {
-
-class World;
 
 // Straight pieces each bent hull spring is drawn with when a body keeps its perimeter or area.
 inline constexpr int default_segments_per_spring = 8;
 
-// Writes a closed outline: for hull spring k, hull point k followed by segments - 1 points on the
-// spring's parabola of signed height heights[k] (> 0 to the right of the spring's direction, i.e.
-// outward for a counter-clockwise hull). With `exact_area` the points lie on a parabola scaled by
-// s^2 / (s^2 - 1) (s = segments), so that the polyline itself encloses the parabola's area.
-// `out` holds hull_points.size() * segments points; segments >= 2.
-void tessellate_outline(std::span<const Vec2> hull_points, std::span<const double> heights, int segments,
-                        bool exact_area, std::span<Vec2> out);
+// The rest shape of a body's hull loop, fixed at load: what perimeter and area keeping compare the
+// current hull against. Hull spring k joins hull points k and k + 1 (mod the loop size).
+struct HullShape {
+    std::vector<double> rest_lengths; // rest length d of hull spring k (m)
+    double rest_area = 0.0;           // shoelace area P0 of the rest hull polygon (m^2), > 0 when CCW
+};
 
 // One body's drawn outline, rebuilt each frame from its particles with no allocation after
 // construction. With ShapeKeeping::none the outline is the hull polygon, copied.

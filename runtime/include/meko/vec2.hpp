@@ -9,6 +9,7 @@ struct Vec2 {
     double x = 0.0;
     double y = 0.0;
 
+    // Component-wise in-place arithmetic, and exact equality of both components.
     constexpr Vec2& operator+=(Vec2 o)
     {
         x += o.x;
@@ -30,6 +31,7 @@ struct Vec2 {
     friend constexpr bool operator==(Vec2, Vec2) = default;
 };
 
+// Component-wise sum, difference, negation, and scaling by a number.
 constexpr Vec2 operator+(Vec2 a, Vec2 b)
 {
     return {a.x + b.x, a.y + b.y};

@@ -5,18 +5,138 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "meko/asset.hpp"
-#include "meko/body.hpp"
-#include "meko/collision.hpp"
 #include "meko/obstacle.hpp"
-#include "meko/scene.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko {
 
 class TaskPool;
+
+// How a body's drawn outline is kept (the source paper's sections 6-7, docs/paper.md); cosmetic, never
+// changes physics.
+enum class ShapeKeeping : std::uint8_t { none, perimeter, area };
+
+// Time integrators, by the names used in scene files and on the command line. The explicit ones
+// (paper_euler to rk4) have a largest stable step; implicit_euler (backward Euler, one Newton step)
+// and xpbd (extended position-based dynamics) are stable at any step.
+enum class Integrator : std::uint8_t {
+    paper_euler,
+    euler,
+    symplectic_euler,
+    verlet,
+    rk2,
+    rk4,
+    implicit_euler,
+    xpbd
+};
+
+// WorldDef::substeps ("auto" in scene files): the world picks the fewest substeps that keep every
+// body stable.
+inline constexpr int auto_substeps = 0;
+
+// Fixed steps through an accumulator (default), or the paper's dt = last frame's duration.
+enum class TimeStepping : std::uint8_t { fixed, variable };
+
+// Scene-file names: "none", "perimeter", "area"; "paper-euler", "euler", "symplectic-euler",
+// "verlet", "rk2", "rk4", "implicit-euler", "xpbd"; "fixed", "variable".
+const char* to_string(ShapeKeeping value);
+const char* to_string(Integrator value);
+const char* to_string(TimeStepping value);
+// Parses a scene-file name; std::nullopt when unknown.
+std::optional<ShapeKeeping> parse_shape_keeping(std::string_view name);
+std::optional<Integrator> parse_integrator(std::string_view name);
+std::optional<TimeStepping> parse_time_stepping(std::string_view name);
+
+// Box2D-style collision filter bits: bodies A and B touch when
+// (A.category & B.mask) != 0 and (B.category & A.mask) != 0.
+constexpr std::uint32_t default_category = 1u;
+constexpr std::uint32_t default_mask = 0xffffffffu;
+
+// Handle of a body inside a World: its index in creation order.
+struct BodyId {
+    std::uint32_t index = 0; // position in World::bodies()
+    friend constexpr bool operator==(BodyId, BodyId) = default;
+};
+
+// How to place a baked asset in a world (Box2D-style definition with defaults).
+struct BodyDef {
+    Vec2 position;                                   // where the asset's centre of mass goes (m)
+    Vec2 velocity;                                   // initial velocity of every particle (m/s)
+    double rotation = 0.0;                           // radians, counter-clockwise, about the centre of mass
+    double scale = 1.0;                              // uniform scale of rest positions and lengths, > 0
+    ShapeKeeping shape_keeping = ShapeKeeping::none; // how the drawn outline is kept (cosmetic)
+    std::optional<bool> stretch_limit;               // overrides the asset's stretch_limit feature flag
+    double stiffness_scale = 1.0;                    // multiplies every spring stiffness, > 0
+    double damping_scale = 1.0;                      // multiplies every spring damping, >= 0
+    std::uint32_t category = default_category;       // collision filter bits: what this body is
+    std::uint32_t mask = default_mask;               // collision filter bits: what it touches
+    // Override the asset's BodyModel (asset.hpp): gas pressure (N/m, >= 0), shape matching stiffness
+    // and linear fraction (each in [0, 1]).
+    std::optional<double> pressure;
+    std::optional<double> shape_stiffness;
+    std::optional<double> shape_linear;
+};
+
+// A body's definition with every field at its default.
+constexpr BodyDef default_body_def()
+{
+    return BodyDef{};
+}
+
+// A body as the world stores it: contiguous ranges into the world's particle, spring, hull and
+// triangle arrays. Indices stored in those arrays are world (global) particle indices.
+struct Body {
+    std::uint32_t first_particle = 0; // first particle in World particle arrays
+    std::uint32_t particle_count = 0; // number of particles
+    std::uint32_t first_spring = 0;   // first spring in World spring arrays
+    std::uint32_t spring_count = 0;   // number of springs
+    std::uint32_t first_stretch = 0;  // first entry in the stretch-limit arrays (stretch_limit only)
+    std::uint32_t first_hull = 0;     // first entry in World::hull() / hull_springs()
+    std::uint32_t hull_count = 0;     // number of hull particles (= hull springs, the loop is closed)
+    std::uint32_t first_triangle = 0; // first entry in World::triangles()
+    std::uint32_t triangle_count = 0; // number of fill triangles
+    bool stretch_limit = false;       // springs use stretch coefficients while longer than rest length
+    ShapeKeeping shape_keeping = ShapeKeeping::none; // drawn-outline setting, read by renderers
+    double mass = 0.0;                               // total mass (kg)
+    double rest_area = 0.0;                          // hull polygon area at rest, after scaling (m^2)
+    double rest_perimeter = 0.0;                     // hull polygon perimeter at rest, after scaling (m)
+    std::uint32_t category = default_category;       // collision filter bits (see BodyDef)
+    std::uint32_t mask = default_mask;
+    BodyModel model; // pressure and shape matching in use (the asset's, overridden by the BodyDef)
+};
+
+// Axis-aligned bounding box (m).
+struct Box {
+    Vec2 min; // lower-left corner
+    Vec2 max; // upper-right corner
+};
+
+// Contact response: against static obstacle segments (the source paper's section 2, docs/paper.md,
+// plus restitution, friction and the robustness margins) and between bodies.
+struct ContactModel {
+    // Normal velocity kept after a bounce, in [0, 1]; 1 = the paper's elastic bounce, for hits faster
+    // than restitution_threshold (slower ones do not bounce, so resting contact stays at rest).
+    double restitution = 0.0;
+    // Coulomb-like tangential velocity loss on contact, in [0, 1].
+    double friction = 0.5;
+    // Bodies collide with each other (hull particles against hull edges).
+    bool bodies = true;
+    // A body's hull particles also collide with its own hull edges.
+    bool self = false;
+    // Normal speeds below this (m/s) do not bounce, so resting contact does not jitter.
+    double restitution_threshold = 0.25;
+    // How far a reflected particle is kept off the segment (m).
+    double offset = 1e-7;
+    // A particle this close to a segment (m) moving into it gets the bounce response, so resting
+    // contact holds with every integrator.
+    double resting_distance = 1e-5;
+    // Bound on the paper's recursion at corners.
+    int max_bounces = 16;
+};
 
 // The largest stable step (s) of `integrator` on one damped mode x'' = -omega2 x - damping x'
 // (omega2 in 1/s^2, damping in 1/s): +infinity for the unconditionally stable integrators and for a

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include <meko/asset_io.hpp>
+#include <meko/asset.hpp>
 
 int main(int argc, char** argv)
 {

@@ -1,10 +1,9 @@
-// Writes a one-triangle asset in both forms, reads them back with the installed runtime, and
-// decodes a scene that places it.
+// Writes a one-triangle asset in both forms, reads them back with the installed runtime, decodes a
+// scene that places it, steps it and builds its render geometry: all through the one umbrella header.
 #include <cstdio>
 #include <string>
 
-#include <meko/asset_io.hpp>
-#include <meko/scene.hpp>
+#include <meko/meko.hpp>
 
 int main(int argc, char** argv)
 {
@@ -37,9 +36,19 @@ int main(int argc, char** argv)
         const meko::Scene scene = meko::decode_scene_json(
             R"({"format": "meko-scene", "version": 1, "bodies": [{"asset": "triangle.meko", "position": [0, 2]}]})",
             "inline scene");
-        std::printf("%s: %zu particles, %zu springs; scene with %zu body\n", back.name.c_str(),
-                    back.positions.size(), from_json.springs.size(), scene.bodies.size());
-        return back.springs.size() == 3 && from_json.springs.size() == 3 && scene.bodies.size() == 1 ? 0 : 1;
+        meko::World world(scene.world);
+        world.add_body(back, scene.bodies.at(0).def);
+        world.step();
+        meko::RenderGeometryBuilder builder;
+        builder.add_world(world);
+        builder.update(world);
+        std::printf("%s: %zu particles, %zu springs; scene with %zu body; %zu outline points\n",
+                    back.name.c_str(), back.positions.size(), from_json.springs.size(), scene.bodies.size(),
+                    builder.geometry().outline.size());
+        return back.springs.size() == 3 && from_json.springs.size() == 3 && scene.bodies.size() == 1 &&
+                       builder.geometry().outline.size() == 3
+                   ? 0
+                   : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "consumer: %s\n", e.what());
         return 1;

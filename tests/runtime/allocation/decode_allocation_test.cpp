@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/checksum.hpp"
 
 // A file's size bounds what decoding it may allocate (docs/formats.md, "Limits"): every live byte
 // allocated in this executable is tracked, and the peak while decoding hostile inputs is compared

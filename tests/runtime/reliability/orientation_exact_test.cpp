@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "meko/collision.hpp"
+#include "meko/internal/collision.hpp"
 
 namespace meko {
 namespace {

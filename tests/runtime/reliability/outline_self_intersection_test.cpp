@@ -9,11 +9,11 @@
 #include <cmath>
 #include <vector>
 
-#include "meko/asset_io.hpp"
-#include "meko/collision.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/collision.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
-#include "meko/scene_loader.hpp"
-#include "meko/shape_keeping.hpp"
+#include "meko/scene.hpp"
 #include "meko/world.hpp"
 
 namespace meko {

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "meko/asset_io.hpp"
-#include "meko/shape_keeping.hpp"
+#include "meko/asset.hpp"
+#include "meko/internal/shape_keeping.hpp"
 #include "meko/world.hpp"
 
 namespace meko {

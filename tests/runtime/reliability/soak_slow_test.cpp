@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 

@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "meko/internal/file_io.hpp"
+
 namespace meko::fault_test {
 
 namespace fs = std::filesystem;

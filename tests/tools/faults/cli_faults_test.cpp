@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "meko/asset_io.hpp"
+#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/raster/png.hpp"
 

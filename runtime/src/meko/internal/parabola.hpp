@@ -1,5 +1,7 @@
 #pragma once
 
+// The parabola a bent hull spring is drawn as, behind shape keeping. Internal: not installed.
+
 namespace meko {
 
 // A hull spring drawn bent (the source paper's section 6, docs/paper.md): the parabola

@@ -1,22 +1,14 @@
 #pragma once
 
+// Exact predicates and the paper's particle-against-segment response (section 2, docs/paper.md),
+// behind World's obstacle contact. Internal: not installed; tests and benchmarks reach it through
+// meko::runtime_internal.
+
 #include "meko/obstacle.hpp"
-#include "meko/scene.hpp"
 #include "meko/vec2.hpp"
+#include "meko/world.hpp"
 
 namespace meko {
-
-// Parameters of the contact response against static segments (the source paper's section 2,
-// docs/paper.md, plus restitution, friction and the robustness margins).
-struct ContactModel {
-    ContactSettings settings;            // restitution and friction
-    double restitution_threshold = 0.25; // normal speeds below this (m/s) do not bounce, so resting
-                                         // contact does not jitter
-    double offset = 1e-7;                // how far a reflected particle is kept off the segment (m)
-    double resting_distance = 1e-5;      // a particle this close to a segment (m) moving into it gets
-                                    // the bounce response, so resting contact holds with every integrator
-    int max_bounces = 16; // bound on the paper's recursion at corners
-};
 
 // Exact sign of the orientation of c relative to the directed line a->b for double inputs:
 // +1 counter-clockwise (left), -1 clockwise (right), 0 exactly collinear.

@@ -1,20 +1,17 @@
 #pragma once
 
+// Perimeter and area keeping's geometry (the source paper's sections 6 and 7, docs/paper.md), behind
+// BodyOutline. Internal: not installed; tests reach it through meko::runtime_internal.
+
 #include <span>
 #include <vector>
 
 #include "meko/asset.hpp"
-#include "meko/scene.hpp"
+#include "meko/render_geometry.hpp"
 #include "meko/vec2.hpp"
+#include "meko/world.hpp"
 
 namespace meko {
-
-// The rest shape of a body's hull loop, fixed at load: what perimeter and area keeping compare the
-// current hull against. Hull spring k joins hull points k and k + 1 (mod the loop size).
-struct HullShape {
-    std::vector<double> rest_lengths; // rest length d of hull spring k (m)
-    double rest_area = 0.0;           // shoelace area P0 of the rest hull polygon (m^2), > 0 when CCW
-};
 
 // The hull's rest shape from a baked asset placed at uniform `scale` (> 0): rest lengths from the
 // hull springs joining consecutive hull particles (the rest distance where no such spring exists).
@@ -42,5 +39,13 @@ void perimeter_bend_heights(std::span<const Vec2> hull_points, const HullShape& 
 // that the hull polygon plus the parabola areas is exactly P0. Degenerate cases are described in
 // docs/shape-keeping.md.
 void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape, std::span<double> heights);
+
+// Writes a closed outline: for hull spring k, hull point k followed by segments - 1 points on the
+// spring's parabola of signed height heights[k] (> 0 to the right of the spring's direction, i.e.
+// outward for a counter-clockwise hull). With `exact_area` the points lie on a parabola scaled by
+// s^2 / (s^2 - 1) (s = segments), so that the polyline itself encloses the parabola's area.
+// `out` holds hull_points.size() * segments points; segments >= 2.
+void tessellate_outline(std::span<const Vec2> hull_points, std::span<const double> heights, int segments,
+                        bool exact_area, std::span<Vec2> out);
 
 } // namespace meko

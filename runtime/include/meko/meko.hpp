@@ -1,0 +1,13 @@
+#pragma once
+
+// meko's runtime in one include: load baked soft-body assets (asset.hpp) or scenes (scene.hpp),
+// step them among static obstacles (world.hpp, obstacle.hpp) and draw them (render_geometry.hpp).
+// docs/runtime.md walks through it with an example.
+
+#include "meko/asset.hpp"           // Asset, read_asset / write_asset, the binary and JSON forms
+#include "meko/error.hpp"           // meko::Error, thrown on bad input with the source and field
+#include "meko/obstacle.hpp"        // Segment, Obstacles: static segments and their spatial index
+#include "meko/render_geometry.hpp" // BodyOutline, RenderGeometryBuilder: outlines and triangles to draw
+#include "meko/scene.hpp"           // Scene, read_scene, load_world: .scene.json files
+#include "meko/vec2.hpp"            // Vec2
+#include "meko/world.hpp"           // WorldDef, BodyDef, World: particles, springs, contact, stepping
