@@ -205,6 +205,9 @@ private slots:
         const HullCheck check = checkHull(bowTie, true);
         QVERIFY(!check.ok());
         QCOMPARE(check.badEdges, (std::vector<int>{0, 2}));
+        // The status bar names the hull once: "hull: ...", never "hull: hull: ...".
+        QVERIFY2(check.reason.startsWith(QStringLiteral("hull")), qPrintable(check.reason));
+        QVERIFY2(!check.reason.contains(QStringLiteral("hull: hull")), qPrintable(check.reason));
         // Open, the closing edge 3-0 is absent but 0-1 and 2-3 still cross.
         QCOMPARE(offendingEdges(bowTie, false), (std::vector<int>{0, 2}));
         const std::vector<Vec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};

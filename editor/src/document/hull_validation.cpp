@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <set>
 
-#include "meko/error.hpp"
-
 namespace meko::editor {
 
 std::vector<int> offendingEdges(const meshgen::HullReport& report, std::size_t vertexCount, bool closed)
@@ -42,7 +40,8 @@ HullCheck checkHull(std::span<const Vec2> points, bool closed)
                            : QStringLiteral("hull: open; click the first vertex or press C to close it");
     } else if (!report.valid()) {
         const meshgen::HullProblem& first = report.problems.front();
-        check.reason = QString::fromStdString(Error("hull", first.field, first.message).what());
+        // The field already names the hull ("hull" or "hull[i]"): "hull[2]: repeats vertex 1".
+        check.reason = QString::fromStdString(first.field + ": " + first.message);
     }
     return check;
 }
