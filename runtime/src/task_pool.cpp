@@ -24,10 +24,21 @@ std::uint64_t job_of(std::uint64_t claim)
     return claim >> 48;
 }
 
+// The claim word: job number << 48 | back << 24 | front. Chunks [front, back) are not taken yet.
+std::uint64_t front_of(std::uint64_t claim)
+{
+    return claim & field_mask;
+}
+
+std::uint64_t back_of(std::uint64_t claim)
+{
+    return (claim >> 24) & field_mask;
+}
+
 // The job has chunks nobody has taken yet.
 bool has_chunks(std::uint64_t claim)
 {
-    return (claim & field_mask) < ((claim >> 24) & field_mask);
+    return front_of(claim) < back_of(claim);
 }
 
 } // namespace
@@ -73,15 +84,19 @@ void TaskPool::dispatch(std::size_t count, std::size_t grain, Call call, void* c
 }
 
 // Takes the next chunk of `job` and runs it; false when the job has no chunk left (or is over).
+// The calling thread takes chunks from the front, helpers from the back: each pass of a step then
+// gives a thread about the same bodies and particles as the pass before, still in its core's cache.
 bool TaskPool::run_one_chunk(unsigned worker, std::uint64_t job)
 {
+    constexpr std::uint64_t one_back = std::uint64_t{1} << 24;
     std::uint64_t claim = mClaim.load();
     do {
         if (job_of(claim) != job || !has_chunks(claim)) return false;
-    } while (!mClaim.compare_exchange_weak(claim, claim + 1));
+    } while (!mClaim.compare_exchange_weak(claim, worker == 0 ? claim + 1 : claim - one_back));
     // The job cannot end (nor its description change) before this chunk is done.
+    const std::uint64_t chunk = worker == 0 ? front_of(claim) : back_of(claim) - 1;
     const std::size_t grain = mGrain.load();
-    const std::size_t begin = static_cast<std::size_t>(claim & field_mask) * grain;
+    const std::size_t begin = static_cast<std::size_t>(chunk) * grain;
     const std::size_t end = std::min(begin + grain, mCount.load());
     mCall.load()(mContext.load(), begin, end, worker);
     mDone.fetch_add(1);

@@ -66,8 +66,9 @@ private:
     std::vector<std::thread> mThreads;
 
     // The job in progress: its description, then one word that both names the job and hands out
-    // its chunks (job number << 48 | chunk count << 24 | next chunk), so that a late helper can
-    // never take a chunk of one job with another job's description.
+    // its chunks (job number << 48 | back << 24 | front: chunks [front, back) are left; the calling
+    // thread takes the front one, helpers the back one), so that a late helper can never take a
+    // chunk of one job with another job's description.
     std::atomic<Call> mCall{nullptr};
     std::atomic<void*> mContext{nullptr};
     std::atomic<std::size_t> mCount{0};
