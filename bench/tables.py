@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
 
-    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes
+    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes runtime realtime
 
 Each table is computed from the JSON records only, so the document's numbers can be re-derived.
 """
@@ -152,14 +152,59 @@ def meshes(doc):
         print("| %s | %s |" % (hull, " | ".join(cells)))
 
 
+def runtime(doc):
+    """Google Benchmark's JSON of meko_bench_runtime (runtime.json): the list docs/benchmarks.md quotes."""
+    context = doc["context"]
+    print("(%s, load average %s at the start)\n" % (context.get("date", "?"), fmt(context["load_avg"][0], 2)))
+    rows = {}
+    for b in doc["benchmarks"]:
+        if b.get("aggregate_name", "median") == "median":
+            rows[b["name"].replace("/repeats:5_median", "").replace("/real_time", "")] = b
+    baseline = rows.get("BM_UnusedFeature/0", {}).get("cpu_time")
+    for name, b in rows.items():
+        family = name.split("/")[0]
+        label = (" " + b["label"]) if b.get("label") else ""
+        if family == "BM_SpringPass":
+            text = "%s ns per spring (%s ms per step of %s particles, %s springs; wall time)" % (
+                fmt(b["ns_per_spring"]), fmt(b["step_ms"]), format(int(b["particles"]), ","),
+                format(int(b["springs"]), ","))
+        elif family == "BM_UnusedFeature":
+            text = "%.3g ns CPU per step" % b["cpu_time"]
+            if name != "BM_UnusedFeature/0":
+                text += " (+%.0f%% over the baseline)" % (100 * (b["cpu_time"] / baseline - 1))
+        elif family == "BM_CollisionPerParticle":
+            text = "%s ns CPU per particle" % fmt(b["cpu_time"])
+        elif family == "BM_CollisionFloorStep":
+            text = ("%.3g ns CPU per `World::step()` (16 resting bodies, 576 particles)" % b["cpu_time"])
+        elif "bytes_per_second" in b:
+            text = "%s MB/s (CPU time)" % fmt(b["bytes_per_second"] / 1e6)
+        elif "items_per_second" in b and family != "BM_BodyModel":
+            text = "%s M items/s (CPU time)" % fmt(b["items_per_second"] / 1e6)
+        else:
+            continue
+        print("- `%s`%s: %s" % (name, label, text))
+
+
+def realtime(doc):
+    """Milliseconds per 60 Hz frame of the real-time scene (realtime.json), 1 and 2 workers."""
+    print("%s:\n" % machine_line(doc))
+    one = next(r["ms_per_frame"] for r in doc["records"] if r["workers"] == 1 and not r["sleeping"])
+    print("| workers | sleeping | ms per frame | worst frame (ms) | over one worker |\n|---:|---|---:|---:|---:|")
+    for r in doc["records"]:
+        print("| %d | %s | %s | %s | %sx |" % (r["workers"], "on" if r["sleeping"] else "off", fmt(r["ms_per_frame"]),
+                                              fmt(r["worst_frame_ms"]), fmt(one / r["ms_per_frame"])))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="bench/results", help="folder of result files")
-    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models", "meshgen", "meshes"])
+    parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models", "meshgen", "meshes", "runtime",
+                                                       "realtime"])
     args = parser.parse_args()
     for suite in args.suites:
         print("### %s\n" % suite)
-        {"work-precision": work_precision, "stability": stability, "models": models, "meshgen": meshgen, "meshes": meshes}[suite](
+        {"work-precision": work_precision, "stability": stability, "models": models, "meshgen": meshgen, "meshes": meshes,
+         "runtime": runtime, "realtime": realtime}[suite](
             load(args.results, suite))
         print()
 
