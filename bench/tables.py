@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
 
-    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes runtime realtime
+    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes runtime realtime scaling
 
 Each table is computed from the JSON records only, so the document's numbers can be re-derived.
 """
@@ -195,16 +195,32 @@ def realtime(doc):
                                               fmt(r["worst_frame_ms"]), fmt(one / r["ms_per_frame"])))
 
 
+def scaling(doc):
+    """Symplectic Euler's step time per size with 1 and 2 workers (scaling.json), as one sentence."""
+    recs = [r for r in doc["records"] if r["integrator"] == "symplectic-euler"]
+    parts = []
+    for n in sorted({r["particles"] for r in recs}):
+        one = next(r for r in recs if r["particles"] == n and r["workers"] == 1)
+        two = next((r for r in recs if r["particles"] == n and r["workers"] == 2), None)
+        text = "%s particles %s ms/step (%s ns per particle" % (format(n, ","), fmt(one["step_s"] * 1e3),
+                                                               fmt(one["ns_per_particle_step"]))
+        if two:
+            text += "; 2 workers %s ms, %.2fx" % (fmt(two["step_s"] * 1e3), one["step_s"] / two["step_s"])
+        parts.append(text + ")")
+    print("From the committed `scaling.json` (load average %s at the start, sleeping off), symplectic Euler: %s." % (
+        fmt(doc["machine"]["load_average_start"][0], 2), "; ".join(parts)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="bench/results", help="folder of result files")
     parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models", "meshgen", "meshes", "runtime",
-                                                       "realtime"])
+                                                       "realtime", "scaling"])
     args = parser.parse_args()
     for suite in args.suites:
         print("### %s\n" % suite)
         {"work-precision": work_precision, "stability": stability, "models": models, "meshgen": meshgen, "meshes": meshes,
-         "runtime": runtime, "realtime": realtime}[suite](
+         "runtime": runtime, "realtime": realtime, "scaling": scaling}[suite](
             load(args.results, suite))
         print()
 
