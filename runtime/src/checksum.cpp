@@ -1,7 +1,6 @@
 #include <array>
 
 #include "little_endian.hpp"
-#include "meko/asset.hpp"
 #include "meko/internal/checksum.hpp"
 
 namespace meko {

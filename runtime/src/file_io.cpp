@@ -6,7 +6,6 @@
 #include <random>
 #include <system_error>
 
-#include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/file_io.hpp"
 

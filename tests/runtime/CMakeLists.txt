@@ -2,8 +2,7 @@
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE BOOL "CGAL is a test oracle here; Debug builds are intended")
 find_package(CGAL REQUIRED)
 meko_add_module_tests(runtime LIBS meko::runtime_internal meko::fixtures nlohmann_json::nlohmann_json CGAL::CGAL)
-# task_pool_test.cpp checks a private part of the runtime.
-target_include_directories(meko_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
+# task_pool_test.cpp checks a private part of the runtime (runtime/src, through meko::runtime_internal).
 
 # Counting allocations replaces the global operator new, so that test gets an executable of its own.
 meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
