@@ -22,6 +22,10 @@ target_link_libraries(meko_runtime PRIVATE $<BUILD_INTERFACE:meko::warnings> PUB
 target_compile_options(meko_runtime PRIVATE
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off;-fno-math-errno>"
   "$<$<CXX_COMPILER_ID:MSVC>:/fp:precise>")
+# The particle boxes' min/max loops vectorise only without NaN and signed-zero semantics; that file
+# tests nothing for finiteness (body_finite.cpp does, compiled normally).
+set_source_files_properties(src/particle_bounds.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffinite-math-only;-fno-signed-zeros>")
 
 # meko::runtime_internal: the runtime plus its internal headers (runtime/src/meko/internal: exact
 # predicates, shape-keeping geometry, file and checksum helpers), for meshgen, raster, the editor,

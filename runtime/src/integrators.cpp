@@ -1,6 +1,9 @@
 #include <algorithm>
+#include <atomic>
+#include <limits>
 
 #include "meko/world.hpp"
+#include "particle_bounds.hpp"
 #include "task_pool.hpp"
 
 // One integrator step of h for every particle, without contacts. Every method reads the state at
@@ -37,6 +40,15 @@ void World::integrate(double h)
         std::copy(x + b, x + e, x0 + b);
         std::copy(y + b, y + e, y0 + b);
     };
+    // The explicit Euler methods move every particle by its velocity times h, and report the
+    // fastest (far-field skipping, world_obstacle_contacts.cpp); the others leave the bound infinite.
+    std::atomic<double> fastest{0.0};
+    const auto drift = [&](std::size_t b, std::size_t e) {
+        const double v = drift_positions(x + b, y + b, vx + b, vy + b, h, e - b);
+        for (double seen = fastest.load(); v > seen && !fastest.compare_exchange_weak(seen, v);) {
+        }
+    };
+    mStepDrift = std::numeric_limits<double>::infinity();
     switch (mDef.integrator) {
     case Integrator::paper_euler: // the paper: velocity first, then position with the new velocity
         evaluate(x, y, vx, vy);
@@ -45,18 +57,16 @@ void World::integrate(double h)
             for (std::size_t p = b; p < e; ++p) {
                 vx[p] += ax[p] * h;
                 vy[p] += ay[p] * h;
-                x[p] += vx[p] * h;
-                y[p] += vy[p] * h;
             }
+            drift(b, e);
         });
         break;
     case Integrator::euler: // forward: position with the old velocity
         evaluate(x, y, vx, vy);
         each([&](std::size_t b, std::size_t e) {
             keep_start(b, e);
+            drift(b, e);
             for (std::size_t p = b; p < e; ++p) {
-                x[p] += vx[p] * h;
-                y[p] += vy[p] * h;
                 vx[p] += ax[p] * h;
                 vy[p] += ay[p] * h;
             }
@@ -65,10 +75,7 @@ void World::integrate(double h)
     case Integrator::symplectic_euler: // drift then kick: the adjoint of the paper's ordering
         each([&](std::size_t b, std::size_t e) {
             keep_start(b, e);
-            for (std::size_t p = b; p < e; ++p) {
-                x[p] += vx[p] * h;
-                y[p] += vy[p] * h;
-            }
+            drift(b, e);
         });
         evaluate(x, y, vx, vy);
         each([&](std::size_t b, std::size_t e) {
@@ -136,6 +143,10 @@ void World::integrate(double h)
     case Integrator::implicit_euler: integrate_implicit_euler(h); break;
     case Integrator::xpbd: integrate_xpbd(h); break;
     }
+    const Integrator method = mDef.integrator;
+    if (method == Integrator::paper_euler || method == Integrator::euler ||
+        method == Integrator::symplectic_euler)
+        mStepDrift = fastest.load() * h;
 }
 
 // Classic fourth order, weights 1 2 2 1.

@@ -209,6 +209,11 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     choose_substeps();
     mBodyBoxes.resize(mBodies.size());
     mBodyEndBoxes.resize(mBodies.size());
+    mBodySwept.resize(mBodies.size());
+    mBodyEnd.resize(mBodies.size());
+    mBodyBoundsStep.resize(mBodies.size(), ~std::uint64_t{0});
+    mObstacleClearance.resize(mBodies.size(), 0.0);
+    mBodyClearStep.resize(mBodies.size(), ~std::uint64_t{0});
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
     mBodyObstacles.resize(mBodies.size());
@@ -219,6 +224,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mAwakeRangesStale = true;
     reserve_room(mAwakeRanges, mX.size() / 8192 + mBodies.size() + 1);
     mHullEdges.resize(mHull.size());
+    mHullEdgeArrays.resize(mHull.size());
     mWorkerContacts.resize(mPool->workers());
     for (auto& out : mWorkerContacts) reserve_room(out, 2 * mHull.size() / mWorkerContacts.size() + 16);
     reserve_room(mBodyPairs, 8 * mBodies.size());
@@ -236,6 +242,7 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
 std::size_t World::add_obstacle(std::span<const Vec2> polyline)
 {
     const std::size_t first = mObstacles.add_polyline(polyline);
+    std::fill(mObstacleClearance.begin(), mObstacleClearance.end(), 0.0); // the clearances were without it
     // Corners that can poke into a body between its particles: every end point, except joints
     // where the polyline goes straight on (within a nanometre: a straight floor cut into pieces at
     // rounded coordinates has thousands of such joints, and none can poke into anything).

@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "edge_contact.hpp"
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
+#include "particle_bounds.hpp"
 #include "task_pool.hpp"
 
 // Body contact: hull particles of one body against the hull edges of another (and of itself with
@@ -58,16 +60,31 @@ struct EdgeChoice {
     bool inner = false;   // the point is on the nearest edge's inner side
 };
 
-// Keeps edge h as the nearest so far if it is nearer. At a tie (the point nearest to a vertex) the
-// edge whose inner side the point is on wins (inside a body near a concave vertex, only that edge
-// can push it out), then the edge the point moved against most.
-void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec2 a1, Vec2 b1)
+// Squared distance from p to the segment [a, b], and its closest point (a vertex exactly when the
+// closest point is an end).
+double segment_distance2(Vec2 p, Vec2 a, Vec2 b, Vec2& closest)
 {
-    const double s = edge_contact::closest_parameter(p1, a1, b1);
-    const Vec2 closest = s <= 0.0 ? a1 : (s >= 1.0 ? b1 : a1 + (b1 - a1) * s); // a vertex exactly
-    const double d2 = length_squared(p1 - closest);
-    const bool tie = choice.has_nearest && std::abs(d2 - choice.distance2) <= tie_distance2 + 1e-12 * d2;
-    if (choice.has_nearest && !tie && d2 >= choice.distance2) return; // most edges end here
+    const double s = edge_contact::closest_parameter(p, a, b);
+    closest = s <= 0.0 ? a : (s >= 1.0 ? b : a + (b - a) * s);
+    return length_squared(p - closest);
+}
+
+// Whether an edge at squared distance d2 may replace the nearest so far: nearer, or a tie.
+bool may_be_nearest(const EdgeChoice& choice, double d2, bool& tie)
+{
+    tie = choice.has_nearest && std::abs(d2 - choice.distance2) <= tie_distance2 + 1e-12 * d2;
+    return !choice.has_nearest || tie || d2 < choice.distance2;
+}
+
+// Keeps edge h (at squared distance d2 from p1, closest point `closest`) as the nearest so far if it
+// is nearer. At a tie (the point nearest to a vertex) the edge whose inner side the point is on wins
+// (inside a body near a concave vertex, only that edge can push it out), then the edge the point
+// moved against most.
+void take_if_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec2 a1, Vec2 b1, Vec2 closest,
+                     double d2)
+{
+    bool tie = false;
+    if (!may_be_nearest(choice, d2, tie)) return; // most edges end here
     const Vec2 n = edge_contact::outward_normal(a1, b1);
     const bool inner = dot(p1 - closest, n) < 0.0;
     const double against = dot(n, p1 - p0);
@@ -79,6 +96,90 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
     choice.has_nearest = true;
 }
 
+void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec2 a1, Vec2 b1)
+{
+    Vec2 closest;
+    const double d2 = segment_distance2(p1, a1, b1, closest);
+    take_if_nearest(choice, h, p0, p1, a1, b1, closest, d2);
+}
+
+// A body's hull edges this step as separate arrays (World::HullEdgeArrays, from its first edge).
+struct EdgeArrays {
+    const double *min_x, *min_y, *max_x, *max_y;
+    const double *end_ax, *end_ay, *end_bx, *end_by;
+};
+
+// A template for World's private HullEdgeArrays.
+template <class HullEdgeArrays>
+EdgeArrays edge_arrays(const HullEdgeArrays& a, std::uint32_t first)
+{
+    return {&a.min_x[first],  &a.min_y[first],  &a.max_x[first],  &a.max_y[first],
+            &a.end_ax[first], &a.end_ay[first], &a.end_bx[first], &a.end_by[first]};
+}
+
+// Bit h - begin is set for each edge h in [begin, end) (at most 64) whose box overlaps `box`.
+// Branch-free: which edges are near a point is a coin toss for the branch predictor.
+std::uint64_t edges_near(const EdgeArrays& e, std::uint32_t begin, std::uint32_t end, const Box& box)
+{
+    std::uint64_t mask = 0;
+    for (std::uint32_t h = begin; h < end; ++h) {
+        const bool hit = (box.min.x <= e.max_x[h]) & (e.min_x[h] <= box.max.x) & (box.min.y <= e.max_y[h]) &
+                         (e.min_y[h] <= box.max.y);
+        mask |= std::uint64_t{hit} << (h - begin);
+    }
+    return mask;
+}
+
+// Crossing-number parity of p against the closed loop of the edges' end positions. Branch-free,
+// over every edge: the division of an edge that does not straddle p's height is discarded.
+bool inside_edges(const EdgeArrays& e, std::uint32_t count, Vec2 p)
+{
+    unsigned crossings = 0;
+    for (std::uint32_t h = 0; h < count; ++h) {
+        const double ax = e.end_ax[h];
+        const double ay = e.end_ay[h];
+        const bool straddles = (ay > p.y) != (e.end_by[h] > p.y);
+        const double x = ax + (p.y - ay) * (e.end_bx[h] - ax) / (e.end_by[h] - ay);
+        crossings ^= static_cast<unsigned>(straddles & (p.x < x));
+    }
+    return (crossings & 1u) != 0;
+}
+
+// segment_distance2 of p to each edge h in [begin, end) at its end position, into out[h - begin];
+// the same arithmetic without branches.
+void end_distances2(const EdgeArrays& e, std::uint32_t begin, std::uint32_t end, Vec2 p, double* out)
+{
+    for (std::uint32_t h = begin; h < end; ++h) {
+        const double ax = e.end_ax[h];
+        const double ay = e.end_ay[h];
+        const double ex = e.end_bx[h] - ax;
+        const double ey = e.end_by[h] - ay;
+        const double e2 = ex * ex + ey * ey;
+        const double t = ((p.x - ax) * ex + (p.y - ay) * ey) / e2;
+        const double s = e2 > 0.0 ? std::clamp(t, 0.0, 1.0) : 0.0;
+        const double dx = p.x - (s <= 0.0 ? ax : (s >= 1.0 ? e.end_bx[h] : ax + ex * s));
+        const double dy = p.y - (s <= 0.0 ? ay : (s >= 1.0 ? e.end_by[h] : ay + ey * s));
+        out[h - begin] = dx * dx + dy * dy;
+    }
+}
+
+// consider_nearest over every edge, in order; the distances come from end_distances2.
+template <class HullEdge>
+void nearest_of_all(EdgeChoice& choice, const HullEdge* edges, const EdgeArrays& arrays, std::uint32_t count,
+                    Vec2 p0, Vec2 p1)
+{
+    double d2[64];
+    for (std::uint32_t block = 0; block < count; block += 64) {
+        const std::uint32_t end = std::min(count, block + 64);
+        end_distances2(arrays, block, end, p1, d2);
+        for (std::uint32_t h = block; h < end; ++h) {
+            bool tie = false;
+            if (!may_be_nearest(choice, d2[h - block], tie)) continue;
+            consider_nearest(choice, h, p0, p1, edges[h].a1, edges[h].b1);
+        }
+    }
+}
+
 // A moving point (start p0, end p1) against a body's hull edges (`count` of them, oriented and
 // boxed for this step): the edge it entered first during the step (continuous test), else the
 // nearest edge if it ends within `reach` of one (resting contact) or inside the hull. `self`: the
@@ -88,35 +189,33 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
 // inside test (crossing parity) runs only when nothing is near and the end point lies in `hull_box`,
 // the box of the hull's end positions (grown by the reach).
 template <class HullEdge>
-bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, std::uint32_t count, std::uint32_t skip, bool self,
-                 double reach, const Box& hull_box, EdgeChoice& choice)
+bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, const EdgeArrays& arrays, std::uint32_t count,
+                 std::uint32_t skip, bool self, double reach, const Box& hull_box, EdgeChoice& choice)
 {
     const Box path = path_box(p0, p1);
     const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
-    for (std::uint32_t h = 0; h < count; ++h) {
-        const HullEdge& e = edges[h];
-        if (!boxes_overlap(moved, e.box)) continue;
-        if (e.a == skip || e.b == skip) continue; // a particle's own edges (self-contact)
-        double tau = 0.0;
-        if (edge_contact::enters(p0, p1, e.a0, e.a1, e.b0, e.b1, tau) && tau < choice.tau) {
-            choice.edge = h;
-            choice.entered = true;
-            choice.tau = tau;
+    for (std::uint32_t block = 0; block < count; block += 64) {
+        for (std::uint64_t near = edges_near(arrays, block, std::min(count, block + 64), moved); near != 0;
+             near &= near - 1) {
+            const auto h = block + static_cast<std::uint32_t>(std::countr_zero(near));
+            const HullEdge& e = edges[h];
+            if (e.a == skip || e.b == skip) continue; // a particle's own edges (self-contact)
+            double tau = 0.0;
+            if (edge_contact::enters(p0, p1, e.a0, e.a1, e.b0, e.b1, tau) && tau < choice.tau) {
+                choice.edge = h;
+                choice.entered = true;
+                choice.tau = tau;
+            }
+            if (!choice.entered) consider_nearest(choice, h, p0, p1, e.a1, e.b1);
         }
-        if (!choice.entered) consider_nearest(choice, h, p0, p1, e.a1, e.b1);
     }
     if (choice.entered) return true;
     if (choice.has_nearest && choice.distance2 <= reach * reach) return true;
     if (self || !boxes_overlap(path_box(p1, p1), hull_box)) return false;
-    for (std::uint32_t h = 0; h < count; ++h) {
-        const HullEdge& e = edges[h];
-        if ((e.a1.y > p1.y) != (e.b1.y > p1.y) &&
-            p1.x < e.a1.x + (p1.y - e.a1.y) * (e.b1.x - e.a1.x) / (e.b1.y - e.a1.y))
-            choice.inside = !choice.inside;
-    }
+    choice.inside = inside_edges(arrays, count, p1);
     if (!choice.inside) return false;
     choice.has_nearest = false;
-    for (std::uint32_t h = 0; h < count; ++h) consider_nearest(choice, h, p0, p1, edges[h].a1, edges[h].b1);
+    nearest_of_all(choice, edges, arrays, count, p0, p1);
     return true;
 }
 
@@ -145,6 +244,12 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 
 } // namespace
 
+void World::HullEdgeArrays::resize(std::size_t count)
+{
+    for (std::vector<double>* v : {&min_x, &min_y, &max_x, &max_y, &end_ax, &end_ay, &end_bx, &end_by})
+        v->resize(count);
+}
+
 void World::update_body_boxes()
 {
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
@@ -154,36 +259,42 @@ void World::update_body_boxes()
                         });
 }
 
+// The body's swept and end boxes, grown by the contact reach (the obstacle pass's, when it left the
+// body as it was), and whether an obstacle corner lies in the swept box. The boxes hold every
+// particle of the body, its hull among them.
 void World::update_body_box(std::uint32_t k)
 {
+    // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without body
+    // contact, nothing needs its boxes.
+    if (!mBodyContact && mBodyClearStep[k] == mStepCount) return;
     const Body& body = mBodies[k];
-    // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has
-    // turned over (its mirror image has the same spring lengths, so it can stay so), or neither
-    // when it is crushed nearly flat, and then its edges push nothing out until it recovers.
-    const double area = hull_area(BodyId{k});
-    const double flat = 0.1 * body.rest_area;
-    mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
-    const std::uint32_t* hull = &mHull[body.first_hull];
-    Box box{{mX0[hull[0]], mY0[hull[0]]}, {mX0[hull[0]], mY0[hull[0]]}};
-    Box end{{mX[hull[0]], mY[hull[0]]}, {mX[hull[0]], mY[hull[0]]}};
-    for (std::uint32_t h = 0; h < body.hull_count; ++h) {
-        const std::uint32_t p = hull[h];
-        box = {{std::min({box.min.x, mX0[p], mX[p]}), std::min({box.min.y, mY0[p], mY[p]})},
-               {std::max({box.max.x, mX0[p], mX[p]}), std::max({box.max.y, mY0[p], mY[p]})}};
-        end = {{std::min(end.min.x, mX[p]), std::min(end.min.y, mY[p])},
-               {std::max(end.max.x, mX[p]), std::max(end.max.y, mY[p])}};
-    }
+    const std::uint32_t first = body.first_particle;
+    const ParticleBounds bounds =
+        mBodyBoundsStep[k] == mStepCount
+            ? ParticleBounds{mBodySwept[k], mBodyEnd[k]}
+            : particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
+    const double r = mContactReach;
     // Grown a little, so that no rounding of the inside test's crossings can reach beyond it.
-    mBodyEndBoxes[k] = {{end.min.x - mContactReach, end.min.y - mContactReach},
-                        {end.max.x + mContactReach, end.max.y + mContactReach}};
-    const double margin = mContactReach;
-    mBodyBoxes[k] = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
+    mBodyEndBoxes[k] = {{bounds.end.min.x - r, bounds.end.min.y - r},
+                        {bounds.end.max.x + r, bounds.end.max.y + r}};
+    mBodyBoxes[k] = {{bounds.swept.min.x - r, bounds.swept.min.y - r},
+                     {bounds.swept.max.x + r, bounds.swept.max.y + r}};
     // An obstacle corner inside the box: the body's edges are needed this step.
     const Box& grown = mBodyBoxes[k];
     auto c = std::lower_bound(mCorners.begin(), mCorners.end(), grown.min.x,
                               [](Vec2 corner, double x) { return corner.x < x; });
     for (; c != mCorners.end() && c->x <= grown.max.x && !mBodyNeedsEdges[k]; ++c)
         mBodyNeedsEdges[k] = c->y >= grown.min.y && c->y <= grown.max.y;
+}
+
+// Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has turned
+// over (its mirror image has the same spring lengths, so it can stay so), or neither when it is
+// crushed nearly flat, and then its edges push nothing out until it recovers.
+void World::update_body_turn(std::uint32_t k)
+{
+    const double area = hull_area(BodyId{k});
+    const double flat = 0.1 * mBodies[k].rest_area;
+    mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
 }
 
 // The hull edges of a body that may touch something this step, and the obstacles around it.
@@ -197,10 +308,18 @@ void World::prepare_body_edges(std::uint32_t k)
         std::uint32_t a = hull[h];
         std::uint32_t b = hull[h + 1 == body.hull_count ? 0 : h + 1];
         if (mirrored) std::swap(a, b);
-        HullEdge& e = mHullEdges[body.first_hull + h];
-        e = {{mX0[a], mY0[a]}, {mX[a], mY[a]}, {mX0[b], mY0[b]}, {mX[b], mY[b]}, {}, a, b};
-        e.box = {{std::min({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::min({e.a0.y, e.a1.y, e.b0.y, e.b1.y})},
-                 {std::max({e.a0.x, e.a1.x, e.b0.x, e.b1.x}), std::max({e.a0.y, e.a1.y, e.b0.y, e.b1.y})}};
+        const std::uint32_t index = body.first_hull + h;
+        const HullEdge& e =
+            mHullEdges[index] = {{mX0[a], mY0[a]}, {mX[a], mY[a]}, {mX0[b], mY0[b]}, {mX[b], mY[b]}, a, b};
+        HullEdgeArrays& arrays = mHullEdgeArrays;
+        arrays.min_x[index] = std::min({e.a0.x, e.a1.x, e.b0.x, e.b1.x});
+        arrays.min_y[index] = std::min({e.a0.y, e.a1.y, e.b0.y, e.b1.y});
+        arrays.max_x[index] = std::max({e.a0.x, e.a1.x, e.b0.x, e.b1.x});
+        arrays.max_y[index] = std::max({e.a0.y, e.a1.y, e.b0.y, e.b1.y});
+        arrays.end_ax[index] = e.a1.x;
+        arrays.end_ay[index] = e.a1.y;
+        arrays.end_bx[index] = e.b1.x;
+        arrays.end_by[index] = e.b1.y;
     }
     // A box around the body, half its size wider, and the obstacles that touch it: a contact move
     // that stays inside the box can touch only those.
@@ -265,7 +384,8 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     const HullEdge* edges = &mHullEdges[body.first_hull];
     EdgeChoice choice;
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, edges, body.hull_count, skip, self, mContactReach, mBodyEndBoxes[other], choice))
+    if (!choose_edge(p0, p1, edges, edge_arrays(mHullEdgeArrays, body.first_hull), body.hull_count, skip,
+                     self, mContactReach, mBodyEndBoxes[other], choice))
         return;
     const HullEdge& e = edges[choice.edge];
     EdgeContact contact;
@@ -305,15 +425,15 @@ void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>
 {
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
-    if (mBodyTurn[index] == 0 || mAsleep[index]) return;
+    if (!mBodyNeedsEdges[index] || mBodyTurn[index] == 0 || mAsleep[index]) return; // no corner in its box
     const HullEdge* edges = &mHullEdges[body.first_hull];
     const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
     for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, edges, body.hull_count, no_particle, false, mContactReach,
-                         mBodyEndBoxes[index], choice))
+        if (!choose_edge(*c, *c, edges, edge_arrays(mHullEdgeArrays, body.first_hull), body.hull_count,
+                         no_particle, false, mContactReach, mBodyEndBoxes[index], choice))
             continue;
         const HullEdge& e = edges[choice.edge];
         EdgeContact contact;
@@ -362,54 +482,59 @@ void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Ve
         mPinned[particle] = 1;
         return;
     }
+    mObstacleClearance[body] = 0.0; // moved past the integrator's drift bound
     mX[particle] = moved.x;
     mY[particle] = moved.y;
 }
 
 void World::solve_edge_contact_positions()
 {
-    const double friction = mDef.contact.friction;
     const std::size_t count = mEdgeContacts.size();
     for (int iteration = 0; iteration < position_iterations; ++iteration) {
         // Forward, then backward: symmetric Gauss-Seidel, so the order of contacts biases no direction.
         for (std::size_t k = 0; k < count; ++k) {
             EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
-            const bool corner = c.particle == no_particle;
-            const Vec2 p = corner ? c.corner : position(c.particle);
-            const Vec2 a = position(c.a);
-            const Vec2 b = position(c.b);
-            const Vec2 n = edge_contact::outward_normal(a, b);
-            const double s = edge_contact::closest_parameter(p, a, b);
-            const double depth = std::min(contact_skin - dot(p - (a + (b - a) * s), n), c.budget);
-            if (!(depth > 0.0)) continue;
-            c.budget -= depth;
-            const double wp = corner || mPinned[c.particle] ? 0.0 : mInvMass[c.particle];
-            const double wa = mPinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
-            const double wb = mPinned[c.b] ? 0.0 : s * mInvMass[c.b];
-            const double w = wp + (1.0 - s) * wa + s * wb;
-            if (!(w > 0.0)) continue;
-            // Normal: out of the edge. Tangential (static friction, Coulomb-bounded): undo the
-            // particle's slide along the edge during this step, so projecting onto a tilted edge
-            // does not make resting bodies creep.
-            const Vec2 t = perp(n);
-            const Vec2 p0 = corner ? c.corner : Vec2{mX0[c.particle], mY0[c.particle]};
-            const Vec2 a0{mX0[c.a], mY0[c.a]};
-            const Vec2 b0{mX0[c.b], mY0[c.b]};
-            const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
-            const double limit = friction * depth;
-            const Vec2 change = n * depth - t * std::clamp(slide, -limit, limit);
-            // Shared by generalised inverse mass, a particle moves change * w_x / w. With the
-            // contact particle and one end pinned (both blocked by an obstacle) and the point near
-            // that end, the free end would have to move change / (1 - s): metres for a millimetre
-            // of depth. No particle moves more than lever_limit times the correction; the rest
-            // waits for the next passes and steps.
-            const double lever = std::max({wp, wa, wb}) / w;
-            const Vec2 l = change / w * (lever > lever_limit ? lever_limit / lever : 1.0);
-            if (wp > 0.0) move_contact_particle(c.particle, c.particle_body, l * wp);
-            if (wa > 0.0) move_contact_particle(c.a, c.edge_body, l * -wa);
-            if (wb > 0.0) move_contact_particle(c.b, c.edge_body, l * -wb);
+            correct_contact_position(c);
         }
     }
+}
+
+// One projection of a contact out of its edge, within its budget.
+void World::correct_contact_position(EdgeContact& c)
+{
+    const bool corner = c.particle == no_particle;
+    const Vec2 p = corner ? c.corner : position(c.particle);
+    const Vec2 a = position(c.a);
+    const Vec2 b = position(c.b);
+    const Vec2 n = edge_contact::outward_normal(a, b);
+    const double s = edge_contact::closest_parameter(p, a, b);
+    const double depth = std::min(contact_skin - dot(p - (a + (b - a) * s), n), c.budget);
+    if (!(depth > 0.0)) return;
+    c.budget -= depth;
+    const double wp = corner || mPinned[c.particle] ? 0.0 : mInvMass[c.particle];
+    const double wa = mPinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
+    const double wb = mPinned[c.b] ? 0.0 : s * mInvMass[c.b];
+    const double w = wp + (1.0 - s) * wa + s * wb;
+    if (!(w > 0.0)) return;
+    // Normal: out of the edge. Tangential (static friction, Coulomb-bounded): undo the particle's
+    // slide along the edge during this step, so projecting onto a tilted edge does not make
+    // resting bodies creep.
+    const Vec2 t = perp(n);
+    const Vec2 p0 = corner ? c.corner : Vec2{mX0[c.particle], mY0[c.particle]};
+    const Vec2 a0{mX0[c.a], mY0[c.a]};
+    const Vec2 b0{mX0[c.b], mY0[c.b]};
+    const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
+    const double limit = mDef.contact.friction * depth;
+    const Vec2 change = n * depth - t * std::clamp(slide, -limit, limit);
+    // Shared by generalised inverse mass, a particle moves change * w_x / w. With the contact
+    // particle and one end pinned (both blocked by an obstacle) and the point near that end, the
+    // free end would have to move change / (1 - s): metres for a millimetre of depth. No particle
+    // moves more than lever_limit times the correction; the rest waits for the next passes and steps.
+    const double lever = std::max({wp, wa, wb}) / w;
+    const Vec2 l = change / w * (lever > lever_limit ? lever_limit / lever : 1.0);
+    if (wp > 0.0) move_contact_particle(c.particle, c.particle_body, l * wp);
+    if (wa > 0.0) move_contact_particle(c.a, c.edge_body, l * -wa);
+    if (wb > 0.0) move_contact_particle(c.b, c.edge_body, l * -wb);
 }
 
 void World::solve_edge_contact_velocities()
@@ -481,9 +606,15 @@ void World::resolve_body_contacts()
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [this](std::size_t begin, std::size_t end, unsigned) {
                             for (std::size_t k = begin; k < end; ++k) {
-                                if (mBodyNeedsEdges[k]) prepare_body_edges(static_cast<std::uint32_t>(k));
+                                if (!mBodyNeedsEdges[k]) continue;
+                                update_body_turn(static_cast<std::uint32_t>(k));
+                                prepare_body_edges(static_cast<std::uint32_t>(k));
                             }
                         });
+    // Two bodies crushed flat have no edges that push: nothing between them.
+    std::erase_if(mBodyPairs, [this](const auto& pair) {
+        return pair.first != pair.second && mBodyTurn[pair.first] == 0 && mBodyTurn[pair.second] == 0;
+    });
     if (mBodyContact) {
         collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);
@@ -529,7 +660,6 @@ void World::find_body_pairs()
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
             if (!filters_match(mBodies[a], mBodies[b])) continue;
             if (mAsleep[a] && mAsleep[b]) continue; // two still bodies: nothing new between them
-            if (mBodyTurn[a] == 0 && mBodyTurn[b] == 0) continue; // neither has edges that push
             mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
         }
     }

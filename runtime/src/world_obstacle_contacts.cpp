@@ -5,6 +5,7 @@
 
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
+#include "particle_bounds.hpp"
 #include "task_pool.hpp"
 
 namespace meko {
@@ -31,6 +32,39 @@ struct NearbySegments {
     }
 };
 
+// The segments whose boxes overlap `swept` grown by `reach`, into `nearby`; returns the
+// body's clearance when there is none: how far (m, in x or y) the box may grow before, grown by
+// the reach, it touches a segment's box, at most the box's own size (a larger margin would visit
+// segments for nothing). One query, over the box grown by that margin too.
+double gather_nearby(const Obstacles& obstacles, double reach, const Box& swept, NearbySegments& nearby)
+{
+    const double margin = std::max(swept.max.x - swept.min.x, swept.max.y - swept.min.y);
+    const Vec2 lo{swept.min.x - reach, swept.min.y - reach};
+    const Vec2 hi{swept.max.x + reach, swept.max.y + reach};
+    double gap = margin;
+    const auto boxes = obstacles.boxes();
+    obstacles.visit_near(
+        {lo.x - margin, lo.y - margin}, {hi.x + margin, hi.y + margin}, [&](std::uint32_t k) {
+            const double* s = &boxes[4 * static_cast<std::size_t>(k)];
+            if (s[0] > hi.x || s[2] < lo.x || s[1] > hi.y || s[3] < lo.y) { // not near: how far
+                gap = std::min(gap, std::max({s[0] - swept.max.x, swept.min.x - s[2], s[1] - swept.max.y,
+                                              swept.min.y - s[3]}) -
+                                        reach);
+                return true;
+            }
+            if (nearby.count == NearbySegments::capacity) {
+                nearby.overflow = true;
+                return false;
+            }
+            std::copy_n(s, 4, nearby.box[nearby.count++]);
+            return true;
+        });
+    // Rounding of the coordinates themselves: a few units in the last place of the largest.
+    const double scale = std::max(
+        {std::abs(swept.min.x), std::abs(swept.min.y), std::abs(swept.max.x), std::abs(swept.max.y)});
+    return std::max(0.0, gap * (1.0 - 1e-9) - 1e-14 * scale);
+}
+
 } // namespace
 
 // Contacts use the straight displacement of the whole step, from the start position to the
@@ -53,34 +87,44 @@ void World::resolve_obstacle_contacts()
     mLastContacts = contacts.load();
 }
 
+// Far-field skipping: a body found clear of every obstacle keeps, as its clearance, how far its
+// particles may drift (in x or in y) before its swept box, grown by the contact reach, can touch a
+// segment's box. While the drift of the steps since then (the integrator's bound, plus rounding)
+// stays below it, the box test would find nothing again, and the body costs one comparison.
+// Anything else that moves its particles (body contact, a new obstacle) zeroes the clearance.
+bool World::still_clear(std::size_t index)
+{
+    const double used = mStepDrift * (1.0 + 1e-9) + 1e-12;
+    if (!(mObstacleClearance[index] > used)) return false;
+    mObstacleClearance[index] -= used;
+    mBodyClearStep[index] = mStepCount;
+    return true;
+}
+
 std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
 {
     const double reach = mDef.contact.resting_distance;
-    constexpr double inf = std::numeric_limits<double>::infinity();
     if (mAsleep[index]) return 0; // still, and it was clear of obstacles when it fell asleep
+    if (still_clear(index)) return 0;
     const Body& body = mBodies[index];
     const std::uint32_t first = body.first_particle;
     const std::uint32_t end = first + body.particle_count;
-    Vec2 lo{inf, inf};
-    Vec2 hi{-inf, -inf};
-    double check = 0.0; // not finite when a position or velocity is not
-    for (std::uint32_t p = first; p < end; ++p) {
-        lo = {std::min({lo.x, mX0[p], mX[p]}), std::min({lo.y, mY0[p], mY[p]})};
-        hi = {std::max({hi.x, mX0[p], mX[p]}), std::max({hi.y, mY0[p], mY[p]})};
-        check += (mX[p] + mY[p]) + (mVX[p] + mVY[p]);
-    }
-    const bool finite = std::isfinite(check);
+    const ParticleBounds bounds =
+        particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
+    const bool finite = all_finite(&mX[first], &mY[first], &mVX[first], &mVY[first], body.particle_count);
     NearbySegments nearby;
-    const auto boxes = mObstacles.boxes();
-    mObstacles.visit_near({lo.x - reach, lo.y - reach}, {hi.x + reach, hi.y + reach}, [&](std::uint32_t k) {
-        if (nearby.count == NearbySegments::capacity) {
-            nearby.overflow = true;
-            return false;
-        }
-        std::copy_n(&boxes[4 * static_cast<std::size_t>(k)], 4, nearby.box[nearby.count++]);
-        return true;
-    });
-    if (finite && nearby.count == 0) return 0;
+    // Grown by body contact's reach (never less than the resting distance): a body found clear then
+    // has no obstacle corner in the box body contact grows by that reach.
+    const double clear = gather_nearby(mObstacles, mContactReach, bounds.swept, nearby);
+    if (finite && nearby.count == 0) {
+        // Nothing here moves the body: body contact can take its boxes as they are.
+        mBodySwept[index] = bounds.swept;
+        mBodyEnd[index] = bounds.end;
+        mBodyBoundsStep[index] = mStepCount;
+        mObstacleClearance[index] = clear;
+        return 0;
+    }
+    mObstacleClearance[index] = 0.0;
     // The side a particle starting exactly on a segment keeps: its body's centre at the start.
     Vec2 weighted;
     double mass = 0.0;

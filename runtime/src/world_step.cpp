@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "meko/world.hpp"
 
@@ -8,7 +9,10 @@ namespace meko {
 void World::integrate_step(double h)
 {
     integrate(h); // keeps the start positions in mX0, mY0
-    if (!mShapeMatches.empty()) match_shapes(h);
+    if (!mShapeMatches.empty()) {
+        match_shapes(h);
+        mStepDrift = std::numeric_limits<double>::infinity(); // it moves particles past the drift bound
+    }
     resolve_obstacle_contacts();
     if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
     update_sleep(h);

@@ -403,6 +403,7 @@ private:
     std::vector<double> mShapeRestX, mShapeRestY; // rest positions relative to the centre of mass (m)
     void resolve_obstacle_contacts();             // world_obstacle_contacts.cpp
     std::uint32_t resolve_body_obstacle_contacts(std::size_t body);
+    bool still_clear(std::size_t body);
     void resolve_body_contacts(); // world_body_contacts.cpp
     void resize_scratch();
     void clear_external_forces();
@@ -463,14 +464,21 @@ private:
     };
     static constexpr std::uint32_t no_particle = 0xffffffffu;
     // A hull edge a -> b over this step (positions at its start and end, the body's inside on its
-    // left: a mirrored hull's edges are reversed) with the box of the four positions.
+    // left: a mirrored hull's edges are reversed).
     struct HullEdge {
         Vec2 a0, a1, b0, b1;
-        Box box;
         std::uint32_t a = 0, b = 0;
+    };
+    // The same edges' boxes and end positions as separate arrays, like mHull: the tests every
+    // candidate edge gets run over them without branches.
+    struct HullEdgeArrays {
+        std::vector<double> min_x, min_y, max_x, max_y; // box of the edge's four positions
+        std::vector<double> end_ax, end_ay, end_bx, end_by;
+        void resize(std::size_t count);
     };
     void update_body_boxes();
     void update_body_box(std::uint32_t body);
+    void update_body_turn(std::uint32_t body);
     void prepare_body_edges(std::uint32_t body);
     void sort_bodies_by_box();
     void find_body_pairs();
@@ -481,13 +489,15 @@ private:
                                   std::vector<EdgeContact>& out) const;
     void detect_corner_contacts(std::uint32_t body, std::vector<EdgeContact>& out) const;
     void solve_edge_contact_positions();
+    void correct_contact_position(EdgeContact& contact);
     void solve_edge_contact_velocities();
     void move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta);
     struct ContactChunk { // where one chunk of detection left its contacts
         unsigned worker = 0;
         std::size_t begin = 0, end = 0;
     };
-    std::vector<HullEdge> mHullEdges;          // this step's hull edges, like mHull
+    std::vector<HullEdge> mHullEdges; // this step's hull edges, like mHull
+    HullEdgeArrays mHullEdgeArrays;
     std::vector<std::uint8_t> mBodyNeedsEdges; // in a pair or near an obstacle corner this step
     struct ObstaclesAround {                   // the obstacle segments touching a box around a body
         static constexpr std::uint32_t capacity = 15, too_many = 0xffffffffu;
@@ -500,8 +510,21 @@ private:
     std::vector<std::pair<std::uint32_t, std::uint32_t>> mBodyPairs; // boxes overlap this step
     std::vector<std::vector<EdgeContact>> mWorkerContacts;           // detection output per worker
     std::vector<ContactChunk> mContactChunks;
-    std::vector<Box> mBodyBoxes;            // swept box of each body's hull over the step
-    std::vector<Box> mBodyEndBoxes;         // box of each body's hull at the end of the step
+    std::vector<Box> mBodyBoxes;    // swept box of each body over the step, grown by the reach
+    std::vector<Box> mBodyEndBoxes; // box of each body at the end of the step, grown by the reach
+    // Each body's particle boxes (swept, end) as the obstacle pass found them, valid when
+    // mBodyBoundsStep equals mStepCount (the pass moved nothing of the body this step).
+    std::vector<Box> mBodySwept, mBodyEnd;
+    std::vector<std::uint64_t> mBodyBoundsStep;
+    // Far-field skipping (world_obstacle_contacts.cpp). mStepDrift: no awake particle moved more
+    // than this (m) in x or in y during the integration of this step (+infinity when the integrator
+    // gives no bound, or shape matching moves particles after it). mObstacleClearance: per body,
+    // how much farther (m) its particles may drift before its swept box, grown by the contact reach,
+    // can touch an obstacle segment's box (0 when unknown); mBodyClearStep: the step the obstacle
+    // pass last skipped the body on that account.
+    double mStepDrift = 0.0;
+    std::vector<double> mObstacleClearance;
+    std::vector<std::uint64_t> mBodyClearStep;
     std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
     std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
     std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
