@@ -75,16 +75,23 @@ double gather_nearby(const Obstacles& obstacles, double reach, const Box& swept,
 void World::resolve_obstacle_contacts()
 {
     mLastContacts = 0;
+    mClearBodies = 0;
     if (mObstacles.empty()) return;
     std::atomic<std::uint32_t> contacts{0};
+    std::atomic<std::size_t> clear{0};
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [&](std::size_t begin, std::size_t end, unsigned) {
                             std::uint32_t found = 0;
-                            for (std::size_t index = begin; index < end; ++index)
+                            std::size_t skipped = 0;
+                            for (std::size_t index = begin; index < end; ++index) {
                                 found += resolve_body_obstacle_contacts(index);
+                                skipped += mBodyClearStep[index] == mStepCount;
+                            }
                             contacts.fetch_add(found);
+                            clear.fetch_add(skipped);
                         });
     mLastContacts = contacts.load();
+    mClearBodies = clear.load();
 }
 
 // Far-field skipping: a body found clear of every obstacle keeps, as its clearance, how far its

@@ -14,7 +14,14 @@ void World::integrate_step(double h)
         mStepDrift = std::numeric_limits<double>::infinity(); // it moves particles past the drift bound
     }
     resolve_obstacle_contacts();
-    if (mBodyContact || !mCorners.empty()) resolve_body_contacts();
+    // Obstacle corners alone, and every body skipped by the obstacle pass as far from obstacles:
+    // no corner can be near a body either.
+    if (mBodyContact || (!mCorners.empty() && mClearBodies < mBodies.size())) {
+        resolve_body_contacts();
+    } else {
+        mEdgeContacts.clear();
+        mLastBodyContacts = 0;
+    }
     update_sleep(h);
     mTime += h;
     ++mStepCount;

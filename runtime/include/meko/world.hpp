@@ -525,6 +525,7 @@ private:
     double mStepDrift = 0.0;
     std::vector<double> mObstacleClearance;
     std::vector<std::uint64_t> mBodyClearStep;
+    std::size_t mClearBodies = 0;           // bodies the obstacle pass skipped so this step
     std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
     std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
     std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
