@@ -171,7 +171,7 @@ def runtime(doc):
         elif family == "BM_UnusedFeature":
             text = "%.3g ns CPU per step" % b["cpu_time"]
             if name != "BM_UnusedFeature/0":
-                text += " (+%.0f%% over the baseline)" % (100 * (b["cpu_time"] / baseline - 1))
+                text += " (+%.1f%% over the baseline)" % (100 * (b["cpu_time"] / baseline - 1))
         elif family == "BM_CollisionPerParticle":
             text = "%s ns CPU per particle" % fmt(b["cpu_time"])
         elif family == "BM_CollisionFloorStep":
