@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the Markdown tables docs/benchmarks.md quotes, from committed result files.
 
-    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes runtime realtime scaling
+    python3 bench/tables.py --results bench/results work-precision stability models meshgen meshes runtime realtime scaling peers
 
 Each table is computed from the JSON records only, so the document's numbers can be re-derived.
 """
@@ -211,16 +211,45 @@ def scaling(doc):
         fmt(doc["machine"]["load_average_start"][0], 2), "; ".join(parts)))
 
 
+def peers(doc):
+    """Wall seconds per simulated second per engine and body count (peers.json), and each peer's
+    time over meko's at every size."""
+    print("%s:\n" % machine_line(doc))
+    engines = doc["parameters"]["peers"]
+    rows = {}
+    for r in doc["records"]:
+        rows.setdefault((r["bodies"], r["particles"]), {})[r["engine"]] = r
+    print("| bodies | particles | " + " | ".join(engines) + " |\n|---:|---:|" + "---:|" * len(engines))
+    for (bodies, particles), by_engine in sorted(rows.items()):
+        cells = []
+        for e in engines:
+            r = by_engine.get(e)
+            if r is None:
+                cells.append("-")
+                continue
+            flags = [] if not r["tunneled"] else ["tunneled: %d" % r["tunneled_particles"]]
+            flags += ["blew up"] if r["blew_up"] else []
+            cells.append(fmt(r["wall_per_simulated_s"]) + (" (%s)" % ", ".join(flags) if flags else ""))
+        print("| {:,} | {:,} | ".format(bodies, particles) + " | ".join(cells) + " |")
+    print("\nEach peer's time over meko's:\n")
+    print("| bodies | " + " | ".join(e for e in engines if e != "meko") + " |\n|---:|" + "---:|" * (len(engines) - 1))
+    for (bodies, _), by_engine in sorted(rows.items()):
+        meko = by_engine["meko"]["wall_per_simulated_s"]
+        print("| {:,} | ".format(bodies) + " | ".join(
+            fmt(by_engine[e]["wall_per_simulated_s"] / meko) + "x" if e in by_engine else "-"
+            for e in engines if e != "meko") + " |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="bench/results", help="folder of result files")
     parser.add_argument("suites", nargs="+", choices=["work-precision", "stability", "models", "meshgen", "meshes", "runtime",
-                                                       "realtime", "scaling"])
+                                                       "realtime", "scaling", "peers"])
     args = parser.parse_args()
     for suite in args.suites:
         print("### %s\n" % suite)
         {"work-precision": work_precision, "stability": stability, "models": models, "meshgen": meshgen, "meshes": meshes,
-         "runtime": runtime, "realtime": realtime, "scaling": scaling}[suite](
+         "runtime": runtime, "realtime": realtime, "scaling": scaling, "peers": peers}[suite](
             load(args.results, suite))
         print()
 
