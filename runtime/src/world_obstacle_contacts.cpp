@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <limits>
 
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"

@@ -24,7 +24,7 @@ std::vector<Vec2> far_segment(int k)
 }
 
 // Two squares dropped side by side onto a floor, the second into the first's path, with
-// `far_segments` far segments added before the first step (and `per_step` more before each step).
+// `far_segments` far segments added before the first step.
 World drop_world(Integrator integrator, int far_segments)
 {
     World world(world_def({0.0, -9.81}, integrator, dt));
