@@ -214,6 +214,9 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     mBodyBoundsStep.resize(mBodies.size(), ~std::uint64_t{0});
     mObstacleClearance.resize(mBodies.size(), 0.0);
     mBodyClearStep.resize(mBodies.size(), ~std::uint64_t{0});
+    mBodyRoom.resize(mBodies.size());
+    mBodyRoomSlack.resize(mBodies.size(), 0.0);
+    mBodiesApart = false; // the new body has no room
     mBodyTurn.resize(mBodies.size(), 1);
     mBodyStartCentres.resize(mBodies.size());
     mBodyObstacles.resize(mBodies.size());

@@ -43,11 +43,6 @@ Box path_box(Vec2 p0, Vec2 p1)
     return {{std::min(p0.x, p1.x), std::min(p0.y, p1.y)}, {std::max(p0.x, p1.x), std::max(p0.y, p1.y)}};
 }
 
-bool filters_match(const Body& a, const Body& b)
-{
-    return (a.category & b.mask) != 0 && (b.category & a.mask) != 0;
-}
-
 // The edge a contact found: earliest entry, else nearest edge of a hull the point ends inside.
 struct EdgeChoice {
     std::uint32_t edge = 0; // index into the hull loop
@@ -244,29 +239,34 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 
 } // namespace
 
+bool World::filters_can_touch(const Body& a, const Body& b)
+{
+    return (a.category & b.mask) != 0 && (b.category & a.mask) != 0;
+}
+
 void World::HullEdgeArrays::resize(std::size_t count)
 {
     for (std::vector<double>* v : {&min_x, &min_y, &max_x, &max_y, &end_ax, &end_ay, &end_bx, &end_by})
         v->resize(count);
 }
 
-void World::update_body_boxes()
+void World::update_body_boxes(bool pairs)
 {
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
-                        [this](std::size_t begin, std::size_t end, unsigned) {
+                        [this, pairs](std::size_t begin, std::size_t end, unsigned) {
                             for (std::size_t k = begin; k < end; ++k)
-                                update_body_box(static_cast<std::uint32_t>(k));
+                                update_body_box(static_cast<std::uint32_t>(k), pairs);
                         });
 }
 
 // The body's swept and end boxes, grown by the contact reach (the obstacle pass's, when it left the
 // body as it was), and whether an obstacle corner lies in the swept box. The boxes hold every
 // particle of the body, its hull among them.
-void World::update_body_box(std::uint32_t k)
+void World::update_body_box(std::uint32_t k, bool pairs)
 {
-    // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without body
-    // contact, nothing needs its boxes.
-    if (!mBodyContact && mBodyClearStep[k] == mStepCount) return;
+    // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without a
+    // pair sweep, nothing needs its boxes.
+    if (!pairs && mBodyClearStep[k] == mStepCount) return;
     const Body& body = mBodies[k];
     const std::uint32_t first = body.first_particle;
     const ParticleBounds bounds =
@@ -358,14 +358,19 @@ bool World::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved
     return path_is_clear(mObstacles, from, moved, mBodyStartCentres[body]);
 }
 
-// Insertion sort by box min x: nearly sorted from the last step, so close to linear.
+// Insertion sort by box min x, ties by index (so the order depends only on this step's boxes):
+// nearly sorted from the last step, so close to linear.
 void World::sort_bodies_by_box()
 {
+    const auto after = [this](std::uint32_t a, std::uint32_t b) {
+        const double xa = mBodyBoxes[a].min.x;
+        const double xb = mBodyBoxes[b].min.x;
+        return xa > xb || (xa == xb && a > b);
+    };
     for (std::size_t k = 1; k < mBodyOrder.size(); ++k) {
         const std::uint32_t body = mBodyOrder[k];
-        const double key = mBodyBoxes[body].min.x;
         std::size_t j = k;
-        while (j > 0 && mBodyBoxes[mBodyOrder[j - 1]].min.x > key) {
+        while (j > 0 && after(mBodyOrder[j - 1], body)) {
             mBodyOrder[j] = mBodyOrder[j - 1];
             --j;
         }
@@ -483,6 +488,7 @@ void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Ve
         return;
     }
     mObstacleClearance[body] = 0.0; // moved past the integrator's drift bound
+    mBodyRoomSlack[body] = 0.0;
     mX[particle] = moved.x;
     mY[particle] = moved.y;
 }
@@ -592,15 +598,17 @@ void World::solve_edge_contact_velocities()
     }
 }
 
-void World::resolve_body_contacts()
+void World::resolve_body_contacts(bool pairs)
 {
     mLastBodyContacts = 0;
     mEdgeContacts.clear();
+    mBodyPairs.clear();
     std::fill(mBodyNeedsEdges.begin(), mBodyNeedsEdges.end(), std::uint8_t{0});
-    update_body_boxes();
-    if (mBodyContact) {
+    update_body_boxes(pairs);
+    if (pairs) {
         sort_bodies_by_box();
         find_body_pairs();
+        if (mBodyPairs.empty()) keep_bodies_apart();
         for (const auto& [a, b] : mBodyPairs) mBodyNeedsEdges[a] = mBodyNeedsEdges[b] = 1;
     }
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
@@ -615,7 +623,7 @@ void World::resolve_body_contacts()
     std::erase_if(mBodyPairs, [this](const auto& pair) {
         return pair.first != pair.second && mBodyTurn[pair.first] == 0 && mBodyTurn[pair.second] == 0;
     });
-    if (mBodyContact) {
+    if (!mBodyPairs.empty()) {
         collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);
         });
@@ -658,7 +666,7 @@ void World::find_body_pairs()
             const Box& other = mBodyBoxes[b];
             if (other.min.x > box.max.x) break;
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
-            if (!filters_match(mBodies[a], mBodies[b])) continue;
+            if (!filters_can_touch(mBodies[a], mBodies[b])) continue;
             if (mAsleep[a] && mAsleep[b]) continue; // two still bodies: nothing new between them
             mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
         }

@@ -15,9 +15,10 @@ void World::integrate_step(double h)
     }
     resolve_obstacle_contacts();
     // Obstacle corners alone, and every body skipped by the obstacle pass as far from obstacles:
-    // no corner can be near a body either.
-    if (mBodyContact || (!mCorners.empty() && mClearBodies < mBodies.size())) {
-        resolve_body_contacts();
+    // no corner can be near a body either. Bodies still apart: no pair to look for.
+    const bool pairs = mBodyContact && !bodies_still_apart();
+    if (pairs || (!mCorners.empty() && mClearBodies < mBodies.size())) {
+        resolve_body_contacts(pairs);
     } else {
         mEdgeContacts.clear();
         mLastBodyContacts = 0;

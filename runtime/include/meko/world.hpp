@@ -404,7 +404,7 @@ private:
     void resolve_obstacle_contacts();             // world_obstacle_contacts.cpp
     std::uint32_t resolve_body_obstacle_contacts(std::size_t body);
     bool still_clear(std::size_t body);
-    void resolve_body_contacts(); // world_body_contacts.cpp
+    void resolve_body_contacts(bool pairs); // world_body_contacts.cpp; pairs: sweep for body pairs
     void resize_scratch();
     void clear_external_forces();
 
@@ -476,12 +476,17 @@ private:
         std::vector<double> end_ax, end_ay, end_bx, end_by;
         void resize(std::size_t count);
     };
-    void update_body_boxes();
-    void update_body_box(std::uint32_t body);
+    void update_body_boxes(bool pairs);
+    void update_body_box(std::uint32_t body, bool pairs);
     void update_body_turn(std::uint32_t body);
     void prepare_body_edges(std::uint32_t body);
     void sort_bodies_by_box();
     void find_body_pairs();
+    static bool filters_can_touch(const Body& a, const Body& b);
+    double room_margin() const; // world_bodies_apart.cpp
+    void keep_bodies_apart();
+    bool bodies_still_apart();
+    bool body_in_room(std::uint32_t body);
     template <class Detect>
     void collect_contacts(std::size_t count, Detect&& detect);
     void detect_pair_contacts(std::uint32_t a, std::uint32_t b, std::vector<EdgeContact>& out) const;
@@ -525,10 +530,18 @@ private:
     double mStepDrift = 0.0;
     std::vector<double> mObstacleClearance;
     std::vector<std::uint64_t> mBodyClearStep;
-    std::size_t mClearBodies = 0;           // bodies the obstacle pass skipped so this step
-    std::vector<std::int8_t> mBodyTurn;     // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
-    std::vector<Vec2> mBodyStartCentres;    // centre at the step's start, for bodies near obstacles
-    std::vector<std::uint32_t> mBodyOrder;  // bodies sorted by box min x (sweep and prune)
+    std::size_t mClearBodies = 0;          // bodies the obstacle pass skipped so this step
+    std::vector<std::int8_t> mBodyTurn;    // hull runs +1 counter-clockwise, -1 mirrored, 0 flat
+    std::vector<Vec2> mBodyStartCentres;   // centre at the step's start, for bodies near obstacles
+    std::vector<std::uint32_t> mBodyOrder; // bodies sorted by box min x, then index (sweep and prune)
+    // Bodies apart (world_bodies_apart.cpp): while mBodiesApart, each body's boxes (grown by the
+    // reach) stay inside its mBodyRoom, and no two rooms overlap. mBodyRoomSlack: how much farther
+    // (m) its particles may drift in x or y and stay inside (0 when unknown). mApartRetryStep: the
+    // first step to try again after bodies were found too close for rooms.
+    bool mBodiesApart = false;
+    std::vector<Box> mBodyRoom;
+    std::vector<double> mBodyRoomSlack;
+    std::uint64_t mApartRetryStep = 0;
     std::vector<EdgeContact> mEdgeContacts; // this step's contacts
     std::vector<std::uint8_t> mPinned;      // particle may not move for contact (an obstacle blocks it)
     std::vector<Vec2> mCorners;             // obstacle segment end points, sorted by x

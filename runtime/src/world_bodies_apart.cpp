@@ -1,0 +1,125 @@
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "meko/world.hpp"
+#include "particle_bounds.hpp"
+#include "task_pool.hpp"
+
+// Bodies apart: when body contact finds no pair of overlapping boxes, each body gets a room, its
+// box grown by a margin shared by all (under half the smallest gap between two boxes that could
+// touch), so that no two rooms overlap. While every body's boxes stay inside its room, the pair
+// sweep would find nothing: the step skips it, and body contact costs one comparison per body.
+// A body moved only by the integrator keeps a slack, spent by the integrator's drift bound; one
+// moved by anything else (an obstacle, a corner contact) or stepped without a bound has its box
+// computed and tested against its room.
+
+namespace meko {
+namespace {
+
+constexpr std::size_t body_grain = 16;    // bodies per chunk of the room test
+constexpr std::uint64_t retry_steps = 16; // steps until another try after bodies were too close
+
+Box grown(const Box& b, double by)
+{
+    return {{b.min.x - by, b.min.y - by}, {b.max.x + by, b.max.y + by}};
+}
+
+// How far apart two boxes are: the larger of their gaps in x and in y (not positive when they
+// overlap). Growing both by less than half of it leaves them apart.
+double separation(const Box& a, const Box& b)
+{
+    return std::max({b.min.x - a.max.x, a.min.x - b.max.x, b.min.y - a.max.y, a.min.y - b.max.y});
+}
+
+} // namespace
+
+// A margin shared by every body such that the boxes grown by it do not overlap (for pairs whose
+// filters let them touch): under half the smallest separation, at most the smallest box's size.
+// Zero when two such boxes are too close. mBodyOrder is sorted by box min x.
+double World::room_margin() const
+{
+    double limit = INFINITY;
+    for (const Box& b : mBodyBoxes) limit = std::min(limit, std::max(b.max.x - b.min.x, b.max.y - b.min.y));
+    double closest = 2.0 * limit;
+    double scale = 0.0;
+    for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
+        const Box& box = mBodyBoxes[mBodyOrder[i]];
+        scale = std::max(
+            {scale, std::abs(box.min.x), std::abs(box.min.y), std::abs(box.max.x), std::abs(box.max.y)});
+        for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
+            const Box& other = mBodyBoxes[mBodyOrder[j]];
+            if (other.min.x - box.max.x >= closest) break; // and so are the boxes after it
+            if (!filters_can_touch(mBodies[mBodyOrder[i]], mBodies[mBodyOrder[j]])) continue;
+            closest = std::min(closest, separation(box, other));
+        }
+    }
+    // Rounding of the coordinates themselves: a few units in the last place of the largest.
+    return std::max(0.0, 0.5 * closest * (1.0 - 1e-9) - 1e-14 * scale);
+}
+
+// After a pair sweep that found nothing: gives every body its room, unless bodies are too close.
+void World::keep_bodies_apart()
+{
+    if (mStepCount < mApartRetryStep || mDef.contact.self) return;
+    const double margin = room_margin();
+    if (!(margin > 0.0) || !std::isfinite(margin)) {
+        mApartRetryStep = mStepCount + retry_steps;
+        return;
+    }
+    for (std::size_t k = 0; k < mBodies.size(); ++k) {
+        mBodyRoom[k] = grown(mBodyBoxes[k], margin);
+        mBodyRoomSlack[k] = margin;
+    }
+    mBodiesApart = true;
+}
+
+// Whether every body is still inside its room after this step's moves; the pair sweep can then be
+// skipped. A body found outside ends the rooms (the sweep runs, and gives new ones).
+bool World::bodies_still_apart()
+{
+    if (!mBodiesApart) return false;
+    std::atomic<bool> apart{true};
+    mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
+                        [&](std::size_t begin, std::size_t end, unsigned) {
+                            for (std::size_t k = begin; k < end && apart.load(std::memory_order_relaxed);
+                                 ++k) {
+                                if (!body_in_room(static_cast<std::uint32_t>(k)))
+                                    apart.store(false, std::memory_order_relaxed);
+                            }
+                        });
+    mBodiesApart = apart.load();
+    return mBodiesApart;
+}
+
+bool World::body_in_room(std::uint32_t k)
+{
+    if (mAsleep[k]) return true; // a sleeping body does not move
+    // Moved by the integrator alone: by at most its drift bound (plus rounding) in x and in y.
+    const bool integrated_only = mObstacles.empty() || mBodyClearStep[k] == mStepCount;
+    const double used = mStepDrift * (1.0 + 1e-9) + 1e-12;
+    if (integrated_only && mBodyRoomSlack[k] > used) {
+        mBodyRoomSlack[k] -= used;
+        return true;
+    }
+    if (mBodyBoundsStep[k] != mStepCount) { // the obstacle pass moved it, or did not box it
+        const Body& body = mBodies[k];
+        const std::uint32_t first = body.first_particle;
+        const ParticleBounds bounds =
+            particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
+        mBodySwept[k] = bounds.swept;
+        mBodyEnd[k] = bounds.end;
+        mBodyBoundsStep[k] = mStepCount;
+    }
+    const Box& room = mBodyRoom[k];
+    const Box swept = grown(mBodySwept[k], mContactReach);
+    const bool inside = swept.min.x >= room.min.x && swept.min.y >= room.min.y && swept.max.x <= room.max.x &&
+                        swept.max.y <= room.max.y;
+    if (!inside) return false;
+    const Box end = grown(mBodyEnd[k], mContactReach);
+    mBodyRoomSlack[k] = std::min(
+        {end.min.x - room.min.x, end.min.y - room.min.y, room.max.x - end.max.x, room.max.y - end.max.y});
+    return true;
+}
+
+} // namespace meko
