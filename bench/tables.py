@@ -231,13 +231,26 @@ def peers(doc):
             flags += ["blew up"] if r["blew_up"] else []
             cells.append(fmt(r["wall_per_simulated_s"]) + (" (%s)" % ", ".join(flags) if flags else ""))
         print("| {:,} | {:,} | ".format(bodies, particles) + " | ".join(cells) + " |")
-    print("\nEach peer's time over meko's:\n")
-    print("| bodies | " + " | ".join(e for e in engines if e != "meko") + " |\n|---:|" + "---:|" * (len(engines) - 1))
+    peers = [e for e in engines if not e.startswith("meko")]
+    ratios(rows, "meko", peers, "Each peer's time over meko's (meko at the common step)")
+    # The engines stepped at the 60 Hz frame, against meko stepped so too (its own sub-steps).
+    frame_dt = doc["parameters"]["frame_dt"]
+    at_frame = [e for e in peers if any(r["engine"] == e and abs(r["step_dt"] - frame_dt) < 1e-12
+                                        for r in doc["records"])]
+    if "meko-60hz" in engines and at_frame:
+        ratios(rows, "meko-60hz", at_frame, "Each 60 Hz peer's time over meko-60hz's (every engine at the 60 Hz "
+               "frame with its own sub-steps)")
+
+
+def ratios(rows, base, engines, title):
+    """One table: each engine's time over the `base` engine's, per body count."""
+    print("\n%s:\n" % title)
+    print("| bodies | " + " | ".join(engines) + " |\n|---:|" + "---:|" * len(engines))
     for (bodies, _), by_engine in sorted(rows.items()):
-        meko = by_engine["meko"]["wall_per_simulated_s"]
+        base_time = by_engine[base]["wall_per_simulated_s"]
         print("| {:,} | ".format(bodies) + " | ".join(
-            fmt(by_engine[e]["wall_per_simulated_s"] / meko) + "x" if e in by_engine else "-"
-            for e in engines if e != "meko") + " |")
+            fmt(by_engine[e]["wall_per_simulated_s"] / base_time) + "x" if e in by_engine else "-"
+            for e in engines) + " |")
 
 
 def main():

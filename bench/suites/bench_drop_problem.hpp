@@ -30,6 +30,7 @@ struct DropProblem {
 struct DropRun {
     std::vector<Vec2> positions; // final particle positions (m)
     double wall_seconds = 0.0;   // wall time of the stepping loop alone (s)
+    int substeps = 0;            // sub-steps the engine chose inside each step (0: not its choice)
 };
 
 // What went wrong in a run, judged the same way for every engine.

@@ -10,7 +10,10 @@
 
 namespace meko::bench {
 
-DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
+namespace {
+
+// The problem's world; its WorldDef::dt is the problem's step, its sub-steps auto.
+World drop_world(const DropProblem& problem, Integrator integrator)
 {
     WorldDef def;
     def.gravity = problem.gravity;
@@ -27,11 +30,27 @@ DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
         body.position = origin;
         world.add_body(problem.body, body);
     }
+    return world;
+}
 
+} // namespace
+
+DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
+{
+    World world = drop_world(problem, integrator); // advance(h) takes one step of h, whatever the sub-steps
     const auto start = std::chrono::steady_clock::now();
     for (int step = 0; step < problem.steps; ++step) world.advance(problem.step_dt);
     const auto stop = std::chrono::steady_clock::now();
     return {world_positions(world), std::chrono::duration<double>(stop - start).count()};
+}
+
+DropRun run_meko_frames(const DropProblem& problem, Integrator integrator)
+{
+    World world = drop_world(problem, integrator);
+    const auto start = std::chrono::steady_clock::now();
+    for (int step = 0; step < problem.steps; ++step) world.step();
+    const auto stop = std::chrono::steady_clock::now();
+    return {world_positions(world), std::chrono::duration<double>(stop - start).count(), world.substeps()};
 }
 
 std::vector<Vec2> world_positions(const World& world)

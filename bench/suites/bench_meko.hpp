@@ -18,6 +18,11 @@ namespace meko::bench {
 // Runs the drop problem on meko's World with `integrator`, one integrator step per problem step.
 DropRun run_meko_drop(const DropProblem& problem, Integrator integrator);
 
+// The same with the problem's step as the world's frame (WorldDef::dt) and meko's own sub-steps
+// (auto: the fewest that keep the body stable), one World::step() per problem step, as a game
+// steps a fixed frame. The run records the sub-steps chosen.
+DropRun run_meko_frames(const DropProblem& problem, Integrator integrator);
+
 // Every particle position of a world, in particle order (m).
 std::vector<Vec2> world_positions(const World& world);
 

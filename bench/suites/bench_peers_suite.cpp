@@ -34,8 +34,9 @@ PeerPlan plan_for(Scale scale)
     return {};
 }
 
-// meko first, then the peers found; Box2D 2.4's soft joints are implicit, so it is also shown at the
-// plain 60 Hz frame step ("box2d-60hz", right after it).
+// meko first, at the common step and at the 60 Hz frame with its own sub-steps ("meko-60hz", as a
+// game steps it), then the peers found; Box2D 2.4's soft joints are implicit, so it is also shown at
+// the plain 60 Hz frame step ("box2d-60hz", right after it).
 std::vector<PeerEngine> engines(const std::filesystem::path& bin)
 {
     std::vector<PeerEngine> list;
@@ -43,6 +44,11 @@ std::vector<PeerEngine> engines(const std::filesystem::path& bin)
                     [](const DropProblem& p) { return run_meko_drop(p, meko_integrator); }};
     meko.sleeping = default_world_def().sleeping; // the drop runs a default world: sleeping on, one worker
     list.push_back(meko);
+    PeerEngine meko_frames = meko;
+    meko_frames.name = "meko-60hz";
+    meko_frames.frame_step = true;
+    meko_frames.run = [](const DropProblem& p) { return run_meko_frames(p, meko_integrator); };
+    list.push_back(meko_frames);
     for (const PeerEngine& peer : available_peers(bin)) {
         list.push_back(peer);
         if (peer.name != "box2d") continue;
@@ -77,7 +83,7 @@ nlohmann::json measure(const PeerEngine& engine, const DropProblem& problem, Sca
         {"springs", own.body_origins.size() * own.body.springs.size()},
         {"step_dt", own.step_dt},
         {"steps", own.steps},
-        {"engine_substeps", engine.substeps},
+        {"engine_substeps", run.substeps > 0 ? run.substeps : engine.substeps},
         {"sleeping", engine.sleeping},
         {"simulated_s", simulated},
         {"wall_s", run.wall_seconds},
@@ -143,11 +149,15 @@ SuiteResult run_peers_suite(const SuiteContext& context)
     SuiteResult result{result_document("peers", context.scale, parameters, records), {}};
     const std::size_t largest = static_cast<std::size_t>(plan.body_counts.back());
     const double meko_time = record_time(records, "meko", largest);
+    const double meko_frame_time = record_time(records, "meko-60hz", largest);
     for (const PeerEngine& engine : list) {
         const double t = record_time(records, engine.name, largest);
         std::string value = format_number(t, 3) + " s per simulated s";
-        if (engine.name != "meko" && meko_time > 0.0)
-            value += " (" + format_number(t / meko_time, 3) + "x meko)";
+        const bool peer = engine.name.rfind("meko", 0) != 0;
+        if (peer && meko_time > 0.0) value += " (" + format_number(t / meko_time, 3) + "x meko";
+        if (peer && engine.frame_step && meko_frame_time > 0.0)
+            value += ", " + format_number(t / meko_frame_time, 3) + "x meko-60hz";
+        if (peer && meko_time > 0.0) value += ")";
         for (const auto& r : records) {
             if (r["engine"] == engine.name && r["bodies"] == largest) {
                 if (r["tunneled"].get<bool>()) value += ", tunneled";

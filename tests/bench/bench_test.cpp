@@ -97,7 +97,7 @@ void check_peers_schema_and_meko_never_tunnels()
         EXPECT_GT(r["particles"].get<int>(), 0);
         EXPECT_NEAR(r["simulated_s"].get<double>(), r["steps"].get<double>() * r["step_dt"].get<double>(),
                     1e-9);
-        if (r["engine"] == "meko") {
+        if (r["engine"].get<std::string>().rfind("meko", 0) == 0) { // meko, meko-60hz
             saw_meko = true;
             EXPECT_FALSE(r["tunneled"].get<bool>()) << r.dump();
             EXPECT_FALSE(r["blew_up"].get<bool>()) << r.dump();
