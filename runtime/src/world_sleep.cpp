@@ -125,6 +125,7 @@ void World::fall_asleep(std::uint32_t index, std::uint32_t island)
 void World::wake_island(std::uint32_t body)
 {
     if (!mAsleep[body]) return;
+    mBodiesApart = false; // its room may overlap another sleeper's
     const std::uint32_t island = mIsland[body];
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
         if (!mAsleep[k] || mIsland[k] != island) continue;

@@ -81,6 +81,47 @@ INSTANTIATE_TEST_SUITE_P(EveryBound, BodiesApart,
                              return test::integrator_test_name(param.param);
                          });
 
+// Two squares stacked on a floor fall asleep (rooms then leave out the sleeping pair, as the sweep
+// does), then are woken by hand: waking must end the rooms, or the squares, whose rooms overlap,
+// would sink into each other unseen.
+World stack_world()
+{
+    World world(world_def({0.0, -9.81}, Integrator::symplectic_euler, dt));
+    const std::vector<Vec2> floor{{-5.0, 0.0}, {5.0, 0.0}};
+    world.add_obstacle(floor);
+    const Asset square = grid_square(0.5, 4, 0.5, {2000.0, 20.0}); // damped: it comes to rest
+    for (int k = 0; k < 2; ++k) world.add_body(square, body_at({0.0, 0.26 + 0.51 * k}));
+    return world;
+}
+
+TEST(BodiesApartSleeping, WakingAStackEndsTheRoomsAndChangesNoBit)
+{
+    World skipping = stack_world();
+    World checking = stack_world();
+    const std::size_t stack_particles = skipping.particle_count();
+    const Asset square = grid_square(0.5, 4, 0.05);
+    int step = 0;
+    const auto run = [&](int steps) {
+        for (int k = 0; k < steps; ++k, ++step) {
+            checking.add_body(square, far_body(step));
+            skipping.advance(dt);
+            checking.advance(dt);
+        }
+    };
+    run(960); // asleep after about 3 s
+    ASSERT_EQ(skipping.sleeping_bodies(), 2u);
+    skipping.wake(BodyId{1});
+    checking.wake(BodyId{1});
+    EXPECT_EQ(skipping.sleeping_bodies(), 0u);
+    run(240);
+    for (std::uint32_t p = 0; p < stack_particles; ++p) {
+        EXPECT_EQ(skipping.position(p).x, checking.position(p).x) << p;
+        EXPECT_EQ(skipping.position(p).y, checking.position(p).y) << p;
+    }
+    // Still stacked: the top square on the bottom one, not in it.
+    EXPECT_GT(skipping.center_of_mass(BodyId{1}).y - skipping.center_of_mass(BodyId{0}).y, 0.45);
+}
+
 TEST(BodiesApartSpeed, ABodyThrownFastAfterALongQuietStillHits)
 {
     World world(world_def({0.0, 0.0}, Integrator::symplectic_euler, dt));
