@@ -106,6 +106,40 @@ void BM_UnusedFeature(benchmark::State& state)
 }
 BENCHMARK(BM_UnusedFeature)->DenseRange(0, 3)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// Pay only for what is used: one body of 64 (BM_UnusedFeature's baseline world, 4,096 particles)
+// uses a feature, the other 63 do not. Arg 0: no body does (the baseline); 1: the stretch limit; 2:
+// an external force on one of its particles every step; 3: shape matching; 4: gas pressure. The
+// time over the baseline is what that one body's feature costs the whole step: its own work
+// (about a 64th of the feature's cost on every body, BM_BodyModel) plus whatever the 63 others pay.
+void BM_FeatureOnOneBody(benchmark::State& state)
+{
+    const int variant = static_cast<int>(state.range(0));
+    meko::WorldDef def;
+    def.sleeping = false;
+    def.gravity = {0.0, 0.0};
+    def.dt = 1.0 / 240.0;
+    def.contact.bodies = false;
+    meko::World world(def);
+    const meko::Asset asset = grid_asset(8, true);
+    for (int b = 0; b < 64; ++b) {
+        meko::BodyDef body;
+        body.position = {2.0 * b, 0.0};
+        body.rotation = 0.01 * b;
+        if (b == 0 && variant == 1) body.stretch_limit = true;
+        if (b == 0 && variant == 3) body.shape_stiffness = 0.5;
+        if (b == 0 && variant == 4) body.pressure = 500.0;
+        world.add_body(asset, body);
+    }
+    for (auto _ : state) {
+        if (variant == 2) world.apply_force(0, {0.0, 1e-3});
+        world.advance(1.0 / 240.0);
+    }
+    const char* labels[] = {"no body", "stretch limit", "external force", "shape matching", "gas pressure"};
+    state.SetLabel(labels[variant]);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.particle_count()));
+}
+BENCHMARK(BM_FeatureOnOneBody)->DenseRange(0, 4)->Repetitions(5)->ReportAggregatesOnly(true);
+
 // What a body model costs a step, per particle: 64 grids of 8 x 8 (4,096 particles), weightless,
 // symplectic Euler. Arg 0: plain springs (the baseline, what a scene without models runs); 1: gas
 // pressure on every body; 2: shape matching on every body; 3: both. A model's cost is its time

@@ -168,10 +168,11 @@ def runtime(doc):
             text = "%s ns per spring (%s ms per step of %s particles, %s springs; wall time)" % (
                 fmt(b["ns_per_spring"]), fmt(b["step_ms"]), format(int(b["particles"]), ","),
                 format(int(b["springs"]), ","))
-        elif family == "BM_UnusedFeature":
+        elif family in ("BM_UnusedFeature", "BM_FeatureOnOneBody"):
+            base = baseline if family == "BM_UnusedFeature" else rows.get(family + "/0", {}).get("cpu_time")
             text = "%.3g ns CPU per step" % b["cpu_time"]
-            if name != "BM_UnusedFeature/0":
-                text += " (+%.1f%% over the baseline)" % (100 * (b["cpu_time"] / baseline - 1))
+            if name != family + "/0":
+                text += " (%+.1f%% over the baseline)" % (100 * (b["cpu_time"] / base - 1))
         elif family == "BM_CollisionPerParticle":
             text = "%s ns CPU per particle" % fmt(b["cpu_time"])
         elif family == "BM_CollisionFloorStep":

@@ -154,15 +154,16 @@ void World::compute_spring_forces(std::size_t begin, std::size_t end, const doub
     }
 }
 
-void World::gather_forces(std::size_t begin, std::size_t end)
+// external: start each particle's force from its external force (else from zero).
+void World::gather_forces(std::size_t begin, std::size_t end, bool external)
 {
     const double gx = mDef.gravity.x;
     const double gy = mDef.gravity.y;
     const double* sfx = mSpringFX.data();
     const double* sfy = mSpringFY.data();
     for (std::size_t p = begin; p < end; ++p) {
-        double fx = mHasExternalForces ? mExtFX[p] : 0.0;
-        double fy = mHasExternalForces ? mExtFY[p] : 0.0;
+        double fx = external ? mExtFX[p] : 0.0;
+        double fy = external ? mExtFY[p] : 0.0;
         for (std::uint32_t k = mAsIStart[p]; k < mAsIStart[p + 1]; ++k) {
             fx += sfx[mAsI[k]];
             fy += sfy[mAsI[k]];
@@ -182,24 +183,32 @@ void World::gather_forces(std::size_t begin, std::size_t end)
 // Bodies are grouped into blocks of about block_springs springs, and each block's springs and then
 // its particles are done in one go, while its forces are still in cache. A body too large for a
 // block sends the whole world through the two passes over all springs, then all particles.
+// External forces on a few particles (at most an eighth of them) are not read for every particle:
+// those particles are gathered again afterwards, from their external force. Every other particle's
+// external force is exactly zero, so the result is the same bit for bit.
 void World::evaluate(const double* x, const double* y, const double* vx, const double* vy)
 {
+    const bool few_forced = mForcedParticles.size() <= mX.size() / 8;
+    const bool external = mHasExternalForces && !few_forced;
     if (!mLargeBody) {
         mPool->parallel_for(mForceBlocks.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
             for (std::size_t k = begin; k < end; ++k) {
                 const ForceBlock& block = mForceBlocks[k];
                 if (block_asleep(block)) continue;
                 compute_spring_forces(block.first_spring, block.end_spring, x, y, vx, vy);
-                gather_forces(block.first_particle, block.end_particle);
+                gather_forces(block.first_particle, block.end_particle, external);
             }
         });
     } else {
         mPool->parallel_for(mSpringI.size(), spring_grain, [&](std::size_t begin, std::size_t end, unsigned) {
             compute_spring_forces(begin, end, x, y, vx, vy);
         });
-        mPool->parallel_for(mX.size(), particle_grain, [this](std::size_t begin, std::size_t end, unsigned) {
-            gather_forces(begin, end);
+        mPool->parallel_for(mX.size(), particle_grain, [&](std::size_t begin, std::size_t end, unsigned) {
+            gather_forces(begin, end, external);
         });
+    }
+    if (mHasExternalForces && few_forced) {
+        for (const std::uint32_t p : mForcedParticles) gather_forces(p, p + 1, true);
     }
     if (!mPressureBodies.empty()) add_pressure_forces(x, y);
 }

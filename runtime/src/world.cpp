@@ -270,6 +270,8 @@ void World::resize_scratch()
 {
     const std::size_t n = mX.size();
     for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX, &mAY}) v->resize(n, 0.0);
+    mForced.resize(n, 0);
+    reserve_room(mForcedParticles, n); // apply_force never allocates
     const Integrator integrator = mDef.integrator;
     if (integrator == Integrator::rk2 || integrator == Integrator::rk4 || integrator == Integrator::verlet) {
         for (auto* v : {&mSX, &mSY, &mSVX, &mSVY}) v->resize(n, 0.0);
@@ -294,6 +296,9 @@ void World::apply_force(std::uint32_t particle, Vec2 force)
     mExtFX.at(particle) += force.x;
     mExtFY.at(particle) += force.y;
     mHasExternalForces = true;
+    if (mForced[particle]) return;
+    mForced[particle] = 1;
+    mForcedParticles.push_back(particle);
 }
 
 void World::apply_body_force(BodyId id, Vec2 force)

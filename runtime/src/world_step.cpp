@@ -31,8 +31,12 @@ void World::integrate_step(double h)
 void World::clear_external_forces()
 {
     if (!mHasExternalForces) return;
-    std::fill(mExtFX.begin(), mExtFX.end(), 0.0);
-    std::fill(mExtFY.begin(), mExtFY.end(), 0.0);
+    for (const std::uint32_t p : mForcedParticles) {
+        mExtFX[p] = 0.0;
+        mExtFY[p] = 0.0;
+        mForced[p] = 0;
+    }
+    mForcedParticles.clear();
     mHasExternalForces = false;
 }
 

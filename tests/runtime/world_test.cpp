@@ -152,6 +152,41 @@ TEST(World, BodyForceAcceleratesUniformlyAndIsCleared)
     EXPECT_DOUBLE_EQ(world.velocity(4).y, -3.0);
 }
 
+// A force on a few particles is added to those particles alone (the others are not read for it);
+// with forces on many (here zero forces on half the particles) every particle starts from its
+// external force. Both must give the same bits, with one evaluation per step and with four.
+TEST(World, ExternalForcesOnAFewParticlesGiveTheSameBitsAsOnMany)
+{
+    for (const Integrator integrator : {Integrator::symplectic_euler, Integrator::rk4}) {
+        const Asset square = test::grid_square(0.5, 4, 0.1, {500.0, 2.0});
+        const auto make = [&] {
+            WorldDef def = test::world_def({0.0, -9.81}, integrator, 1.0 / 240.0);
+            def.sleeping = false; // a force restarts a body's sleep timer: the worlds would differ
+            World world(def);
+            for (int b = 0; b < 8; ++b) world.add_body(square, test::body_at({2.0 * b, 0.0}));
+            return world;
+        };
+        World few = make();
+        World many = make();
+        World none = make();
+        for (int step = 0; step < 120; ++step) {
+            const Vec2 push{3.0 * std::sin(0.1 * step), 2.0};
+            few.apply_force(5, push);
+            many.apply_force(5, push);
+            for (std::uint32_t p = 0; p < many.particle_count(); p += 2) many.apply_force(p, {0.0, 0.0});
+            few.step();
+            many.step();
+            none.step();
+        }
+        for (std::uint32_t p = 0; p < few.particle_count(); ++p) {
+            EXPECT_EQ(few.position(p).x, many.position(p).x) << p;
+            EXPECT_EQ(few.position(p).y, many.position(p).y) << p;
+            EXPECT_EQ(few.velocity(p).x, many.velocity(p).x) << p;
+        }
+        EXPECT_GT(std::abs(few.position(5).y - none.position(5).y), 1e-3); // the force acted
+    }
+}
+
 TEST(World, FixedUpdateUsesTheAccumulator)
 {
     const Asset square = test::grid_square(1.0, 2, 1.0);

@@ -330,7 +330,7 @@ private:
     void evaluate(const double* x, const double* y, const double* vx, const double* vy);
     void compute_spring_forces(std::size_t begin, std::size_t end, const double* x, const double* y,
                                const double* vx, const double* vy);
-    void gather_forces(std::size_t begin, std::size_t end);
+    void gather_forces(std::size_t begin, std::size_t end, bool external);
     void add_spring_incidence(const Body& body);
     struct ForceBlock { // consecutive bodies whose spring forces are computed together
         std::uint32_t first_spring = 0, end_spring = 0, first_particle = 0, end_particle = 0;
@@ -415,6 +415,10 @@ private:
     std::vector<double> mX, mY, mVX, mVY, mInvMass, mMass, mFX, mFY;
     std::vector<double> mExtFX, mExtFY; // external forces for the next step
     bool mHasExternalForces = false;
+    // The particles given a force since the last step (each once, mForced marks them), so that
+    // clearing costs what was applied, not a pass over every particle.
+    std::vector<std::uint32_t> mForcedParticles;
+    std::vector<std::uint8_t> mForced;
 
     std::vector<std::uint32_t> mSpringI, mSpringJ;
     std::vector<double> mRest, mStiffness, mDamping;
