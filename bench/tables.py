@@ -172,7 +172,7 @@ def runtime(doc):
             base = baseline if family == "BM_UnusedFeature" else rows.get(family + "/0", {}).get("cpu_time")
             text = "%.3g ns CPU per step" % b["cpu_time"]
             if name != family + "/0":
-                text += " (%+.1f%% over the baseline)" % (100 * (b["cpu_time"] / base - 1))
+                text += " (%+.1f%% against the baseline)" % (100 * (b["cpu_time"] / base - 1))
         elif family == "BM_CollisionPerParticle":
             text = "%s ns CPU per particle" % fmt(b["cpu_time"])
         elif family == "BM_CollisionFloorStep":
