@@ -109,6 +109,9 @@ bool World::body_in_room(std::uint32_t k)
     if (mBodyBoundsStep[k] != mStepCount) { // the obstacle pass moved it, or did not box it
         const Body& body = mBodies[k];
         const std::uint32_t first = body.first_particle;
+        // The boxes are exact for finite positions only (particle_bounds.hpp); a body that is not
+        // finite ends the rooms, and the sweep does what it always did.
+        if (!all_finite(&mX[first], &mY[first], &mVX[first], &mVY[first], body.particle_count)) return false;
         const ParticleBounds bounds =
             particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
         mBodySwept[k] = bounds.swept;
