@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -23,9 +24,10 @@ meko::Asset grid_asset(std::uint32_t n, bool with_springs)
     return meko::fixtures::grid_body(meko::fixtures::benchmark_grid(n, with_springs));
 }
 
-// A weightless world of `bodies` 8 x 8 grids, far apart, no obstacles.
+// A weightless world of `bodies` 8 x 8 grids, far apart, no obstacles; `configure(b, def)` may
+// change body b's definition before it is added.
 meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrator, bool body_contact = true,
-                       int workers = 1)
+                       int workers = 1, const std::function<void(int, meko::BodyDef&)>& configure = {})
 {
     meko::WorldDef def;
     def.sleeping = false; // measure the work of every step, also once bodies are at rest
@@ -40,6 +42,7 @@ meko::World grid_world(int bodies, bool with_springs, meko::Integrator integrato
         meko::BodyDef body;
         body.position = {2.0 * b, 0.0};
         body.rotation = 0.01 * b; // slightly different bodies, so nothing is trivially repeated
+        if (configure) configure(b, body);
         world.add_body(asset, body);
     }
     return world;
@@ -114,22 +117,13 @@ BENCHMARK(BM_UnusedFeature)->DenseRange(0, 3)->Repetitions(5)->ReportAggregatesO
 void BM_FeatureOnOneBody(benchmark::State& state)
 {
     const int variant = static_cast<int>(state.range(0));
-    meko::WorldDef def;
-    def.sleeping = false;
-    def.gravity = {0.0, 0.0};
-    def.dt = 1.0 / 240.0;
-    def.contact.bodies = false;
-    meko::World world(def);
-    const meko::Asset asset = grid_asset(8, true);
-    for (int b = 0; b < 64; ++b) {
-        meko::BodyDef body;
-        body.position = {2.0 * b, 0.0};
-        body.rotation = 0.01 * b;
-        if (b == 0 && variant == 1) body.stretch_limit = true;
-        if (b == 0 && variant == 3) body.shape_stiffness = 0.5;
-        if (b == 0 && variant == 4) body.pressure = 500.0;
-        world.add_body(asset, body);
-    }
+    meko::World world = grid_world(64, true, meko::Integrator::symplectic_euler, false, 1,
+                                   [variant](int b, meko::BodyDef& body) {
+                                       if (b != 0) return;
+                                       if (variant == 1) body.stretch_limit = true;
+                                       if (variant == 3) body.shape_stiffness = 0.5;
+                                       if (variant == 4) body.pressure = 500.0;
+                                   });
     for (auto _ : state) {
         if (variant == 2) world.apply_force(0, {0.0, 1e-3});
         world.advance(1.0 / 240.0);
@@ -148,20 +142,11 @@ BENCHMARK(BM_FeatureOnOneBody)->DenseRange(0, 4)->Repetitions(5)->ReportAggregat
 void BM_BodyModel(benchmark::State& state)
 {
     const int variant = static_cast<int>(state.range(0));
-    meko::WorldDef def;
-    def.sleeping = false;
-    def.gravity = {0.0, 0.0};
-    def.dt = 1.0 / 240.0;
-    meko::World world(def);
-    const meko::Asset asset = grid_asset(8, true);
-    for (int b = 0; b < 64; ++b) {
-        meko::BodyDef body;
-        body.position = {2.0 * b, 0.0};
-        body.rotation = 0.01 * b;
-        if (variant == 1 || variant == 3) body.pressure = 500.0;
-        if (variant == 2 || variant == 3) body.shape_stiffness = 0.5;
-        world.add_body(asset, body);
-    }
+    meko::World world = grid_world(64, true, meko::Integrator::symplectic_euler, true, 1,
+                                   [variant](int, meko::BodyDef& body) {
+                                       if (variant == 1 || variant == 3) body.pressure = 500.0;
+                                       if (variant == 2 || variant == 3) body.shape_stiffness = 0.5;
+                                   });
     for (auto _ : state) world.advance(1.0 / 240.0);
     const char* labels[] = {"springs only", "pressure", "shape matching", "pressure + shape matching"};
     state.SetLabel(labels[variant]);

@@ -154,10 +154,11 @@ SuiteResult run_peers_suite(const SuiteContext& context)
         const double t = record_time(records, engine.name, largest);
         std::string value = format_number(t, 3) + " s per simulated s";
         const bool peer = engine.name.rfind("meko", 0) != 0;
-        if (peer && meko_time > 0.0) value += " (" + format_number(t / meko_time, 3) + "x meko";
+        std::string over; // the peer's time over meko's, and over meko-60hz's for a 60 Hz peer
+        if (peer && meko_time > 0.0) over = format_number(t / meko_time, 3) + "x meko";
         if (peer && engine.frame_step && meko_frame_time > 0.0)
-            value += ", " + format_number(t / meko_frame_time, 3) + "x meko-60hz";
-        if (peer && meko_time > 0.0) value += ")";
+            over += (over.empty() ? "" : ", ") + format_number(t / meko_frame_time, 3) + "x meko-60hz";
+        if (!over.empty()) value += " (" + over + ")";
         for (const auto& r : records) {
             if (r["engine"] == engine.name && r["bodies"] == largest) {
                 if (r["tunneled"].get<bool>()) value += ", tunneled";

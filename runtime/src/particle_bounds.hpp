@@ -10,6 +10,12 @@
 
 namespace meko {
 
+// `b` grown by `by` (m) on every side.
+inline Box grown(const Box& b, double by)
+{
+    return {{b.min.x - by, b.min.y - by}, {b.max.x + by, b.max.y + by}};
+}
+
 struct ParticleBounds {
     Box swept; // box of the start and end positions
     Box end;   // box of the end positions

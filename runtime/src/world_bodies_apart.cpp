@@ -20,11 +20,6 @@ namespace {
 constexpr std::size_t body_grain = 16;    // bodies per chunk of the room test
 constexpr std::uint64_t retry_steps = 16; // steps until another try after bodies were too close
 
-Box grown(const Box& b, double by)
-{
-    return {{b.min.x - by, b.min.y - by}, {b.max.x + by, b.max.y + by}};
-}
-
 // How far apart two boxes are: the larger of their gaps in x and in y (not positive when they
 // overlap). Growing both by less than half of it leaves them apart.
 double separation(const Box& a, const Box& b)

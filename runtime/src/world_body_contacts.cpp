@@ -187,8 +187,7 @@ template <class HullEdge>
 bool choose_edge(Vec2 p0, Vec2 p1, const HullEdge* edges, const EdgeArrays& arrays, std::uint32_t count,
                  std::uint32_t skip, bool self, double reach, const Box& hull_box, EdgeChoice& choice)
 {
-    const Box path = path_box(p0, p1);
-    const Box moved{{path.min.x - reach, path.min.y - reach}, {path.max.x + reach, path.max.y + reach}};
+    const Box moved = grown(path_box(p0, p1), reach);
     for (std::uint32_t block = 0; block < count; block += 64) {
         for (std::uint64_t near = edges_near(arrays, block, std::min(count, block + 64), moved); near != 0;
              near &= near - 1) {
@@ -275,16 +274,14 @@ void World::update_body_box(std::uint32_t k, bool pairs)
             : particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
     const double r = mContactReach;
     // Grown a little, so that no rounding of the inside test's crossings can reach beyond it.
-    mBodyEndBoxes[k] = {{bounds.end.min.x - r, bounds.end.min.y - r},
-                        {bounds.end.max.x + r, bounds.end.max.y + r}};
-    mBodyBoxes[k] = {{bounds.swept.min.x - r, bounds.swept.min.y - r},
-                     {bounds.swept.max.x + r, bounds.swept.max.y + r}};
+    mBodyEndBoxes[k] = grown(bounds.end, r);
+    mBodyBoxes[k] = grown(bounds.swept, r);
     // An obstacle corner inside the box: the body's edges are needed this step.
-    const Box& grown = mBodyBoxes[k];
-    auto c = std::lower_bound(mCorners.begin(), mCorners.end(), grown.min.x,
+    const Box& box = mBodyBoxes[k];
+    auto c = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
                               [](Vec2 corner, double x) { return corner.x < x; });
-    for (; c != mCorners.end() && c->x <= grown.max.x && !mBodyNeedsEdges[k]; ++c)
-        mBodyNeedsEdges[k] = c->y >= grown.min.y && c->y <= grown.max.y;
+    for (; c != mCorners.end() && c->x <= box.max.x && !mBodyNeedsEdges[k]; ++c)
+        mBodyNeedsEdges[k] = c->y >= box.min.y && c->y <= box.max.y;
 }
 
 // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has turned
@@ -324,8 +321,7 @@ void World::prepare_body_edges(std::uint32_t k)
     // A box around the body, half its size wider, and the obstacles that touch it: a contact move
     // that stays inside the box can touch only those.
     const Box& box = mBodyBoxes[k];
-    const double room = 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y);
-    const Box around{{box.min.x - room, box.min.y - room}, {box.max.x + room, box.max.y + room}};
+    const Box around = grown(box, 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y));
     ObstaclesAround& near = mBodyObstacles[k];
     near.box = around;
     near.count = 0;
