@@ -68,6 +68,7 @@ SpringMesh mesh_of(std::span<const Vec2> hull, bool with_external)
         if (!inside(f)) continue;
         mesh.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
     }
+    put_springs_in_canonical_order(mesh); // the edge iterator's order depends on face addresses
     return mesh;
 }
 

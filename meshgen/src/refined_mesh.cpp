@@ -92,6 +92,7 @@ SpringMesh extract(const Cdt& cdt, Vertex first)
         if (f->is_in_domain())
             mesh.triangles.push_back(
                 {index.at(f->vertex(0)), index.at(f->vertex(1)), index.at(f->vertex(2))});
+    put_springs_in_canonical_order(mesh); // the edge iterator's order depends on face addresses
     return mesh;
 }
 

@@ -27,6 +27,12 @@ struct SpringMesh {
     std::vector<AssetTriangle> triangles; // counter-clockwise fill triangles covering the polygon
 };
 
+// Puts the springs after the hull springs in an order that depends only on which springs there are:
+// each runs from its lower particle index to its higher, sorted by kind, then by those indices. The
+// hull springs {k, k+1} stay first, in hull order. A CGAL triangulation lists its edges in an order
+// that depends on where its faces were allocated, so without this two bakes of one hull could differ.
+void put_springs_in_canonical_order(SpringMesh& mesh);
+
 // The source paper's greedy max-min-angle mesh (its section 5, docs/paper.md) of a validated
 // counter-clockwise hull; stops when the best candidate's minimum angle is below min_angle_deg, then
 // finishes the interior faces left with more than three particles as `finish` says (none: the paper

@@ -42,6 +42,41 @@ TEST(BakeCli, BakesEverySampleWithEveryAlgorithm)
     }
 }
 
+// Two bakes of the same hulls, each on two threads that take the jobs in whatever order they come:
+// every asset is the same, byte for byte (CGAL's edge order and the build time used to differ).
+TEST(BakeCli, TwoBakesGiveTheSameBytes)
+{
+    const fs::path dir = scratch_dir("bake_twice");
+    for (const char* out : {"first", "second"}) {
+        const CliRun run = run_meko("bake '" + samples_hulls() + "' -a all -j 2 --format both -o '" +
+                                        (dir / out).string() + "'",
+                                    dir);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+    }
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "first")) {
+        SCOPED_TRACE(entry.path().filename().string());
+        EXPECT_EQ(slurp(entry.path()), slurp(dir / "second" / entry.path().filename()));
+        ++files;
+    }
+    EXPECT_GE(files, 20u);
+    const fs::path star = dir / "first" / "star.cdt.meko";
+    EXPECT_EQ(read_asset(star).metrics.build_ms, 0.0);
+    const CliRun inspect = run_meko("inspect '" + star.string() + "'", dir);
+    EXPECT_NE(inspect.out.find("not recorded"), std::string::npos) << inspect.out;
+}
+
+TEST(BakeCli, RecordsTheBuildTimeWhenAsked)
+{
+    const fs::path dir = scratch_dir("bake_build_time");
+    write_text(dir / "good.hull.json", good_hull);
+    const CliRun run = run_meko("bake '" + (dir / "good.hull.json").string() +
+                                    "' -a cdt --record-build-time -o '" + dir.string() + "'",
+                                dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_GT(read_asset(dir / "good.cdt.meko").metrics.build_ms, 0.0);
+}
+
 TEST(BakeCli, ReportFollowsTheSchema)
 {
     const fs::path dir = scratch_dir("bake_schema");

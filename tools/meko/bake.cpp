@@ -31,8 +31,9 @@ struct BakeSettings {
     unsigned jobs = 0;
     std::string report;
     MeshOverrides overrides;
-    bool preview = false; // also write <name>.<algorithm>.png, a picture of each mesh
-    bool strict = false;  // a mesh with floppy modes fails its bake instead of warning
+    bool preview = false;           // also write <name>.<algorithm>.png, a picture of each mesh
+    bool strict = false;            // a mesh with floppy modes fails its bake instead of warning
+    bool record_build_time = false; // write metrics.build_ms into the assets (they then differ per bake)
 };
 
 // One hull to bake: where it came from and, when it could be read, its contents.
@@ -134,7 +135,11 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
     result.algorithm = meshgen::to_string(job.algorithm);
     try {
         const meshgen::HullSource& hull = *job.input->hull;
-        const Asset asset = meshgen::bake(hull, job.algorithm);
+        Asset asset = meshgen::bake(hull, job.algorithm);
+        // A wall-clock time is the only part of an asset that differs between two bakes of one hull;
+        // the report keeps it.
+        const double build_ms = asset.metrics.build_ms;
+        if (!settings.record_build_time) asset.metrics.build_ms = 0.0;
         if (settings.strict && asset.metrics.floppy_modes > 0)
             throw Error("", "--strict", floppy_problem(asset.metrics));
         for (AssetFormat format : chosen_formats(settings.format)) {
@@ -150,6 +155,7 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
             result.outputs.push_back(png.string());
         }
         result.metrics = asset.metrics;
+        result.metrics.build_ms = build_ms;
         result.ok = true;
     } catch (const std::exception& e) {
         result.error = e.what();
@@ -260,6 +266,9 @@ void add_bake_command(CLI::App& app, int& exit_code)
     add_mesh_flags(*sub, settings->overrides);
     sub->add_flag("--strict", settings->strict,
                   "a mesh with floppy modes is an error (not written) instead of a warning");
+    sub->add_flag("--record-build-time", settings->record_build_time,
+                  "write the mesh algorithm's time into each asset (metrics.build_ms); without it the "
+                  "field is 0, so that two bakes of a hull give the same bytes");
     sub->add_flag("--preview", settings->preview,
                   "also write <name>.<algorithm>.png: the mesh's fill triangles and springs by kind");
     sub->callback([settings, &exit_code] { exit_code = bake(*settings); });

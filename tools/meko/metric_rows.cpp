@@ -35,7 +35,10 @@ const std::vector<MetricRow>& metric_rows()
         number("worst radius-edge", &QualityMetrics::worst_radius_edge),
         {"floppy modes", [](const QualityMetrics& m) { return std::to_string(m.floppy_modes); }},
         number("stable dt (s)", &QualityMetrics::stable_dt),
-        number("build (ms)", &QualityMetrics::build_ms, 3),
+        {"build (ms)",
+         [](const QualityMetrics& m) {
+             return m.build_ms > 0.0 ? format_number(m.build_ms, 3) : "not recorded";
+         }},
     };
     return rows;
 }

@@ -43,7 +43,9 @@ AssetFormat assetFormatForPath(const QString& path)
 
 void exportAsset(const Asset& asset, const QString& path)
 {
-    write_asset(asset, toPath(path), assetFormatForPath(path));
+    Asset written = asset;
+    written.metrics.build_ms = 0.0; // as meko bake writes it: the bytes depend only on the hull
+    write_asset(written, toPath(path), assetFormatForPath(path));
 }
 
 bool isProjectFile(const QString& path)
