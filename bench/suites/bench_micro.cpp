@@ -28,8 +28,10 @@ SuiteResult run_google_benchmark(const SuiteContext& context, const std::string&
     const auto out = context.out / result_name;
     const auto partial = context.out / (result_name + ".partial");
     const std::string quick = context.scale == Scale::full ? "" : " --benchmark_min_time=0.01";
-    const std::string command = "'" + path.string() + "' --benchmark_out='" + partial.string() +
-                                "' --benchmark_out_format=json" + quick + " >&2";
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string&&.
+    std::string command = "'";
+    command.append(path.string()).append("' --benchmark_out='").append(partial.string());
+    command.append("' --benchmark_out_format=json").append(quick).append(" >&2");
     std::cerr << "[bench] micro: " << command << '\n';
     if (std::system(command.c_str()) != 0) throw Error(path.string(), "", "the micro-benchmark failed");
     std::filesystem::rename(partial, out); // a failed run keeps the previous results
