@@ -241,6 +241,20 @@ def peers(doc):
     if "meko-60hz" in engines and at_frame:
         ratios(rows, "meko-60hz", at_frame, "Each 60 Hz peer's time over meko-60hz's (every engine at the 60 Hz "
                "frame with its own sub-steps)")
+    contacts(rows, engines)
+
+
+def contacts(rows, engines):
+    """Touching contacts after the last step, between bodies / with the terrain, per engine."""
+    if not any("body_contacts" in r for by_engine in rows.values() for r in by_engine.values()):
+        return  # results from before the records counted them
+    print("\nTouching contacts after the last step, between bodies / with the terrain (as each engine "
+          "counts them):\n")
+    print("| bodies | " + " | ".join(engines) + " |\n|---:|" + "---:|" * len(engines))
+    for (bodies, _), by_engine in sorted(rows.items()):
+        print("| {:,} | ".format(bodies) + " | ".join(
+            "{:,} / {:,}".format(by_engine[e]["body_contacts"], by_engine[e]["obstacle_contacts"])
+            if e in by_engine else "-" for e in engines) + " |")
 
 
 def ratios(rows, base, engines, title):

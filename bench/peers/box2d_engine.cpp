@@ -88,10 +88,21 @@ void add_body(b2World& world, const DropProblem& problem, Vec2 origin, int16 gro
     }
 }
 
+// Touching contacts after the last step: between two particles, and against the static terrain.
+void count_contacts(b2World& world, DropRun& run)
+{
+    for (b2Contact* c = world.GetContactList(); c != nullptr; c = c->GetNext()) {
+        if (!c->IsTouching()) continue;
+        const bool terrain = c->GetFixtureA()->GetBody()->GetType() == b2_staticBody ||
+                             c->GetFixtureB()->GetBody()->GetType() == b2_staticBody;
+        ++(terrain ? run.obstacle_contacts : run.body_contacts);
+    }
+}
+
 DropRun run_box2d(const DropProblem& problem)
 {
     b2World world(to_b2(problem.gravity));
-    // meko never sleeps bodies; neither do the peers, so every engine does the same work.
+    // Sleeping off, as Chipmunk2D's default; the records say which engines sleep.
     world.SetAllowSleeping(false);
     add_terrain(world, problem);
     std::vector<b2Body*> particles;
@@ -110,6 +121,7 @@ DropRun run_box2d(const DropProblem& problem)
         const b2Vec2 p = body->GetPosition();
         run.positions.push_back({p.x, p.y});
     }
+    count_contacts(world, run);
     return run;
 }
 

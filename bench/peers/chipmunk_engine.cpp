@@ -102,6 +102,27 @@ void add_body(ChipmunkScene& scene, const DropProblem& problem, Vec2 origin, cpG
     }
 }
 
+// Touching arbiters of the particles after the last step: between two particles (each seen from both
+// of its bodies, so counted twice) and against the static terrain.
+void count_contacts(const ChipmunkScene& scene, DropRun& run)
+{
+    std::size_t counts[2] = {0, 0}; // twice the particle pairs, terrain contacts
+    for (cpBody* body : scene.bodies()) {
+        cpBodyEachArbiter(
+            body,
+            [](cpBody*, cpArbiter* arbiter, void* data) {
+                if (cpArbiterGetCount(arbiter) == 0) return;
+                CP_ARBITER_GET_BODIES(arbiter, a, b);
+                const bool terrain =
+                    cpBodyGetType(a) == CP_BODY_TYPE_STATIC || cpBodyGetType(b) == CP_BODY_TYPE_STATIC;
+                ++static_cast<std::size_t*>(data)[terrain ? 1 : 0];
+            },
+            counts);
+    }
+    run.body_contacts = counts[0] / 2;
+    run.obstacle_contacts = counts[1];
+}
+
 DropRun run_chipmunk(const DropProblem& problem)
 {
     ChipmunkScene scene;
@@ -120,6 +141,7 @@ DropRun run_chipmunk(const DropProblem& problem)
         const cpVect p = cpBodyGetPosition(body);
         run.positions.push_back({p.x, p.y});
     }
+    count_contacts(scene, run);
     return run;
 }
 

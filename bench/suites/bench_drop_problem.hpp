@@ -31,6 +31,11 @@ struct DropRun {
     std::vector<Vec2> positions; // final particle positions (m)
     double wall_seconds = 0.0;   // wall time of the stepping loop alone (s)
     int substeps = 0;            // sub-steps the engine chose inside each step (0: not its choice)
+    // Touching contacts after the last step, as the engine counts them: meko a particle against an
+    // edge or a segment (an obstacle corner against a hull edge counts as a body contact), the
+    // peers a pair of touching shapes (circle-circle, circle-segment).
+    std::size_t body_contacts = 0;     // between two bodies
+    std::size_t obstacle_contacts = 0; // with the terrain and the walls
 };
 
 // What went wrong in a run, judged the same way for every engine.

@@ -41,7 +41,8 @@ DropRun run_meko_drop(const DropProblem& problem, Integrator integrator)
     const auto start = std::chrono::steady_clock::now();
     for (int step = 0; step < problem.steps; ++step) world.advance(problem.step_dt);
     const auto stop = std::chrono::steady_clock::now();
-    return {world_positions(world), std::chrono::duration<double>(stop - start).count()};
+    return {world_positions(world), std::chrono::duration<double>(stop - start).count(), 0,
+            world.last_body_contacts(), world.last_contacts()};
 }
 
 DropRun run_meko_frames(const DropProblem& problem, Integrator integrator)
@@ -50,7 +51,8 @@ DropRun run_meko_frames(const DropProblem& problem, Integrator integrator)
     const auto start = std::chrono::steady_clock::now();
     for (int step = 0; step < problem.steps; ++step) world.step();
     const auto stop = std::chrono::steady_clock::now();
-    return {world_positions(world), std::chrono::duration<double>(stop - start).count(), world.substeps()};
+    return {world_positions(world), std::chrono::duration<double>(stop - start).count(), world.substeps(),
+            world.last_body_contacts(), world.last_contacts()};
 }
 
 std::vector<Vec2> world_positions(const World& world)

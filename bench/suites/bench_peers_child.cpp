@@ -155,7 +155,9 @@ private:
     }
     [[noreturn]] void fail(std::string_view expected, std::string_view found) const
     {
-        error("'" + std::string(expected) + "'", found.empty() ? "nothing" : "'" + std::string(found) + "'");
+        // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string&&.
+        const auto quoted = [](std::string_view text) { return std::string("'").append(text).append("'"); };
+        error(quoted(expected), found.empty() ? "nothing" : quoted(found));
     }
     [[noreturn]] void error(const std::string& expected, std::string_view found) const
     {
@@ -244,6 +246,8 @@ void write_drop_run(const std::filesystem::path& path, const DropRun& run)
     out.line(run_magic, format_version);
     out.line("wall_seconds", run.wall_seconds);
     out.points("positions", run.positions);
+    out.line("body_contacts", run.body_contacts);
+    out.line("obstacle_contacts", run.obstacle_contacts);
     write_file_atomically(path, out.text());
 }
 
@@ -254,6 +258,8 @@ DropRun read_drop_run(const std::filesystem::path& path)
     DropRun run;
     run.wall_seconds = in.value("wall_seconds");
     run.positions = in.points("positions");
+    run.body_contacts = in.count("body_contacts");
+    run.obstacle_contacts = in.count("obstacle_contacts");
     in.end();
     return run;
 }

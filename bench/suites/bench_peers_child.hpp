@@ -40,6 +40,8 @@
 //   meko-drop-run 1
 //   wall_seconds SECONDS          the stepping loop alone
 //   positions COUNT               then COUNT points: final particle positions, body by body
+//   body_contacts COUNT           touching contacts between bodies after the last step
+//   obstacle_contacts COUNT       touching contacts with the terrain and walls after the last step
 //
 // A file that does not read throws meko::Error naming the file and the line:
 // "<file>: line 4: expected 'steps COUNT', found 'step 360'".

@@ -91,6 +91,8 @@ nlohmann::json measure(const PeerEngine& engine, const DropProblem& problem, Sca
         {"tunneled_particles", verdict.tunneled_particles},
         {"tunneled", verdict.tunneled_particles > 0},
         {"blew_up", verdict.blew_up},
+        {"body_contacts", run.body_contacts},
+        {"obstacle_contacts", run.obstacle_contacts},
     };
 }
 

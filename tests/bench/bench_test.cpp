@@ -89,9 +89,9 @@ void check_peers_schema_and_meko_never_tunnels()
     expect_envelope(doc, "peers");
     bool saw_meko = false;
     for (const auto& r : doc["records"]) {
-        for (const char* key :
-             {"engine", "version", "bodies", "particles", "springs", "step_dt", "steps", "simulated_s",
-              "wall_s", "wall_per_simulated_s", "tunneled_particles", "tunneled", "blew_up"}) {
+        for (const char* key : {"engine", "version", "bodies", "particles", "springs", "step_dt", "steps",
+                                "simulated_s", "wall_s", "wall_per_simulated_s", "tunneled_particles",
+                                "tunneled", "blew_up", "body_contacts", "obstacle_contacts"}) {
             EXPECT_TRUE(r.contains(key)) << key;
         }
         EXPECT_GT(r["particles"].get<int>(), 0);

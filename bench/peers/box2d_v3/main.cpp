@@ -131,6 +131,26 @@ void add_springs(b2WorldId world, const Asset& asset, const std::vector<b2BodyId
     }
 }
 
+// Touching contacts after the last step: between two particles (each seen from both of its bodies,
+// so counted twice) and against the static terrain.
+void count_contacts(const std::vector<b2BodyId>& particles, DropRun& run)
+{
+    std::vector<b2ContactData> contacts;
+    std::size_t twice_between = 0;
+    for (const b2BodyId body : particles) {
+        contacts.resize(static_cast<std::size_t>(b2Body_GetContactCapacity(body)));
+        const int count = b2Body_GetContactData(body, contacts.data(), static_cast<int>(contacts.size()));
+        for (int k = 0; k < count; ++k) {
+            const b2ContactData& c = contacts[static_cast<std::size_t>(k)];
+            if (c.manifold.pointCount == 0) continue;
+            const bool terrain = b2Body_GetType(b2Shape_GetBody(c.shapeIdA)) == b2_staticBody ||
+                                 b2Body_GetType(b2Shape_GetBody(c.shapeIdB)) == b2_staticBody;
+            ++(terrain ? run.obstacle_contacts : twice_between);
+        }
+    }
+    run.body_contacts = twice_between / 2;
+}
+
 DropRun run_box2d_v3(const DropProblem& problem)
 {
     const b2WorldId world = make_world(problem);
@@ -154,6 +174,7 @@ DropRun run_box2d_v3(const DropProblem& problem)
         const b2Pos p = b2Body_GetPosition(body);
         run.positions.push_back({p.x, p.y});
     }
+    count_contacts(particles, run);
     b2DestroyWorld(world);
     return run;
 }
