@@ -248,24 +248,24 @@ def contacts(rows, engines):
     """Touching contacts after the last step, between bodies / with the terrain, per engine."""
     if not any("body_contacts" in r for by_engine in rows.values() for r in by_engine.values()):
         return  # results from before the records counted them
-    print("\nTouching contacts after the last step, between bodies / with the terrain (as each engine "
-          "counts them):\n")
-    print("| bodies | " + " | ".join(engines) + " |\n|---:|" + "---:|" * len(engines))
-    for (bodies, _), by_engine in sorted(rows.items()):
-        print("| {:,} | ".format(bodies) + " | ".join(
-            "{:,} / {:,}".format(by_engine[e]["body_contacts"], by_engine[e]["obstacle_contacts"])
-            if e in by_engine else "-" for e in engines) + " |")
+    per_engine_table(rows, engines, "Touching contacts after the last step, between bodies / with the terrain "
+                     "(as each engine counts them)",
+                     lambda r, _: "{:,} / {:,}".format(r["body_contacts"], r["obstacle_contacts"]))
 
 
 def ratios(rows, base, engines, title):
     """One table: each engine's time over the `base` engine's, per body count."""
+    per_engine_table(rows, engines, title, lambda r, by_engine: fmt(
+        r["wall_per_simulated_s"] / by_engine[base]["wall_per_simulated_s"]) + "x")
+
+
+def per_engine_table(rows, engines, title, cell):
+    """A row per body count, a column per engine: cell(record, records of that body count)."""
     print("\n%s:\n" % title)
     print("| bodies | " + " | ".join(engines) + " |\n|---:|" + "---:|" * len(engines))
     for (bodies, _), by_engine in sorted(rows.items()):
-        base_time = by_engine[base]["wall_per_simulated_s"]
         print("| {:,} | ".format(bodies) + " | ".join(
-            fmt(by_engine[e]["wall_per_simulated_s"] / base_time) + "x" if e in by_engine else "-"
-            for e in engines) + " |")
+            cell(by_engine[e], by_engine) if e in by_engine else "-" for e in engines) + " |")
 
 
 def main():

@@ -48,14 +48,15 @@ void World::project_xpbd_springs(const Body& body, double h)
 void World::integrate_xpbd(double h)
 {
     const double gx = mDef.gravity.x, gy = mDef.gravity.y;
+    const bool external = !mForcedParticles.empty();
     mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t b = begin; b < end; ++b) {
             if (mAsleep[b]) continue;
             const Body& body = mBodies[b];
             const std::uint32_t first = body.first_particle, last = first + body.particle_count;
             for (std::uint32_t p = first; p < last; ++p) {
-                const double ax = gx + (mHasExternalForces ? mExtFX[p] * mInvMass[p] : 0.0);
-                const double ay = gy + (mHasExternalForces ? mExtFY[p] * mInvMass[p] : 0.0);
+                const double ax = gx + (external ? mExtFX[p] * mInvMass[p] : 0.0);
+                const double ay = gy + (external ? mExtFY[p] * mInvMass[p] : 0.0);
                 mSX[p] = h * (mVX[p] + h * ax);
                 mSY[p] = h * (mVY[p] + h * ay);
             }

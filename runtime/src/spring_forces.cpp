@@ -188,8 +188,9 @@ void World::gather_forces(std::size_t begin, std::size_t end, bool external)
 // external force is exactly zero, so the result is the same bit for bit.
 void World::evaluate(const double* x, const double* y, const double* vx, const double* vy)
 {
+    // No forced particle counts as few; more than a few: every particle's external force is read.
     const bool few_forced = mForcedParticles.size() <= mX.size() / 8;
-    const bool external = mHasExternalForces && !few_forced;
+    const bool external = !few_forced;
     if (!mLargeBody) {
         mPool->parallel_for(mForceBlocks.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
             for (std::size_t k = begin; k < end; ++k) {
@@ -207,7 +208,7 @@ void World::evaluate(const double* x, const double* y, const double* vx, const d
             gather_forces(begin, end, external);
         });
     }
-    if (mHasExternalForces && few_forced) {
+    if (few_forced) {
         for (const std::uint32_t p : mForcedParticles) gather_forces(p, p + 1, true);
     }
     if (!mPressureBodies.empty()) add_pressure_forces(x, y);

@@ -295,7 +295,6 @@ void World::apply_force(std::uint32_t particle, Vec2 force)
     wake_particle_body(particle);
     mExtFX.at(particle) += force.x;
     mExtFY.at(particle) += force.y;
-    mHasExternalForces = true;
     if (mForced[particle]) return;
     mForced[particle] = 1;
     mForcedParticles.push_back(particle);

@@ -29,10 +29,9 @@ double separation(const Box& a, const Box& b)
 
 } // namespace
 
-// A margin shared by every body such that the boxes grown by it do not overlap (for pairs whose
-// filters let them touch and that are not both asleep, the pairs the sweep looks at): under half
-// the smallest separation, at most the smallest box's size.
-// Zero when two such boxes are too close. mBodyOrder is sorted by box min x.
+// A margin shared by every body such that the boxes grown by it do not overlap (for the pairs the
+// sweep looks at, sweep_looks_at): under half the smallest separation, at most the smallest box's
+// size. Zero when two such boxes are too close. mBodyOrder is sorted by box min x.
 double World::room_margin() const
 {
     double limit = INFINITY;
@@ -45,11 +44,8 @@ double World::room_margin() const
             {scale, std::abs(box.min.x), std::abs(box.min.y), std::abs(box.max.x), std::abs(box.max.y)});
         for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
             const Box& other = mBodyBoxes[mBodyOrder[j]];
-            if (other.min.x - box.max.x >= closest) break; // and so are the boxes after it
-            const std::uint32_t a = mBodyOrder[i];
-            const std::uint32_t b = mBodyOrder[j];
-            if (!filters_can_touch(mBodies[a], mBodies[b])) continue;
-            if (mAsleep[a] && mAsleep[b]) continue; // as in the sweep; waking either ends the rooms
+            if (other.min.x - box.max.x >= closest) break;               // and so are the boxes after it
+            if (!sweep_looks_at(mBodyOrder[i], mBodyOrder[j])) continue; // waking a sleeper ends the rooms
             closest = std::min(closest, separation(box, other));
         }
     }

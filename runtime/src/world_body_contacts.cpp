@@ -238,9 +238,14 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 
 } // namespace
 
-bool World::filters_can_touch(const Body& a, const Body& b)
+// The pairs of bodies the sweep looks at (when their boxes overlap): filters that let them touch,
+// and not both asleep (two still bodies: nothing new between them). The rooms of bodies apart are
+// kept apart for exactly these pairs.
+bool World::sweep_looks_at(std::uint32_t a, std::uint32_t b) const
 {
-    return (a.category & b.mask) != 0 && (b.category & a.mask) != 0;
+    const Body& p = mBodies[a];
+    const Body& q = mBodies[b];
+    return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 && !(mAsleep[a] && mAsleep[b]);
 }
 
 void World::HullEdgeArrays::resize(std::size_t count)
@@ -662,8 +667,7 @@ void World::find_body_pairs()
             const Box& other = mBodyBoxes[b];
             if (other.min.x > box.max.x) break;
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
-            if (!filters_can_touch(mBodies[a], mBodies[b])) continue;
-            if (mAsleep[a] && mAsleep[b]) continue; // two still bodies: nothing new between them
+            if (!sweep_looks_at(a, b)) continue;
             mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
         }
     }

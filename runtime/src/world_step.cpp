@@ -30,14 +30,12 @@ void World::integrate_step(double h)
 
 void World::clear_external_forces()
 {
-    if (!mHasExternalForces) return;
     for (const std::uint32_t p : mForcedParticles) {
         mExtFX[p] = 0.0;
         mExtFY[p] = 0.0;
         mForced[p] = 0;
     }
     mForcedParticles.clear();
-    mHasExternalForces = false;
 }
 
 void World::advance(double h)

@@ -414,9 +414,8 @@ private:
 
     std::vector<double> mX, mY, mVX, mVY, mInvMass, mMass, mFX, mFY;
     std::vector<double> mExtFX, mExtFY; // external forces for the next step
-    bool mHasExternalForces = false;
     // The particles given a force since the last step (each once, mForced marks them), so that
-    // clearing costs what was applied, not a pass over every particle.
+    // clearing costs what was applied, not a pass over every particle; none: no external forces.
     std::vector<std::uint32_t> mForcedParticles;
     std::vector<std::uint8_t> mForced;
 
@@ -486,7 +485,7 @@ private:
     void prepare_body_edges(std::uint32_t body);
     void sort_bodies_by_box();
     void find_body_pairs();
-    static bool filters_can_touch(const Body& a, const Body& b);
+    bool sweep_looks_at(std::uint32_t a, std::uint32_t b) const;
     double room_margin() const; // world_bodies_apart.cpp
     void keep_bodies_apart();
     bool bodies_still_apart();
