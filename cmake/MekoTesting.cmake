@@ -12,6 +12,8 @@ function(meko_add_test_suite name)
     MEKO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     MEKO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
     MEKO_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  # Listing the tests takes well under a second even under sanitizers; 60 s is 60 times that for a
+  # loaded machine (the default, 5 s, is not enough margin).
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -25,5 +25,5 @@ target_link_libraries(meko_editor_widgets PUBLIC meko_editor_document Qt6::Widge
                                           PRIVATE Qt6::Charts meko::palette meko::warnings)
 
 add_executable(meko-editor main.cpp)
-target_link_libraries(meko-editor PRIVATE meko_editor_widgets meko::warnings)
+target_link_libraries(meko-editor PRIVATE meko_editor_widgets meko::faults meko::warnings)
 install(TARGETS meko-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,8 @@
 
 #include "import_session.hpp"
 #include "main_window.hpp"
+#include "meko/error.hpp"
+#include "meko/faults/kill_point.hpp"
 #include "meko/world.hpp"
 #include "mesh_pane.hpp"
 #include "preview.hpp"
@@ -72,6 +74,12 @@ int takeScreenshot(meko::editor::MainWindow& window, const QString& out, double 
 
 int main(int argc, char** argv)
 {
+    try {
+        meko::faults::kill_at_point_from_environment(); // for the fault tests: unset, nothing happens
+    } catch (const meko::Error& e) {
+        std::fprintf(stderr, "meko-editor: %s\n", e.what());
+        return 2;
+    }
     QApplication app(argc, argv);
     QApplication::setApplicationName("meko-editor");
     QApplication::setOrganizationName("meko");

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -55,7 +56,21 @@ std::pair<FileHandle, std::filesystem::path> create_temporary(const std::filesys
     throw Error(path.string(), "", "cannot create a temporary file beside it: " + errno_text(last_error));
 }
 
+// The observer of every atomic write in the process: nobody unless a program installs one.
+std::atomic<WriteObserver> write_observer{nullptr};
+
+void observe(WriteStage stage, std::size_t written, std::size_t total)
+{
+    if (const WriteObserver observer = write_observer.load(std::memory_order_relaxed))
+        observer(WriteProgress{stage, written, total});
+}
+
 } // namespace
+
+void set_write_observer(WriteObserver observer)
+{
+    write_observer.store(observer);
+}
 
 std::vector<std::byte> read_file_bytes(const std::filesystem::path& path)
 {
@@ -77,6 +92,7 @@ std::vector<std::byte> read_file_bytes(const std::filesystem::path& path)
 
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::byte> bytes)
 {
+    observe(WriteStage::before_temporary, 0, bytes.size());
     // Named variables, not a structured binding: C++20 lets a lambda capture bindings, clang 14 does not.
     std::pair<FileHandle, std::filesystem::path> created = create_temporary(path);
     FileHandle& file = created.first;
@@ -88,14 +104,22 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
         throw Error(path.string(), "", problem);
     };
     errno = 0;
-    if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
-        fail("cannot write: " + errno_text(errno));
-    if (std::fflush(file.get()) != 0) fail("cannot write: " + errno_text(errno));
+    // A chunk at a time, flushed, so that what an observer is shown is in the temporary file.
+    for (std::size_t at = 0; at < bytes.size(); at += atomic_write_chunk) {
+        const std::span<const std::byte> chunk =
+            bytes.subspan(at, std::min(atomic_write_chunk, bytes.size() - at));
+        if (std::fwrite(chunk.data(), 1, chunk.size(), file.get()) != chunk.size() ||
+            std::fflush(file.get()) != 0)
+            fail("cannot write: " + errno_text(errno));
+        observe(WriteStage::temporary_growing, at + chunk.size(), bytes.size());
+    }
     const int close_result = std::fclose(file.release());
     if (close_result != 0) fail("cannot write: " + errno_text(errno));
+    observe(WriteStage::before_rename, bytes.size(), bytes.size());
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) fail("cannot replace: " + ec.message());
+    observe(WriteStage::after_rename, bytes.size(), bytes.size());
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text)

@@ -11,6 +11,11 @@ foreach(src IN LISTS MEKO_EDITOR_TESTS)
   else()
     target_link_libraries(editor_${name} PRIVATE meko_editor_widgets Qt6::Test meko::warnings)
   endif()
+  if(name STREQUAL kill_test)
+    target_link_libraries(editor_${name} PRIVATE meko::faults) # its child kills itself where told
+    add_dependencies(editor_${name} meko-editor)              # and it runs the real editor's main()
+    target_compile_definitions(editor_${name} PRIVATE MEKO_EDITOR="$<TARGET_FILE:meko-editor>")
+  endif()
   target_compile_definitions(editor_${name} PRIVATE MEKO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
   add_test(NAME editor.${name} COMMAND editor_${name})
   set_tests_properties(editor.${name} PROPERTIES LABELS gui

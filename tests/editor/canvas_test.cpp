@@ -4,6 +4,7 @@
 #include <QWheelEvent>
 
 #include <cmath>
+#include <limits>
 
 #include "canvas.hpp"
 #include "document.hpp"
@@ -60,7 +61,8 @@ private slots:
         mCanvas = new Canvas(mDoc);
         mCanvas->resize(400, 400);
         mCanvas->show();
-        QVERIFY(QTest::qWaitForWindowExposed(mCanvas));
+        QVERIFY(
+            QTest::qWaitForWindowExposed(mCanvas, std::numeric_limits<int>::max())); // a state, not a time
         mCanvas->setView(pixelsPerUnit, origin);
         mCanvas->setSnapToGrid(false);
     }

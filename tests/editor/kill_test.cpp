@@ -1,12 +1,15 @@
-// The editor killed for real (SIGKILL) while it saves and while it autosaves: the project file is
-// always a whole project, the old one or the new one, never cut short; and a new editor process
-// recovers the autosave the killed one left, so the document comes back.
+// The editor killed (SIGKILL) while it saves and while it autosaves: the project file is always a
+// whole project, the old one or the new one, never cut short; and a new editor recovers the
+// autosave the killed one left, so the document comes back.
 //
 // The child is this test program started again with --child: a real MainWindow that saves (or
-// autosaves) a large hull in a loop until it is killed. The parent kills it at several delays
-// after its first write.
+// autosaves) a hull. Told by MEKO_KILL_AT (meko::faults, as meko-editor's main() reads it), it
+// kills itself at a chosen point of its first write: before the temporary exists, in the middle of
+// the temporary, after the temporary and before the rename, after the rename. What each point must
+// leave is asserted exactly, whatever the machine's speed or load. One more child per mode writes
+// in a loop and is killed from outside at a random moment: a smoke check that asserts only that
+// the file is whole.
 #include <QDir>
-#include <QElapsedTimer>
 #include <QProcess>
 #include <QSettings>
 #include <QStandardPaths>
@@ -14,17 +17,19 @@
 #include <QTest>
 #include <QThread>
 
-#include <poll.h>
 #include <signal.h>
-#include <sys/inotify.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
+#include <random>
 
 #include "document.hpp"
 #include "main_window.hpp"
+#include "meko/error.hpp"
+#include "meko/faults/kill_point.hpp"
 #include "mesh_pane.hpp"
 #include "project_file.hpp"
 
@@ -33,13 +38,12 @@ using namespace meko::editor;
 
 namespace {
 
-// Particles on the saved hull: enough that a write takes long enough for kills to land inside it.
-constexpr int savedParticles = 6000;
-// Kills per mode, at delays of 1..kills times `killStepMs` after the child's first write.
-constexpr int kills = 8;
-constexpr int killStepMs = 4;
-// Longest wait for the child's first write (the ASan build is slow to start).
-constexpr int readyTimeoutMs = 120000;
+// Particles on the written hull: its file is several 4 KiB chunks, so a write has a middle.
+constexpr int savedParticles = 400;
+// The child's exit code when its write ended and no kill point fired.
+constexpr int notKilled = 4;
+// The smoke check's external kill lands this many milliseconds at most after the first write.
+constexpr int smokeKillWindowMs = 40;
 
 // A circle of `count` particles, counter-clockwise, whose first particle is moved out by `bump`.
 std::vector<Vec2> circle(int count, double bump)
@@ -52,6 +56,9 @@ std::vector<Vec2> circle(int count, double bump)
     }
     return points;
 }
+
+const std::vector<Vec2> oldHull = circle(40, 0.0);
+const std::vector<Vec2> newHull = circle(savedParticles, 0.5);
 
 meshgen::HullSource projectOf(const std::vector<Vec2>& points)
 {
@@ -76,33 +83,58 @@ QMessageBox::StandardButton discard(const QString&, const QString&, QMessageBox:
     return QMessageBox::Discard;
 }
 
-// The child: saves (mode "save") or autosaves (mode "autosave") the large hull until killed,
-// touching `ready` after its first write.
-int runChild(const QString& dir, const QString& mode)
+QString projectPath(const QString& dir)
 {
+    return QDir(dir).filePath("project.hull.json");
+}
+
+// The child: saves (mode "save") or autosaves (mode "autosave") the new hull once, or (`repeat`
+// "loop") until it is killed, touching `ready` after its first write.
+int runChild(const QString& dir, const QString& mode, const QString& repeat)
+{
+    try {
+        faults::kill_at_point_from_environment(); // as meko-editor's main() does
+    } catch (const Error& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    }
     useTestPaths(dir);
     MainWindow window;
     window.setPrompter(discard);
     for (MeshPane* pane : window.panes()) pane->setAlgorithm(meshgen::Algorithm::cdt);
-    window.document()->reset(projectOf(circle(savedParticles, 0.5)), true, QString());
+    window.document()->reset(projectOf(newHull), true, QString());
     window.document()->markRecovered(); // unsaved, so autosave writes it
-    const QString project = QDir(dir).filePath("project.hull.json");
-    const QString ready = QDir(dir).filePath("ready");
     for (bool first = true;; first = false) {
         if (mode == "save") {
-            if (!window.saveTo(project)) return 2;
+            if (!window.saveTo(projectPath(dir))) return 2;
         } else {
             window.writeAutosave();
             if (!QFileInfo::exists(MainWindow::autosavePath())) return 3;
         }
-        if (first) QFile(ready).open(QIODevice::WriteOnly);
+        if (repeat != "loop") return notKilled;
+        if (first) QFile(QDir(dir).filePath("ready")).open(QIODevice::WriteOnly);
     }
 }
 
-// Hidden temporaries a killed writer left beside the files in `dir`.
-int temporariesIn(const QString& dir)
+// The hidden temporaries beside the files in `dir`.
+QStringList temporariesIn(const QString& dir)
 {
-    return static_cast<int>(QDir(dir).entryList({".*.tmp"}, QDir::Files | QDir::Hidden).size());
+    return QDir(dir).entryList({".*.tmp"}, QDir::Files | QDir::Hidden);
+}
+
+void removeTemporaries(const QString& dir)
+{
+    for (const QString& name : temporariesIn(dir)) QFile::remove(QDir(dir).filePath(name));
+}
+
+// The hull in the project file at `path`, or nothing when it is not a whole project.
+std::optional<std::vector<Vec2>> hullIn(const QString& path)
+{
+    try {
+        return readProject(path).hull;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
 }
 
 } // namespace
@@ -112,89 +144,103 @@ class KillTest : public QObject {
 
     QTemporaryDir mDir;
 
-    // Starts the child in `mode` and waits for its first write; then kills it `delayMs` later or,
-    // with `delayMs` < 0, as soon as a write creates its temporary in `watched` (an inotify event),
-    // so that the kill lands inside the write.
-    void startAndKill(const QString& mode, int delayMs, const QString& watched)
+    // Runs the child in `mode`; with `killPoint` it kills itself there in its first write, without
+    // it the child loops and is killed from outside a random moment after its first write.
+    void runKilledChild(const QString& mode, const QString& killPoint)
     {
         QFile::remove(mDir.filePath("ready"));
         QProcess child;
         child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        child.start(QCoreApplication::applicationFilePath(), {"--child", mDir.path(), mode});
-        QVERIFY(child.waitForStarted());
-        QElapsedTimer clock;
-        clock.start();
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.remove(faults::kill_point_variable);
+        if (!killPoint.isEmpty()) environment.insert(faults::kill_point_variable, killPoint);
+        child.setProcessEnvironment(environment);
+        const QString repeat = killPoint.isEmpty() ? "loop" : "once";
+        child.start(QCoreApplication::applicationFilePath(), {"--child", mDir.path(), mode, repeat});
+        QVERIFY(child.waitForStarted(-1));
+        if (killPoint.isEmpty()) killAfterFirstWrite(child);
+        QVERIFY(child.waitForFinished(-1));
+        QVERIFY2(
+            child.exitStatus() == QProcess::CrashExit,
+            qPrintable(QString("the child exited with %1 instead of being killed").arg(child.exitCode())));
+        QCOMPARE(child.exitCode(), SIGKILL);
+    }
+
+    // Waits (for a state, not a time) until the looping child has written once, then kills it
+    // after a random delay.
+    void killAfterFirstWrite(QProcess& child)
+    {
         while (!QFileInfo::exists(mDir.filePath("ready"))) {
             QVERIFY2(child.state() == QProcess::Running, "the child ended before its first write");
-            QVERIFY2(clock.elapsed() < readyTimeoutMs, "the child did not write in time");
             QThread::msleep(2);
         }
-        if (delayMs >= 0) {
-            QThread::msleep(static_cast<unsigned long>(delayMs));
-        } else {
-            QVERIFY2(awaitTemporary(watched), "no write created a temporary");
-        }
+        std::mt19937 random{std::random_device{}()};
+        QThread::msleep(std::uniform_int_distribution<unsigned long>(0, smokeKillWindowMs)(random));
         ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
-        QVERIFY(child.waitForFinished());
-        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
     }
 
-    // Blocks until a file named like a temporary is created in `folder` (10 s at most).
-    static bool awaitTemporary(const QString& folder)
+    // The file at `path` and its folder after a kill at `point`.
+    static void checkLeft(const QString& path, const faults::KillPointInfo& point)
     {
-        const int watch = ::inotify_init1(IN_CLOEXEC);
-        if (watch < 0) return false;
-        bool seen = false;
-        if (::inotify_add_watch(watch, QFile::encodeName(folder).constData(), IN_CREATE) >= 0) {
-            alignas(inotify_event) char buffer[4096];
-            pollfd ready{watch, POLLIN, 0};
-            while (!seen && ::poll(&ready, 1, 10000) > 0) {
-                const ssize_t length = ::read(watch, buffer, sizeof buffer);
-                for (ssize_t at = 0; at < length;) {
-                    const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
-                    if (event->len > 0 && QString(event->name).endsWith(".tmp")) seen = true;
-                    at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
-                }
-            }
+        const QString name = QString::fromUtf8(point.name.data(), static_cast<qsizetype>(point.name.size()));
+        const auto hull = hullIn(path);
+        QVERIFY2(hull, qPrintable(QString("%1 is not a whole project after a kill at %2").arg(path, name)));
+        QVERIFY2(*hull == (point.replaced ? newHull : oldHull),
+                 qPrintable(QString("%1 holds the %2 hull after a kill at %3")
+                                .arg(path, point.replaced ? "old" : "new", name)));
+        const QString folder = QFileInfo(path).absolutePath();
+        const QStringList temporaries = temporariesIn(folder);
+        QCOMPARE(temporaries.size(), point.temporary == faults::TemporaryLeft::none ? 0 : 1);
+        if (point.temporary == faults::TemporaryLeft::none) return;
+        const QString temporary = QDir(folder).filePath(temporaries.front());
+        const qint64 size = QFileInfo(temporary).size();
+        if (point.temporary == faults::TemporaryLeft::cut) {
+            QVERIFY2(size > 0 && size % static_cast<qint64>(atomic_write_chunk) == 0,
+                     qPrintable(QString("the cut temporary has %1 bytes").arg(size)));
+            QVERIFY2(!hullIn(temporary), "the temporary cut mid-write reads as a whole project");
+        } else {
+            QVERIFY2(hullIn(temporary) == newHull,
+                     "the temporary before the rename is not the whole new project");
         }
-        ::close(watch);
-        return seen;
     }
 
-    // Kills the child in `mode` `kills` times, half at fixed delays and half inside a write; after
-    // each, the file at `path` must be one of `written`. Returns the kills that left a temporary.
-    int killRepeatedly(const QString& mode, const QString& path,
-                       const std::vector<std::vector<Vec2>>& written)
+    // A new editor in this process finds the autosave and brings back `expected`, unsaved.
+    static void checkRecovered(const std::vector<Vec2>& expected)
+    {
+        MainWindow recovered;
+        for (MeshPane* pane : recovered.panes()) pane->setAlgorithm(meshgen::Algorithm::cdt);
+        recovered.setPrompter(
+            [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Yes; });
+        QVERIFY(recovered.recoverAutosave());
+        QVERIFY(recovered.document()->points() == expected);
+        QVERIFY(recovered.document()->isDirty());
+        recovered.setPrompter(discard);
+        QVERIFY(recovered.close());
+    }
+
+    // Kills the child in `mode` at each point of its write, the file at `path` holding the old hull
+    // before each; then once from outside, at a random moment.
+    void killAtEveryPoint(const QString& mode, const QString& path)
     {
         const QString folder = QFileInfo(path).absolutePath();
-        int midWrite = 0;
-        for (int k = 1; k <= kills; ++k) {
-            const int before = temporariesIn(folder);
-            startAndKill(mode, k % 2 == 1 ? k * killStepMs : -1, folder);
-            if (QTest::currentTestFailed()) return midWrite;
-            if (!isWhole(path, written)) {
-                QTest::qFail(qPrintable(QString("kill %1 left %2 cut short").arg(k).arg(path)), __FILE__,
-                             __LINE__);
-                return midWrite;
-            }
-            if (temporariesIn(folder) > before) ++midWrite;
+        for (const faults::KillPointInfo& point : faults::kill_points) {
+            QDir().mkpath(folder);
+            writeProject(projectOf(oldHull), path);
+            removeTemporaries(folder);
+            runKilledChild(mode,
+                           QString::fromUtf8(point.name.data(), static_cast<qsizetype>(point.name.size())));
+            if (QTest::currentTestFailed()) return;
+            checkLeft(path, point);
+            if (QTest::currentTestFailed()) return;
+            if (mode == "autosave") checkRecovered(point.replaced ? newHull : oldHull);
+            if (QTest::currentTestFailed()) return;
         }
-        std::printf("%s: %d of %d kills landed while a temporary was being written\n", qPrintable(mode),
-                    midWrite, kills);
-        return midWrite;
-    }
-
-    // The project at `path` is whole: exactly one of the hulls that were written there.
-    static bool isWhole(const QString& path, const std::vector<std::vector<Vec2>>& written)
-    {
-        try {
-            const meshgen::HullSource read = readProject(path);
-            for (const std::vector<Vec2>& hull : written)
-                if (read.hull == hull) return true;
-            return false;
-        } catch (const std::exception&) {
-            return false;
-        }
+        writeProject(projectOf(oldHull), path);
+        runKilledChild(mode, QString());
+        if (QTest::currentTestFailed()) return;
+        const auto hull = hullIn(path);
+        QVERIFY2(hull && (*hull == oldHull || *hull == newHull), "an external kill left a cut project");
+        if (mode == "autosave") checkRecovered(*hull);
     }
 
 private slots:
@@ -204,41 +250,33 @@ private slots:
         useTestPaths(mDir.path());
     }
 
-    void killedSaveLeavesTheOldOrTheNewProject()
-    {
-        const QString project = mDir.filePath("project.hull.json");
-        const std::vector<Vec2> old = circle(40, 0.0);
-        writeProject(projectOf(old), project);
-        const int midWrite = killRepeatedly("save", project, {old, circle(savedParticles, 0.5)});
-        if (QTest::currentTestFailed()) return;
-        QVERIFY2(midWrite > 0, "no kill landed inside a write: the test would not see a cut file");
-    }
+    void killedSaveLeavesTheOldOrTheNewProject() { killAtEveryPoint("save", projectPath(mDir.path())); }
 
-    void killedAutosaveIsWholeAndRecovered()
-    {
-        QFile::remove(MainWindow::autosavePath());
-        const std::vector<std::vector<Vec2>> written{circle(savedParticles, 0.5)};
-        const int midWrite = killRepeatedly("autosave", MainWindow::autosavePath(), written);
-        if (QTest::currentTestFailed()) return;
-        QVERIFY2(midWrite > 0, "no kill landed inside a write: the test would not see a cut file");
+    void killedAutosaveIsWholeAndRecovered() { killAtEveryPoint("autosave", MainWindow::autosavePath()); }
 
-        // A new editor process finds the copy the killed one left and brings the document back.
-        MainWindow recovered;
-        for (MeshPane* pane : recovered.panes()) pane->setAlgorithm(meshgen::Algorithm::cdt);
-        recovered.setPrompter(
-            [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Yes; });
-        QVERIFY(recovered.recoverAutosave());
-        QVERIFY(recovered.document()->points() == written.front());
-        QVERIFY(recovered.document()->isDirty());
-        recovered.setPrompter(discard);
-        QVERIFY(recovered.close());
+    // A kill point that is not one: meko-editor says so in one line and exits 2, before it opens.
+    void badKillPointIsRefused()
+    {
+        QProcess child;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert(faults::kill_point_variable, "mid-rename");
+        child.setProcessEnvironment(environment);
+        child.start(MEKO_EDITOR, {"--help"});
+        QVERIFY(child.waitForFinished(-1));
+        QCOMPARE(child.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(child.exitCode(), 2);
+        const QString error = QString::fromUtf8(child.readAllStandardError());
+        QVERIFY2(
+            error.startsWith("meko-editor: MEKO_KILL_AT: 'mid-rename': expected one of before-temporary"),
+            qPrintable(error));
+        QCOMPARE(error.count('\n'), 1);
     }
 };
 
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
-    if (argc == 4 && QString(argv[1]) == "--child") return runChild(argv[2], argv[3]);
+    if (argc == 5 && QString(argv[1]) == "--child") return runChild(argv[2], argv[3], argv[4]);
     KillTest test;
     return QTest::qExec(&test, argc, argv);
 }

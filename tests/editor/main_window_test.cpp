@@ -11,6 +11,7 @@
 #include <QUrl>
 
 #include <cmath>
+#include <limits>
 
 #include "canvas.hpp"
 #include "document.hpp"
@@ -27,8 +28,8 @@ using namespace meko::editor;
 
 namespace {
 
-// Generous: meshing runs under sanitizers on a shared machine.
-constexpr int meshTimeoutMs = 60000;
+// Waits for a state, not for a time: no bound but ctest's timeout, however slow the machine.
+constexpr int untilReady = std::numeric_limits<int>::max();
 
 QPoint pixelOf(double x, double y)
 {
@@ -75,7 +76,7 @@ private:
 
     bool waitForMeshes()
     {
-        return QTest::qWaitFor([this] { return mWindow->meshesReady(); }, meshTimeoutMs);
+        return QTest::qWaitFor([this] { return mWindow->meshesReady(); }, untilReady);
     }
 
 private slots:
@@ -103,7 +104,7 @@ private slots:
             });
         mWindow->resize(1400, 900);
         mWindow->show();
-        QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
+        QVERIFY(QTest::qWaitForWindowExposed(mWindow.get(), untilReady));
     }
 
     void cleanup()

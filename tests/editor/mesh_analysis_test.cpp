@@ -4,6 +4,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 
 #include "angle_histogram.hpp"
 #include "document.hpp"
@@ -81,7 +82,7 @@ private slots:
         QVERIFY(job.isBusy());
         document.setHull({{0, 0}, {2, 0}, {0, 2}}, true);
         job.request(meshgen::Algorithm::cdt);
-        QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), std::numeric_limits<int>::max()); // a state, not a time
         QCOMPARE(results.size(), std::size_t{1});
         QVERIFY2(results[0].asset.has_value(), qPrintable(results[0].error));
         QCOMPARE(results[0].asset->positions.size(), std::size_t{3});

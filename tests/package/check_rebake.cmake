@@ -36,7 +36,9 @@ foreach(asset jelly.cdt.meko wedge.cdt.meko)
   endif()
 endforeach()
 build("")
-execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1) # file times of one second granularity
+# Time must pass before the touch, so that the touched file is newer than the outputs on a file
+# system with one-second file times. A lower bound: a slow or loaded machine only waits longer.
+execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1)
 file(TOUCH "${WORK}/src/hulls/wedge.hull.json")
 build("wedge")
 build("")

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <fstream>
 #include <sys/resource.h>
+#include <tuple>
 #include <unistd.h>
 
 #include "asset_test_support.hpp"
@@ -51,6 +52,57 @@ TEST_F(AtomicWrite, WritesAndReplacesWithoutLeavingTemporaries)
     write_file_atomically(file, std::string_view(""));
     EXPECT_EQ(read_text(file), "");
     EXPECT_EQ(listing(), std::vector<std::string>{"out.txt"});
+}
+
+// What an observer was shown, and what the temporary held at each stage.
+struct Seen {
+    WriteStage stage;
+    std::size_t written;
+    std::size_t total;
+    std::uintmax_t temporary_bytes; // the size of the temporary beside the output, or 0 without one
+};
+std::vector<Seen> seen;
+fs::path observed_folder;
+
+void remember(const WriteProgress& progress)
+{
+    std::uintmax_t bytes = 0;
+    for (const auto& entry : fs::directory_iterator(observed_folder))
+        if (entry.path().extension() == ".tmp") bytes = entry.file_size();
+    seen.push_back({progress.stage, progress.written, progress.total, bytes});
+}
+
+TEST_F(AtomicWrite, AnObserverSeesEveryStageWithItsBytesInTheTemporary)
+{
+    observed_folder = mDir;
+    seen.clear();
+    set_write_observer(remember);
+    const std::string text(2 * atomic_write_chunk + 100, 'x');
+    write_file_atomically(mDir / "out.txt", text);
+    write_file_atomically(mDir / "empty.txt", std::string_view(""));
+    set_write_observer(nullptr);
+    write_file_atomically(mDir / "unseen.txt", std::string_view("no observer"));
+    const std::size_t n = text.size();
+    const std::size_t c = atomic_write_chunk;
+    const std::vector<std::tuple<WriteStage, std::size_t, std::uintmax_t>> expected{
+        {WriteStage::before_temporary, 0, 0},
+        {WriteStage::temporary_growing, c, c},
+        {WriteStage::temporary_growing, 2 * c, 2 * c},
+        {WriteStage::temporary_growing, n, n},
+        {WriteStage::before_rename, n, n},
+        {WriteStage::after_rename, n, 0},
+        {WriteStage::before_temporary, 0, 0},
+        {WriteStage::before_rename, 0, 0},
+        {WriteStage::after_rename, 0, 0}};
+    ASSERT_EQ(seen.size(), expected.size());
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+        EXPECT_EQ(seen[k].stage, std::get<0>(expected[k])) << k;
+        EXPECT_EQ(seen[k].written, std::get<1>(expected[k])) << k;
+        EXPECT_EQ(seen[k].total, k < 6 ? n : 0u) << k;
+        EXPECT_EQ(seen[k].temporary_bytes, std::get<2>(expected[k])) << k;
+    }
+    EXPECT_EQ(read_text(mDir / "out.txt"), text);
+    EXPECT_EQ(listing(), (std::vector<std::string>{"empty.txt", "out.txt", "unseen.txt"}));
 }
 
 TEST_F(AtomicWrite, AFailedWriteKeepsThePreviousFile)

@@ -7,10 +7,10 @@ foreach(t meko_tools_tests meko_tools_golden_tests meko_tools_slow_tests)
   endif()
 endforeach()
 
-# Fault tests (SIGKILL, full disk, read-only folder, output path that is a folder) against the
-# real `meko` binary, in an executable of their own.
+# Fault tests (SIGKILL at each point of a write and from outside, full disk, read-only folder,
+# output path that is a folder) against the real `meko` binary, in an executable of their own.
 meko_add_test_suite(meko_tools_fault_tests LABEL unit SOURCES
                     "${CMAKE_CURRENT_SOURCE_DIR}/faults/cli_faults_test.cpp"
-                    LIBS meko::runtime_internal meko::raster nlohmann_json::nlohmann_json)
+                    LIBS meko::faults meko::runtime_internal)
 add_dependencies(meko_tools_fault_tests meko)
 target_compile_definitions(meko_tools_fault_tests PRIVATE MEKO_CLI="$<TARGET_FILE:meko>")

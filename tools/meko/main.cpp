@@ -3,9 +3,17 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "meko/error.hpp"
+#include "meko/faults/kill_point.hpp"
 
 int main(int argc, char** argv)
 {
+    try {
+        meko::faults::kill_at_point_from_environment(); // for the fault tests: unset, nothing happens
+    } catch (const meko::Error& e) {
+        std::cerr << "meko: " << e.what() << '\n';
+        return 2;
+    }
     CLI::App app{"meko: bake 2D soft-body spring meshes from hulls, compare mesh algorithms, inspect "
                  "baked assets, simulate scenes headless and run the benchmarks.",
                  "meko"};

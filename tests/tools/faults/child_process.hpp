@@ -1,8 +1,9 @@
 #pragma once
 
 // Real child processes for the fault tests: fork + exec of a program with its output captured,
-// optional limits set in the child before exec (a file-size limit, dropped privileges), and a
-// SIGKILL after a delay.
+// optional limits set in the child before exec (a file-size limit, dropped privileges), optional
+// environment variables (MEKO_KILL_AT: the child kills itself at a chosen point of a write), and a
+// SIGKILL from outside after a delay.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -43,14 +44,43 @@ struct ChildEnd {
 // Set-up run in the child between fork and exec (async-signal-safe calls only).
 using ChildSetup = std::function<void()>;
 
-// Starts `argv` with stdout and stderr into files in `dir`; returns the child's pid.
-inline pid_t start(const std::vector<std::string>& argv, const fs::path& dir, const ChildSetup& setup = {})
+// What a child runs: its arguments, and "NAME=value" entries added to this process's environment.
+struct Command {
+    std::vector<std::string> argv;
+    std::vector<std::string> environment = {};
+};
+
+// Pointers to the strings, ending in nullptr, as execve takes them.
+inline std::vector<char*> pointers_to(const std::vector<std::string>& strings)
+{
+    std::vector<char*> pointers;
+    for (const std::string& s : strings) pointers.push_back(const_cast<char*>(s.c_str()));
+    pointers.push_back(nullptr);
+    return pointers;
+}
+
+// This process's environment with `added` entries in place of any of the same name.
+inline std::vector<std::string> environment_with(const std::vector<std::string>& added)
+{
+    std::vector<std::string> entries = added;
+    for (char** entry = environ; *entry != nullptr; ++entry) {
+        const std::string text = *entry;
+        const std::string name = text.substr(0, text.find('='));
+        bool replaced = false;
+        for (const std::string& a : added) replaced = replaced || a.substr(0, a.find('=')) == name;
+        if (!replaced) entries.push_back(text);
+    }
+    return entries;
+}
+
+// Starts `command` with stdout and stderr into files in `dir`; returns the child's pid.
+inline pid_t start(const Command& command, const fs::path& dir, const ChildSetup& setup = {})
 {
     const std::string out = (dir / "stdout.txt").string();
     const std::string err = (dir / "stderr.txt").string();
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
+    const std::vector<std::string> environment = environment_with(command.environment);
+    std::vector<char*> args = pointers_to(command.argv);
+    std::vector<char*> variables = pointers_to(environment);
     const pid_t pid = ::fork();
     if (pid == 0) {
         const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
@@ -59,7 +89,7 @@ inline pid_t start(const std::vector<std::string>& argv, const fs::path& dir, co
         ::dup2(o, 1);
         ::dup2(e, 2);
         if (setup) setup();
-        ::execv(args[0], args.data());
+        ::execve(args[0], args.data(), variables.data());
         ::_exit(127);
     }
     return pid;
@@ -76,36 +106,17 @@ inline ChildEnd wait_for(pid_t pid, const fs::path& dir)
     return end;
 }
 
-// Runs `argv` to its end.
-inline ChildEnd run(const std::vector<std::string>& argv, const fs::path& dir, const ChildSetup& setup = {})
+// Runs `command` to its end.
+inline ChildEnd run(const Command& command, const fs::path& dir, const ChildSetup& setup = {})
 {
-    return wait_for(start(argv, dir, setup), dir);
+    return wait_for(start(command, dir, setup), dir);
 }
 
-// Runs `argv` and kills it with SIGKILL after `delay` (if it is still running then).
-inline ChildEnd run_and_kill(const std::vector<std::string>& argv, const fs::path& dir,
-                             std::chrono::milliseconds delay)
+// Runs `command` and kills it with SIGKILL after `delay` (if it is still running then).
+inline ChildEnd run_and_kill(const Command& command, const fs::path& dir, std::chrono::milliseconds delay)
 {
-    const pid_t pid = start(argv, dir);
+    const pid_t pid = start(command, dir);
     std::this_thread::sleep_for(delay);
-    ::kill(pid, SIGKILL);
-    return wait_for(pid, dir);
-}
-
-// Starts `argv`, waits until `ready()` holds (polled every millisecond) or the child has ended,
-// then kills it with SIGKILL: the kill lands at a given point of the child's work however fast or
-// loaded the machine is.
-template <typename Ready>
-ChildEnd run_and_kill_when(const std::vector<std::string>& argv, const fs::path& dir, Ready ready)
-{
-    const pid_t pid = start(argv, dir);
-    while (!ready()) {
-        siginfo_t info{};
-        const bool ended = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-                           info.si_pid != 0;
-        if (ended) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
     ::kill(pid, SIGKILL);
     return wait_for(pid, dir);
 }

@@ -1,167 +1,221 @@
-// Faults against the real `meko` binary: SIGKILL in the middle of a batch bake and of a simulate
-// run, a full disk (RLIMIT_FSIZE), a read-only output folder and an output path that is a folder.
-// After each, only whole, valid files may exist under the output names (a killed process may
-// leave its hidden temporaries, never a partial output), an existing output stays intact, and an
-// error is one line naming the path with a non-zero exit.
+// Faults against the real `meko` binary: SIGKILL at each point of one write of a batch bake and of a
+// simulate run (the child kills itself where MEKO_KILL_AT says, so the point is the same on any
+// machine at any load), one SIGKILL from outside at a random moment of each, a full disk
+// (RLIMIT_FSIZE), a read-only output folder and an output path that is a folder. After each, every
+// output name holds the old file or the whole new one (a killed process may leave its hidden
+// temporary, never a partial output), and an error is one line naming the path with a non-zero exit.
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
-#include <stdexcept>
+#include <map>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "child_process.hpp"
-#include "meko/asset.hpp"
 #include "meko/error.hpp"
-#include "meko/raster/png.hpp"
+#include "meko/faults/kill_point.hpp"
 
 namespace meko::fault_test {
 namespace {
 
-using namespace std::chrono_literals;
-
 const std::string samples = MEKO_SAMPLES_DIR;
 
-// What a folder holds after a run: outputs that are whole and valid, and leftovers.
-struct Outputs {
-    int valid = 0;
-    int invalid = 0;     // an output name with a partial or corrupt file: never allowed
-    int temporaries = 0; // hidden temporaries a killed writer left
-    std::vector<std::string> bad;
+Command bake_all(const fs::path& out, const std::vector<std::string>& environment = {})
+{
+    return {{MEKO_CLI, "bake", samples + "/hulls", "-a", "all", "-j", "1", "-o", out.string()}, environment};
+}
+
+// The outputs of a run are the visible files under its folder, by path relative to it, with their
+// bytes; its hidden temporaries are listed apart.
+struct Files {
+    std::map<std::string, std::string> outputs;
+    std::vector<fs::path> temporaries;
 };
 
-// Every visible file must decode with `valid_file`, which throws on a partial or corrupt one.
-template <class Check>
-Outputs inspect(const fs::path& dir, Check valid_file)
+Files files_under(const fs::path& dir)
 {
-    Outputs outputs;
-    for (const auto& entry : fs::directory_iterator(dir)) {
+    Files files;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;
         if (is_temporary(entry.path())) {
-            ++outputs.temporaries;
-            continue;
-        }
-        try {
-            valid_file(entry.path());
-            ++outputs.valid;
-        } catch (const std::exception& e) {
-            ++outputs.invalid;
-            outputs.bad.push_back(e.what());
+            files.temporaries.push_back(entry.path());
+        } else {
+            files.outputs[fs::relative(entry.path(), dir).generic_string()] = read_text(entry.path());
         }
     }
-    return outputs;
+    return files;
 }
 
-void valid_asset(const fs::path& path)
+// The output a temporary (".<name>.<16 hex>.tmp") was to become, relative to `dir`.
+std::string output_of(const fs::path& temporary, const fs::path& dir)
 {
-    (void)read_asset(path);
+    const std::string name = temporary.filename().string();
+    const std::string target = name.substr(1, name.size() - 1 - std::string(".0123456789abcdef.tmp").size());
+    return fs::relative(temporary.parent_path() / target, dir).generic_string();
 }
 
-void valid_json(const fs::path& path)
+const std::string earlier = "an earlier file, not to be lost";
+
+// Puts the earlier file at every output name of `reference` under `dir`.
+void write_earlier_outputs(const Files& reference, const fs::path& dir)
 {
-    if (path.extension() == ".jsonl") {
-        std::istringstream lines(read_text(path));
-        for (std::string line; std::getline(lines, line);)
-            if (nlohmann::json::parse(line).is_discarded()) throw std::runtime_error("empty trace line");
+    for (const auto& [name, bytes] : reference.outputs) {
+        fs::create_directories((dir / name).parent_path());
+        std::ofstream(dir / name, std::ios::binary) << earlier;
+    }
+}
+
+// Every output name holds the earlier file or the whole new one (as the uninterrupted run wrote
+// it); returns how many hold the new one.
+int whole_outputs(const Files& left, const Files& reference)
+{
+    int replaced = 0;
+    for (const auto& [name, bytes] : left.outputs) {
+        const auto written = reference.outputs.find(name);
+        EXPECT_NE(written, reference.outputs.end()) << name << " is not an output of the run";
+        if (written == reference.outputs.end()) continue;
+        EXPECT_TRUE(bytes == earlier || bytes == written->second)
+            << name << " is neither the old file nor the new";
+        replaced += bytes == written->second;
+    }
+    EXPECT_EQ(left.outputs.size(), reference.outputs.size()) << "an output was removed";
+    return replaced;
+}
+
+// After a kill at `point` of the run's `write`-th write: the writes before it are in place, the
+// others still hold the earlier file, and beside the interrupted one is what the point leaves.
+void expect_left_by(const faults::KillPointInfo& point, int write, const fs::path& dir,
+                    const Files& reference)
+{
+    const Files left = files_under(dir);
+    EXPECT_EQ(whole_outputs(left, reference), write - 1 + point.replaced) << point.name;
+    const bool temporary = point.temporary != faults::TemporaryLeft::none;
+    ASSERT_EQ(left.temporaries.size(), temporary ? 1u : 0u) << point.name;
+    if (!temporary) return;
+    const std::string output = output_of(left.temporaries.front(), dir);
+    ASSERT_TRUE(reference.outputs.contains(output)) << output;
+    const std::string& whole = reference.outputs.at(output);
+    const std::string bytes = read_text(left.temporaries.front());
+    EXPECT_EQ(left.outputs.at(output), earlier) << point.name << ": " << output << " was replaced";
+    if (point.temporary == faults::TemporaryLeft::whole) {
+        EXPECT_EQ(bytes, whole) << point.name << ": the temporary of " << output << " is not whole";
         return;
     }
-    if (nlohmann::json::parse(read_text(path)).is_discarded()) throw std::runtime_error("empty state");
+    EXPECT_GT(bytes.size(), 0u) << point.name;
+    EXPECT_LT(bytes.size(), whole.size()) << point.name;
+    EXPECT_EQ(bytes.size() % atomic_write_chunk, 0u) << point.name;
+    EXPECT_TRUE(whole.starts_with(bytes))
+        << point.name << ": the temporary of " << output << " is not its start";
 }
 
-void valid_png(const fs::path& path)
+std::string kill_at(const faults::KillPointInfo& point, int write)
 {
-    (void)raster::read_png(path);
+    return std::string(faults::kill_point_variable) + "=" + std::string(point.name) + "@" +
+           std::to_string(write);
 }
 
-std::vector<std::string> bake_all(const fs::path& out)
+// A random moment of a run that lasts `whole`.
+std::chrono::milliseconds random_moment(std::chrono::milliseconds whole)
 {
-    return {MEKO_CLI, "bake", samples + "/hulls", "-a", "all", "-j", "1", "-o", out.string()};
+    std::mt19937 random{std::random_device{}()};
+    return std::chrono::milliseconds(std::uniform_int_distribution<long long>(0, whole.count())(random));
 }
 
-TEST(CliFaults, KilledBatchBakeLeavesOnlyWholeAssets)
+// Runs `command` to its end; returns how long it took.
+std::chrono::milliseconds timed_run(const Command& command, const fs::path& dir)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const ChildEnd end = run(command, dir);
+    EXPECT_EQ(end.exit_code, 0) << end.err;
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
+}
+
+// The bake's third asset (samples/hulls/blob.hull.json with cdt-hull, 7.6 KB): two chunks long.
+constexpr int killed_bake_write = 3;
+
+TEST(CliFaults, BakeKilledAtEachPointOfAWriteLeavesOldOrNewAssets)
 {
     const fs::path dir = scratch("kill_bake");
-    // The whole bake's length, to spread the kills over it.
-    const auto start = std::chrono::steady_clock::now();
-    const ChildEnd full = run(bake_all(dir / "full"), dir);
-    const auto whole =
-        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
-    ASSERT_EQ(full.exit_code, 0) << full.err;
-    const int all_outputs = inspect(dir / "full", valid_asset).valid;
-    ASSERT_GT(all_outputs, 20);
-    int killed_midway = 0;
-    for (int k = 1; k <= 8; ++k) {
-        const fs::path out = dir / ("killed" + std::to_string(k));
-        fs::create_directories(out);
-        // An asset from an earlier bake at one of the output names: whole before, whole after.
-        fs::copy_file(dir / "full" / "square.greedy.meko", out / "square.greedy.meko");
-        const ChildEnd end = run_and_kill(bake_all(out), dir, whole * k / 9);
-        const Outputs found = inspect(out, valid_asset);
-        EXPECT_EQ(found.invalid, 0) << "kill " << k << ": " << (found.bad.empty() ? "" : found.bad[0]);
-        killed_midway += end.signal == SIGKILL && found.valid > 1 && found.valid < all_outputs;
+    (void)timed_run(bake_all(dir / "full"), dir);
+    const Files reference = files_under(dir / "full");
+    ASSERT_GT(reference.outputs.size(), 20u);
+    for (const faults::KillPointInfo& point : faults::kill_points) {
+        const fs::path out = dir / point.name;
+        write_earlier_outputs(reference, out);
+        const ChildEnd end = run(bake_all(out, {kill_at(point, killed_bake_write)}), dir);
+        ASSERT_EQ(end.signal, SIGKILL)
+            << point.name << ": the bake was not killed (exit " << end.exit_code << "): " << end.err;
+        expect_left_by(point, killed_bake_write, out, reference);
     }
-    EXPECT_GE(killed_midway, 4) << "the kills were meant to land in the middle of the bake (" << whole.count()
-                                << " ms)";
     fs::remove_all(dir);
 }
 
-std::vector<std::string> simulate_pile(const fs::path& dir, const std::string& seconds = "3")
+// A smoke check of the real thing: one SIGKILL from outside at a random moment of the bake. Only
+// "every output is whole" is asserted, not where the kill landed.
+TEST(CliFaults, BakeKilledFromOutsideLeavesOnlyWholeAssets)
 {
-    return {MEKO_CLI,
-            "simulate",
-            samples + "/scenes/pile.scene.json",
-            "--seconds",
-            seconds,
-            "--out",
-            (dir / "state.json").string(),
-            "--trace",
-            (dir / "trace.jsonl").string(),
-            "--frames",
-            (dir / "frames").string(),
-            "--frame-every",
-            "12",
-            "--size",
-            "96x96"};
+    const fs::path dir = scratch("kill_bake_outside");
+    const std::chrono::milliseconds whole = timed_run(bake_all(dir / "full"), dir);
+    const Files reference = files_under(dir / "full");
+    write_earlier_outputs(reference, dir / "killed");
+    (void)run_and_kill(bake_all(dir / "killed"), dir, random_moment(whole));
+    (void)whole_outputs(files_under(dir / "killed"), reference);
+    fs::remove_all(dir);
 }
 
-TEST(CliFaults, KilledSimulateLeavesOnlyWholeStateTraceAndFrames)
+Command simulate_pile(const fs::path& dir, const std::vector<std::string>& environment = {})
+{
+    return {{MEKO_CLI, "simulate", samples + "/scenes/pile.scene.json", "--seconds", "1", "--out",
+             (dir / "state.json").string(), "--trace", (dir / "trace.jsonl").string(), "--frames",
+             (dir / "frames").string(), "--frame-every", "12", "--size", "256x256"},
+            environment};
+}
+
+// simulate writes its frames as it goes, then the state, then the trace.
+TEST(CliFaults, SimulateKilledAtEachPointOfAFrameAndOfTheStateLeavesOldOrNewFiles)
 {
     const fs::path dir = scratch("kill_simulate");
-    const auto start = std::chrono::steady_clock::now();
-    const ChildEnd full = run(simulate_pile(dir), dir);
-    const auto whole =
-        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
-    ASSERT_EQ(full.exit_code, 0) << full.err;
-    const std::string earlier_state = read_text(dir / "state.json");
-    int killed_midway = 0;
-    for (int k = 1; k <= 6; ++k) {
-        const fs::path out = dir / ("killed" + std::to_string(k));
-        fs::create_directories(out / "frames");
-        std::ofstream(out / "state.json", std::ios::binary) << earlier_state;
-        // Killed once 4k frames are written (the full run writes 31): mid-run on any machine.
-        const auto frames_written = [&out, k] {
-            std::size_t pngs = 0;
-            std::error_code error;
-            for (const auto& entry : fs::directory_iterator(out / "frames", error))
-                pngs += entry.path().extension() == ".png";
-            return pngs >= static_cast<std::size_t>(4 * k);
-        };
-        const ChildEnd end = run_and_kill_when(simulate_pile(out), dir, frames_written);
-        const Outputs state = inspect(out, valid_json);
-        const Outputs frames = inspect(out / "frames", valid_png);
-        EXPECT_EQ(state.invalid, 0) << "kill " << k << ": " << (state.bad.empty() ? "" : state.bad[0]);
-        EXPECT_EQ(frames.invalid, 0) << "kill " << k << ": " << (frames.bad.empty() ? "" : frames.bad[0]);
-        // Killed before the end: the state from the earlier run is still there, untouched.
-        if (end.signal == SIGKILL) {
-            EXPECT_EQ(read_text(out / "state.json"), earlier_state) << "kill " << k;
+    (void)timed_run(simulate_pile(dir / "full"), dir);
+    const Files reference = files_under(dir / "full");
+    const int frames = static_cast<int>(reference.outputs.size()) - 2;
+    ASSERT_GT(frames, 3);
+    for (const int write : {3, frames + 1}) {
+        for (const faults::KillPointInfo& point : faults::kill_points) {
+            const fs::path out = dir / (std::string(point.name) + "@" + std::to_string(write));
+            write_earlier_outputs(reference, out);
+            const ChildEnd end = run(simulate_pile(out, {kill_at(point, write)}), dir);
+            ASSERT_EQ(end.signal, SIGKILL)
+                << point.name << "@" << write << ": not killed (exit " << end.exit_code << "): " << end.err;
+            expect_left_by(point, write, out, reference);
         }
-        killed_midway += end.signal == SIGKILL && frames.valid > 0;
     }
-    EXPECT_GE(killed_midway, 3) << "the kills were meant to land while frames were written (" << whole.count()
-                                << " ms)";
+    fs::remove_all(dir);
+}
+
+TEST(CliFaults, SimulateKilledFromOutsideLeavesOnlyWholeFiles)
+{
+    const fs::path dir = scratch("kill_simulate_outside");
+    const std::chrono::milliseconds whole = timed_run(simulate_pile(dir / "full"), dir);
+    const Files reference = files_under(dir / "full");
+    write_earlier_outputs(reference, dir / "killed");
+    (void)run_and_kill(simulate_pile(dir / "killed"), dir, random_moment(whole));
+    (void)whole_outputs(files_under(dir / "killed"), reference);
+    fs::remove_all(dir);
+}
+
+TEST(CliFaults, KillPointThatIsNotOneIsRefused)
+{
+    const fs::path dir = scratch("bad_kill_point");
+    for (const std::string value : {"mid-rename", "after-rename@0", "before-rename@", "after-rename@2x"}) {
+        const ChildEnd end =
+            run({{MEKO_CLI, "--help"}, {std::string(faults::kill_point_variable) + "=" + value}}, dir);
+        EXPECT_EQ(end.exit_code, 2) << value;
+        EXPECT_EQ(end.err, "meko: MEKO_KILL_AT: '" + value +
+                               "': expected one of before-temporary, mid-temporary, before-rename, "
+                               "after-rename, optionally followed by @N (the N-th write, from 1)\n");
+    }
     fs::remove_all(dir);
 }
 
@@ -174,9 +228,16 @@ void expect_one_line_naming(const ChildEnd& end, const fs::path& path)
     EXPECT_NE(end.err.find(path.string()), std::string::npos) << end.err;
 }
 
-std::vector<std::string> bake_blob(const fs::path& out)
+Command bake_blob(const fs::path& out, const std::string& meko = MEKO_CLI,
+                  const std::string& hulls = samples + "/hulls")
 {
-    return {MEKO_CLI, "bake", samples + "/hulls/blob.hull.json", "-a", "refined", "-o", out.string()};
+    return {{meko, "bake", hulls + "/blob.hull.json", "-a", "refined", "-o", out.string()}};
+}
+
+Command simulate_drop(const fs::path& state, const std::string& meko = MEKO_CLI,
+                      const std::string& scenes = samples + "/scenes")
+{
+    return {{meko, "simulate", scenes + "/drop.scene.json", "--steps", "10", "--out", state.string()}};
 }
 
 TEST(CliFaults, FullDiskDuringBakeKeepsTheEarlierAsset)
@@ -186,12 +247,11 @@ TEST(CliFaults, FullDiskDuringBakeKeepsTheEarlierAsset)
     fs::create_directories(out);
     fs::permissions(out, fs::perms::all);
     const fs::path asset = out / "blob.refined.meko";
-    const std::string earlier = "an earlier file, not to be lost";
     std::ofstream(asset, std::ios::binary) << earlier;
     const ChildEnd end = run(bake_blob(out), dir, file_size_limit(4096)); // the asset is ~30 KB
     expect_one_line_naming(end, asset);
     EXPECT_EQ(read_text(asset), earlier);
-    EXPECT_EQ(inspect(out, valid_asset).temporaries, 0) << "the failed write's temporary was left behind";
+    EXPECT_EQ(files_under(out).temporaries.size(), 0u) << "the failed write's temporary was left behind";
     fs::remove_all(dir);
 }
 
@@ -199,38 +259,50 @@ TEST(CliFaults, FullDiskDuringSimulateKeepsTheEarlierState)
 {
     const fs::path dir = scratch("full_disk_simulate");
     const fs::path state = dir / "state.json";
-    const std::string earlier = "{\"earlier\": true}\n";
     std::ofstream(state, std::ios::binary) << earlier;
-    const ChildEnd end = run(
-        {MEKO_CLI, "simulate", samples + "/scenes/drop.scene.json", "--steps", "10", "--out", state.string()},
-        dir, file_size_limit(1024));
+    const ChildEnd end = run(simulate_drop(state), dir, file_size_limit(1024));
     expect_one_line_naming(end, state);
     EXPECT_EQ(read_text(state), earlier);
-    EXPECT_EQ(inspect(dir, valid_json).temporaries, 0);
+    EXPECT_EQ(files_under(dir).temporaries.size(), 0u);
     fs::remove_all(dir);
+}
+
+// Copies `file` into `folder`, readable (and executable, when it is) by anyone.
+fs::path copy_for_anyone(const fs::path& file, const fs::path& folder)
+{
+    fs::create_directories(folder);
+    fs::permissions(folder, fs::perms::all);
+    const fs::path copy = folder / file.filename();
+    fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+    const fs::perms exec = fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec;
+    const bool executable = (fs::status(file).permissions() & fs::perms::owner_exec) != fs::perms::none;
+    fs::permissions(copy, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read |
+                              (executable ? exec : fs::perms::none));
+    return copy;
 }
 
 TEST(CliFaults, ReadOnlyOutputFolder)
 {
     const fs::path dir = scratch("read_only");
-    const fs::path out = dir / "assets";
+    // The child runs as an unprivileged user (root ignores permissions). The checkout may be under a
+    // folder closed to that user, so meko and its inputs are copied into the scratch folder first.
+    const std::string meko = copy_for_anyone(MEKO_CLI, dir / "bin").string();
+    (void)copy_for_anyone(samples + "/hulls/blob.hull.json", dir / "hulls");
+    (void)copy_for_anyone(samples + "/scenes/drop.scene.json", dir / "scenes");
+    (void)copy_for_anyone(samples + "/assets/square.greedy.meko", dir / "assets");
+    const ChildEnd help = run({{meko, "--help"}}, dir, unprivileged());
+    ASSERT_EQ(help.exit_code, 0) << "the unprivileged user cannot run " << meko << ": " << help.err;
+    const fs::path out = dir / "out";
     fs::create_directories(out);
     const fs::path asset = out / "blob.refined.meko";
-    const std::string earlier = "an earlier file, not to be lost";
     std::ofstream(asset, std::ios::binary) << earlier;
-    // The child runs as an unprivileged user (root ignores permissions); in a checkout under a folder
-    // closed to others it cannot even start meko, and there is nothing to test.
-    if (run({MEKO_CLI, "--help"}, dir, unprivileged()).exit_code != 0)
-        GTEST_SKIP() << "the unprivileged user cannot run " << MEKO_CLI
-                     << " (a folder on its path is closed)";
     fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                              fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
-    const ChildEnd end = run(bake_blob(out), dir, unprivileged());
+    const ChildEnd end = run(bake_blob(out, meko, (dir / "hulls").string()), dir, unprivileged());
     expect_one_line_naming(end, asset);
     EXPECT_EQ(read_text(asset), earlier);
-    const ChildEnd sim = run({MEKO_CLI, "simulate", samples + "/scenes/drop.scene.json", "--steps", "10",
-                              "--out", (out / "state.json").string()},
-                             dir, unprivileged());
+    const ChildEnd sim =
+        run(simulate_drop(out / "state.json", meko, (dir / "scenes").string()), dir, unprivileged());
     expect_one_line_naming(sim, out / "state.json");
     EXPECT_FALSE(fs::exists(out / "state.json"));
     fs::permissions(out, fs::perms::all);
@@ -245,11 +317,9 @@ TEST(CliFaults, OutputPathThatIsAFolder)
     const ChildEnd end = run(bake_blob(out), dir);
     expect_one_line_naming(end, out / "blob.refined.meko");
     EXPECT_TRUE(fs::is_directory(out / "blob.refined.meko" / "inside")) << "the folder must stay as it was";
-    EXPECT_EQ(inspect(out, valid_asset).temporaries, 0);
+    EXPECT_EQ(files_under(out).temporaries.size(), 0u);
     fs::create_directories(dir / "state.json" / "inside");
-    const ChildEnd sim = run({MEKO_CLI, "simulate", samples + "/scenes/drop.scene.json", "--steps", "10",
-                              "--out", (dir / "state.json").string()},
-                             dir);
+    const ChildEnd sim = run(simulate_drop(dir / "state.json"), dir);
     expect_one_line_naming(sim, dir / "state.json");
     EXPECT_TRUE(fs::is_directory(dir / "state.json" / "inside"));
     fs::remove_all(dir);
