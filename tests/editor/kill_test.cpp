@@ -204,6 +204,16 @@ class KillTest : public QObject {
         }
     }
 
+    // The kill from outside may land while the child's Qt writes its settings (the recent files,
+    // the autosave's original) and leave their lock file empty. Qt takes an empty lock over only
+    // once it is 30 s old (QLockFile's stale time), so this process's next settings write would
+    // wait that long. The child is dead: its lock is removed, as that wait would remove it.
+    static void removeDeadSettingsLock()
+    {
+        const QString lock = QSettings().fileName() + ".lock";
+        if (QFileInfo(lock).exists() && QFileInfo(lock).size() == 0) QFile::remove(lock);
+    }
+
     // A new editor in this process finds the autosave and brings back `expected`, unsaved.
     static void checkRecovered(const std::vector<Vec2>& expected)
     {
@@ -238,6 +248,7 @@ class KillTest : public QObject {
         writeProject(projectOf(oldHull), path);
         runKilledChild(mode, QString());
         if (QTest::currentTestFailed()) return;
+        removeDeadSettingsLock();
         const auto hull = hullIn(path);
         QVERIFY2(hull && (*hull == oldHull || *hull == newHull), "an external kill left a cut project");
         if (mode == "autosave") checkRecovered(*hull);
