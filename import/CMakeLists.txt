@@ -1,22 +1,20 @@
-# meko::import: hulls from artists' files (raster images traced, SVG parsed). The image decoder
-# (stb_image), the tracer (potrace), the SVG parser (svgpp over rapidxml_ns) and CGAL's polyline
-# simplification stay PRIVATE: the public header needs only meshgen's.
+# meko::import: hulls from artists' files (raster images and rendered SVG files, traced). The image
+# decoder (stb_image), the SVG renderer (librsvg over cairo), the tracer (potrace) and CGAL's
+# polyline simplification stay PRIVATE: the public header needs only meshgen's.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
-find_package(Boost 1.74 REQUIRED) # svgpp is built on Boost.MPL, Fusion, Spirit
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo)
 find_path(POTRACE_INCLUDE_DIR potracelib.h REQUIRED)
 find_library(POTRACE_LIBRARY potrace REQUIRED)
-find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp REQUIRED)
 
 file(GLOB MEKO_IMPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(meko_import STATIC ${MEKO_IMPORT_SOURCES})
 add_library(meko::import ALIAS meko_import)
 target_include_directories(meko_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${POTRACE_INCLUDE_DIR})
-target_include_directories(meko_import SYSTEM PRIVATE ${SVGPP_INCLUDE_DIR})
 target_link_libraries(meko_import PUBLIC meko::meshgen
-                                  PRIVATE CGAL::CGAL Boost::headers PkgConfig::STB ${POTRACE_LIBRARY} meko::warnings)
+                                  PRIVATE CGAL::CGAL PkgConfig::STB PkgConfig::RSVG ${POTRACE_LIBRARY} meko::warnings)
 # Optimised, GCC's -Wnull-dereference fires inside CGAL's triangulation headers (as in meshgen).
 set_source_files_properties(src/simplify.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>")

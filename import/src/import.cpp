@@ -9,6 +9,7 @@
 #include "meko/error.hpp"
 #include "meko/import/import.hpp"
 #include "outline_geometry.hpp"
+#include "outline_repair.hpp"
 
 namespace meko::import {
 namespace {
@@ -85,7 +86,7 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
         for (const Vec2 p : chosen[i]) scaled.push_back(p * imported.scale);
         meshgen::HullSource hull;
         hull.name = hull_name(base, i, count);
-        hull.hull = meshgen::normalised_hull(scaled, label);
+        hull.hull = meshgen::normalised_hull(repaired(std::move(scaled)), label);
         imported.hulls.push_back(std::move(hull));
     }
     return imported;

@@ -31,18 +31,6 @@ std::array<Vec2, 2> bounds_of(std::span<const Outline> outlines)
     return {lo, hi};
 }
 
-bool contains(std::span<const Vec2> outline, Vec2 point)
-{
-    bool inside = false;
-    for (std::size_t i = 0, n = outline.size(), j = n - 1; i < n; j = i++) {
-        const Vec2 a = outline[i];
-        const Vec2 b = outline[j];
-        if ((a.y > point.y) != (b.y > point.y) && point.x < (b.x - a.x) * (point.y - a.y) / (b.y - a.y) + a.x)
-            inside = !inside;
-    }
-    return inside;
-}
-
 Outline without_repeats(Outline outline, double epsilon)
 {
     Outline kept;

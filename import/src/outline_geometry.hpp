@@ -13,8 +13,6 @@ namespace meko::import {
 double signed_area(std::span<const Vec2> outline);
 // Bounding box {min, max} of every point of the outlines.
 std::array<Vec2, 2> bounds_of(std::span<const Outline> outlines);
-// Whether `point` lies inside the closed outline (even-odd rule).
-bool contains(std::span<const Vec2> outline, Vec2 point);
 // Drops consecutive points closer than `epsilon` (and a last point equal to the first).
 Outline without_repeats(Outline outline, double epsilon);
 // Sorts outlines by decreasing absolute area.

@@ -1,163 +1,178 @@
-// SVG through svgpp (Debian's libsvgpp) over its bundled rapidxml_ns parser: every path command
-// (relative, shorthand, quadratic and arcs reach us as absolute lines and cubics), the basic shapes
-// (as paths) and the transform attribute of every element on the way.
+// SVG through a real renderer (librsvg, Debian's librsvg2): the picture is drawn as any SVG viewer
+// draws it (fills, strokes and their widths, transforms, use/defs, clip paths, text, CSS, viewBox
+// and units), then its alpha is traced like a sprite's. The outline is the silhouette of what is
+// drawn, not of the shapes' centre lines.
 
-#include <rapidxml_ns/rapidxml_ns.hpp>
-#include <svgpp/policy/xml/rapidxml_ns.hpp>
-#include <svgpp/svgpp.hpp>
+#include <cairo.h>
+#include <librsvg/rsvg.h>
 
-#include <array>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
 
-#include "bezier.hpp"
 #include "meko/error.hpp"
 #include "meko/import/outlines.hpp"
-#include "outline_geometry.hpp"
-#include "simplify.hpp"
 
 namespace meko::import {
 namespace {
 
-// An affine map x' = a x + c y + e, y' = b x + d y + f, as SVG writes matrices.
-using Affine = std::array<double, 6>;
+// A pixel of the rendering is this share of the tolerance, so the traced staircase stays well
+// inside it...
+constexpr double pixels_per_tolerance = 4.0;
+// ...unless the drawing's longer side would then pass this many pixels: the cap bounds memory
+// (a 4,096 x 4,096 coverage is 64 MiB) and time; the outline is then within about a pixel.
+constexpr double max_render_pixels = 4096.0;
+// Transparent pixels around the drawing, so that no shape touches the image's edge.
+constexpr int margin_pixels = 2;
 
-Affine compose(const Affine& outer, const Affine& inner)
+struct HandleUnref {
+    void operator()(RsvgHandle* handle) const { g_object_unref(handle); }
+};
+struct SurfaceDestroy {
+    void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
+};
+struct ContextDestroy {
+    void operator()(cairo_t* context) const { cairo_destroy(context); }
+};
+using Handle = std::unique_ptr<RsvgHandle, HandleUnref>;
+
+// The message of a GLib error, which it frees.
+std::string message_of(GError* error)
 {
-    const auto [a, b, c, d, e, f] = outer;
-    const auto [A, B, C, D, E, F] = inner;
-    return {a * A + c * B, b * A + d * B, a * C + c * D, b * C + d * D, a * E + c * F + e, b * E + d * F + f};
+    std::string message = error != nullptr ? error->message : "unknown error";
+    g_clear_error(&error);
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    return message;
 }
 
-// What the traversal collects: closed subpaths in user units, y still down.
-struct Collected {
-    std::vector<Outline> subpaths;
-    double flatten_tolerance = 0.1;
-};
-
-// The context of one element: its transform to user space and the subpath being drawn.
-class Context {
-public:
-    explicit Context(Collected& collected) : mCollected(&collected) {}
-    Context(const Context& parent) : mCollected(parent.mCollected), mTransform(parent.mTransform) {}
-    Context& operator=(const Context&) = delete;
-
-    void on_exit_element() { close(); }
-    void transform_matrix(const boost::array<double, 6>& m)
-    {
-        mTransform = compose(mTransform, {m[0], m[1], m[2], m[3], m[4], m[5]});
-    }
-
-    void path_move_to(double x, double y, svgpp::tag::coordinate::absolute)
-    {
-        close();
-        mStart = mCurrent = mapped(x, y);
-        mSubpath.push_back(mCurrent);
-    }
-    void path_line_to(double x, double y, svgpp::tag::coordinate::absolute)
-    {
-        begin();
-        mCurrent = mapped(x, y);
-        mSubpath.push_back(mCurrent);
-    }
-    void path_cubic_bezier_to(double x1, double y1, double x2, double y2, double x, double y,
-                              svgpp::tag::coordinate::absolute)
-    {
-        begin();
-        const Vec2 end = mapped(x, y);
-        flatten_cubic(mCurrent, mapped(x1, y1), mapped(x2, y2), end, mCollected->flatten_tolerance, mSubpath);
-        mCurrent = end;
-    }
-    void path_close_subpath() { close(); }
-    void path_exit() { close(); }
-
-private:
-    Vec2 mapped(double x, double y) const
-    {
-        const auto [a, b, c, d, e, f] = mTransform;
-        return {a * x + c * y + e, b * x + d * y + f};
-    }
-    // A drawing command after a close starts a new subpath at the closed one's start.
-    void begin()
-    {
-        if (mSubpath.empty()) mSubpath.push_back(mCurrent);
-    }
-    // Ends the current subpath; an open one is closed as SVG fills it.
-    void close()
-    {
-        if (mSubpath.size() >= 3) mCollected->subpaths.push_back(std::move(mSubpath));
-        mSubpath.clear();
-        mCurrent = mStart;
-    }
-
-    Collected* mCollected;
-    Affine mTransform{1, 0, 0, 1, 0, 0};
-    Outline mSubpath;
-    Vec2 mStart;
-    Vec2 mCurrent;
-};
-
-// Every element gets a context of its own on the stack, copied from its parent's.
-struct ChildContexts {
-    template <class ParentContext, class ElementTag>
-    struct apply {
-        using type = svgpp::factory::context::on_stack<Context>;
-    };
-};
-
-using ProcessedElements =
-    boost::mpl::fold<svgpp::traits::shape_elements,
-                     boost::mpl::set<svgpp::tag::element::svg, svgpp::tag::element::g>::type,
-                     boost::mpl::insert<boost::mpl::_1, boost::mpl::_2>>::type;
-using ProcessedAttributes =
-    boost::mpl::insert<svgpp::traits::shapes_attributes_by_element, svgpp::tag::attribute::transform>::type;
-
-using Traversal = svgpp::document_traversal<
-    svgpp::processed_elements<ProcessedElements>, svgpp::processed_attributes<ProcessedAttributes>,
-    svgpp::path_policy<svgpp::policy::path::minimal>, svgpp::context_factories<ChildContexts>>;
-
-// Subpaths inside an odd number of others are holes; the rest are outer contours.
-Outlines classified(std::vector<Outline> subpaths)
+Handle parsed(std::string_view text, const std::string& name)
 {
-    std::vector<int> depth(subpaths.size(), 0);
-    for (std::size_t i = 0; i < subpaths.size(); ++i)
-        for (std::size_t j = 0; j < subpaths.size(); ++j)
-            if (j != i && std::abs(signed_area(subpaths[j])) > std::abs(signed_area(subpaths[i])) &&
-                contains(subpaths[j], subpaths[i].front()))
-                ++depth[i];
-    Outlines outlines;
-    outlines.unit = "SVG unit";
-    for (std::size_t i = 0; i < subpaths.size(); ++i) {
-        if (depth[i] % 2 == 0)
-            outlines.outer.push_back(std::move(subpaths[i]));
-        else
-            ++outlines.holes;
-    }
-    return outlines;
+    GError* error = nullptr;
+    Handle handle(
+        rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(text.data()), text.size(), &error));
+    if (!handle) throw Error(name, "", "not an SVG file (XML or SVG error): " + message_of(error));
+    return handle;
 }
 
-std::vector<Outline> collect_subpaths(std::string_view text, double flatten_tolerance,
-                                      const std::string& name)
+// The document's viewport in CSS pixels: its intrinsic size, or its viewBox's size when it gives
+// no absolute width and height; none when it has neither.
+std::optional<RsvgRectangle> viewport_of(RsvgHandle* handle)
 {
-    std::vector<char> buffer(text.begin(), text.end());
-    buffer.push_back('\0');
-    rapidxml_ns::xml_document<> document;
-    try {
-        document.parse<0>(buffer.data());
-    } catch (const std::exception& e) {
-        throw Error(name, "", std::string("not an SVG file: XML: ") + e.what());
-    }
-    const rapidxml_ns::xml_node<>* root = document.first_node("svg");
-    if (!root) throw Error(name, "", "not an SVG file: no <svg> root element");
-    Collected collected;
-    collected.flatten_tolerance = flatten_tolerance;
-    Context context(collected);
-    try {
-        Traversal::load_document(root, context);
-    } catch (const std::exception& e) {
-        throw Error(name, "", std::string("SVG: ") + e.what());
-    }
-    return collected.subpaths;
+    gdouble width = 0.0;
+    gdouble height = 0.0;
+    if (rsvg_handle_get_intrinsic_size_in_pixels(handle, &width, &height) && width > 0.0 && height > 0.0)
+        return RsvgRectangle{0.0, 0.0, width, height};
+    gboolean has_width = FALSE;
+    gboolean has_height = FALSE;
+    gboolean has_viewbox = FALSE;
+    RsvgLength w{};
+    RsvgLength h{};
+    RsvgRectangle viewbox{};
+    rsvg_handle_get_intrinsic_dimensions(handle, &has_width, &w, &has_height, &h, &has_viewbox, &viewbox);
+    if (has_viewbox && viewbox.width > 0.0 && viewbox.height > 0.0)
+        return RsvgRectangle{0.0, 0.0, viewbox.width, viewbox.height};
+    return std::nullopt;
+}
+
+// What gets rendered: the viewport the document is fitted to, and the part of it that is drawn.
+struct Drawing {
+    RsvgRectangle viewport;
+    RsvgRectangle drawn; // the ink, clipped to the viewport when the document has one
+};
+
+RsvgRectangle intersection(const RsvgRectangle& a, const RsvgRectangle& b)
+{
+    const double x0 = std::max(a.x, b.x);
+    const double y0 = std::max(a.y, b.y);
+    const double x1 = std::min(a.x + a.width, b.x + b.width);
+    const double y1 = std::min(a.y + a.height, b.y + b.height);
+    return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+Drawing drawing_of(RsvgHandle* handle, const std::string& name)
+{
+    const std::optional<RsvgRectangle> viewport = viewport_of(handle);
+    // Without a size or a viewBox a document is drawn in its own user units: any viewport will do
+    // for the ink, which is then taken whole.
+    Drawing drawing{viewport.value_or(RsvgRectangle{0.0, 0.0, 1.0, 1.0}), {}};
+    RsvgRectangle ink{};
+    RsvgRectangle logical{};
+    GError* error = nullptr;
+    if (!rsvg_handle_get_geometry_for_layer(handle, nullptr, &drawing.viewport, &ink, &logical, &error))
+        throw Error(name, "", "SVG: " + message_of(error));
+    drawing.drawn = viewport ? intersection(ink, *viewport) : ink;
+    if (!(drawing.drawn.width > 0.0 && drawing.drawn.height > 0.0))
+        throw Error(name, "",
+                    viewport ? "draws nothing visible inside its viewport" : "draws nothing visible");
+    return drawing;
+}
+
+// The rendered picture as coverage (its alpha), with the map back to CSS pixels.
+struct Rendering {
+    Coverage coverage;
+    double unit_per_pixel = 1.0;
+    RsvgRectangle drawn{};
+};
+
+Coverage alpha_of(cairo_surface_t* surface)
+{
+    cairo_surface_flush(surface);
+    Coverage coverage;
+    coverage.width = cairo_image_surface_get_width(surface);
+    coverage.height = cairo_image_surface_get_height(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    coverage.values.resize(static_cast<std::size_t>(coverage.width) * coverage.height);
+    for (int y = 0; y < coverage.height; ++y)
+        for (int x = 0; x < coverage.width; ++x)
+            coverage.values[static_cast<std::size_t>(y) * coverage.width + x] =
+                static_cast<float>(data[static_cast<std::size_t>(y) * stride + x]) / 255.0f;
+    return coverage;
+}
+
+Rendering rendered(RsvgHandle* handle, const Drawing& drawing, double tolerance, const std::string& name)
+{
+    Rendering rendering;
+    rendering.drawn = drawing.drawn;
+    const double longest = std::max(drawing.drawn.width, drawing.drawn.height);
+    rendering.unit_per_pixel = std::max(tolerance / pixels_per_tolerance, longest / max_render_pixels);
+    const double p = rendering.unit_per_pixel;
+    const int width = static_cast<int>(std::ceil(drawing.drawn.width / p)) + 2 * margin_pixels;
+    const int height = static_cast<int>(std::ceil(drawing.drawn.height / p)) + 2 * margin_pixels;
+    std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(
+        cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
+    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
+        throw Error(name, "",
+                    "out of memory for a " + std::to_string(width) + " x " + std::to_string(height) +
+                        " rendering");
+    std::unique_ptr<cairo_t, ContextDestroy> context(cairo_create(surface.get()));
+    cairo_scale(context.get(), 1.0 / p, 1.0 / p);
+    cairo_translate(context.get(), margin_pixels * p - drawing.drawn.x, margin_pixels * p - drawing.drawn.y);
+    GError* error = nullptr;
+    if (!rsvg_handle_render_document(handle, context.get(), &drawing.viewport, &error))
+        throw Error(name, "", "SVG: " + message_of(error));
+    rendering.coverage = alpha_of(surface.get());
+    return rendering;
+}
+
+std::string number(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+// A traced point (rendering pixels, y up from the rendering's bottom edge) in CSS pixels, y up.
+Vec2 in_svg_units(Vec2 traced, const Rendering& rendering)
+{
+    const double p = rendering.unit_per_pixel;
+    const double x = rendering.drawn.x + (traced.x - margin_pixels) * p;
+    const double y_down = rendering.drawn.y + (rendering.coverage.height - traced.y - margin_pixels) * p;
+    return {x, -y_down}; // SVG's y grows downwards, a hull's upwards
 }
 
 } // namespace
@@ -175,18 +190,23 @@ bool looks_like_svg(std::span<const std::byte> bytes)
 Outlines parse_svg(std::string_view text, const TraceOptions& options, std::string_view source)
 {
     const std::string name(source);
-    std::vector<Outline> subpaths = collect_subpaths(text, 0.1 * options.tolerance, name);
-    for (Outline& subpath : subpaths) {
-        for (Vec2& p : subpath) p.y = -p.y; // SVG's y grows downwards, a hull's upwards
-        subpath = without_repeats(std::move(subpath), 1e-9);
-    }
-    std::erase_if(subpaths,
-                  [](const Outline& s) { return s.size() < 3 || std::abs(signed_area(s)) < 1e-12; });
-    if (subpaths.empty())
-        throw Error(name, "", "holds no shape with an area (path, rect, circle, ellipse, polygon)");
-    Outlines outlines = classified(std::move(subpaths));
-    for (Outline& outline : outlines.outer) outline = simplified(outline, 0.9 * options.tolerance);
-    sort_largest_first(outlines.outer);
+    const Handle handle = parsed(text, name);
+    const Drawing drawing = drawing_of(handle.get(), name);
+    const Rendering rendering = rendered(handle.get(), drawing, options.tolerance, name);
+    const bool visible = std::any_of(rendering.coverage.values.begin(), rendering.coverage.values.end(),
+                                     [&](float alpha) { return alpha >= options.threshold; });
+    if (!visible)
+        throw Error(name, "",
+                    "draws nothing visible: no pixel is opaque enough (alpha " + number(options.threshold) +
+                        ")");
+    TraceOptions in_pixels = options;
+    in_pixels.tolerance = options.tolerance / rendering.unit_per_pixel;
+    Outlines outlines = trace_coverage(rendering.coverage, in_pixels, source);
+    for (Outline& outline : outlines.outer)
+        for (Vec2& p : outline) p = in_svg_units(p, rendering);
+    outlines.unit = "SVG unit";
+    outlines.width = 0.0;
+    outlines.height = 0.0;
     return outlines;
 }
 

@@ -186,7 +186,7 @@ private slots:
         QVERIFY(doc->isMeshable());
         // 1 m across: a disc of radius 0.5 m, flattened within the tolerance.
         QVERIFY(std::abs(shoelaceArea(doc->points()) - M_PI * 0.25) < 0.02 * M_PI * 0.25);
-        QVERIFY(!mWindow->importPanel()->thresholdBox()->isEnabled()); // images only
+        QVERIFY(mWindow->importPanel()->thresholdBox()->isEnabled()); // the rendering's alpha
         QVERIFY(mWindow->canvas()->hasUnderlay());
     }
 

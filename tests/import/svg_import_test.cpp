@@ -1,5 +1,7 @@
-// SVG import: shapes of known area through paths (absolute, relative, arcs), basic shapes and
-// transforms, with y flipped to point up.
+// SVG import, rendered (librsvg) and traced: shapes of known area through paths (absolute,
+// relative, arcs), basic shapes, transforms, strokes, use/defs and CSS, with y flipped to point up.
+// The outline is within the tolerance of the picture, so corners are checked to the tolerance and
+// areas to the tolerance times the perimeter.
 
 #include <gtest/gtest.h>
 
@@ -58,8 +60,15 @@ TEST(SvgImport, CircleOfFourCubicBeziers)
 
 TEST(SvgImport, CircleElement)
 {
-    const Imported imported = import_svg("circle_element", "<circle cx=\"0\" cy=\"0\" r=\"50\"/>", 0.1);
+    const Imported imported = import_svg("circle_element", "<circle cx=\"200\" cy=\"200\" r=\"50\"/>", 0.1);
     EXPECT_NEAR(polygon_area(imported.hulls.at(0).hull), M_PI * 2500.0, 0.005 * M_PI * 2500.0);
+}
+
+// What the picture shows: a circle centred on the viewport's corner shows a quarter of itself.
+TEST(SvgImport, TheViewportClipsAsAViewerDoes)
+{
+    const Imported imported = import_svg("clipped", "<circle cx=\"0\" cy=\"0\" r=\"50\"/>", 0.1);
+    EXPECT_NEAR(polygon_area(imported.hulls.at(0).hull), M_PI * 2500.0 / 4.0, 0.01 * M_PI * 2500.0 / 4.0);
 }
 
 TEST(SvgImport, RelativeCommandsAndArcs)
@@ -81,10 +90,10 @@ TEST(SvgImport, NestedTransforms)
                    "transform=\"scale(2)\"/></g>",
                    0.1);
     const auto& hull = imported.hulls.at(0).hull;
-    EXPECT_NEAR(polygon_area(hull), 80.0 * 40.0, 1e-6);
+    EXPECT_NEAR(polygon_area(hull), 80.0 * 40.0, 0.1 * 240.0);
     for (const Vec2 p : hull) {
-        EXPECT_TRUE(std::abs(p.x - 10.0) < 1e-9 || std::abs(p.x - 90.0) < 1e-9) << p.x;
-        EXPECT_TRUE(std::abs(p.y + 20.0) < 1e-9 || std::abs(p.y + 60.0) < 1e-9) << p.y;
+        EXPECT_TRUE(std::abs(p.x - 10.0) < 0.1 || std::abs(p.x - 90.0) < 0.1) << p.x;
+        EXPECT_TRUE(std::abs(p.y + 20.0) < 0.1 || std::abs(p.y + 60.0) < 0.1) << p.y;
     }
 }
 
@@ -96,7 +105,7 @@ TEST(SvgImport, PolygonEllipseAndAllShapes)
     ASSERT_EQ(imported.hulls.size(), 2u);
     // Largest first: the ellipse (pi 60 30), then the triangle.
     EXPECT_NEAR(polygon_area(imported.hulls[0].hull), M_PI * 1800.0, 0.005 * M_PI * 1800.0);
-    EXPECT_NEAR(polygon_area(imported.hulls[1].hull), 4000.0, 1e-6);
+    EXPECT_NEAR(polygon_area(imported.hulls[1].hull), 4000.0, 0.1 * 300.0);
 }
 
 TEST(SvgImport, HoleIsDroppedAndCounted)
@@ -105,18 +114,70 @@ TEST(SvgImport, HoleIsDroppedAndCounted)
         import_svg("hole", "<path d=\"M 0 0 H 100 V 100 H 0 Z M 25 25 V 75 H 75 V 25 Z\"/>", 0.1, true);
     ASSERT_EQ(imported.hulls.size(), 1u);
     EXPECT_EQ(imported.holes_dropped, 1u);
-    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 10000.0, 1e-6);
+    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 10000.0, 0.1 * 400.0);
 }
 
-TEST(SvgImport, WithoutShapesIsRefused)
+// Line art: a stroke with no fill is the band the pen draws, not its centre line.
+TEST(SvgImport, StrokeWithoutFillIsTheBandItDraws)
+{
+    const Imported imported = import_svg(
+        "stroke", "<path d=\"M 50 100 H 350\" fill=\"none\" stroke=\"black\" stroke-width=\"40\"/>", 0.1);
+    const auto& hull = imported.hulls.at(0).hull;
+    EXPECT_NEAR(polygon_area(hull), 300.0 * 40.0, 0.1 * 680.0);
+    for (const Vec2 p : hull) {
+        EXPECT_NEAR(std::abs(p.y + 100.0), 20.0, 0.1) << p.y;
+        EXPECT_TRUE(std::abs(p.x - 50.0) < 0.1 || std::abs(p.x - 350.0) < 0.1) << p.x;
+    }
+}
+
+// The silhouette of everything drawn: two overlapping shapes are one region, their union.
+TEST(SvgImport, OverlappingShapesAreOneSilhouette)
+{
+    const Imported imported =
+        import_svg("union",
+                   "<rect x=\"0\" y=\"0\" width=\"100\" height=\"100\"/>"
+                   "<rect x=\"50\" y=\"50\" width=\"100\" height=\"100\" fill=\"red\"/>",
+                   0.1, true);
+    ASSERT_EQ(imported.hulls.size(), 1u);
+    EXPECT_NEAR(polygon_area(imported.hulls[0].hull), 17500.0, 0.1 * 600.0);
+}
+
+// What Inkscape writes and svgpp refused: xml:space, CSS with properties a renderer ignores,
+// shapes reused through use/defs, a viewBox scaling user units to the document's size.
+TEST(SvgImport, InkscapeFilesWithCssUseAndViewBox)
+{
+    const auto dir = test::scratch_dir("svg_inkscape");
+    const auto path = dir / "inkscape.svg";
+    test::write_text(path,
+                     "<?xml version=\"1.0\"?>\n"
+                     "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+                     "xml:space=\"preserve\" width=\"200\" height=\"200\" viewBox=\"0 0 100 100\">"
+                     "<style>.ink { fill: #123; text-align: center; }</style>"
+                     "<defs><circle id=\"dot\" r=\"20\"/></defs>"
+                     "<use xlink:href=\"#dot\" x=\"50\" y=\"50\" class=\"ink\"/></svg>\n");
+    ImportOptions options;
+    options.scale = 1.0;
+    options.trace.tolerance = 0.1;
+    const Imported imported = import_file(path, options);
+    // The viewBox doubles every length: a disc of radius 40 about (100, 100) in CSS pixels.
+    const auto& hull = imported.hulls.at(0).hull;
+    EXPECT_NEAR(polygon_area(hull), M_PI * 1600.0, 0.005 * M_PI * 1600.0);
+    const Vec2 c = test::centroid(hull);
+    EXPECT_NEAR(c.x, 100.0, 0.2);
+    EXPECT_NEAR(c.y, -100.0, 0.2);
+}
+
+TEST(SvgImport, NothingVisibleIsRefused)
 {
     try {
+        // A rectangle with neither fill nor stroke, a line without a stroke: nothing is drawn.
         import_svg("empty",
-                   "<g><text x=\"0\" y=\"0\">no shape</text><line x1=\"0\" y1=\"0\" x2=\"9\" y2=\"9\"/></g>",
+                   "<g><rect width=\"50\" height=\"50\" fill=\"none\"/><line x1=\"0\" y1=\"0\" x2=\"9\" "
+                   "y2=\"9\"/></g>",
                    1.0);
         FAIL() << "expected an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("no shape"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("draws nothing visible"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("empty.svg"), std::string::npos) << e.what();
     }
 }

@@ -83,7 +83,7 @@ TEST(ImportCli, SvgCircleAndHoleWarning)
     EXPECT_EQ(line_count(run.err), 1u) << run.err;
     EXPECT_NE(run.err.find("1 hole(s) dropped"), std::string::npos) << run.err;
     EXPECT_NE(run.out.find("m per SVG unit"), std::string::npos) << run.out;
-    EXPECT_NEAR(area_of(meshgen::read_hull_file(dir / "ring.hull.json").hull), 1.0, 1e-9);
+    EXPECT_NEAR(area_of(meshgen::read_hull_file(dir / "ring.hull.json").hull), 1.0, 0.01); // traced
 }
 
 TEST(ImportCli, AllWritesOneHullPerShape)
@@ -124,8 +124,10 @@ TEST(ImportCli, BadInputsAreRefused)
     expect_refused(dir, dir / "clear.png", "fully transparent");
     raster::write_png(dir / "blank.png", raster::Image(32, 32, {255, 255, 255, 255}));
     expect_refused(dir, dir / "blank.png", "blank");
-    write_text(dir / "text.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><text>hi</text></svg>");
-    expect_refused(dir, dir / "text.svg", "no shape");
+    write_text(
+        dir / "invisible.svg",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"9\" height=\"9\" fill=\"none\"/></svg>");
+    expect_refused(dir, dir / "invisible.svg", "draws nothing visible");
     write_text(dir / "broken.svg", "<svg><path d=\"M 0 0 L 1 1\"");
     expect_refused(dir, dir / "broken.svg", "XML");
     expect_refused(dir, dir / "missing.png", "cannot be read");

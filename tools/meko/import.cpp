@@ -74,16 +74,16 @@ void add_import_command(CLI::App& app, int& exit_code)
     sub->add_option("-o,--output", settings->output,
                     "output .hull.json (default <name>.hull.json here; with --all OUT-1.hull.json, ...)");
     auto& t = settings->options.trace;
-    sub->add_option("--threshold", t.threshold,
-                    "images: a pixel is inside when its alpha (or darkness) is at least this")
+    sub->add_option(
+           "--threshold", t.threshold,
+           "a pixel is inside when its alpha (or darkness; for SVG, the rendering's alpha) is at least this")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     sub->add_option("--tolerance", t.tolerance,
                     "the hull stays this close to the traced outline, in pixels or SVG units")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    sub->add_option("--smoothness", t.smoothness,
-                    "images: potrace corner threshold, 0 = sharp corners, 1.33 = round")
+    sub->add_option("--smoothness", t.smoothness, "potrace corner threshold, 0 = sharp corners, 1.33 = round")
         ->check(CLI::Range(0.0, 1.3334))
         ->capture_default_str();
     sub->add_option("--scale", settings->options.scale,

@@ -48,8 +48,7 @@ QDoubleSpinBox* ImportPanel::addBox(const QString& setting, double low, double h
     return box;
 }
 
-void ImportPanel::showImport(const QString& path, bool svg, const char* unit,
-                             const import::TraceOptions& options)
+void ImportPanel::showImport(const QString& path, const char* unit, const import::TraceOptions& options)
 {
     mFile->setText(QFileInfo(path).fileName());
     mFile->setToolTip(path);
@@ -60,8 +59,9 @@ void ImportPanel::showImport(const QString& path, bool svg, const char* unit,
         box->setValue(value);
     }
     mTolerance->setSuffix(QStringLiteral(" ") + QString::fromUtf8(unit));
-    mThreshold->setEnabled(!svg);
-    mSmoothness->setEnabled(!svg);
+    // An SVG file is rendered and traced as an image is: every setting applies to both.
+    mThreshold->setEnabled(true);
+    mSmoothness->setEnabled(true);
     mTolerance->setEnabled(true);
     mUnderlay->setEnabled(true);
     showResult(QString(), false);

@@ -19,9 +19,9 @@ class ImportPanel : public QWidget {
 public:
     explicit ImportPanel(QWidget* parent = nullptr);
 
-    // Shows a new import: its file, its kind (threshold and smoothness apply to images only) and
-    // the settings it was traced with, without asking for a retrace.
-    void showImport(const QString& path, bool svg, const char* unit, const import::TraceOptions& options);
+    // Shows a new import: its file, its unit (pixel or SVG unit) and the settings it was traced
+    // with, without asking for a retrace.
+    void showImport(const QString& path, const char* unit, const import::TraceOptions& options);
     // Back to "nothing imported".
     void clear();
     // One line under the settings: what the last trace gave, or why it failed (in red).

@@ -314,7 +314,7 @@ bool MainWindow::importFile(const QString& path)
     mDocument->markRecovered(); // unsaved: a new project made from the file
     mImport = std::move(session);
     mCanvas->setUnderlay(mImport->underlay(), mImport->underlayRect());
-    mImportPanel->showImport(path, mImport->isSvg(), mImport->unit(), options);
+    mImportPanel->showImport(path, mImport->unit(), options);
     mImportDock->show();
     mImportDock->raise();
     const QString holes = mImport->holesDropped()

@@ -1,7 +1,7 @@
 #pragma once
 
 // meko::import: hulls from an artist's files. Raster images (PNG, JPEG, BMP, TGA, GIF) are
-// thresholded and traced; SVG files are parsed, curves flattened. Outlines are simplified to a
+// thresholded and traced; SVG files are rendered, then traced the same way. Outlines are simplified to a
 // tolerance and validated by meshgen. The image decoder, the tracer, the SVG parser and CGAL stay
 // inside the .cpp files.
 
@@ -32,8 +32,9 @@ struct Imported {
     const char* unit = "pixel";
 };
 
-// Scales, names and validates outlines (meshgen::normalised_hull); throws meko::Error naming
-// `source` when an outline is not a valid hull.
+// Scales, names and validates outlines (meshgen::normalised_hull), each first repaired where it
+// touches itself (split there, the larger side kept); throws meko::Error naming `source` when an
+// outline is still not a valid hull (fewer than 3 vertices, no area).
 Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std::string_view source,
                     std::string_view default_name);
 // read_outlines + make_hulls, with the file's stem as the default name.

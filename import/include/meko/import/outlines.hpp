@@ -51,8 +51,11 @@ Coverage decode_image(std::span<const std::byte> bytes, std::string_view source)
 // Thresholds and traces coverage (potrace); image row 0 is the top, outlines have y up with the
 // origin at the image's bottom-left corner. Throws meko::Error when no pixel is inside.
 Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, std::string_view source);
-// Parses SVG text: paths (every command), basic shapes and transforms, curves flattened to the
-// tolerance, y flipped to point up. Throws meko::Error when the text is not SVG or holds no shape.
+// Renders SVG text as a viewer shows it (librsvg: fills, strokes, transforms, use, clip paths, text,
+// CSS, viewBox and units) and traces its alpha like a sprite's, at a pixel of a quarter of the
+// tolerance (coarser when the drawing would pass 4,096 pixels). Outlines are in CSS pixels of the
+// document's viewport, y flipped to point up. Throws meko::Error when the text is not SVG or draws
+// nothing visible.
 Outlines parse_svg(std::string_view text, const TraceOptions& options, std::string_view source);
 // Whether file bytes look like SVG (XML text) rather than a raster image.
 bool looks_like_svg(std::span<const std::byte> bytes);
