@@ -12,7 +12,8 @@
 For each file of the list: `meko import FILE --scale 1` (the hull stays in the file's own units)
 with a time limit, and its outcome: imported, refused (the one line meko printed), crash (a
 signal) or timeout. For an imported SVG file, the hull is compared with a reference rendering by
-rsvg-convert (the largest region of alpha >= 0.5 at `--pixels` across): intersection over union.
+rsvg-convert at `--pixels` across: intersection over union with the silhouette of its largest
+region of alpha >= 0.5 (holes filled, as a hull has none).
 Standard library only, so that any python3 runs it.
 """
 
@@ -85,9 +86,9 @@ def read_png_alpha(path):
     return width, height, rows
 
 
-def largest_region(mask, width, height):
-    """The largest 4-connected region of a set of pixels, as a set."""
-    seen, best = set(), set()
+def regions(mask):
+    """The 4-connected regions of a set of pixels, largest first."""
+    seen, found = set(), []
     for start in mask:
         if start in seen:
             continue
@@ -100,8 +101,31 @@ def largest_region(mask, width, height):
                 if n in mask and n not in seen:
                     seen.add(n)
                     stack.append(n)
-        if len(region) > len(best):
-            best = region
+        found.append(region)
+    return sorted(found, key=len, reverse=True)
+
+
+def filled(region, width, height):
+    """A region with its holes filled: every pixel not reachable from outside through others."""
+    outside, stack = set(), [(-1, -1)]
+    while stack:
+        x, y = stack.pop()
+        for n in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            nx, ny = n
+            if -1 <= nx <= width and -1 <= ny <= height and n not in region and n not in outside:
+                outside.add(n)
+                stack.append(n)
+    return {(x, y) for y in range(height) for x in range(width) if (x, y) not in outside}
+
+
+def silhouette(mask, width, height, candidates=5):
+    """The filled region of the largest filled area among the largest regions: what a hull is
+    (the outer outline of one region, its holes dropped)."""
+    best = set()
+    for region in regions(mask)[:candidates]:
+        whole = filled(region, width, height)
+        if len(whole) > len(best):
+            best = whole
     return best
 
 
@@ -132,7 +156,7 @@ def silhouette_iou(svg, hull_points, pixels, work):
     subprocess.run(["rsvg-convert", "-z", str(zoom), "-o", reference, svg], check=True, capture_output=True, timeout=30)
     width, height, rows = read_png_alpha(reference)
     mask = {(x, y) for y, row in enumerate(rows) for x, a in enumerate(row) if a >= 128}
-    region = largest_region(mask, width, height)
+    region = silhouette(mask, width, height)
     hull = polygon_pixels(hull_points, zoom, width, height)
     union = len(region | hull)
     return len(region & hull) / union if union else 0.0

@@ -26,6 +26,8 @@ constexpr double pixels_per_tolerance = 4.0;
 // ...unless the drawing's longer side would then pass this many pixels: the cap bounds memory
 // (a 4,096 x 4,096 coverage is 64 MiB) and time; the outline is then within about a pixel.
 constexpr double max_render_pixels = 4096.0;
+// Lengths in physical units (mm, in, pt) become CSS pixels at this many per inch.
+constexpr double css_pixels_per_inch = 96.0;
 // Transparent pixels around the drawing, so that no shape touches the image's edge.
 constexpr int margin_pixels = 2;
 
@@ -55,6 +57,8 @@ Handle parsed(std::string_view text, const std::string& name)
     Handle handle(
         rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(text.data()), text.size(), &error));
     if (!handle) throw Error(name, "", "not an SVG file (XML or SVG error): " + message_of(error));
+    // CSS's 96 pixels per inch, as browsers and rsvg-convert use (librsvg's own default is 90).
+    rsvg_handle_set_dpi(handle.get(), css_pixels_per_inch);
     return handle;
 }
 
