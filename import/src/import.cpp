@@ -4,10 +4,10 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include "meko/error.hpp"
 #include "meko/import/import.hpp"
+#include "number_text.hpp"
 #include "outline_geometry.hpp"
 #include "outline_repair.hpp"
 
@@ -35,13 +35,6 @@ double chosen_scale(std::span<const Outline> outlines, double given)
     const auto [lo, hi] = bounds_of(outlines);
     const double across = std::max(hi.x - lo.x, hi.y - lo.y);
     return across > 0.0 ? 1.0 / across : 1.0;
-}
-
-std::string number(double value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
 }
 
 std::string hull_name(std::string_view base, std::size_t index, std::size_t count)

@@ -11,11 +11,11 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "meko/error.hpp"
 #include "meko/import/outlines.hpp"
+#include "number_text.hpp"
 
 namespace meko::import {
 namespace {
@@ -161,13 +161,6 @@ Rendering rendered(RsvgHandle* handle, const Drawing& drawing, double tolerance,
         throw Error(name, "", "SVG: " + message_of(error));
     rendering.coverage = alpha_of(surface.get());
     return rendering;
-}
-
-std::string number(double value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
 }
 
 // A traced point (rendering pixels, y up from the rendering's bottom edge) in CSS pixels, y up.

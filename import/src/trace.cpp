@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "bezier.hpp"
 #include "meko/error.hpp"
 #include "meko/import/outlines.hpp"
+#include "number_text.hpp"
 #include "outline_geometry.hpp"
 #include "simplify.hpp"
 
@@ -49,13 +49,6 @@ struct ParamFree {
 struct StateFree {
     void operator()(potrace_state_t* s) const { potrace_state_free(s); }
 };
-
-std::string number(double value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
-}
 
 Vec2 point(const potrace_dpoint_t& p)
 {

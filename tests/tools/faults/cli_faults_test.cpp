@@ -22,7 +22,7 @@ namespace {
 
 const std::string samples = MEKO_SAMPLES_DIR;
 
-Command bake_all(const fs::path& out, const std::vector<std::string>& environment = {})
+Command bake_all(const fs::path& out, const std::vector<std::string>& environment)
 {
     return {{MEKO_CLI, "bake", samples + "/hulls", "-a", "all", "-j", "1", "-o", out.string()}, environment};
 }
@@ -132,40 +132,60 @@ std::chrono::milliseconds timed_run(const Command& command, const fs::path& dir)
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
 }
 
+// A run of meko writing under a folder, with entries added to its environment.
+using RunInto = Command (*)(const fs::path& out, const std::vector<std::string>& environment);
+
+// Runs `command` uninterrupted into `dir`/full; returns what it wrote and how long it took.
+std::pair<Files, std::chrono::milliseconds> reference_run(RunInto command, const fs::path& dir)
+{
+    const std::chrono::milliseconds whole = timed_run(command(dir / "full", {}), dir);
+    return {files_under(dir / "full"), whole};
+}
+
+// Kills `command` at each point of its `write`-th write, over the earlier files, and checks what
+// each kill leaves.
+void kill_at_each_point(RunInto command, int write, const fs::path& dir, const Files& reference)
+{
+    for (const faults::KillPointInfo& point : faults::kill_points) {
+        const fs::path out = dir / (std::string(point.name) + "@" + std::to_string(write));
+        write_earlier_outputs(reference, out);
+        const ChildEnd end = run(command(out, {kill_at(point, write)}), dir);
+        ASSERT_EQ(end.signal, SIGKILL)
+            << point.name << "@" << write << ": not killed (exit " << end.exit_code << "): " << end.err;
+        expect_left_by(point, write, out, reference);
+    }
+}
+
+// A smoke check of the real thing: one SIGKILL from outside at a random moment of `command`. Only
+// "every output is whole" is asserted, not where the kill landed.
+void kill_from_outside(RunInto command, const fs::path& dir)
+{
+    const auto [reference, whole] = reference_run(command, dir);
+    write_earlier_outputs(reference, dir / "killed");
+    (void)run_and_kill(command(dir / "killed", {}), dir, random_moment(whole));
+    (void)whole_outputs(files_under(dir / "killed"), reference);
+}
+
 // The bake's third asset (samples/hulls/blob.hull.json with cdt-hull, 7.6 KB): two chunks long.
 constexpr int killed_bake_write = 3;
 
 TEST(CliFaults, BakeKilledAtEachPointOfAWriteLeavesOldOrNewAssets)
 {
     const fs::path dir = scratch("kill_bake");
-    (void)timed_run(bake_all(dir / "full"), dir);
-    const Files reference = files_under(dir / "full");
+    const Files reference = reference_run(bake_all, dir).first;
     ASSERT_GT(reference.outputs.size(), 20u);
-    for (const faults::KillPointInfo& point : faults::kill_points) {
-        const fs::path out = dir / point.name;
-        write_earlier_outputs(reference, out);
-        const ChildEnd end = run(bake_all(out, {kill_at(point, killed_bake_write)}), dir);
-        ASSERT_EQ(end.signal, SIGKILL)
-            << point.name << ": the bake was not killed (exit " << end.exit_code << "): " << end.err;
-        expect_left_by(point, killed_bake_write, out, reference);
-    }
+    kill_at_each_point(bake_all, killed_bake_write, dir, reference);
     fs::remove_all(dir);
 }
 
-// A smoke check of the real thing: one SIGKILL from outside at a random moment of the bake. Only
-// "every output is whole" is asserted, not where the kill landed.
 TEST(CliFaults, BakeKilledFromOutsideLeavesOnlyWholeAssets)
 {
     const fs::path dir = scratch("kill_bake_outside");
-    const std::chrono::milliseconds whole = timed_run(bake_all(dir / "full"), dir);
-    const Files reference = files_under(dir / "full");
-    write_earlier_outputs(reference, dir / "killed");
-    (void)run_and_kill(bake_all(dir / "killed"), dir, random_moment(whole));
-    (void)whole_outputs(files_under(dir / "killed"), reference);
+    kill_from_outside(bake_all, dir);
     fs::remove_all(dir);
 }
 
-Command simulate_pile(const fs::path& dir, const std::vector<std::string>& environment = {})
+Command simulate_pile(const fs::path& dir, const std::vector<std::string>& environment)
 {
     return {{MEKO_CLI, "simulate", samples + "/scenes/pile.scene.json", "--seconds", "1", "--out",
              (dir / "state.json").string(), "--trace", (dir / "trace.jsonl").string(), "--frames",
@@ -177,19 +197,12 @@ Command simulate_pile(const fs::path& dir, const std::vector<std::string>& envir
 TEST(CliFaults, SimulateKilledAtEachPointOfAFrameAndOfTheStateLeavesOldOrNewFiles)
 {
     const fs::path dir = scratch("kill_simulate");
-    (void)timed_run(simulate_pile(dir / "full"), dir);
-    const Files reference = files_under(dir / "full");
+    const Files reference = reference_run(simulate_pile, dir).first;
     const int frames = static_cast<int>(reference.outputs.size()) - 2;
     ASSERT_GT(frames, 3);
     for (const int write : {3, frames + 1}) {
-        for (const faults::KillPointInfo& point : faults::kill_points) {
-            const fs::path out = dir / (std::string(point.name) + "@" + std::to_string(write));
-            write_earlier_outputs(reference, out);
-            const ChildEnd end = run(simulate_pile(out, {kill_at(point, write)}), dir);
-            ASSERT_EQ(end.signal, SIGKILL)
-                << point.name << "@" << write << ": not killed (exit " << end.exit_code << "): " << end.err;
-            expect_left_by(point, write, out, reference);
-        }
+        kill_at_each_point(simulate_pile, write, dir, reference);
+        if (::testing::Test::HasFatalFailure()) break;
     }
     fs::remove_all(dir);
 }
@@ -197,11 +210,7 @@ TEST(CliFaults, SimulateKilledAtEachPointOfAFrameAndOfTheStateLeavesOldOrNewFile
 TEST(CliFaults, SimulateKilledFromOutsideLeavesOnlyWholeFiles)
 {
     const fs::path dir = scratch("kill_simulate_outside");
-    const std::chrono::milliseconds whole = timed_run(simulate_pile(dir / "full"), dir);
-    const Files reference = files_under(dir / "full");
-    write_earlier_outputs(reference, dir / "killed");
-    (void)run_and_kill(simulate_pile(dir / "killed"), dir, random_moment(whole));
-    (void)whole_outputs(files_under(dir / "killed"), reference);
+    kill_from_outside(simulate_pile, dir);
     fs::remove_all(dir);
 }
 
