@@ -1,9 +1,9 @@
 # meko::runtime: what a game links. Public headers use only the C++ standard library;
-# nlohmann-json and Eigen are header-only and used inside .cpp files only.
+# nlohmann-json is header-only and used inside .cpp files only.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED) # the step's worker threads (WorldDef::workers)
 
-file(GLOB MEKO_RUNTIME_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+file(GLOB_RECURSE MEKO_RUNTIME_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(meko_runtime STATIC ${MEKO_RUNTIME_SOURCES})
 add_library(meko::runtime ALIAS meko_runtime)
 set_target_properties(meko_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME meko_runtime
@@ -24,7 +24,7 @@ target_compile_options(meko_runtime PRIVATE
   "$<$<CXX_COMPILER_ID:MSVC>:/fp:precise>")
 # The particle boxes' min/max loops vectorise only without NaN and signed-zero semantics; that file
 # tests nothing for finiteness (body_finite.cpp does, compiled normally).
-set_source_files_properties(src/particle_bounds.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/world/particle_bounds.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffinite-math-only;-fno-signed-zeros>")
 
 # meko::runtime_internal: the runtime plus its internal headers (runtime/src/meko/internal: exact

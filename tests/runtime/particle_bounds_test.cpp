@@ -1,4 +1,4 @@
-#include "particle_bounds.hpp"
+#include "world/particle_bounds.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-// The vectorised kernels of runtime/src/particle_bounds.cpp (compiled without NaN semantics) and
+// The vectorised kernels of runtime/src/world/particle_bounds.cpp (compiled without NaN semantics) and
 // body_finite.cpp against plain loops, at every length and at every position of a bad value.
 
 namespace meko {

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <vector>
 
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 namespace meko {
 namespace {

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "meko/world.hpp"
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 // The source paper's eq. (1) with its damping along the spring (its section 3, docs/paper.md):
 //   u = (p_i - p_j) / |p_i - p_j|,  F_i = (-k (|p_i - p_j| - d) - c (v_i - v_j).u) u,  F_j = -F_i.

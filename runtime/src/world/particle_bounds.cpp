@@ -1,4 +1,4 @@
-#include "particle_bounds.hpp"
+#include "world/particle_bounds.hpp"
 
 #include <bit>
 #include <cmath>

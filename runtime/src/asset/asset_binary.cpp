@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "asset_binary_detail.hpp"
-#include "little_endian.hpp"
+#include "asset/asset_binary_detail.hpp"
+#include "asset/little_endian.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/checksum.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "body_models.hpp"
+#include "body_models/body_models.hpp"
 #include "meko/world.hpp"
 
 namespace meko {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 

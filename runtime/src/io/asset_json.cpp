@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include "asset_binary_detail.hpp"
-#include "json_fields.hpp"
+#include "asset/asset_binary_detail.hpp"
+#include "io/json_fields.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 

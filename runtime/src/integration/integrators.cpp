@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "meko/world.hpp"
-#include "particle_bounds.hpp"
-#include "task_pool.hpp"
+#include "world/particle_bounds.hpp"
+#include "world/task_pool.hpp"
 
 // One integrator step of h for every particle, without contacts. Every method reads the state at
 // the start of the step, keeps the start positions (mX0, mY0: contacts follow the straight path

@@ -1,6 +1,6 @@
 #include <array>
 
-#include "little_endian.hpp"
+#include "asset/little_endian.hpp"
 #include "meko/internal/checksum.hpp"
 
 namespace meko {

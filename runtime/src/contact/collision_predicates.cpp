@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "meko/internal/collision.hpp"
-#include "orientation_filter.hpp"
+#include "contact/orientation_filter.hpp"
 
 // Exact orientation for double inputs: a floating-point filter with Shewchuk's error bound, and an
 // exact expansion sum when the filter cannot decide. Exact signs make every collision decision

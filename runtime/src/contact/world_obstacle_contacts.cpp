@@ -4,8 +4,8 @@
 
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
-#include "particle_bounds.hpp"
-#include "task_pool.hpp"
+#include "world/particle_bounds.hpp"
+#include "world/task_pool.hpp"
 
 namespace meko {
 namespace {

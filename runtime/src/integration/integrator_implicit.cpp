@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "meko/world.hpp"
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 namespace meko {
 namespace {

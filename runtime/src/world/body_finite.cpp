@@ -1,7 +1,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "particle_bounds.hpp"
+#include "world/particle_bounds.hpp"
 
 namespace meko {
 

@@ -7,7 +7,7 @@
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/world.hpp"
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 namespace meko {
 namespace {

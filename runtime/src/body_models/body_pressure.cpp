@@ -22,9 +22,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "body_models.hpp"
+#include "body_models/body_models.hpp"
 #include "meko/world.hpp"
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 namespace meko {
 namespace {

@@ -1,4 +1,4 @@
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #include <cctype>
 
-#include "asset_binary_detail.hpp"
+#include "asset/asset_binary_detail.hpp"
 #include "meko/asset.hpp"
 #include "meko/internal/file_io.hpp"
 

@@ -1,4 +1,4 @@
-#include "json_fields.hpp"
+#include "io/json_fields.hpp"
 
 #include <cmath>
 #include <set>

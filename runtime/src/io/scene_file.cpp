@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include "json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/file_io.hpp"

@@ -2,11 +2,11 @@
 #include <bit>
 #include <cmath>
 
-#include "edge_contact.hpp"
+#include "contact/edge_contact.hpp"
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
-#include "particle_bounds.hpp"
-#include "task_pool.hpp"
+#include "world/particle_bounds.hpp"
+#include "world/task_pool.hpp"
 
 // Body contact: hull particles of one body against the hull edges of another (and of itself with
 // self-contact), and obstacle corners against hull edges. Each step, after the obstacle contacts:

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "meko/internal/collision.hpp"
-#include "orientation_filter.hpp"
+#include "contact/orientation_filter.hpp"
 
 namespace meko {
 namespace {

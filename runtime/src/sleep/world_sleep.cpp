@@ -2,7 +2,7 @@
 #include <atomic>
 
 #include "meko/world.hpp"
-#include "task_pool.hpp"
+#include "world/task_pool.hpp"
 
 // Sleeping, Box2D's rule for soft bodies: a body whose every particle has been slower than
 // sleep_speed for sleep_time, together with every body it touched (its contact island), stops

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "meko/world.hpp"
-#include "particle_bounds.hpp"
-#include "task_pool.hpp"
+#include "world/particle_bounds.hpp"
+#include "world/task_pool.hpp"
 
 // Bodies apart: when body contact finds no pair of overlapping boxes, each body gets a room, its
 // box grown by a margin shared by all (under half the smallest gap between two boxes that could
