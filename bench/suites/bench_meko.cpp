@@ -170,7 +170,7 @@ double deepest_penetration(const World& world)
 {
     const auto count = static_cast<std::uint32_t>(world.bodies().size());
     std::vector<Box> boxes(count);
-    for (std::uint32_t k = 0; k < count; ++k) boxes[k] = world.bounding_box(BodyId{k});
+    for (std::uint32_t k = 0; k < count; ++k) boxes[k] = world.bounding_box(world.bodies()[k].id);
     double deepest = 0.0;
     for (std::uint32_t a = 0; a < count; ++a) {
         for (std::uint32_t b = 0; b < count; ++b) {
@@ -179,9 +179,9 @@ double deepest_penetration(const World& world)
             if (a == b || ba.min.x > bb.max.x || bb.min.x > ba.max.x || ba.min.y > bb.max.y ||
                 bb.min.y > ba.max.y)
                 continue;
-            const auto polygon = world.hull(BodyId{b});
+            const auto polygon = world.hull(world.bodies()[b].id);
             if (polygon.size() < 3) continue;
-            for (const std::uint32_t particle : world.hull(BodyId{a})) {
+            for (const std::uint32_t particle : world.hull(world.bodies()[a].id)) {
                 const Vec2 p = world.position(particle);
                 if (!inside_box(bb, p) || !inside_polygon(world, polygon, p)) continue;
                 deepest = std::max(deepest, distance_to_polygon(world, polygon, p));

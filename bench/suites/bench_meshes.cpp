@@ -84,7 +84,7 @@ struct ShapeError {
 
 void sample_shape(const World& world, ShapeError& error)
 {
-    const BodyId id{0};
+    const BodyId id = world.bodies()[0].id;
     const Body& body = world.body(id);
     error.area = std::max(error.area, std::abs(world.hull_area(id) - body.rest_area) / body.rest_area);
     error.perimeter = std::max(error.perimeter, std::abs(world.hull_perimeter(id) - body.rest_perimeter) /

@@ -61,8 +61,8 @@ BodyDef body_def(const Asset& asset, const Model& model)
 // the closed-form 2D polar decomposition about the centre of mass), over the body size.
 double shape_error(const World& world, const Asset& asset)
 {
-    const Body& b = world.body(BodyId{0});
-    const Vec2 c = world.center_of_mass(BodyId{0});
+    const Body& b = world.bodies()[0];
+    const Vec2 c = world.center_of_mass(world.bodies()[0].id);
     double sxx = 0.0, sxy = 0.0, syx = 0.0, syy = 0.0;
     for (std::uint32_t k = 0; k < b.particle_count; ++k) {
         const Vec2 r = world.position(b.first_particle + k) - c;
@@ -90,7 +90,7 @@ nlohmann::json measure(const std::string& hull, const Mesh& mesh, const Asset& a
     scene.obstacles.push_back(floor_line(5.0));
     scene.bodies.push_back(body_def(asset, model));
     World world = build_world(scene);
-    const BodyId id{0};
+    const BodyId id = world.bodies()[0].id;
     const int frames = static_cast<int>(std::lround(drop_seconds / frame));
     const int settling = static_cast<int>(std::lround(settle_seconds / frame));
     double area = 0.0, shape = 0.0;

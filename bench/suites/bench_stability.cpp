@@ -102,7 +102,8 @@ double runtime_prediction(const BodyScene& scene, Integrator integrator)
 {
     BodyScene own = scene;
     own.world.integrator = integrator;
-    return build_world(own).stable_step(BodyId{0});
+    const World world = build_world(own);
+    return world.stable_step(world.bodies()[0].id);
 }
 
 nlohmann::json finite_or_null(double v)

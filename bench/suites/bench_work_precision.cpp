@@ -128,7 +128,8 @@ double rk4_stable_step(const BodyScene& scene)
 {
     BodyScene own = scene;
     own.world.integrator = Integrator::rk4;
-    return build_world(own).stable_step(BodyId{0});
+    const World world = build_world(own);
+    return world.stable_step(world.bodies()[0].id);
 }
 
 struct Cheapest {

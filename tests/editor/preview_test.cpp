@@ -59,8 +59,8 @@ double deepestOverlap(const World& world)
     for (std::uint32_t a = 0; a < world.bodies().size(); ++a)
         for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
             if (a == b) continue;
-            const std::vector<Vec2> loop = hullOf(world, BodyId{b});
-            for (Vec2 p : hullOf(world, BodyId{a}))
+            const std::vector<Vec2> loop = hullOf(world, world.bodies()[b].id);
+            for (Vec2 p : hullOf(world, world.bodies()[a].id))
                 if (inside(loop, p)) deepest = std::max(deepest, distanceToLoop(loop, p));
         }
     return deepest;
@@ -86,7 +86,7 @@ bool frames(const Preview& preview)
     const World& world = *preview.world();
     const QRectF frame = preview.frame();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const Box box = world.bounding_box(BodyId{b});
+        const Box box = world.bounding_box(world.bodies()[b].id);
         if (!frame.contains(QPointF(box.min.x, box.min.y)) || !frame.contains(QPointF(box.max.x, box.max.y)))
             return false;
     }
@@ -125,16 +125,16 @@ private slots:
         Preview preview;
         preview.setBodies({mSquare, mTriangle}, {ShapeKeeping::area, ShapeKeeping::perimeter});
         QVERIFY(preview.world());
-        QVERIFY(preview.world()->body(BodyId{0}).shape_keeping == ShapeKeeping::area);
-        QVERIFY(preview.world()->body(BodyId{1}).shape_keeping == ShapeKeeping::perimeter);
+        QVERIFY(preview.world()->bodies()[0].shape_keeping == ShapeKeeping::area);
+        QVERIFY(preview.world()->bodies()[1].shape_keeping == ShapeKeeping::perimeter);
         preview.dropAnother(); // copies keep their column's choice
-        QVERIFY(preview.world()->body(BodyId{2}).shape_keeping == ShapeKeeping::area);
+        QVERIFY(preview.world()->bodies()[2].shape_keeping == ShapeKeeping::area);
         // Drawing goes through the runtime's render geometry, bodies dropped in included.
         preview.resize(600, 300);
         for (int k = 0; k < 30; ++k) preview.stepOnce();
         QVERIFY(!preview.grab().isNull());
         preview.setBodies({mSquare});
-        QVERIFY(preview.world()->body(BodyId{0}).shape_keeping == ShapeKeeping::none);
+        QVERIFY(preview.world()->bodies()[0].shape_keeping == ShapeKeeping::none);
     }
 
     void bodiesTakeTheAssetsBodyModel()
@@ -144,10 +144,10 @@ private slots:
         balloon.model = {300.0, 0.4, 0.1};
         Preview preview;
         preview.setBodies({balloon, mTriangle});
-        QCOMPARE(preview.world()->body(BodyId{0}).model.pressure, 300.0);
-        QCOMPARE(preview.world()->body(BodyId{0}).model.shape_stiffness, 0.4);
-        QCOMPARE(preview.world()->body(BodyId{0}).model.shape_linear, 0.1);
-        QCOMPARE(preview.world()->body(BodyId{1}).model.pressure, 0.0);
+        QCOMPARE(preview.world()->bodies()[0].model.pressure, 300.0);
+        QCOMPARE(preview.world()->bodies()[0].model.shape_stiffness, 0.4);
+        QCOMPARE(preview.world()->bodies()[0].model.shape_linear, 0.1);
+        QCOMPARE(preview.world()->bodies()[1].model.pressure, 0.0);
         for (int k = 0; k < 120; ++k) preview.stepOnce();
         for (double x : preview.world()->positions_x()) QVERIFY(std::isfinite(x));
     }
@@ -181,10 +181,10 @@ private slots:
             QCOMPARE(world->bodies().size(), std::size_t(n));
             QCOMPARE(preview.copies(), n);
             // Above every body already there, in the same column.
-            const BodyId added{static_cast<std::uint32_t>(n - 1)};
+            const BodyId added = world->bodies()[static_cast<std::size_t>(n - 1)].id;
             for (std::uint32_t b = 0; b + 1 < static_cast<std::uint32_t>(n); ++b) {
-                QVERIFY(heightOf(*world, added).low > heightOf(*world, BodyId{b}).high);
-                QVERIFY(std::abs(world->center_of_mass(added).x - world->center_of_mass(BodyId{b}).x) < 0.1);
+                QVERIFY(heightOf(*world, added).low > heightOf(*world, world->bodies()[b].id).high);
+                QVERIFY(std::abs(world->center_of_mass(added).x - world->center_of_mass(world->bodies()[b].id).x) < 0.1);
             }
             QVERIFY(frames(preview));
         }
@@ -196,8 +196,8 @@ private slots:
         QCOMPARE(preview.world()->time(), 0.0);
         QVERIFY(frames(preview));
         for (std::uint32_t b = 1; b < 4; ++b)
-            QVERIFY(heightOf(*preview.world(), BodyId{b}).low >
-                    heightOf(*preview.world(), BodyId{b - 1}).high);
+            QVERIFY(heightOf(*preview.world(), preview.world()->bodies()[b].id).low >
+                    heightOf(*preview.world(), preview.world()->bodies()[b - 1].id).high);
         // Back to one body.
         preview.setCopies(1);
         QCOMPARE(preview.world()->bodies().size(), std::size_t{1});
@@ -216,11 +216,11 @@ private slots:
         QCOMPARE(world.bodies().size(), std::size_t{6});
         // Body k is in column k % 2: the squares on the left, the triangles on the right.
         for (std::uint32_t b = 0; b < 6; ++b) {
-            QCOMPARE(world.body(BodyId{b}).particle_count, world.body(BodyId{b % 2}).particle_count);
-            QVERIFY(std::abs(world.center_of_mass(BodyId{b}).x - world.center_of_mass(BodyId{b % 2}).x) <
+            QCOMPARE(world.bodies()[b].particle_count, world.bodies()[b % 2].particle_count);
+            QVERIFY(std::abs(world.center_of_mass(world.bodies()[b].id).x - world.center_of_mass(world.bodies()[b % 2].id).x) <
                     0.1);
         }
-        QVERIFY(world.center_of_mass(BodyId{0}).x < world.center_of_mass(BodyId{1}).x);
+        QVERIFY(world.center_of_mass(world.bodies()[0].id).x < world.center_of_mass(world.bodies()[1].id).x);
         QVERIFY(frames(preview));
         preview.setCopies(3);
         QCOMPARE(preview.world()->bodies().size(), std::size_t{6});
@@ -244,7 +244,7 @@ private slots:
         // A pile, not three squares in one place: the top one rests on the others.
         const double size = 1.0; // square.hull.json is 1 m wide
         QVERIFY2(deepestOverlap(world) < 0.05 * size, qPrintable(QString::number(deepestOverlap(world))));
-        QVERIFY(heightOf(world, BodyId{2}).low > 1.5 * size);
+        QVERIFY(heightOf(world, world.bodies()[2].id).low > 1.5 * size);
     }
 };
 

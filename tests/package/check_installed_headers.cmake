@@ -1,6 +1,7 @@
 # Fails unless the installed runtime headers (PREFIX/include/meko, meshgen and raster are not
-# installed) are the seven public headers plus the umbrella meko.hpp, with no internal header.
-set(expected asset.hpp error.hpp meko.hpp obstacle.hpp render_geometry.hpp scene.hpp vec2.hpp world.hpp)
+# installed) are the eight public headers plus the umbrella meko.hpp, with no internal header.
+set(expected asset.hpp error.hpp meko.hpp obstacle.hpp render_geometry.hpp scene.hpp vec2.hpp world.hpp
+             world_def.hpp)
 file(GLOB_RECURSE installed RELATIVE "${PREFIX}/include/meko" "${PREFIX}/include/meko/*")
 list(SORT installed)
 if(NOT installed STREQUAL expected)
@@ -16,4 +17,51 @@ foreach(header IN LISTS expected)
   endif()
 endforeach()
 list(LENGTH installed n)
-message(STATUS "${n} headers installed: the 7 public ones and meko.hpp")
+message(STATUS "${n} headers installed: the 8 public ones and meko.hpp")
+
+# Public header = public API. Every type the installed headers declare is on this list, each one a
+# type a game passes, gets back or derives from (WorldState: the one pointer World keeps, opaque).
+set(allowed_types
+  Asset AssetFormat AssetSpring AssetTriangle Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange
+  Box ContactModel Error HullShape Integrator Obstacles QualityMetrics RenderGeometry
+  RenderGeometryBuilder Scene SceneBody Segment ShapeKeeping SpringKind StabilityWarning TimeStepping
+  Vec2 World WorldDef WorldState)
+foreach(header IN LISTS installed)
+  file(READ "${PREFIX}/include/meko/${header}" text)
+  string(REGEX MATCHALL "(^|\n)[ \t]*(struct|class|enum class|enum|union)[ \t]+[A-Za-z_0-9]+" declarations "${text}")
+  foreach(declaration IN LISTS declarations)
+    string(REGEX REPLACE ".*[ \t]([A-Za-z_0-9]+)$" "\\1" type "${declaration}")
+    if(NOT type IN_LIST allowed_types)
+      message(FATAL_ERROR "meko/${header} declares `${type}`, which is not on the public API's list "
+                          "(tests/package/check_installed_headers.cmake): an internal type in an installed header")
+    endif()
+  endforeach()
+  if(text MATCHES "#include \"[^m\"][^\"]*\"" OR text MATCHES "#include \"meko/internal")
+    message(FATAL_ERROR "meko/${header} includes something other than a public meko header: ${CMAKE_MATCH_0}")
+  endif()
+endforeach()
+
+# World keeps its state behind one pointer: its private section holds that and nothing else, and
+# world.hpp stays short enough to read as an API.
+file(STRINGS "${PREFIX}/include/meko/world.hpp" world_lines)
+list(LENGTH world_lines world_line_count)
+if(world_line_count GREATER 320)
+  message(FATAL_ERROR "meko/world.hpp has ${world_line_count} lines, more than 320")
+endif()
+file(READ "${PREFIX}/include/meko/world.hpp" world)
+string(FIND "${world}" "\nclass World {" world_start)
+string(SUBSTRING "${world}" ${world_start} -1 world_class)
+string(FIND "${world_class}" "\n};" world_end)
+string(SUBSTRING "${world_class}" 0 ${world_end} world_class)
+string(FIND "${world_class}" "private:" private_start)
+if(private_start LESS 0)
+  message(FATAL_ERROR "meko/world.hpp: class World has no private section (expected the state pointer)")
+endif()
+string(SUBSTRING "${world_class}" ${private_start} -1 private_part)
+string(REGEX REPLACE "//[^\n]*" "" private_part "${private_part}")
+string(REGEX REPLACE "[ \t\n]+" " " private_part "${private_part}")
+string(STRIP "${private_part}" private_part)
+if(NOT private_part STREQUAL "private: std::unique_ptr<WorldState> mState;")
+  message(FATAL_ERROR "meko/world.hpp: World's private section must be only its state pointer, found: ${private_part}")
+endif()
+message(STATUS "public API: ${world_line_count} lines in world.hpp, World holds only its state pointer")

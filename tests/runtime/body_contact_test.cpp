@@ -34,10 +34,10 @@ double deepest_penetration_impl(const World& world)
     double deepest = 0.0;
     const auto bodies = world.bodies();
     for (std::uint32_t b = 0; b < bodies.size(); ++b) {
-        const auto polygon = hull_polygon(world, BodyId{b});
+        const auto polygon = hull_polygon(world, world.bodies()[b].id);
         for (std::uint32_t a = 0; a < bodies.size(); ++a) {
             if (a == b) continue;
-            for (std::uint32_t p : world.hull(BodyId{a})) {
+            for (std::uint32_t p : world.hull(world.bodies()[a].id)) {
                 const Epick::Point_2 q(world.position(p).x, world.position(p).y);
                 if (CGAL::bounded_side_2(polygon.begin(), polygon.end(), q) != CGAL::ON_BOUNDED_SIDE)
                     continue;

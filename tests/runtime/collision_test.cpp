@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "meko/internal/collision.hpp"
 #include "meko/world.hpp"
@@ -269,9 +270,14 @@ TEST(Collision, NonFiniteTargetsStopTheParticle)
     EXPECT_EQ(move.velocity, (Vec2{0.0, 0.0}));
 }
 
-constexpr Integrator all_integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-    Integrator::verlet,      Integrator::rk2,   Integrator::rk4};
+// The explicit integrators (implicit-euler and xpbd have tests of their own).
+std::vector<Integrator> explicit_integrators()
+{
+    std::vector<Integrator> list;
+    for (const Integrator integrator : all_integrators())
+        if (!is_unconditionally_stable(integrator)) list.push_back(integrator);
+    return list;
+}
 
 // A 1 m square of 16 particles dropped from 1 m: it must come to rest on the floor, never below
 // it, and then stay still (no jitter: no particle moves more than 1e-7 m in a step) with every
@@ -279,7 +285,7 @@ constexpr Integrator all_integrators[] = {
 // bias in the reported velocity of particles next to the floor (see docs/runtime.md).
 TEST(Collision, DroppedBodyComesToRestWithoutSinkingOrJitter)
 {
-    for (Integrator integrator : all_integrators) {
+    for (Integrator integrator : explicit_integrators()) {
         World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, 8));
         const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}};
         world.add_obstacle(floor);
@@ -319,7 +325,7 @@ TEST(Collision, DroppedBodyComesToRestWithoutSinkingOrJitter)
 // A 1 m body fired at a thin wall at 10^4 body lengths per integrator step never gets through it.
 TEST(Collision, BodyFiredAtAThinWallAtExtremeSpeedStaysOnItsSide)
 {
-    for (Integrator integrator : all_integrators) {
+    for (Integrator integrator : explicit_integrators()) {
         const double dt = 1.0 / 60.0;
         const int substeps = 16;
         World world(test::world_def({0.0, 0.0}, integrator, dt, substeps));

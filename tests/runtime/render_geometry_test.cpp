@@ -107,8 +107,8 @@ TEST(RenderGeometry, ClearKeepsNothing)
     EXPECT_TRUE(builder.geometry().bodies.empty());
 }
 
-// The builder follows one world's bodies: a world that gained a body since add_world, a second
-// add_world and an update without add_world are clear errors, not reads past the buffers.
+// The builder follows one world's bodies: a second add_world and an update without add_world are
+// clear errors, not reads past the buffers; bodies added or destroyed since are laid out again.
 TEST(RenderGeometry, FollowsOneWorldOrSaysWhy)
 {
     meko::World world;
@@ -123,19 +123,26 @@ TEST(RenderGeometry, FollowsOneWorldOrSaysWhy)
 
     meko::BodyDef def;
     def.position = {3.0, 0.0};
-    world.add_body(square_asset(), def);
-    try {
-        builder.update(world);
-        ADD_FAILURE() << "update of a world that gained a body did not throw";
-    } catch (const meko::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("the world has 2 bodies, add_world took 1"), std::string::npos)
-            << e.what();
-    }
-    builder.clear();
-    builder.add_world(world);
-    builder.update(world);
+    const meko::BodyId second = world.add_body(square_asset(), def);
+    builder.update(world); // follows the new body
     ASSERT_EQ(builder.body_count(), 2u);
     EXPECT_NEAR(builder.geometry().particles[builder.geometry().bodies[1].first_particle + 4].x, 3.0, 1e-12);
+
+    // Destroying the first body and adding one of the same size: the same count, other bodies.
+    world.destroy_body(world.bodies()[0].id);
+    def.position = {-5.0, 0.0};
+    world.add_body(square_asset(), def);
+    builder.update(world);
+    ASSERT_EQ(builder.body_count(), 2u);
+    const meko::RenderGeometry& g = builder.geometry();
+    EXPECT_NEAR(g.particles[g.bodies[0].first_particle + 4].x, 3.0, 1e-12) << "the second body moved first";
+    EXPECT_NEAR(g.particles[g.bodies[1].first_particle + 4].x, -5.0, 1e-12);
+    EXPECT_EQ(g.particles.size(), 2 * world.bodies()[0].particle_count);
+    EXPECT_EQ(world.bodies()[0].id, second);
+    world.destroy_body(second);
+    builder.update(world);
+    EXPECT_EQ(builder.body_count(), 1u);
+    EXPECT_EQ(builder.geometry().particles.size(), world.particle_count());
 }
 
 } // namespace

@@ -42,9 +42,9 @@ std::string blow_up(Scene scene, double hz, double seconds)
             return "particle " + std::to_string(p) + " at speed " + std::to_string(length(v));
     }
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const Box box = world.bounding_box(BodyId{b});
+        const Box box = world.bounding_box(world.bodies()[b].id);
         const double width = length(box.max - box.min);
-        if (!(width < world.body(BodyId{b}).rest_perimeter))
+        if (!(width < world.bodies()[b].rest_perimeter))
             return "body " + std::to_string(b) + " is " + std::to_string(width) + " m across";
     }
     return "";

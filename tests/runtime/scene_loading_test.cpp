@@ -68,7 +68,7 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_TRUE(world.def().contact.self);
     EXPECT_EQ(world.obstacles().size(), 3u);
     ASSERT_EQ(world.bodies().size(), 2u);
-    const Vec2 com = world.center_of_mass(BodyId{0});
+    const Vec2 com = world.center_of_mass(world.bodies()[0].id);
     EXPECT_NEAR(com.x, 1.0, 1e-12);
     EXPECT_NEAR(com.y, 2.0, 1e-12);
     // Half a turn maps the first grid particle (rest offset (-1, -1), scaled to (-0.5, -0.5)) to (+0.5,
@@ -76,18 +76,18 @@ TEST_F(SceneLoading, PlacesBodiesAsTheSceneSays)
     EXPECT_NEAR(world.position(0).x, 1.5, 1e-12);
     EXPECT_NEAR(world.position(0).y, 2.5, 1e-12);
     EXPECT_DOUBLE_EQ(world.velocity(4).x, 0.5);
-    EXPECT_NEAR(world.hull_area(BodyId{0}), 1.0, 1e-12);
+    EXPECT_NEAR(world.hull_area(world.bodies()[0].id), 1.0, 1e-12);
     EXPECT_DOUBLE_EQ(world.spring_stiffness()[0], 200.0);
     EXPECT_DOUBLE_EQ(world.spring_damping()[0], 3.0);
     EXPECT_DOUBLE_EQ(world.spring_rest_lengths()[0], 0.5);
-    EXPECT_EQ(world.body(BodyId{0}).shape_keeping, ShapeKeeping::area);
-    EXPECT_TRUE(world.body(BodyId{0}).stretch_limit);
-    EXPECT_FALSE(world.body(BodyId{1}).stretch_limit);
-    EXPECT_NEAR(world.center_of_mass(BodyId{1}).y, 4.0, 1e-12);
-    EXPECT_EQ(world.body(BodyId{0}).category, default_category);
-    EXPECT_EQ(world.body(BodyId{0}).mask, default_mask);
-    EXPECT_EQ(world.body(BodyId{1}).category, 0x4u);
-    EXPECT_EQ(world.body(BodyId{1}).mask, 0x3u);
+    EXPECT_EQ(world.bodies()[0].shape_keeping, ShapeKeeping::area);
+    EXPECT_TRUE(world.bodies()[0].stretch_limit);
+    EXPECT_FALSE(world.bodies()[1].stretch_limit);
+    EXPECT_NEAR(world.center_of_mass(world.bodies()[1].id).y, 4.0, 1e-12);
+    EXPECT_EQ(world.bodies()[0].category, default_category);
+    EXPECT_EQ(world.bodies()[0].mask, default_mask);
+    EXPECT_EQ(world.bodies()[1].category, 0x4u);
+    EXPECT_EQ(world.bodies()[1].mask, 0x3u);
 }
 
 TEST_F(SceneLoading, DefaultsAreTheWorldAndBodyDefaults)
@@ -132,7 +132,7 @@ TEST_F(SceneLoading, LoadsTheDocumentedExampleScene)
     World world = load_world(scene);
     ASSERT_EQ(world.bodies().size(), scene.bodies.size());
     for (std::uint32_t k = 0; k < scene.bodies.size(); ++k) {
-        const Vec2 com = world.center_of_mass(BodyId{k});
+        const Vec2 com = world.center_of_mass(world.bodies()[k].id);
         EXPECT_NEAR(com.x, scene.bodies[k].def.position.x, 1e-9);
         EXPECT_NEAR(com.y, scene.bodies[k].def.position.y, 1e-9);
     }

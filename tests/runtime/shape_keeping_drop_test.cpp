@@ -59,7 +59,7 @@ protected:
 
 TEST_F(DropTest, AreaKeepingHoldsTheRestAreaAtEveryStep)
 {
-    const double rest_area = world.body(meko::BodyId{2}).rest_area;
+    const double rest_area = world.bodies()[2].rest_area;
     double worst_kept = 0.0;
     double worst_unkept = 0.0;
     for (int step = 0; step < 360; ++step) {
@@ -79,7 +79,7 @@ TEST_F(DropTest, AreaKeepingHoldsTheRestAreaAtEveryStep)
 TEST_F(DropTest, PerimeterKeepingBendsEveryShortenedSpringToItsRestLength)
 {
     const meko::BodyOutline& outline = builder.outline(1);
-    const auto rest = world.hull_rest_lengths(meko::BodyId{1});
+    const auto rest = world.hull_rest_lengths(world.bodies()[1].id);
     int bent = 0;
     for (int step = 0; step < 360; ++step) {
         world.step();

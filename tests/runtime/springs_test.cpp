@@ -93,8 +93,8 @@ TEST(Springs, StretchLimitOnAnAssetWithoutStretchCoefficientsKeepsTheBaseOnes)
                    test::body_with([](BodyDef& d) { d.stretch_limit = true; }));
     world.step();
     EXPECT_NEAR(world.forces_x()[0], 10.0 * 0.1, 1e-9);
-    EXPECT_EQ(world.stretch_stiffness(BodyId{0})[0], 10.0);
-    EXPECT_EQ(world.stretch_damping(BodyId{0})[0], 2.0);
+    EXPECT_EQ(world.stretch_stiffness(world.bodies()[0].id)[0], 10.0);
+    EXPECT_EQ(world.stretch_damping(world.bodies()[0].id)[0], 2.0);
 }
 
 // Period between downward zero crossings of the stretch, interpolated linearly.

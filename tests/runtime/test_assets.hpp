@@ -4,6 +4,7 @@
 // spring.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,7 @@
 namespace meko::test {
 
 // Every integrator, for tests that must hold with each.
-inline constexpr Integrator every_integrator[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
-    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
+inline const std::span<const Integrator> every_integrator = all_integrators();
 
 // A parameterised test's name for an integrator: its scene-file name with '_' for '-'.
 inline std::string integrator_test_name(Integrator integrator)

@@ -39,7 +39,7 @@ Snapshot run_pile(Integrator integrator, int workers)
     }
     Snapshot s;
     for (int step = 0; step < 40; ++step) {
-        world.apply_body_force(BodyId{static_cast<std::uint32_t>(step % 36)}, {3.0, 1.0});
+        world.apply_body_force(world.bodies()[static_cast<std::uint32_t>(step % 36)].id, {3.0, 1.0});
         world.step();
         s.obstacle_contacts += world.last_contacts();
         s.body_contacts += world.last_body_contacts();

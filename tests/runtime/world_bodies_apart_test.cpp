@@ -67,7 +67,7 @@ TEST_P(BodiesApart, SkippingThePairSweepChangesNoBit)
     EXPECT_GT(contact_steps, 10);
     for (std::uint32_t a = 0; a < 3; ++a) {
         for (std::uint32_t b = a + 1; b < 3; ++b) {
-            const Vec2 d = skipping.center_of_mass(BodyId{a}) - skipping.center_of_mass(BodyId{b});
+            const Vec2 d = skipping.center_of_mass(skipping.bodies()[a].id) - skipping.center_of_mass(skipping.bodies()[b].id);
             EXPECT_GT(length(d), 0.4) << a << " " << b;
         }
     }
@@ -110,8 +110,8 @@ TEST(BodiesApartSleeping, WakingAStackEndsTheRoomsAndChangesNoBit)
     };
     run(960); // asleep after about 3 s
     ASSERT_EQ(skipping.sleeping_bodies(), 2u);
-    skipping.wake(BodyId{1});
-    checking.wake(BodyId{1});
+    skipping.wake(skipping.bodies()[1].id);
+    checking.wake(checking.bodies()[1].id);
     EXPECT_EQ(skipping.sleeping_bodies(), 0u);
     run(240);
     for (std::uint32_t p = 0; p < stack_particles; ++p) {
@@ -119,7 +119,7 @@ TEST(BodiesApartSleeping, WakingAStackEndsTheRoomsAndChangesNoBit)
         EXPECT_EQ(skipping.position(p).y, checking.position(p).y) << p;
     }
     // Still stacked: the top square on the bottom one, not in it.
-    EXPECT_GT(skipping.center_of_mass(BodyId{1}).y - skipping.center_of_mass(BodyId{0}).y, 0.45);
+    EXPECT_GT(skipping.center_of_mass(skipping.bodies()[1].id).y - skipping.center_of_mass(skipping.bodies()[0].id).y, 0.45);
 }
 
 TEST(BodiesApartSpeed, ABodyThrownFastAfterALongQuietStillHits)

@@ -58,8 +58,8 @@ TEST_P(FarField, SkippingBodiesFarFromObstaclesChangesNoBit)
     }
     // Both fell onto the floor and stayed there (forward Euler, left out, blows up at this step).
     for (std::uint32_t b = 0; b < 2; ++b) {
-        EXPECT_LT(skipping.center_of_mass(BodyId{b}).y, 1.0);
-        EXPECT_GT(skipping.bounding_box(BodyId{b}).min.y, -0.31);
+        EXPECT_LT(skipping.center_of_mass(skipping.bodies()[b].id).y, 1.0);
+        EXPECT_GT(skipping.bounding_box(skipping.bodies()[b].id).min.y, -0.31);
     }
 }
 

@@ -86,10 +86,6 @@ std::string range_text(const double range[2])
     return format_number(range[0]) + " .. " + format_number(range[1]);
 }
 
-constexpr Integrator integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
-    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
-
 // The body's largest stable step with `integrator`, as the runtime computes it for a World (scale 1).
 double stable_step_with(const Asset& asset, Integrator integrator)
 {
@@ -108,7 +104,7 @@ void print_stable_steps(const Asset& asset)
 {
     Table steps;
     steps.add_row({"integrator", "largest stable step"});
-    for (const Integrator integrator : integrators)
+    for (const Integrator integrator : all_integrators())
         steps.add_row({to_string(integrator), step_text(stable_step_with(asset, integrator))});
     steps.print(std::cout);
 }
@@ -157,7 +153,7 @@ nlohmann::json metrics_json(const Asset& asset)
 nlohmann::json stable_steps_json(const Asset& asset)
 {
     nlohmann::json steps = nlohmann::json::object();
-    for (const Integrator integrator : integrators) {
+    for (const Integrator integrator : all_integrators()) {
         const double h = stable_step_with(asset, integrator);
         steps[to_string(integrator)] = std::isfinite(h) ? nlohmann::json(h) : nlohmann::json();
     }

@@ -163,7 +163,7 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     state["potential_energy"] = world.potential_energy();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for (std::uint32_t k = 0; k < world.bodies().size(); ++k)
-        bodies.push_back(body_state(world, BodyId{k}, scene.bodies[k]));
+        bodies.push_back(body_state(world, world.bodies()[k].id, scene.bodies[k]));
     const nlohmann::json outlines = drawn_outlines(world); // what is drawn, shape keeping applied
     for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k]["outline"] = outlines[k];
     state["bodies"] = std::move(bodies);
@@ -184,7 +184,7 @@ std::string trace_line(const World& world, long long frame)
     line["body_contacts"] = world.last_body_contacts();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for (std::uint32_t k = 0; k < world.bodies().size(); ++k) {
-        const BodyId id{k};
+        const BodyId id = world.bodies()[k].id;
         const Box box = world.bounding_box(id);
         bodies.push_back({{"center_of_mass", point(world.center_of_mass(id))},
                           {"area", world.hull_area(id)},
@@ -204,10 +204,10 @@ void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
     const std::string needed = w->substeps_needed > World::max_auto_substeps
                                    ? "more than " + std::to_string(World::max_auto_substeps)
                                    : std::to_string(w->substeps_needed);
+    const std::size_t body = world.body_index(w->body); // no body is destroyed: the scene's order
     std::ostringstream line;
     line.precision(3); // milliseconds to 3 significant digits
-    line << "meko simulate: warning: body " << w->body.index << " ("
-         << scene.bodies[w->body.index].asset.generic_string() << ") is stable up to a step of "
+    line << "meko simulate: warning: body " << body << " (" << scene.bodies[body].asset.generic_string() << ") is stable up to a step of "
          << w->stable_step * 1e3 << " ms with " << to_string(scene.world.integrator) << ", the world steps "
          << w->step * 1e3 << " ms: it will blow up; " << needed
          << " substeps (or --substeps auto) would be stable\n";

@@ -19,10 +19,6 @@
 namespace meko::editor {
 namespace {
 
-constexpr Integrator integrators[] = {
-    Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
-    Integrator::rk2,         Integrator::rk4,   Integrator::implicit_euler,   Integrator::xpbd};
-
 QDoubleSpinBox* scaleBox(double value)
 {
     auto* box = new QDoubleSpinBox;
@@ -80,7 +76,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mBodyContactBox->setChecked(mBodyContact);
     mBodyContactBox->setToolTip(tr("Bodies collide with each other"));
     mIntegratorBox = new QComboBox;
-    for (Integrator i : integrators)
+    for (Integrator i : all_integrators())
         mIntegratorBox->addItem(QString::fromUtf8(to_string(i)), static_cast<int>(i));
     mIntegratorBox->setCurrentIndex(mIntegratorBox->findData(static_cast<int>(mIntegrator)));
     mDtBox = new QDoubleSpinBox;
@@ -228,7 +224,7 @@ void Preview::followBodies(double seconds)
     const World& world = *mWorld;
     const double margin = 0.2 * mSize;
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const Box box = world.bounding_box(BodyId{b});
+        const Box box = world.bounding_box(world.bodies()[b].id);
         if (!std::isfinite(box.min.x) || !std::isfinite(box.min.y) || !std::isfinite(box.max.x) ||
             !std::isfinite(box.max.y))
             continue;
@@ -355,7 +351,7 @@ void Preview::dropAnother()
     std::vector<double> high(columns, 0.0);
     const World& world = *mWorld;
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const Body& body = world.body(BodyId{b});
+        const Body& body = world.bodies()[b];
         for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
             if (std::isfinite(world.positions_y()[p]))
                 high[b % columns] = std::max(high[b % columns], world.positions_y()[p]);

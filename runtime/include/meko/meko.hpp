@@ -10,4 +10,5 @@
 #include "meko/render_geometry.hpp" // BodyOutline, RenderGeometryBuilder: outlines and triangles to draw
 #include "meko/scene.hpp"           // Scene, read_scene, load_world: .scene.json files
 #include "meko/vec2.hpp"            // Vec2
-#include "meko/world.hpp"           // WorldDef, BodyDef, World: particles, springs, contact, stepping
+#include "meko/world.hpp"           // BodyDef, BodyId, World: particles, springs, contact, stepping
+#include "meko/world_def.hpp"       // WorldDef, ContactModel, Integrator: the settings of a world

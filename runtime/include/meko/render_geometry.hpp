@@ -96,10 +96,11 @@ public:
     // Adds every body of `world`, in creation order, with its shape_keeping setting. Once per
     // builder: a second call throws meko::Error (clear() first).
     void add_world(const World& world);
-    // Copies the positions of the bodies added by add_world and rebuilds their outlines; call once
-    // per drawn frame (shape keeping is cosmetic, so it is computed here, not inside World::step).
-    // Throws meko::Error when add_world was not called, or the world's body count has changed since
-    // (bodies added to the world join after clear() and add_world again).
+    // Copies the positions of the world's bodies and rebuilds their outlines; call once per drawn
+    // frame (shape keeping is cosmetic, so it is computed here, not inside World::step). Bodies
+    // added to or destroyed in the world since the last call are followed: the world's part of the
+    // buffers is laid out again (that frame allocates; body indices after add_world's first one follow
+    // World::bodies()). Throws meko::Error when add_world was not called.
     void update(const World& world);
     // Removes every body (keeps the buffers' capacity); add_world may follow again.
     void clear();
@@ -110,9 +111,11 @@ public:
     const BodyOutline& outline(std::size_t body) const { return mOutlines[body]; }
 
 private:
+    bool follows_bodies_of(const World& world) const;
+    void remove_bodies_from(std::size_t first);
     int mSegments;
     std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
-    std::size_t mWorldBodies = 0;    // bodies add_world took from the world
+    std::vector<BodyId> mWorldIds;   // the world's bodies as laid out, in World::bodies() order
     bool mFollowsWorld = false;      // add_world was called since construction or clear()
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;

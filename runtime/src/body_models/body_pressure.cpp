@@ -23,7 +23,7 @@
 #include <cmath>
 
 #include "body_models/body_models.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 namespace meko {
@@ -85,7 +85,7 @@ double pressure_omega2(const Asset& asset, double scale, double pressure)
     return rank_one + geometric;
 }
 
-void World::add_body_pressure(const Body& body, const double* x, const double* y)
+void WorldState::add_body_pressure(const Body& body, const double* x, const double* y)
 {
     const std::uint32_t* hull = mHull.data() + body.first_hull;
     const std::uint32_t n = body.hull_count;
@@ -101,7 +101,7 @@ void World::add_body_pressure(const Body& body, const double* x, const double* y
     }
 }
 
-void World::add_pressure_forces(const double* x, const double* y)
+void WorldState::add_pressure_forces(const double* x, const double* y)
 {
     mPool->parallel_for(mPressureBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k) {
@@ -116,7 +116,7 @@ void World::add_pressure_forces(const double* x, const double* y)
 //   dlambda = h^2 p / (1 + h^2 k sum w |g|^2),   dp_i += w_i dlambda g_i,   k = P0 A0 / A^2,
 // which is the explicit impulse for a soft gas and the step to the gas's equilibrium area for a
 // stiff one (XPBD with the gas law linearised about the current area).
-void World::project_xpbd_pressure(const Body& body, double h)
+void WorldState::project_xpbd_pressure(const Body& body, double h)
 {
     const std::uint32_t* hull = mHull.data() + body.first_hull;
     const std::uint32_t n = body.hull_count;
@@ -144,7 +144,7 @@ void World::project_xpbd_pressure(const Body& body, double h)
 // implicit-euler: the gas's tangent stiffness, K = k g g^T with k = P0 A0 / A^2 (the pressure at
 // rest being zero, no other term is kept), joins the system as h^2 k g (g . d); here its right-hand
 // side part -h^2 K v and the gradient the matrix products use.
-void World::assemble_implicit_pressure(std::uint32_t b, double h)
+void WorldState::assemble_implicit_pressure(std::uint32_t b, double h)
 {
     const Body& body = mBodies[b];
     const std::uint32_t* hull = mHull.data() + body.first_hull;
@@ -165,7 +165,7 @@ void World::assemble_implicit_pressure(std::uint32_t b, double h)
     }
 }
 
-void World::apply_implicit_pressure(std::uint32_t b, std::size_t d, std::size_t out)
+void WorldState::apply_implicit_pressure(std::uint32_t b, std::size_t d, std::size_t out)
 {
     const Body& body = mBodies[b];
     const std::uint32_t* hull = mHull.data() + body.first_hull;
@@ -184,7 +184,7 @@ void World::apply_implicit_pressure(std::uint32_t b, std::size_t d, std::size_t 
 
 // U(A) = P0 (A - A0 - A0 ln(A / A0)) down to As, then the quadratic whose slope is -p(A) down to 0,
 // then linear.
-double World::gas_energy() const
+double WorldState::gas_energy() const
 {
     double sum = 0.0;
     for (const std::uint32_t b : mPressureBodies) {

@@ -23,7 +23,7 @@
 #include <cmath>
 
 #include "body_models/body_models.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 namespace meko {
@@ -67,7 +67,7 @@ double shape_pull_per_step(double shape_stiffness, double h)
     return s * h2 / ((1.0 - s) * reference_step * reference_step + s * h2);
 }
 
-void World::add_body_models(std::span<const Vec2> rest)
+void WorldState::add_body_models(std::span<const Vec2> rest)
 {
     const auto index = static_cast<std::uint32_t>(mBodies.size() - 1);
     const Body& body = mBodies.back();
@@ -95,7 +95,7 @@ void World::add_body_models(std::span<const Vec2> rest)
     mShapeMatches.push_back(match);
 }
 
-void World::match_shape(const ShapeMatch& match, double h)
+void WorldState::match_shape(const ShapeMatch& match, double h)
 {
     const Body& body = mBodies[match.body];
     const std::uint32_t n = body.particle_count;
@@ -133,7 +133,7 @@ void World::match_shape(const ShapeMatch& match, double h)
     }
 }
 
-void World::match_shapes(double h)
+void WorldState::match_shapes(double h)
 {
     mPool->parallel_for(mShapeMatches.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k) {

@@ -2,7 +2,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
 
@@ -32,7 +32,7 @@ double separation(const Box& a, const Box& b)
 // A margin shared by every body such that the boxes grown by it do not overlap (for the pairs the
 // sweep looks at, sweep_looks_at): under half the smallest separation, at most the smallest box's
 // size. Zero when two such boxes are too close. mBodyOrder is sorted by box min x.
-double World::room_margin() const
+double WorldState::room_margin() const
 {
     double limit = INFINITY;
     for (const Box& b : mBodyBoxes) limit = std::min(limit, std::max(b.max.x - b.min.x, b.max.y - b.min.y));
@@ -54,7 +54,7 @@ double World::room_margin() const
 }
 
 // After a pair sweep that found nothing: gives every body its room, unless bodies are too close.
-void World::keep_bodies_apart()
+void WorldState::keep_bodies_apart()
 {
     if (mStepCount < mApartRetryStep || mDef.contact.self) return;
     const double margin = room_margin();
@@ -71,7 +71,7 @@ void World::keep_bodies_apart()
 
 // Whether every body is still inside its room after this step's moves; the pair sweep can then be
 // skipped. A body found outside ends the rooms (the sweep runs, and gives new ones).
-bool World::bodies_still_apart()
+bool WorldState::bodies_still_apart()
 {
     if (!mBodiesApart) return false;
     std::atomic<bool> apart{true};
@@ -87,7 +87,7 @@ bool World::bodies_still_apart()
     return mBodiesApart;
 }
 
-bool World::body_in_room(std::uint32_t k)
+bool WorldState::body_in_room(std::uint32_t k)
 {
     if (mAsleep[k]) return true; // a sleeping body does not move
     // Moved by the integrator alone: by at most its drift bound (plus rounding) in x and in y.

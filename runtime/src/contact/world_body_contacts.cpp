@@ -4,7 +4,7 @@
 
 #include "contact/edge_contact.hpp"
 #include "meko/internal/collision.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
 
@@ -98,7 +98,7 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
     take_if_nearest(choice, h, p0, p1, a1, b1, closest, d2);
 }
 
-// A body's hull edges this step as separate arrays (World::HullEdgeArrays, from its first edge).
+// A body's hull edges this step as separate arrays (WorldState::HullEdgeArrays, from its first edge).
 struct EdgeArrays {
     const double *min_x, *min_y, *max_x, *max_y;
     const double *end_ax, *end_ay, *end_bx, *end_by;
@@ -241,20 +241,20 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 // The pairs of bodies the sweep looks at (when their boxes overlap): filters that let them touch,
 // and not both asleep (two still bodies: nothing new between them). The rooms of bodies apart are
 // kept apart for exactly these pairs.
-bool World::sweep_looks_at(std::uint32_t a, std::uint32_t b) const
+bool WorldState::sweep_looks_at(std::uint32_t a, std::uint32_t b) const
 {
     const Body& p = mBodies[a];
     const Body& q = mBodies[b];
     return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 && !(mAsleep[a] && mAsleep[b]);
 }
 
-void World::HullEdgeArrays::resize(std::size_t count)
+void WorldState::HullEdgeArrays::resize(std::size_t count)
 {
     for (std::vector<double>* v : {&min_x, &min_y, &max_x, &max_y, &end_ax, &end_ay, &end_bx, &end_by})
         v->resize(count);
 }
 
-void World::update_body_boxes(bool pairs)
+void WorldState::update_body_boxes(bool pairs)
 {
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [this, pairs](std::size_t begin, std::size_t end, unsigned) {
@@ -266,7 +266,7 @@ void World::update_body_boxes(bool pairs)
 // The body's swept and end boxes, grown by the contact reach (the obstacle pass's, when it left the
 // body as it was), and whether an obstacle corner lies in the swept box. The boxes hold every
 // particle of the body, its hull among them.
-void World::update_body_box(std::uint32_t k, bool pairs)
+void WorldState::update_body_box(std::uint32_t k, bool pairs)
 {
     // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without a
     // pair sweep, nothing needs its boxes.
@@ -292,15 +292,15 @@ void World::update_body_box(std::uint32_t k, bool pairs)
 // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has turned
 // over (its mirror image has the same spring lengths, so it can stay so), or neither when it is
 // crushed nearly flat, and then its edges push nothing out until it recovers.
-void World::update_body_turn(std::uint32_t k)
+void WorldState::update_body_turn(std::uint32_t k)
 {
-    const double area = hull_area(BodyId{k});
+    const double area = hull_area(static_cast<std::uint32_t>(k));
     const double flat = 0.1 * mBodies[k].rest_area;
     mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
 }
 
 // The hull edges of a body that may touch something this step, and the obstacles around it.
-void World::prepare_body_edges(std::uint32_t k)
+void WorldState::prepare_body_edges(std::uint32_t k)
 {
     const Body& body = mBodies[k];
     // Edges run with the body's inside on their left, so a mirrored hull is walked backwards.
@@ -340,7 +340,7 @@ void World::prepare_body_edges(std::uint32_t k)
     });
 }
 
-bool World::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const
+bool WorldState::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const
 {
     const Vec2 from{mX0[particle], mY0[particle]};
     const ObstaclesAround& near = mBodyObstacles[body];
@@ -361,7 +361,7 @@ bool World::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved
 
 // Insertion sort by box min x, ties by index (so the order depends only on this step's boxes):
 // nearly sorted from the last step, so close to linear.
-void World::sort_bodies_by_box()
+void WorldState::sort_bodies_by_box()
 {
     const auto after = [this](std::uint32_t a, std::uint32_t b) {
         const double xa = mBodyBoxes[a].min.x;
@@ -379,7 +379,7 @@ void World::sort_bodies_by_box()
     }
 }
 
-void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other,
+void WorldState::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other,
                                      std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[other];
@@ -404,7 +404,7 @@ void World::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, 
     out.push_back(contact);
 }
 
-void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
+void WorldState::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
                                  std::vector<EdgeContact>& out) const
 {
     const Body& a = mBodies[first];
@@ -427,7 +427,7 @@ void World::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
     }
 }
 
-void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>& out) const
+void WorldState::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[index];
     const Box& box = mBodyBoxes[index];
@@ -457,7 +457,7 @@ void World::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>
 // worker's buffer, then joins the chunks into mEdgeContacts in item order: the contact list (and
 // so the solve) is the same for any number of workers.
 template <class Detect>
-void World::collect_contacts(std::size_t count, Detect&& detect)
+void WorldState::collect_contacts(std::size_t count, Detect&& detect)
 {
     const std::size_t grain = mPool->grain_for(count, 64);
     mContactChunks.resize((count + grain - 1) / grain);
@@ -481,7 +481,7 @@ void World::collect_contacts(std::size_t count, Detect&& detect)
 // obstacle; a refused particle is pinned for the rest of this step's solve. The side reference is
 // the one the obstacle pass used this step (it matters only for a start exactly on a segment, and
 // then that pass has computed it).
-void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
+void WorldState::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
 {
     const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
     if (!mObstacles.empty() && !move_is_clear(particle, body, moved)) {
@@ -494,7 +494,7 @@ void World::move_contact_particle(std::uint32_t particle, std::uint32_t body, Ve
     mY[particle] = moved.y;
 }
 
-void World::solve_edge_contact_positions()
+void WorldState::solve_edge_contact_positions()
 {
     const std::size_t count = mEdgeContacts.size();
     for (int iteration = 0; iteration < position_iterations; ++iteration) {
@@ -507,7 +507,7 @@ void World::solve_edge_contact_positions()
 }
 
 // One projection of a contact out of its edge, within its budget.
-void World::correct_contact_position(EdgeContact& c)
+void WorldState::correct_contact_position(EdgeContact& c)
 {
     const bool corner = c.particle == no_particle;
     const Vec2 p = corner ? c.corner : position(c.particle);
@@ -544,7 +544,7 @@ void World::correct_contact_position(EdgeContact& c)
     if (wb > 0.0) move_contact_particle(c.b, c.edge_body, l * -wb);
 }
 
-void World::solve_edge_contact_velocities()
+void WorldState::solve_edge_contact_velocities()
 {
     const ContactModel& model = mDef.contact;
     const auto velocity_of = [this](std::uint32_t i) { return Vec2{mVX[i], mVY[i]}; };
@@ -599,7 +599,7 @@ void World::solve_edge_contact_velocities()
     }
 }
 
-void World::resolve_body_contacts(bool pairs)
+void WorldState::resolve_body_contacts(bool pairs)
 {
     mLastBodyContacts = 0;
     mEdgeContacts.clear();
@@ -654,7 +654,7 @@ void World::resolve_body_contacts(bool pairs)
 
 // Sweep and prune on x over the sorted boxes: the pairs of bodies whose boxes overlap and whose
 // filters let them touch (and each body with itself under self-contact), in sweep order.
-void World::find_body_pairs()
+void WorldState::find_body_pairs()
 {
     mBodyPairs.clear();
     const bool self = mDef.contact.self;

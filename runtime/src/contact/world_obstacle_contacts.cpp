@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "meko/internal/collision.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
 
@@ -71,7 +71,7 @@ double gather_nearby(const Obstacles& obstacles, double reach, const Box& swept,
 // and end positions (grown by the resting distance) touch no obstacle's box is skipped, and so is
 // each particle of a body near obstacles whose own path is far from them: contact resolution would
 // leave them as they are. Bodies are independent here, so they are split over the workers.
-void World::resolve_obstacle_contacts()
+void WorldState::resolve_obstacle_contacts()
 {
     mLastContacts = 0;
     mClearBodies = 0;
@@ -98,7 +98,7 @@ void World::resolve_obstacle_contacts()
 // segment's box. While the drift of the steps since then (the integrator's bound, plus rounding)
 // stays below it, the box test would find nothing again, and the body costs one comparison.
 // Anything else that moves its particles (body contact, a new obstacle) zeroes the clearance.
-bool World::still_clear(std::size_t index)
+bool WorldState::still_clear(std::size_t index)
 {
     const double used = mStepDrift * (1.0 + 1e-9) + 1e-12;
     if (!(mObstacleClearance[index] > used)) return false;
@@ -107,7 +107,7 @@ bool World::still_clear(std::size_t index)
     return true;
 }
 
-std::uint32_t World::resolve_body_obstacle_contacts(std::size_t index)
+std::uint32_t WorldState::resolve_body_obstacle_contacts(std::size_t index)
 {
     const double reach = mDef.contact.resting_distance;
     if (mAsleep[index]) return 0; // still, and it was clear of obstacles when it fell asleep

@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 namespace meko {
@@ -39,7 +39,7 @@ struct SpringBlock {
 } // namespace
 
 // Fills each spring's block and the right-hand side (slots 0, 1 of mCG) of one body.
-void World::assemble_implicit(const Body& body, double h)
+void WorldState::assemble_implicit(const Body& body, double h)
 {
     auto* blocks = reinterpret_cast<SpringBlock*>(mSpringBlocks.data());
     double* bx = mCG.data();
@@ -78,7 +78,7 @@ void World::assemble_implicit(const Body& body, double h)
 }
 
 // out = A d over one body's particles (d and out are particle-strided views into mCG).
-void World::apply_implicit_matrix(const Body& body, std::size_t d, std::size_t out)
+void WorldState::apply_implicit_matrix(const Body& body, std::size_t d, std::size_t out)
 {
     const auto* blocks = reinterpret_cast<const SpringBlock*>(mSpringBlocks.data());
     double* cg = mCG.data();
@@ -101,7 +101,7 @@ void World::apply_implicit_matrix(const Body& body, std::size_t d, std::size_t o
 }
 
 // The inverse of each particle's 2x2 diagonal block, m I + sum of its springs' blocks.
-void World::invert_implicit_diagonal(const Body& body)
+void WorldState::invert_implicit_diagonal(const Body& body)
 {
     const auto* blocks = reinterpret_cast<const SpringBlock*>(mSpringBlocks.data());
     double* inv = mCGDiagonal.data();
@@ -134,7 +134,7 @@ void World::invert_implicit_diagonal(const Body& body)
 // Preconditioned conjugate gradients on one body. mCG holds, per particle, six doubles: the
 // right-hand side then residual r (0, 1), the search direction (2, 3), and A times it, then the
 // preconditioned residual z (4, 5); mDVX/mDVY hold dv, the starting guess on entry.
-void World::solve_implicit_body(const Body& body)
+void WorldState::solve_implicit_body(const Body& body)
 {
     double* cg = mCG.data();
     const double* inv = mCGDiagonal.data();
@@ -200,7 +200,7 @@ void World::solve_implicit_body(const Body& body)
     }
 }
 
-void World::integrate_implicit_euler(double h)
+void WorldState::integrate_implicit_euler(double h)
 {
     evaluate(mX.data(), mY.data(), mVX.data(), mVY.data()); // f at the step's start, into mAX, mAY
     mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {

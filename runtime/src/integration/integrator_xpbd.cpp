@@ -14,12 +14,12 @@
 
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 namespace meko {
 
-void World::project_xpbd_springs(const Body& body, double h)
+void WorldState::project_xpbd_springs(const Body& body, double h)
 {
     double* dx = mSX.data();
     double* dy = mSY.data();
@@ -45,7 +45,7 @@ void World::project_xpbd_springs(const Body& body, double h)
     }
 }
 
-void World::integrate_xpbd(double h)
+void WorldState::integrate_xpbd(double h)
 {
     const double gx = mDef.gravity.x, gy = mDef.gravity.y;
     const bool external = !mForcedParticles.empty();

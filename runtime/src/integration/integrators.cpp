@@ -2,7 +2,7 @@
 #include <atomic>
 #include <limits>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
 
@@ -16,7 +16,7 @@
 namespace meko {
 
 template <class Pass>
-void World::for_awake_particles(Pass& pass)
+void WorldState::for_awake_particles(Pass& pass)
 {
     mPool->parallel_for(mAwakeRanges.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k)
@@ -24,7 +24,7 @@ void World::for_awake_particles(Pass& pass)
     });
 }
 
-void World::integrate(double h)
+void WorldState::integrate(double h)
 {
     if (mAwakeRangesStale) rebuild_awake_ranges();
     double* x = mX.data();
@@ -150,7 +150,7 @@ void World::integrate(double h)
 }
 
 // Classic fourth order, weights 1 2 2 1.
-void World::integrate_rk4(double h)
+void WorldState::integrate_rk4(double h)
 {
     const double half = 0.5 * h;
     double* x = mX.data();

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 // The source paper's eq. (1) with its damping along the spring (its section 3, docs/paper.md):
@@ -124,7 +124,7 @@ MEKO_SPRING_KERNEL void limited_spring_forces(std::size_t count, const SpringArr
 
 } // namespace
 
-void World::compute_spring_forces(std::size_t begin, std::size_t end, const double* x, const double* y,
+void WorldState::compute_spring_forces(std::size_t begin, std::size_t end, const double* x, const double* y,
                                   const double* vx, const double* vy)
 {
     // The first run that ends after `begin`; runs are sorted and cover every spring.
@@ -155,7 +155,7 @@ void World::compute_spring_forces(std::size_t begin, std::size_t end, const doub
 }
 
 // external: start each particle's force from its external force (else from zero).
-void World::gather_forces(std::size_t begin, std::size_t end, bool external)
+void WorldState::gather_forces(std::size_t begin, std::size_t end, bool external)
 {
     const double gx = mDef.gravity.x;
     const double gy = mDef.gravity.y;
@@ -186,7 +186,7 @@ void World::gather_forces(std::size_t begin, std::size_t end, bool external)
 // External forces on a few particles (at most an eighth of them) are not read for every particle:
 // those particles are gathered again afterwards, from their external force. Every other particle's
 // external force is exactly zero, so the result is the same bit for bit.
-void World::evaluate(const double* x, const double* y, const double* vx, const double* vy)
+void WorldState::evaluate(const double* x, const double* y, const double* vx, const double* vy)
 {
     // No forced particle counts as few; more than a few: every particle's external force is read.
     const bool few_forced = mForcedParticles.size() <= mX.size() / 8;
@@ -215,7 +215,7 @@ void World::evaluate(const double* x, const double* y, const double* vx, const d
 }
 
 // Appends the spring lists of a body just added (its particles and springs are the last ones).
-void World::add_spring_incidence(const Body& body)
+void WorldState::add_spring_incidence(const Body& body, std::uint32_t index)
 {
     if (mAsIStart.empty()) {
         mAsIStart.push_back(0);
@@ -226,7 +226,8 @@ void World::add_spring_incidence(const Body& body)
     const std::uint32_t end_spring = body.first_spring + body.spring_count;
     const auto append = [&](const std::vector<std::uint32_t>& ends, std::vector<std::uint32_t>& starts,
                             std::vector<std::uint32_t>& list) {
-        std::vector<std::uint32_t> count(body.particle_count + 1, 0);
+        std::vector<std::uint32_t>& count = mIncidenceScratch;
+        count.assign(body.particle_count + 1, 0);
         for (std::uint32_t s = body.first_spring; s < end_spring; ++s) ++count[ends[s] - first + 1];
         const std::uint32_t base = static_cast<std::uint32_t>(list.size());
         for (std::uint32_t p = 0; p < body.particle_count; ++p) {
@@ -246,9 +247,8 @@ void World::add_spring_incidence(const Body& body)
             block_springs) {
         mForceBlocks.back().end_spring = end_spring;
         mForceBlocks.back().end_particle = end_particle;
-        mForceBlocks.back().end_body = static_cast<std::uint32_t>(mBodies.size() + 1);
+        mForceBlocks.back().end_body = index + 1;
     } else {
-        const auto index = static_cast<std::uint32_t>(mBodies.size()); // the body being added
         mForceBlocks.push_back({body.first_spring, end_spring, first, end_particle, index, index + 1});
     }
     const SpringRun run{body.first_spring, end_spring, body.stretch_limit, body.first_stretch};

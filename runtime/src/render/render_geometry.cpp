@@ -63,7 +63,7 @@ void RenderGeometryBuilder::clear()
     mGeometry.bodies.clear();
     mOutlines.clear();
     mFirstWorldBody = 0;
-    mWorldBodies = 0;
+    mWorldIds.clear();
     mFollowsWorld = false;
 }
 

@@ -14,13 +14,14 @@ void RenderGeometryBuilder::add_world(const World& world)
         throw Error("RenderGeometryBuilder", "add_world", "already follows a world: call clear() first");
     RenderGeometry& g = mGeometry;
     mFirstWorldBody = mOutlines.size();
-    mWorldBodies = world.bodies().size();
+    mWorldIds.clear();
+    for (const Body& body : world.bodies()) mWorldIds.push_back(body.id);
     mFollowsWorld = true;
     const std::span<const std::uint32_t> spring_i = world.spring_i();
     const std::span<const std::uint32_t> spring_j = world.spring_j();
     const std::span<const SpringKind> kinds = world.spring_kinds();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const BodyId id{b};
+        const BodyId id = world.bodies()[b].id;
         const Body& body = world.body(id);
         // World indices are global; the buffers here are indexed from this builder's own offsets.
         const auto first_particle = static_cast<std::uint32_t>(g.particles.size());
@@ -71,15 +72,16 @@ void RenderGeometryBuilder::add_world(const World& world)
 void RenderGeometryBuilder::update(const World& world)
 {
     if (!mFollowsWorld) throw Error("RenderGeometryBuilder", "update", "add_world was not called");
-    if (world.bodies().size() != mWorldBodies) {
-        throw Error("RenderGeometryBuilder", "update",
-                    "the world has " + std::to_string(world.bodies().size()) + " bodies, add_world took " +
-                        std::to_string(mWorldBodies) + ": call clear() and add_world again");
+    if (!follows_bodies_of(world)) {
+        remove_bodies_from(mFirstWorldBody);
+        mFollowsWorld = false;
+        add_world(world); // lays the world's bodies out again, then comes back here
+        return;
     }
     const std::span<const double> x = world.positions_x();
     const std::span<const double> y = world.positions_y();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
-        const Body& body = world.body(BodyId{b});
+        const Body& body = world.bodies()[b];
         const std::size_t index = mFirstWorldBody + b;
         const BodyRenderRange& range = mGeometry.bodies[index];
         Vec2* out = mGeometry.particles.data() + range.first_particle;
@@ -89,6 +91,29 @@ void RenderGeometryBuilder::update(const World& world)
             std::span<const Vec2>(out, range.particle_count),
             std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
     }
+}
+
+bool RenderGeometryBuilder::follows_bodies_of(const World& world) const
+{
+    const std::span<const Body> bodies = world.bodies();
+    if (bodies.size() != mWorldIds.size()) return false;
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+        if (bodies[b].id != mWorldIds[b]) return false;
+    return true;
+}
+
+// Drops bodies first.. from the buffers: each buffer ends where body `first`'s range began.
+void RenderGeometryBuilder::remove_bodies_from(std::size_t first)
+{
+    RenderGeometry& g = mGeometry;
+    if (first >= g.bodies.size()) return;
+    const BodyRenderRange& range = g.bodies[first];
+    g.particles.resize(range.first_particle);
+    g.fill_indices.resize(range.first_fill_index);
+    g.outline.resize(range.first_outline_point);
+    for (int kind = 0; kind < spring_kind_count; ++kind) g.spring_indices[kind].resize(range.first_spring_index[kind]);
+    g.bodies.resize(first);
+    mOutlines.erase(mOutlines.begin() + static_cast<std::ptrdiff_t>(first), mOutlines.end());
 }
 
 } // namespace meko

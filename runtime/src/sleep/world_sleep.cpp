@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <atomic>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 // Sleeping, Box2D's rule for soft bodies: a body whose every particle has been slower than
@@ -18,12 +18,12 @@ constexpr std::uint32_t range_grain = 8192; // particles per chunk, as the integ
 
 } // namespace
 
-std::size_t World::sleeping_bodies() const
+std::size_t WorldState::sleeping_bodies() const
 {
     return mSleepingCount;
 }
 
-bool World::block_asleep(const ForceBlock& block) const
+bool WorldState::block_asleep(const ForceBlock& block) const
 {
     if (mSleepingCount == 0) return false;
     for (std::uint32_t b = block.first_body; b < block.end_body; ++b) {
@@ -33,7 +33,7 @@ bool World::block_asleep(const ForceBlock& block) const
 }
 
 // The awake particles as ranges of at most range_grain, cut the same way whatever the workers.
-void World::rebuild_awake_ranges()
+void WorldState::rebuild_awake_ranges()
 {
     mAwakeRanges.clear();
     const auto add = [this](std::uint32_t begin, std::uint32_t end) {
@@ -56,7 +56,7 @@ void World::rebuild_awake_ranges()
     mAwakeRangesStale = false;
 }
 
-std::uint32_t World::island_root(std::uint32_t body)
+std::uint32_t WorldState::island_root(std::uint32_t body)
 {
     while (mIsland[body] != body) {
         mIsland[body] = mIsland[mIsland[body]];
@@ -67,7 +67,7 @@ std::uint32_t World::island_root(std::uint32_t body)
 
 // After a step's contacts: sleep timers of awake bodies, contact islands, and islands whose
 // slowest-to-settle body has been slow for sleep_time fall asleep.
-void World::update_sleep(double h)
+void WorldState::update_sleep(double h)
 {
     if (!mDef.sleeping || mBodies.empty()) return;
     const double limit = mDef.sleep_speed * mDef.sleep_speed;
@@ -106,7 +106,7 @@ void World::update_sleep(double h)
     }
 }
 
-void World::fall_asleep(std::uint32_t index, std::uint32_t island)
+void WorldState::fall_asleep(std::uint32_t index, std::uint32_t island)
 {
     const Body& body = mBodies[index];
     for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
@@ -122,7 +122,7 @@ void World::fall_asleep(std::uint32_t index, std::uint32_t island)
 }
 
 // Wakes every body of the island `body` fell asleep with (island ids are kept while asleep).
-void World::wake_island(std::uint32_t body)
+void WorldState::wake_island(std::uint32_t body)
 {
     if (!mAsleep[body]) return;
     mBodiesApart = false; // its room may overlap another sleeper's
@@ -136,14 +136,14 @@ void World::wake_island(std::uint32_t body)
     mAwakeRangesStale = true;
 }
 
-void World::wake(BodyId body)
+void WorldState::wake(std::uint32_t body)
 {
-    wake_island(body.index);
+    wake_island(body);
 }
 
 // A force wakes the particle's body and, as in Box2D, restarts its sleep timer: a body held still
 // by a force does not fall asleep under it (and stay deformed once the force is gone).
-void World::wake_particle_body(std::uint32_t particle)
+void WorldState::wake_particle_body(std::uint32_t particle)
 {
     if (!mDef.sleeping || mBodies.empty()) return;
     const auto after = std::upper_bound(mBodies.begin(), mBodies.end(), particle,

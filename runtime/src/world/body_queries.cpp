@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 
-Vec2 World::center_of_mass(BodyId id) const
+Vec2 WorldState::center_of_mass(std::uint32_t id) const
 {
     const Body& b = body(id);
     Vec2 sum;
@@ -16,7 +16,7 @@ Vec2 World::center_of_mass(BodyId id) const
     return sum / b.mass;
 }
 
-double World::hull_area(BodyId id) const
+double WorldState::hull_area(std::uint32_t id) const
 {
     const auto loop = hull(id);
     // Relative to the first hull particle: far from the origin absolute coordinates make each
@@ -29,7 +29,7 @@ double World::hull_area(BodyId id) const
     return 0.5 * twice;
 }
 
-double World::hull_perimeter(BodyId id) const
+double WorldState::hull_perimeter(std::uint32_t id) const
 {
     double sum = 0.0;
     const auto loop = hull(id);
@@ -39,7 +39,7 @@ double World::hull_perimeter(BodyId id) const
     return sum;
 }
 
-Vec2 World::centroid(BodyId id) const
+Vec2 WorldState::centroid(std::uint32_t id) const
 {
     const auto loop = hull(id);
     // Relative to the first hull particle, so far-away bodies keep their precision.
@@ -57,7 +57,7 @@ Vec2 World::centroid(BodyId id) const
     return origin + moment / (3.0 * twice_area);
 }
 
-Box World::bounding_box(BodyId id) const
+Box WorldState::bounding_box(std::uint32_t id) const
 {
     const Body& b = body(id);
     Box box{position(b.first_particle), position(b.first_particle)};

@@ -1,10 +1,10 @@
 #include <cmath>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 
-double World::kinetic_energy() const
+double WorldState::kinetic_energy() const
 {
     double sum = 0.0;
     for (std::size_t p = 0; p < mX.size(); ++p) sum += 0.5 * mMass[p] * (mVX[p] * mVX[p] + mVY[p] * mVY[p]);
@@ -14,7 +14,7 @@ double World::kinetic_energy() const
 // Gravity's potential -m g.p (zero at the origin) plus each spring's k (l - d)^2 / 2, with the
 // stretch stiffness while a stretch-limited spring is longer than its rest length, plus the energy of
 // each body's gas (body_pressure.cpp).
-double World::potential_energy() const
+double WorldState::potential_energy() const
 {
     double sum = 0.0;
     for (std::size_t p = 0; p < mX.size(); ++p) {

@@ -2,11 +2,10 @@
 #include <cmath>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
 
 namespace meko {
@@ -105,7 +104,7 @@ Vec2 center_of_mass_of(const Asset& asset)
 
 } // namespace
 
-World::World(const WorldDef& def) : mDef(def)
+WorldState::WorldState(const WorldDef& def, std::uint32_t world_number) : mWorldNumber(world_number), mDef(def)
 {
     check_world_def(def);
     choose_substeps();
@@ -114,16 +113,14 @@ World::World(const WorldDef& def) : mDef(def)
     mContactReach = std::max(def.contact.resting_distance, 1e-6);
 }
 
-World::~World() = default;
-World::World(World&&) noexcept = default;
-World& World::operator=(World&&) noexcept = default;
+WorldState::~WorldState() = default;
 
-unsigned World::workers() const
+unsigned WorldState::workers() const
 {
     return mPool->workers();
 }
 
-BodyId World::add_body(const Asset& asset, const BodyDef& def)
+BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
 {
     const std::string source = asset.name.empty() ? std::string("asset") : asset.name;
     validate_asset(asset, source);
@@ -149,7 +146,8 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     const Vec2 com = center_of_mass_of(asset);
     const double c = std::cos(def.rotation);
     const double s = std::sin(def.rotation);
-    std::vector<Vec2> rest(asset.positions.size());
+    std::vector<Vec2>& rest = mRestScratch;
+    rest.resize(asset.positions.size());
     for (std::size_t k = 0; k < asset.positions.size(); ++k) {
         const Vec2 local = (asset.positions[k] - com) * def.scale;
         rest[k] = local;
@@ -162,7 +160,8 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
         body.mass += asset.masses[k];
     }
 
-    std::unordered_map<std::uint64_t, std::uint32_t> spring_of_pair;
+    std::vector<SpringPair>& spring_of_pair = mSpringPairScratch;
+    spring_of_pair.clear();
     for (std::size_t k = 0; k < asset.springs.size(); ++k) {
         const AssetSpring& spring = asset.springs[k];
         mSpringI.push_back(body.first_particle + spring.i);
@@ -178,16 +177,17 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
                                         def.stiffness_scale);
             mStretchDamping.push_back(std::max(spring.stretch_damping, spring.damping) * def.damping_scale);
         }
-        spring_of_pair.emplace(pair_key(spring.i, spring.j),
-                               body.first_spring + static_cast<std::uint32_t>(k));
+        spring_of_pair.push_back({pair_key(spring.i, spring.j), body.first_spring + static_cast<std::uint32_t>(k)});
     }
+    std::sort(spring_of_pair.begin(), spring_of_pair.end()); // by pair, then spring: the first one wins
 
     for (std::size_t h = 0; h < asset.hull.size(); ++h) {
         const std::uint32_t a = asset.hull[h];
         const std::uint32_t b = asset.hull[(h + 1) % asset.hull.size()];
         mHull.push_back(body.first_particle + a);
-        const auto found = spring_of_pair.find(pair_key(a, b));
-        const std::uint32_t spring = found == spring_of_pair.end() ? no_spring : found->second;
+        const std::uint64_t key = pair_key(a, b);
+        const auto found = std::lower_bound(spring_of_pair.begin(), spring_of_pair.end(), SpringPair{key, 0});
+        const std::uint32_t spring = found == spring_of_pair.end() || found->first != key ? no_spring : found->second;
         mHullSprings.push_back(spring);
         mHullRest.push_back(spring == no_spring ? length(rest[b] - rest[a]) : mRest[spring]);
         body.rest_perimeter += length(rest[b] - rest[a]);
@@ -198,12 +198,13 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
             {body.first_particle + t.a, body.first_particle + t.b, body.first_particle + t.c});
     }
 
-    add_spring_incidence(body);
+    add_spring_incidence(body, static_cast<std::uint32_t>(mBodies.size()));
     mBodyStableStep.push_back(body_stable_step(asset, def, body.stretch_limit, mDef.integrator));
     mBodyAutoStep.push_back(
         mDef.integrator == Integrator::xpbd
             ? body_stable_step(asset, def, body.stretch_limit, Integrator::symplectic_euler)
             : mBodyStableStep.back());
+    body.id = new_body_id(static_cast<std::uint32_t>(mBodies.size()));
     mBodies.push_back(body);
     add_body_models(rest);
     choose_substeps();
@@ -239,10 +240,10 @@ BodyId World::add_body(const Asset& asset, const BodyDef& def)
     const ContactModel& contact = mDef.contact;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();
-    return BodyId{static_cast<std::uint32_t>(mBodies.size() - 1)};
+    return body.id;
 }
 
-std::size_t World::add_obstacle(std::span<const Vec2> polyline)
+std::size_t WorldState::add_obstacle(std::span<const Vec2> polyline)
 {
     const std::size_t first = mObstacles.add_polyline(polyline);
     std::fill(mObstacleClearance.begin(), mObstacleClearance.end(), 0.0); // the clearances were without it
@@ -266,7 +267,7 @@ std::size_t World::add_obstacle(std::span<const Vec2> polyline)
     return first;
 }
 
-void World::resize_scratch()
+void WorldState::resize_scratch()
 {
     const std::size_t n = mX.size();
     for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX, &mAY}) v->resize(n, 0.0);
@@ -290,7 +291,7 @@ void World::resize_scratch()
     }
 }
 
-void World::apply_force(std::uint32_t particle, Vec2 force)
+void WorldState::apply_force(std::uint32_t particle, Vec2 force)
 {
     wake_particle_body(particle);
     mExtFX.at(particle) += force.x;
@@ -300,7 +301,7 @@ void World::apply_force(std::uint32_t particle, Vec2 force)
     mForcedParticles.push_back(particle);
 }
 
-void World::apply_body_force(BodyId id, Vec2 force)
+void WorldState::apply_body_force(std::uint32_t id, Vec2 force)
 {
     const Body& b = body(id);
     for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
@@ -308,56 +309,56 @@ void World::apply_body_force(BodyId id, Vec2 force)
     }
 }
 
-void World::set_body_velocity(BodyId id, Vec2 velocity)
+void WorldState::set_body_velocity(std::uint32_t id, Vec2 velocity)
 {
     const Body& b = body(id);
-    wake_island(id.index);
+    wake_island(id);
     for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p) {
         mVX[p] = velocity.x;
         mVY[p] = velocity.y;
     }
 }
 
-std::span<const double> World::stretch_stiffness(BodyId id) const
+std::span<const double> WorldState::stretch_stiffness(std::uint32_t id) const
 {
     const Body& b = body(id);
     if (!b.stretch_limit) return {};
     return std::span<const double>(mStretchStiffness).subspan(b.first_stretch, b.spring_count);
 }
 
-std::span<const double> World::stretch_damping(BodyId id) const
+std::span<const double> WorldState::stretch_damping(std::uint32_t id) const
 {
     const Body& b = body(id);
     if (!b.stretch_limit) return {};
     return std::span<const double>(mStretchDamping).subspan(b.first_stretch, b.spring_count);
 }
 
-double World::spring_length(std::uint32_t spring) const
+double WorldState::spring_length(std::uint32_t spring) const
 {
     const std::uint32_t i = mSpringI.at(spring);
     const std::uint32_t j = mSpringJ.at(spring);
     return std::sqrt((mX[i] - mX[j]) * (mX[i] - mX[j]) + (mY[i] - mY[j]) * (mY[i] - mY[j]));
 }
 
-std::span<const std::uint32_t> World::hull(BodyId id) const
+std::span<const std::uint32_t> WorldState::hull(std::uint32_t id) const
 {
     const Body& b = body(id);
     return std::span<const std::uint32_t>(mHull).subspan(b.first_hull, b.hull_count);
 }
 
-std::span<const std::uint32_t> World::hull_springs(BodyId id) const
+std::span<const std::uint32_t> WorldState::hull_springs(std::uint32_t id) const
 {
     const Body& b = body(id);
     return std::span<const std::uint32_t>(mHullSprings).subspan(b.first_hull, b.hull_count);
 }
 
-std::span<const double> World::hull_rest_lengths(BodyId id) const
+std::span<const double> WorldState::hull_rest_lengths(std::uint32_t id) const
 {
     const Body& b = body(id);
     return std::span<const double>(mHullRest).subspan(b.first_hull, b.hull_count);
 }
 
-std::span<const AssetTriangle> World::triangles(BodyId id) const
+std::span<const AssetTriangle> WorldState::triangles(std::uint32_t id) const
 {
     const Body& b = body(id);
     return std::span<const AssetTriangle>(mTriangles).subspan(b.first_triangle, b.triangle_count);

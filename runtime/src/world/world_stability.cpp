@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "body_models/body_models.hpp"
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
@@ -59,7 +59,7 @@ LimitingMode stretch_factors(const Asset& asset)
 
 } // namespace
 
-double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
+double WorldState::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
                                Integrator integrator) const
 {
     if (asset.springs.empty() && !(def.pressure.value_or(asset.model.pressure) > 0.0)) return unbounded;
@@ -79,7 +79,7 @@ double World::body_stable_step(const Asset& asset, const BodyDef& def, bool stre
                              mode.damping * def.damping_scale);
 }
 
-int World::stable_substeps(double step) const
+int WorldState::stable_substeps(double step) const
 {
     if (!(mShortestAutoStep < unbounded)) return 1;
     const double allowed = substep_margin * mShortestAutoStep;
@@ -88,7 +88,7 @@ int World::stable_substeps(double step) const
                                                            : std::max(1, static_cast<int>(needed));
 }
 
-void World::choose_substeps()
+void WorldState::choose_substeps()
 {
     mShortestStableStep = mShortestAutoStep = unbounded;
     for (const double h : mBodyStableStep) mShortestStableStep = std::min(mShortestStableStep, h);
@@ -101,13 +101,13 @@ void World::choose_substeps()
     mSubsteps = std::min(stable_substeps(mDef.dt), max_auto_substeps);
 }
 
-std::optional<StabilityWarning> World::stability_warning() const
+std::optional<StabilityWarning> WorldState::stability_warning() const
 {
     const double step = mDef.dt / mSubsteps;
     if (!(mShortestStableStep < step)) return std::nullopt;
     const auto shortest = std::min_element(mBodyStableStep.begin(), mBodyStableStep.end());
     StabilityWarning warning;
-    warning.body = BodyId{static_cast<std::uint32_t>(shortest - mBodyStableStep.begin())};
+    warning.body = mBodies[static_cast<std::size_t>(shortest - mBodyStableStep.begin())].id;
     warning.stable_step = *shortest;
     warning.step = step;
     warning.substeps_needed = stable_substeps(mDef.dt);

@@ -2,11 +2,11 @@
 #include <cmath>
 #include <limits>
 
-#include "meko/world.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 
-void World::integrate_step(double h)
+void WorldState::integrate_step(double h)
 {
     integrate(h); // keeps the start positions in mX0, mY0
     if (!mShapeMatches.empty()) {
@@ -28,7 +28,7 @@ void World::integrate_step(double h)
     ++mStepCount;
 }
 
-void World::clear_external_forces()
+void WorldState::clear_external_forces()
 {
     for (const std::uint32_t p : mForcedParticles) {
         mExtFX[p] = 0.0;
@@ -38,13 +38,13 @@ void World::clear_external_forces()
     mForcedParticles.clear();
 }
 
-void World::advance(double h)
+void WorldState::advance(double h)
 {
     integrate_step(h);
     clear_external_forces();
 }
 
-void World::step()
+void WorldState::step()
 {
     const double h = mDef.dt / mSubsteps;
     for (int k = 0; k < mSubsteps; ++k) integrate_step(h);
@@ -53,7 +53,7 @@ void World::step()
 
 // Variable stepping: the frame, clamped, in equal steps: the configured substeps, or with auto as
 // few as keep every body stable (one when the whole frame is stable, as in the paper).
-int World::variable_steps(double frame_seconds)
+int WorldState::variable_steps(double frame_seconds)
 {
     const double frame = std::min(frame_seconds, mDef.max_frame_seconds);
     const int steps =
@@ -63,7 +63,7 @@ int World::variable_steps(double frame_seconds)
     return steps;
 }
 
-int World::fixed_steps(double frame_seconds)
+int WorldState::fixed_steps(double frame_seconds)
 {
     mAccumulator += frame_seconds;
     const double h = mDef.dt / mSubsteps;
@@ -78,7 +78,7 @@ int World::fixed_steps(double frame_seconds)
     return fixed_steps * mSubsteps;
 }
 
-int World::update(double frame_seconds)
+int WorldState::update(double frame_seconds)
 {
     if (!(frame_seconds > 0.0)) return 0;
     const int steps =

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <string>
 
 #include "../test_assets.hpp"
 #include "meko/world.hpp"
@@ -52,9 +53,7 @@ namespace {
 
 TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
 {
-    for (Integrator integrator :
-         {Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler, Integrator::verlet,
-          Integrator::rk2, Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd}) {
+    for (Integrator integrator : all_integrators()) {
         // Automatic substeps: every integrator stays stable, so the bodies land and rest on the
         // floor (at a fixed 4 substeps the explicit ones blew the stiff square up, unnoticed).
         World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, auto_substeps));
@@ -63,17 +62,17 @@ TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
         world.add_body(test::grid_square(1.0, 4, 0.1, {2000.0, 5.0, 0.0, 0.0}), test::body_at({0.0, 1.0}));
         world.add_body(test::grid_square(1.0, 3, 0.1, {2000.0, 5.0, 20000.0, 50.0}),
                        test::body_at({3.0, 0.6}));
-        ASSERT_GT(world.bounding_box(BodyId{0}).min.y, 0.4) << "starts in the air";
+        ASSERT_GT(world.bounding_box(world.bodies()[0].id).min.y, 0.4) << "starts in the air";
         const long before = allocations.load();
         for (int s = 0; s < 300; ++s) {
-            world.apply_body_force(BodyId{0}, {1.0, 0.0});
+            world.apply_body_force(world.bodies()[0].id, {1.0, 0.0});
             world.step();
             world.update(1.0 / 60.0);
         }
         EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
         // The body fell onto the floor and rests there: the contact code ran inside the counted
         // steps (a count of reflections would not show it: resting contact needs none).
-        const Box box = world.bounding_box(BodyId{0});
+        const Box box = world.bounding_box(world.bodies()[0].id);
         EXPECT_LT(box.min.y, 0.05) << to_string(integrator) << ": resting on the floor";
         EXPECT_GT(box.min.y, -1e-6) << to_string(integrator) << ": not through it";
     }
@@ -95,6 +94,43 @@ TEST(StepAllocation, BodiesLandingOnEachOtherNeverAllocate)
     }
     EXPECT_EQ(allocations.load() - before, 0);
     EXPECT_GT(contacts, 1000u) << "the bodies were meant to land on each other";
+}
+
+// A game that spawns and destroys bodies all the time: once a body has been destroyed, adding one no
+// larger with the same body model (a real baked asset, with pressure and shape matching bodies
+// about) allocates nothing, and neither does the destroy, with every integrator.
+TEST(StepAllocation, DestroyAndAddAgainAllocatesNothing)
+{
+    const Asset blob = read_asset(std::string(MEKO_SAMPLES_DIR) + "/assets/blob.greedy.meko");
+    for (Integrator integrator : all_integrators()) {
+        WorldDef def = test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, auto_substeps);
+        def.workers = 2;
+        World world(def);
+        const Vec2 box[] = {{-3.0, 10.0}, {-3.0, 0.0}, {3.0, 0.0}, {3.0, 10.0}};
+        world.add_obstacle(box);
+        for (int k = 0; k < 6; ++k) {
+            BodyDef body = test::body_at({-2.0 + 0.8 * k, 0.8});
+            if (k % 3 == 1) body.pressure = 100.0;
+            if (k % 3 == 2) body.shape_stiffness = 0.5;
+            world.add_body(blob, body);
+        }
+        for (int s = 0; s < 30; ++s) world.step();
+        world.destroy_body(world.bodies()[2].id); // the first removal may size the free list
+        world.add_body(blob, test::body_at({0.0, 3.0}));
+        for (int s = 0; s < 30; ++s) world.step();
+        const long before = allocations.load();
+        for (int round = 0; round < 4; ++round) {
+            const Body gone = world.bodies()[static_cast<std::size_t>(round)];
+            world.destroy_body(gone.id);
+            BodyDef body = test::body_at({-1.0 + 0.5 * round, 3.0}); // the same size and body model
+            body.pressure = gone.model.pressure;
+            body.shape_stiffness = gone.model.shape_stiffness;
+            world.add_body(blob, body);
+            for (int s = 0; s < 10; ++s) world.step();
+        }
+        EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
+        EXPECT_EQ(world.bodies().size(), 6u);
+    }
 }
 
 } // namespace

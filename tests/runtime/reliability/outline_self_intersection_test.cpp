@@ -82,7 +82,7 @@ CrossingCount count_crossings(World& world, int steps)
         builder.update(world);
         for (std::size_t b = 0; b < world.bodies().size(); ++b) {
             if (world.bodies()[b].shape_keeping != ShapeKeeping::area) continue;
-            const BodyId id{static_cast<std::uint32_t>(b)};
+            const BodyId id = world.bodies()[b].id;
             const auto rest = world.hull_rest_lengths(id);
             const auto hull = hull_polygon(world, id);
             std::vector<double> heights(hull.size());

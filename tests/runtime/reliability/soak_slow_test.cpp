@@ -110,7 +110,7 @@ double kick(World& world, int round)
 {
     const double before = world.kinetic_energy();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b)
-        world.set_body_velocity(BodyId{b}, {(round % 2 == 0 ? 3.0 : -3.0) * (1.0 + 0.2 * b), 2.0});
+        world.set_body_velocity(world.bodies()[b].id, {(round % 2 == 0 ? 3.0 : -3.0) * (1.0 + 0.2 * b), 2.0});
     return std::max(0.0, world.kinetic_energy() - before);
 }
 
@@ -164,9 +164,7 @@ TEST_P(Soak, BoundedFiniteFlatAndDeterministic)
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Soak,
-                         ::testing::Values(Integrator::paper_euler, Integrator::euler,
-                                           Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
-                                           Integrator::rk4, Integrator::implicit_euler, Integrator::xpbd),
+                         ::testing::ValuesIn(all_integrators()),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
                              std::string name = to_string(param.param);
                              for (char& c : name)

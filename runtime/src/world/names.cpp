@@ -1,7 +1,7 @@
 #include <array>
 #include <utility>
 
-#include "meko/scene.hpp"
+#include "meko/world_def.hpp"
 
 namespace meko {
 namespace {
@@ -68,6 +68,16 @@ std::optional<Integrator> parse_integrator(std::string_view name)
 std::optional<TimeStepping> parse_time_stepping(std::string_view name)
 {
     return parse_name(time_stepping_names, name);
+}
+
+std::span<const Integrator> all_integrators()
+{
+    static constexpr auto integrators = [] {
+        std::array<Integrator, integrator_names.size()> list{};
+        for (std::size_t k = 0; k < list.size(); ++k) list[k] = integrator_names[k].first;
+        return list;
+    }();
+    return integrators;
 }
 
 } // namespace meko
