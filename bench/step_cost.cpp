@@ -6,7 +6,9 @@
 //   valgrind --tool=callgrind --callgrind-out-file=/dev/null build/release/bin/meko_step_cost 2000
 //
 // A second argument, pressure, shape or both, gives every body that body model (runtimes that have
-// them): the instructions over the plain world's are the model's cost.
+// them): the instructions over the plain world's are the model's cost. `pile` is another world: 60
+// of the grids dropped into a box under gravity, body contact and sleeping on (the pile benchmark's
+// features), so that contact, islands and sleep are counted too.
 //
 // The world is BM_UnusedFeature's baseline (runtime_bench.cpp): 64 grids of 8 x 8 particles, 0.1 m
 // apart, springs 2000 N/m, weightless, symplectic Euler at 1/240 s, sleeping off, body contact off.
@@ -48,24 +50,50 @@ void turn_body_contact_off(Contact& contact)
     }
 }
 
+// 60 grids in 6 rows of 10, dropped into a box 8.4 m wide: they land on the floor and on each
+// other, and fall asleep.
+void add_pile(meko::World& world, const meko::Asset& asset)
+{
+    const meko::Vec2 box[] = {{-4.2, 8.0}, {-4.2, 0.0}, {4.2, 0.0}, {4.2, 8.0}};
+    world.add_obstacle(box);
+    for (int b = 0; b < 60; ++b) {
+        meko::BodyDef body;
+        body.position = {-3.6 + 0.8 * (b % 10) + 0.05 * (b / 10 % 2), 0.5 + 0.85 * (b / 10)};
+        world.add_body(asset, body);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     const long steps = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 2000;
     const std::string model = argc > 2 ? argv[2] : "plain";
-    if (steps < 0 || (model != "plain" && model != "pressure" && model != "shape" && model != "both")) {
-        std::fprintf(stderr, "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both]\n");
+    if (steps < 0 ||
+        (model != "plain" && model != "pressure" && model != "shape" && model != "both" && model != "pile")) {
+        std::fprintf(stderr, "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile]\n");
         return 2;
     }
     const bool pressure = model == "pressure" || model == "both", shape = model == "shape" || model == "both";
+    const meko::Asset asset = meko::fixtures::grid_body(meko::fixtures::benchmark_grid(8));
+    if (model == "pile") {
+        meko::WorldDef pile;
+        pile.dt = 1.0 / 240.0;
+        meko::World world(pile); // gravity, body contact and sleeping at their defaults: on
+        add_pile(world, asset);
+        for (long s = 0; s < steps; ++s) world.step();
+        double sum = 0.0;
+        for (const double y : world.positions_y()) sum += y;
+        std::printf("%ld steps, %zu particles, %zu asleep, sum of y %.17g\n", steps, world.particle_count(),
+                    world.sleeping_bodies(), sum);
+        return 0;
+    }
     meko::WorldDef def;
     def.sleeping = false;
     def.gravity = {0.0, 0.0};
     def.dt = 1.0 / 240.0;
     turn_body_contact_off(def.contact);
     meko::World world(def);
-    const meko::Asset asset = meko::fixtures::grid_body(meko::fixtures::benchmark_grid(8));
     for (int b = 0; b < 64; ++b) {
         meko::BodyDef body;
         body.position = {2.0 * b, 0.0};

@@ -16,8 +16,8 @@ import re
 import subprocess
 import sys
 
-MODELS = ("plain", "pressure", "shape", "both")
-PARTICLES = 64 * 64  # 64 grids of 8 x 8
+MODELS = ("plain", "pressure", "shape", "both", "pile")
+PARTICLES = {"pile": 60 * 64}  # 60 grids of 8 x 8 in the pile, 64 in the other worlds
 
 
 def instructions(binary, steps, model):
@@ -47,10 +47,17 @@ def main():
             total = instructions(path, args.steps, model)
             per_step = (total - base) / args.steps
             records.append({"build": label, "model": model, "instructions_per_step": per_step,
-                            "instructions_per_particle_step": per_step / PARTICLES})
+                            "instructions_per_particle_step": per_step / PARTICLES.get(model, 64 * 64)})
     plain = {r["build"]: r["instructions_per_step"] for r in records if r["model"] == "plain"}
     for r in records:
-        r["over_plain"] = r["instructions_per_step"] / plain[r["build"]] - 1.0
+        if r["model"] != "pile":  # another world: no plain to compare with
+            r["over_plain"] = r["instructions_per_step"] / plain[r["build"]] - 1.0
+    # Every build against the first one named, world by world: what a change costs.
+    first = records[0]["build"] if records else None
+    reference = {r["model"]: r["instructions_per_step"] for r in records if r["build"] == first}
+    for r in records:
+        if r["model"] in reference:
+            r["over_" + first] = r["instructions_per_step"] / reference[r["model"]] - 1.0
     doc = {"format": "meko-bench", "version": 1, "suite": "step-cost",
            "machine": {"load_average_start": [float(x) for x in open("/proc/loadavg").read().split()[:3]],
                        "counter": "valgrind --tool=callgrind (instructions executed; load does not change them)",
@@ -58,6 +65,8 @@ def main():
                                                     text=True).stdout.strip()},
            "parameters": {"steps": args.steps, "world": "64 grids of 8 x 8, springs, weightless, "
                           "symplectic Euler 1/240 s, body contact off, sleeping off",
+                          "pile": "60 grids of 8 x 8 dropped into a box 8.4 m wide, gravity, body contact "
+                          "and sleeping on, symplectic Euler 1/240 s, auto substeps",
                           "binaries": args.binary, "pressure": 500.0, "shape_stiffness": 0.5},
            "records": records}
     text = json.dumps(doc, indent=2) + "\n"

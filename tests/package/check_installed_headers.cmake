@@ -31,8 +31,9 @@ foreach(header IN LISTS installed)
   string(REGEX MATCHALL "(^|\n)[ \t]*(struct|class|enum class|enum|union)[ \t]+[A-Za-z_0-9]+" declarations "${text}")
   foreach(declaration IN LISTS declarations)
     string(REGEX REPLACE ".*[ \t]([A-Za-z_0-9]+)$" "\\1" type "${declaration}")
-    if(NOT type IN_LIST allowed_types)
-      message(FATAL_ERROR "meko/${header} declares `${type}`, which is not on the public API's list "
+    list(FIND allowed_types "${type}" allowed)
+    if(allowed LESS 0)
+      message(FATAL_ERROR "meko/${header} declares ${type}, which is not on the public API's list "
                           "(tests/package/check_installed_headers.cmake): an internal type in an installed header")
     endif()
   endforeach()

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,18 @@ Asset sample(const char* name)
     return read_asset(std::string(MEKO_SAMPLES_DIR) + "/assets/" + name);
 }
 
-// What a test compares: every particle's state, bit for bit.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// What a test compares: every particle's state, bit for bit (a NaN equals the same NaN).
 struct State {
     std::vector<double> x, y, vx, vy;
-    friend bool operator==(const State&, const State&) = default;
+    friend bool operator==(const State& a, const State& b)
+    {
+        return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.vx, b.vx) && same_bits(a.vy, b.vy);
+    }
 };
 
 State particles_of(const World& world, std::span<const BodyId> ids)
@@ -136,10 +145,9 @@ TEST(WorldDestroyBody, LaterBodiesMoveDownWithTheirStateAndIndices)
 // others exactly where a world that never had it puts them.
 class DestroyEveryIntegrator : public ::testing::TestWithParam<Integrator> {};
 
-World far_apart_world(Integrator integrator, bool with_middle, int workers = 1)
+World far_apart_world(Integrator integrator, bool with_middle, int substeps)
 {
-    WorldDef def = test::world_def({0.0, -9.81}, integrator, 1.0 / 240.0, 4);
-    def.workers = workers;
+    WorldDef def = test::world_def({0.0, -9.81}, integrator, 1.0 / 240.0, substeps);
     World world(def);
     const Asset square = sample("square.greedy.meko");
     const Asset blob = sample("blob.greedy.meko");
@@ -149,7 +157,9 @@ World far_apart_world(Integrator integrator, bool with_middle, int workers = 1)
     BodyDef matched = test::body_at({100.0, 0.5});
     matched.shape_stiffness = 0.3;
     BodyDef limited = test::body_at({200.0, 0.5}, {1.0, 0.0});
-    limited.stretch_limit = true;
+    limited.stretch_limit = true; // and both body models, so their arrays after the gap are checked
+    limited.shape_stiffness = 0.2;
+    limited.pressure = 50.0;
     for (double x : {0.0, 100.0, 200.0}) world.add_obstacle(std::vector<Vec2>{{x - 5.0, -0.5}, {x + 5.0, -0.5}});
     world.add_body(blob, gas);
     if (with_middle) world.add_body(horseshoe, matched);
@@ -159,8 +169,11 @@ World far_apart_world(Integrator integrator, bool with_middle, int workers = 1)
 
 TEST_P(DestroyEveryIntegrator, TheBodiesLeftGoOnAsIfTheDestroyedOneWasNeverThere)
 {
-    World destroyed = far_apart_world(GetParam(), true);
-    World never = far_apart_world(GetParam(), false);
+    // The same fixed substeps in both (auto would pick fewer without the destroyed body): those
+    // that keep all three stable.
+    const int substeps = far_apart_world(GetParam(), true, auto_substeps).substeps();
+    World destroyed = far_apart_world(GetParam(), true, substeps);
+    World never = far_apart_world(GetParam(), false, substeps);
     for (int s = 0; s < 60; ++s) {
         destroyed.step();
         never.step();
@@ -172,7 +185,9 @@ TEST_P(DestroyEveryIntegrator, TheBodiesLeftGoOnAsIfTheDestroyedOneWasNeverThere
     }
     const std::vector<BodyId> left{destroyed.bodies()[0].id, destroyed.bodies()[1].id};
     const std::vector<BodyId> same{never.bodies()[0].id, never.bodies()[1].id};
-    EXPECT_EQ(particles_of(destroyed, left), particles_of(never, same));
+    const State kept = particles_of(never, same);
+    for (const double v : kept.vx) ASSERT_LT(std::abs(v), 50.0) << "the bodies must not blow up";
+    EXPECT_EQ(particles_of(destroyed, left), kept);
     EXPECT_EQ(destroyed.particle_count(), never.particle_count());
 }
 
@@ -188,10 +203,10 @@ State scripted_pile(Integrator integrator, int workers)
                             sample("horseshoe.greedy.meko")};
     int added = 0;
     const auto add = [&] {
-        BodyDef def = test::body_at({-1.2 + 0.8 * (added % 4), 0.8 + 1.1 * (added / 4)});
-        if (added % 3 == 1) def.pressure = 150.0;
-        if (added % 3 == 2) def.shape_stiffness = 0.4;
-        world.add_body(assets[added % 3], def);
+        BodyDef body = test::body_at({-1.2 + 0.8 * (added % 4), 0.8 + 1.1 * (added / 4)});
+        if (added % 3 == 1) body.pressure = 150.0;
+        if (added % 3 == 2) body.shape_stiffness = 0.4;
+        world.add_body(assets[added % 3], body);
         ++added;
     };
     const auto steps = [&](int n) {
@@ -222,8 +237,8 @@ TEST_P(DestroyEveryIntegrator, AScriptOfAddsAndDestroysGivesTheSameBitsForAnyWor
 }
 
 INSTANTIATE_TEST_SUITE_P(All, DestroyEveryIntegrator, ::testing::ValuesIn(test::every_integrator),
-                         [](const ::testing::TestParamInfo<Integrator>& info) {
-                             return test::integrator_test_name(info.param);
+                         [](const ::testing::TestParamInfo<Integrator>& param) {
+                             return test::integrator_test_name(param.param);
                          });
 
 TEST(WorldDestroyBody, ASleeperWakesAndFallsWhenTheBodyUnderItGoes)
