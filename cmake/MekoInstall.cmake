@@ -1,9 +1,9 @@
-# Installs meko::runtime with a CMake package (mekoConfig.cmake, version file, exported targets),
-# and, when the tools are built, the meko executable (meko::meko) with the meko_bake() function.
+# Installs meko::runtime_core and meko::runtime with a CMake package (mekoConfig.cmake, version
+# file, exported targets), and, when the tools are built, the meko executable (meko::meko) with the meko_bake() function.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS meko_runtime EXPORT mekoTargets
+install(TARGETS meko_runtime_core meko_runtime EXPORT mekoTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

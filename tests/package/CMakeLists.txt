@@ -32,6 +32,42 @@ add_test(NAME package.runtime_headers_std_only
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_runtime_includes.cmake)
 set_tests_properties(package.runtime_headers_std_only PROPERTIES LABELS unit)
 
+# meko::runtime_core alone: no JSON parser and no file code. The same program is built here against
+# the build tree, and again against the installed package; nm must find neither in either. Built
+# reading a file too (linking meko::runtime), it must be refused: the check can fail.
+add_executable(meko_core_consumer core_consumer/main.cpp)
+target_link_libraries(meko_core_consumer PRIVATE meko::runtime_core meko::warnings)
+add_executable(meko_core_consumer_reads_files core_consumer/main.cpp)
+target_compile_definitions(meko_core_consumer_reads_files PRIVATE MEKO_CORE_CONSUMER_READS_FILES)
+target_link_libraries(meko_core_consumer_reads_files PRIVATE meko::runtime meko::warnings)
+add_test(NAME package.runtime_core_runs COMMAND meko_core_consumer)
+add_test(NAME package.runtime_core_links_no_io
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:meko_core_consumer>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.cmake)
+add_test(NAME package.runtime_core_check_refuses_io
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:meko_core_consumer_reads_files>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.cmake)
+set_tests_properties(package.runtime_core_check_refuses_io PROPERTIES
+                     PASS_REGULAR_EXPRESSION "nlohmann \\([0-9]+ symbols\\).*std::filesystem \\([0-9]+ symbols\\)")
+add_test(NAME package.runtime_core_find_package
+         COMMAND ${CMAKE_CTEST_COMMAND}
+                 --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/core_consumer ${CMAKE_CURRENT_BINARY_DIR}/core_consumer
+                 --build-generator Ninja
+                 --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+                                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                                 "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                                 "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 --test-command core_consumer)
+set_tests_properties(package.runtime_core_find_package PROPERTIES FIXTURES_REQUIRED meko_installed
+                                                                  FIXTURES_SETUP meko_core_consumer)
+add_test(NAME package.runtime_core_installed_links_no_io
+         COMMAND ${CMAKE_COMMAND} -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/core_consumer/core_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.cmake)
+set_tests_properties(package.runtime_core_installed_links_no_io PROPERTIES FIXTURES_REQUIRED meko_core_consumer)
+set_tests_properties(package.runtime_core_runs package.runtime_core_links_no_io
+                     package.runtime_core_check_refuses_io package.runtime_core_find_package
+                     package.runtime_core_installed_links_no_io PROPERTIES LABELS unit)
+
 # samples/hello, the sample docs/runtime.md quotes, built both ways a game can take meko: from the
 # installed package, and from meko's source tree with add_subdirectory (the runtime alone). Either
 # build drops the square onto the floor; after two seconds its centre rests above it, below 1 m.

@@ -101,8 +101,11 @@ const std::vector<Case>& cases()
          "src: generator: not valid UTF-8"},
         {"overlong UTF-8", [](Asset& a) { a.name = "\xC0\xAF"; }, "src: name: not valid UTF-8"},
         {"parameters not JSON", [](Asset& a) { a.parameters = "max_edge=1"; },
-         "src: parameters: not JSON text: invalid JSON: parse error at line 1, column 1: syntax error while "
-         "parsing value - invalid literal; last read: 'm'"},
+         "src: parameters: not JSON text: invalid value at byte 0"},
+        {"parameters repeat a key", [](Asset& a) { a.parameters = R"({"max_edge": 1, "max_edge": 2})"; },
+         "src: parameters: key \"max_edge\" appears twice in the same object"},
+        {"parameters overflow a double", [](Asset& a) { a.parameters = R"({"max_edge": 1e400})"; },
+         "src: parameters: not JSON text: number overflow parsing '1e400' at byte 13"},
         {"parameters not an object", [](Asset& a) { a.parameters = "[1]"; },
          "src: parameters: must be a JSON object"},
         // Refused at the byte where the nesting passes the limit, before the parser recurses into it.

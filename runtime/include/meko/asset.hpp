@@ -47,7 +47,9 @@ inline constexpr std::uint32_t stretch_limit = 1u << 0; // springs use stretch c
 inline constexpr std::uint32_t all = stretch_limit;     // every flag this version knows
 } // namespace feature
 
-// Mesh quality measured by meshgen when baking. Angles in degrees, time in seconds.
+// Mesh quality measured by meshgen when baking. Angles in degrees, time in seconds. Each field has
+// its row (name, label, unit, binary version) in the runtime's field table, which the codecs,
+// validation, `meko inspect`, the reports and the editor read: add a field there too.
 struct QualityMetrics {
     std::uint32_t hull_particles = 0;    // particles on the hull loop
     std::uint32_t added_particles = 0;   // particles added inside by the mesher
@@ -68,6 +70,7 @@ struct QualityMetrics {
     // runtime derives every integrator's stable step after stiffness and damping scales (0 = unknown).
     double critical_omega2 = 0.0;  // 1/s^2
     double critical_damping = 0.0; // 1/s
+    bool operator==(const QualityMetrics&) const = default;
 };
 
 // Physical models a body can add to its springs, baked as the asset's defaults (a BodyDef overrides
@@ -86,6 +89,7 @@ struct BodyModel {
     // How much of the goal's fit is a general area-preserving linear map rather than a rotation
     // (Mueller's beta, in [0, 1]): 0 = rigid goal, 1 = squash and stretch.
     double shape_linear = 0.0;
+    bool operator==(const BodyModel&) const = default;
 };
 
 // A baked soft body: everything the runtime needs, nothing it must compute.

@@ -7,11 +7,13 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "asset/asset_binary_detail.hpp"
 #include "asset/little_endian.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/asset_fields.hpp"
 #include "meko/internal/checksum.hpp"
 
 namespace meko {
@@ -28,28 +30,94 @@ constexpr std::size_t checked_from = 16; // the CRC covers every byte from here 
 constexpr std::size_t section_alignment = 8;
 
 // The sections of version 1.2, in file order (1.0 had the first seven, with a shorter QUAL record;
-// 1.2 added BODY).
+// 1.2 added BODY). QUAL and BODY records are laid out by their field tables (asset_fields.hpp).
 enum class SectionId { text, info, metrics, particles, springs, hull, triangles, model };
 struct SectionKind {
     SectionId id;
     const char tag[5];
-    std::uint32_t record_bytes;
+    std::uint32_t record_bytes; // fixed records; QUAL and BODY: see record_bytes() below
     std::uint64_t max_count;
-    std::uint32_t record_bytes_1_0; // the record size version 1.0 wrote
-    const char* field;              // the field name used in error messages, as in the JSON form
-    std::uint16_t since_minor = 0;  // the minor version that added the section (older files lack it)
+    const char* field;             // the field name used in error messages, as in the JSON form
+    std::uint16_t since_minor = 0; // the minor version that added the section (older files lack it)
 };
 constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
 constexpr std::array<SectionKind, 8> section_kinds{{
-    {SectionId::text, "TEXT", 1, max_text_section_bytes, 1, "text"},
-    {SectionId::info, "INFO", 16, 1, 16, "info"},
-    {SectionId::metrics, "QUAL", 112, 1, 96, "metrics"},
-    {SectionId::particles, "PART", 24, max_asset_particles, 24, "particles"},
-    {SectionId::springs, "SPRG", 56, max_asset_springs, 56, "springs"},
-    {SectionId::hull, "HULL", 4, max_asset_particles, 4, "hull"},
-    {SectionId::triangles, "TRIS", 12, max_asset_triangles, 12, "triangles"},
-    {SectionId::model, "BODY", 32, 1, 32, "model", 2},
+    {SectionId::text, "TEXT", 1, max_text_section_bytes, "text"},
+    {SectionId::info, "INFO", 16, 1, "info"},
+    {SectionId::metrics, "QUAL", 0, 1, "metrics"},
+    {SectionId::particles, "PART", 24, max_asset_particles, "particles"},
+    {SectionId::springs, "SPRG", 56, max_asset_springs, "springs"},
+    {SectionId::hull, "HULL", 4, max_asset_particles, "hull"},
+    {SectionId::triangles, "TRIS", 12, max_asset_triangles, "triangles"},
+    {SectionId::model, "BODY", 0, 1, "model", 2},
 }};
+
+// BODY records are 32 bytes since 1.2, the fields' 24 and a reserved zero double.
+constexpr std::size_t body_record_min_bytes = 32;
+
+// The record size of a section in a file of minor version `minor` (at most this runtime's).
+std::uint32_t record_bytes(const SectionKind& kind, std::uint16_t minor)
+{
+    switch (kind.id) {
+    case SectionId::metrics:
+        return static_cast<std::uint32_t>(fields::record_layout(fields::quality_metrics_fields, minor).bytes);
+    case SectionId::model:
+        return static_cast<std::uint32_t>(
+            std::max(body_record_min_bytes, fields::record_layout(fields::body_model_fields, minor).bytes));
+    default: return kind.record_bytes;
+    }
+}
+
+// One field's value in the record's little-endian form.
+template <class T>
+void write_value(LittleEndianWriter& w, T v)
+{
+    if constexpr (std::is_same_v<T, double>)
+        w.f64(v);
+    else if constexpr (std::is_same_v<T, std::int32_t>)
+        w.i32(v);
+    else
+        w.u32(v);
+}
+
+template <class T>
+T load_value(const std::byte* p)
+{
+    if constexpr (std::is_same_v<T, double>)
+        return detail::load_f64(p);
+    else if constexpr (std::is_same_v<T, std::int32_t>)
+        return detail::load_i32(p);
+    else
+        return detail::load_u32(p);
+}
+
+// Writes `record` as its table lays it out in this runtime's version, padded to `bytes`.
+template <class Table, class Record>
+void write_record(LittleEndianWriter& w, const Table& table, const Record& record, std::size_t bytes)
+{
+    const auto layout = fields::record_layout(table, asset_minor_version);
+    const std::size_t start = w.size();
+    std::size_t k = 0;
+    fields::for_each_field(table, [&](const auto& field) {
+        w.zeros(start + layout.offset[k++] - w.size());
+        write_value(w, record.*field.member);
+    });
+    w.zeros(start + bytes - w.size());
+}
+
+// Reads the fields a record of `bytes` bytes holds (an older version's record is a prefix of this
+// version's); the others keep their defaults (0).
+template <class Table, class Record>
+void read_record(const std::byte* r, std::size_t bytes, const Table& table, Record& record)
+{
+    const auto layout = fields::record_layout(table, asset_minor_version);
+    std::size_t k = 0;
+    fields::for_each_field(table, [&](const auto& field) {
+        using T = typename std::remove_cvref_t<decltype(field)>::value_type;
+        if (layout.offset[k] + sizeof(T) <= bytes) record.*field.member = load_value<T>(r + layout.offset[k]);
+        ++k;
+    });
+}
 
 std::span<const std::byte> text_bytes(const std::string& s)
 {
@@ -64,29 +132,17 @@ void write_text_section(LittleEndianWriter& w, const Asset& a)
     }
 }
 
-void write_metrics(LittleEndianWriter& w, const QualityMetrics& m)
+void write_section(LittleEndianWriter& w, const SectionKind& kind, const Asset& a)
 {
-    for (std::uint32_t v : {m.hull_particles, m.added_particles, m.hull_springs, m.internal_springs,
-                            m.external_springs, m.triangles})
-        w.u32(v);
-    w.i32(m.floppy_modes);
-    w.u32(0);
-    for (double v : {m.min_spring_angle_deg, m.max_spring_angle_deg, m.min_triangle_angle_deg,
-                     m.max_triangle_angle_deg, m.p5_min_angle_deg, m.worst_radius_edge, m.stable_dt,
-                     m.build_ms, m.critical_omega2, m.critical_damping})
-        w.f64(v);
-}
-
-void write_section(LittleEndianWriter& w, SectionId id, const Asset& a)
-{
-    switch (id) {
+    const std::uint32_t bytes = record_bytes(kind, asset_minor_version);
+    switch (kind.id) {
     case SectionId::text: write_text_section(w, a); break;
     case SectionId::info:
         w.u64(a.source_hash);
         w.u32(a.features);
         w.u32(0);
         break;
-    case SectionId::metrics: write_metrics(w, a.metrics); break;
+    case SectionId::metrics: write_record(w, fields::quality_metrics_fields, a.metrics, bytes); break;
     case SectionId::particles:
         for (std::size_t k = 0; k < a.positions.size(); ++k) {
             w.f64(a.positions[k].x);
@@ -114,9 +170,7 @@ void write_section(LittleEndianWriter& w, SectionId id, const Asset& a)
             w.u32(t.c);
         }
         break;
-    case SectionId::model:
-        for (double v : {a.model.pressure, a.model.shape_stiffness, a.model.shape_linear, 0.0}) w.f64(v);
-        break;
+    case SectionId::model: write_record(w, fields::body_model_fields, a.model, bytes); break;
     }
 }
 
@@ -224,6 +278,8 @@ private:
     }
 
     bool newer_minor() const { return mMinor > asset_minor_version; }
+    // The version whose fields this runtime reads from the file: its own, or an older file's.
+    std::uint16_t known_minor() const { return std::min(mMinor, asset_minor_version); }
 
     void read_section_table()
     {
@@ -262,7 +318,7 @@ private:
     {
         const std::string field = std::string("section ") + kind.tag;
         // Newer minor versions may append fields to a record; the fields we know stay in front.
-        const std::uint32_t expected = mMinor == 0 ? kind.record_bytes_1_0 : kind.record_bytes;
+        const std::uint32_t expected = record_bytes(kind, known_minor());
         if (e.record_bytes < expected || (e.record_bytes > expected && !newer_minor()))
             fail(field, "record size " + std::to_string(e.record_bytes) + " bytes, expected " +
                             std::to_string(expected));
@@ -318,33 +374,15 @@ private:
 
     void read_metrics(QualityMetrics& m) const
     {
-        const std::byte* r = record(SectionId::metrics, 0);
-        std::uint32_t* counts[] = {&m.hull_particles,   &m.added_particles,  &m.hull_springs,
-                                   &m.internal_springs, &m.external_springs, &m.triangles};
-        for (std::size_t k = 0; k < std::size(counts); ++k) *counts[k] = detail::load_u32(r + 4 * k);
-        m.floppy_modes = detail::load_i32(r + 24);
-        double* reals[] = {&m.min_spring_angle_deg,
-                           &m.max_spring_angle_deg,
-                           &m.min_triangle_angle_deg,
-                           &m.max_triangle_angle_deg,
-                           &m.p5_min_angle_deg,
-                           &m.worst_radius_edge,
-                           &m.stable_dt,
-                           &m.build_ms};
-        for (std::size_t k = 0; k < std::size(reals); ++k) *reals[k] = detail::load_f64(r + 32 + 8 * k);
-        if (section(SectionId::metrics).record_bytes < 112)
-            return; // version 1.0: the critical mode is unknown
-        m.critical_omega2 = detail::load_f64(r + 96);
-        m.critical_damping = detail::load_f64(r + 104);
+        read_record(record(SectionId::metrics, 0), section(SectionId::metrics).record_bytes,
+                    fields::quality_metrics_fields, m);
     }
 
     void read_model(BodyModel& m) const
     {
         if (!mSections[static_cast<std::size_t>(SectionId::model)]) return; // before 1.2: plain springs
-        const std::byte* r = record(SectionId::model, 0);
-        m.pressure = detail::load_f64(r);
-        m.shape_stiffness = detail::load_f64(r + 8);
-        m.shape_linear = detail::load_f64(r + 16);
+        read_record(record(SectionId::model, 0), section(SectionId::model).record_bytes,
+                    fields::body_model_fields, m);
     }
 
     // Where a section's records start and how far apart they are (a newer minor version may
@@ -456,10 +494,10 @@ std::vector<std::byte> encode_asset_binary_unchecked(const Asset& asset)
         const SectionKind& kind = section_kinds[k];
         w.pad_to(section_alignment);
         const std::size_t offset = w.size();
-        write_section(w, kind.id, asset);
+        write_section(w, kind, asset);
         const std::size_t entry = table_at + k * section_entry_bytes;
         for (int c = 0; c < 4; ++c) out[entry + c] = static_cast<std::byte>(kind.tag[c]);
-        store_u32(out, entry + 4, kind.record_bytes);
+        store_u32(out, entry + 4, record_bytes(kind, asset_minor_version));
         store_u64(out, entry + 8, record_count(kind.id, asset));
         store_u64(out, entry + 16, offset);
     }

@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "io/json_fields.hpp"
+#include "asset/json_syntax.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/asset_fields.hpp"
+#include "meko/internal/field_path.hpp"
 
 namespace meko {
 namespace {
@@ -107,18 +110,9 @@ private:
         check_text(a.name, "name");
         check_text(a.generator, "generator");
         check_text(a.parameters, "parameters");
-        nlohmann::ordered_json parameters;
-        try {
-            detail::check_json_shape(a.parameters, "parameters", "parameters text");
-        } catch (const Error& e) {
-            fail("parameters", e.problem());
-        }
-        try {
-            parameters = detail::parse_json(a.parameters, "parameters");
-        } catch (const Error& e) {
-            fail("parameters", "not JSON text: " + e.problem());
-        }
-        if (!parameters.is_object()) fail("parameters", "must be a JSON object");
+        // Checked here without a parser, so that runtime_core needs none (docs/formats.md).
+        const std::string problem = detail::json_object_problem(a.parameters);
+        if (!problem.empty()) fail("parameters", problem);
     }
 
     void check_features() const
@@ -141,24 +135,29 @@ private:
         if (!is_finite(v)) fail_not_finite(v, field);
     }
 
-    void check_metrics() const
+    // A floating-point field against its table row's range; the message follows from the bounds.
+    void check_in_range(double v, const fields::Range& range, const std::string& field) const
     {
-        const QualityMetrics& m = a.metrics;
-        const std::pair<double, const char*> reals[] = {
-            {m.min_spring_angle_deg, "min_spring_angle_deg"},
-            {m.max_spring_angle_deg, "max_spring_angle_deg"},
-            {m.min_triangle_angle_deg, "min_triangle_angle_deg"},
-            {m.max_triangle_angle_deg, "max_triangle_angle_deg"},
-            {m.p5_min_angle_deg, "p5_min_angle_deg"},
-            {m.worst_radius_edge, "worst_radius_edge"},
-            {m.stable_dt, "stable_dt"},
-            {m.critical_omega2, "critical_omega2"},
-            {m.critical_damping, "critical_damping"},
-            {m.build_ms, "build_ms"},
-        };
-        for (const auto& [v, name] : reals)
-            if (!is_finite(v)) fail_not_finite(v, std::string("metrics.") + name);
+        if (range.hi == fields::any_finite.hi) {
+            check_finite(v, field);
+            if (v < range.lo) fail(field, "must be >= " + number_text(range.lo) + ", got " + number_text(v));
+        } else if (!(v >= range.lo && v <= range.hi)) {
+            fail(field, "must be in [" + number_text(range.lo) + ", " + number_text(range.hi) + "], got " +
+                            number_text(v));
+        }
     }
+
+    // Every floating-point field of a record against its table (integers need no check).
+    template <class Table, class Record>
+    void check_record(const Table& table, const Record& record, const char* prefix) const
+    {
+        fields::for_each_field(table, [&](const auto& field) {
+            if constexpr (std::is_same_v<typename std::remove_cvref_t<decltype(field)>::value_type, double>)
+                check_in_range(record.*field.member, field.range, prefix + std::string(field.name));
+        });
+    }
+
+    void check_metrics() const { check_record(fields::quality_metrics_fields, a.metrics, "metrics."); }
 
     std::string particle(std::size_t k) const { return detail::index_path("particles", k); }
 
@@ -325,16 +324,7 @@ private:
         if (!(twice > 0.0)) fail("hull", "encloses no area");
     }
 
-    void check_model() const
-    {
-        const BodyModel& m = a.model;
-        check_finite(m.pressure, "model.pressure");
-        if (m.pressure < 0.0) fail("model.pressure", "must be >= 0, got " + number_text(m.pressure));
-        for (const auto& [v, name] : {std::pair{m.shape_stiffness, "model.shape_stiffness"},
-                                      std::pair{m.shape_linear, "model.shape_linear"}}) {
-            if (!(v >= 0.0 && v <= 1.0)) fail(name, "must be in [0, 1], got " + number_text(v));
-        }
-    }
+    void check_model() const { check_record(fields::body_model_fields, a.model, "model."); }
 
     // Throws naming what is wrong with hull entry k: out of range, or (else) a repeat.
     [[noreturn]] void name_bad_hull_entry(std::size_t k) const

@@ -1,11 +1,14 @@
 // The text .meko.json form: the same content as the binary form, laid out one record per line.
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 #include "asset/asset_binary_detail.hpp"
-#include "io/json_fields.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
+#include "meko/internal/asset_fields.hpp"
+#include "meko/internal/json_fields.hpp"
 
 namespace meko {
 namespace {
@@ -29,25 +32,14 @@ std::string hash_text(std::uint64_t hash)
     return text;
 }
 
-Json metrics_json(const QualityMetrics& m)
+// A record as a JSON object, one member per row of its field table, in table order.
+template <class Table, class Record>
+Json record_json(const Table& table, const Record& record)
 {
-    return Json{{"hull_particles", m.hull_particles},
-                {"added_particles", m.added_particles},
-                {"hull_springs", m.hull_springs},
-                {"internal_springs", m.internal_springs},
-                {"external_springs", m.external_springs},
-                {"triangles", m.triangles},
-                {"floppy_modes", m.floppy_modes},
-                {"min_spring_angle_deg", m.min_spring_angle_deg},
-                {"max_spring_angle_deg", m.max_spring_angle_deg},
-                {"min_triangle_angle_deg", m.min_triangle_angle_deg},
-                {"max_triangle_angle_deg", m.max_triangle_angle_deg},
-                {"p5_min_angle_deg", m.p5_min_angle_deg},
-                {"worst_radius_edge", m.worst_radius_edge},
-                {"stable_dt", m.stable_dt},
-                {"build_ms", m.build_ms},
-                {"critical_omega2", m.critical_omega2},
-                {"critical_damping", m.critical_damping}};
+    Json out = Json::object();
+    fields::for_each_field(table,
+                           [&](const auto& field) { out[std::string(field.name)] = record.*field.member; });
+    return out;
 }
 
 Json asset_json(const Asset& a)
@@ -78,11 +70,8 @@ Json asset_json(const Asset& a)
                 {"parameters", Json::parse(a.parameters)},
                 {"source_hash", hash_text(a.source_hash)},
                 {"features", features},
-                {"metrics", metrics_json(a.metrics)},
-                {"model",
-                 {{"pressure", a.model.pressure},
-                  {"shape_stiffness", a.model.shape_stiffness},
-                  {"shape_linear", a.model.shape_linear}}},
+                {"metrics", record_json(fields::quality_metrics_fields, a.metrics)},
+                {"model", record_json(fields::body_model_fields, a.model)},
                 {"particles", particles},
                 {"springs", springs},
                 {"hull", a.hull},
@@ -111,8 +100,10 @@ public:
         }
         if (const Json* v = f.find(doc, "source_hash")) a.source_hash = read_hash(*v);
         if (const Json* v = f.find(doc, "features")) a.features = read_features(*v);
-        if (const Json* v = f.find(doc, "metrics")) a.metrics = read_metrics(*v);
-        if (const Json* v = f.find(doc, "model")) a.model = read_model(*v);
+        if (const Json* v = f.find(doc, "metrics"))
+            read_record(*v, fields::quality_metrics_fields, "metrics", a.metrics);
+        if (const Json* v = f.find(doc, "model"))
+            read_record(*v, fields::body_model_fields, "model", a.model);
         read_particles(f.require(doc, "particles", ""), a);
         read_springs(f.require(doc, "springs", ""), a);
         read_hull(f.require(doc, "hull", ""), a);
@@ -165,57 +156,35 @@ private:
         return flags;
     }
 
-    BodyModel read_model(const Json& v)
+    // One member as its field's type: a finite number, or an integer in the type's range.
+    template <class T>
+    T value_of(const Json& v, const std::string& at)
     {
-        f.expect_object(v, "model");
-        known_keys(v, {"pressure", "shape_stiffness", "shape_linear"}, "model");
-        BodyModel m;
-        if (const Json* p = f.find(v, "pressure")) m.pressure = f.number(*p, "model.pressure");
-        if (const Json* s = f.find(v, "shape_stiffness"))
-            m.shape_stiffness = f.number(*s, "model.shape_stiffness");
-        if (const Json* s = f.find(v, "shape_linear")) m.shape_linear = f.number(*s, "model.shape_linear");
-        return m;
+        if constexpr (std::is_same_v<T, double>)
+            return f.number(v, at);
+        else if constexpr (std::is_same_v<T, std::int32_t>)
+            return static_cast<std::int32_t>(f.integer(v, at, INT32_MIN, INT32_MAX));
+        else
+            return f.u32(v, at);
     }
 
-    QualityMetrics read_metrics(const Json& v)
+    // A record's members, each optional (default 0), read by its field table; other keys are typos
+    // unless the file is of a newer minor version.
+    template <class Table, class Record>
+    void read_record(const Json& v, const Table& table, const char* path, Record& record)
     {
-        f.expect_object(v, "metrics");
-        QualityMetrics m;
-        const std::pair<const char*, std::uint32_t*> counts[] = {
-            {"hull_particles", &m.hull_particles},     {"added_particles", &m.added_particles},
-            {"hull_springs", &m.hull_springs},         {"internal_springs", &m.internal_springs},
-            {"external_springs", &m.external_springs}, {"triangles", &m.triangles}};
-        const std::pair<const char*, double*> reals[] = {
-            {"min_spring_angle_deg", &m.min_spring_angle_deg},
-            {"max_spring_angle_deg", &m.max_spring_angle_deg},
-            {"min_triangle_angle_deg", &m.min_triangle_angle_deg},
-            {"max_triangle_angle_deg", &m.max_triangle_angle_deg},
-            {"p5_min_angle_deg", &m.p5_min_angle_deg},
-            {"worst_radius_edge", &m.worst_radius_edge},
-            {"stable_dt", &m.stable_dt},
-            {"critical_omega2", &m.critical_omega2},
-            {"critical_damping", &m.critical_damping},
-            {"build_ms", &m.build_ms}};
+        f.expect_object(v, path);
         for (const auto& [key, member] : v.items()) {
-            const std::string at = member_path("metrics", key);
+            const std::string at = member_path(path, key);
             bool known = false;
-            for (const auto& [name, target] : counts)
-                if (key == name) {
-                    *target = f.u32(member, at);
-                    known = true;
-                }
-            for (const auto& [name, target] : reals)
-                if (key == name) {
-                    *target = f.number(member, at);
-                    known = true;
-                }
-            if (key == "floppy_modes") {
-                m.floppy_modes = static_cast<std::int32_t>(f.integer(member, at, INT32_MIN, INT32_MAX));
+            fields::for_each_field(table, [&](const auto& field) {
+                using T = typename std::remove_cvref_t<decltype(field)>::value_type;
+                if (key != field.name) return;
+                record.*field.member = value_of<T>(member, at);
                 known = true;
-            }
+            });
             if (!known && !mNewerMinor) f.fail(at, "unknown key (misspelt?)");
         }
-        return m;
     }
 
     // Checks an array's size against a limit before anything is allocated for it.

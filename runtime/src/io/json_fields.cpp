@@ -1,9 +1,10 @@
-#include "io/json_fields.hpp"
+#include "meko/internal/json_fields.hpp"
 
 #include <cmath>
 #include <set>
 #include <vector>
 
+#include "asset/json_syntax.hpp"
 #include "meko/error.hpp"
 
 namespace meko::detail {
@@ -11,7 +12,7 @@ namespace meko::detail {
 namespace {
 
 constexpr std::size_t max_json_bytes = std::size_t{256} << 20;
-constexpr int max_json_depth = 32;
+constexpr int max_json_depth = max_json_nesting;
 
 } // namespace
 
@@ -193,16 +194,6 @@ nlohmann::ordered_json parse_json(std::string_view text, std::string_view source
     return root;
 }
 
-std::string member_path(const std::string& parent, std::string_view key)
-{
-    return parent.empty() ? std::string(key) : parent + "." + std::string(key);
-}
-
-std::string index_path(const std::string& parent, std::size_t index)
-{
-    return parent + "[" + std::to_string(index) + "]";
-}
-
 void JsonFields::fail(const std::string& field, const std::string& problem) const
 {
     throw Error(std::string(mSource), field, problem);
@@ -221,6 +212,12 @@ void JsonFields::expect_array(const nlohmann::ordered_json& value, const std::st
 void JsonFields::reject_unknown_keys(const nlohmann::ordered_json& object,
                                      std::initializer_list<std::string_view> known,
                                      const std::string& path) const
+{
+    reject_unknown_keys(object, std::span<const std::string_view>(known.begin(), known.size()), path);
+}
+
+void JsonFields::reject_unknown_keys(const nlohmann::ordered_json& object,
+                                     std::span<const std::string_view> known, const std::string& path) const
 {
     for (const auto& [key, member] : object.items()) {
         bool is_known = false;

@@ -2,10 +2,10 @@
 #include <cmath>
 #include <string>
 
-#include "io/json_fields.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/file_io.hpp"
+#include "meko/internal/json_fields.hpp"
 #include "meko/scene.hpp"
 
 namespace meko {

@@ -1,15 +1,20 @@
 #pragma once
 
 // Reading JSON documents field by field, with one-line meko::Error messages that name the source,
-// the field path ("bodies[2].position") and the problem. Internal to the runtime.
+// the field path ("bodies[2].position") and the problem: the runtime's asset and scene readers and
+// meshgen's hull reader share it, so every JSON file meko reads has the same guards (size, depth,
+// repeated keys). Internal (meko::runtime_internal); implemented in runtime/src/io/json_fields.cpp,
+// part of meko::runtime, never of meko::runtime_core.
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "meko/internal/field_path.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko::detail {
@@ -25,11 +30,6 @@ void check_json_shape(std::string_view text, std::string_view source, std::strin
 // Parses JSON text; syntax errors and duplicate keys become meko::Error naming `source`.
 nlohmann::ordered_json parse_json(std::string_view text, std::string_view source);
 
-// "parent.key", or "key" at the top level.
-std::string member_path(const std::string& parent, std::string_view key);
-// "parent[index]".
-std::string index_path(const std::string& parent, std::size_t index);
-
 // Field-by-field reader over one parsed document.
 class JsonFields {
 public:
@@ -44,6 +44,8 @@ public:
     // Throws naming the first member of `object` that is not in `known`.
     void reject_unknown_keys(const nlohmann::ordered_json& object,
                              std::initializer_list<std::string_view> known, const std::string& path) const;
+    void reject_unknown_keys(const nlohmann::ordered_json& object, std::span<const std::string_view> known,
+                             const std::string& path) const;
     // The member `key` of `object`; throws when it is missing.
     const nlohmann::ordered_json& require(const nlohmann::ordered_json& object, std::string_view key,
                                           const std::string& path) const;
