@@ -22,7 +22,7 @@ set_target_properties(meko_editor_widgets PROPERTIES AUTOGEN_ORIGIN_DEPENDS OFF)
 target_include_directories(meko_editor_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/widgets)
 # The headers declare widgets; the charts (the angle histogram) stay inside mesh_pane.cpp.
 target_link_libraries(meko_editor_widgets PUBLIC meko_editor_document Qt6::Widgets
-                                          PRIVATE Qt6::Charts meko::palette meko::warnings)
+                                          PRIVATE meko::runtime_internal Qt6::Charts meko::palette meko::warnings)
 
 add_executable(meko-editor main.cpp)
 target_link_libraries(meko-editor PRIVATE meko_editor_widgets meko::faults meko::warnings)

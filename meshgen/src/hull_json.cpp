@@ -1,165 +1,137 @@
-// .hull.json reading and writing (format documented in docs/formats.md, "Hull source").
+// .hull.json reading and writing (format documented in docs/formats.md, "Hull source"). Read with
+// the runtime's guarded JSON reader (size, depth and repeated-key guards; meko/internal/json_fields.hpp),
+// field by field from the settings tables (settings_fields.hpp).
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
-#include <set>
+#include <cstdio>
 #include <string>
+#include <type_traits>
 
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/checksum.hpp"
 #include "meko/internal/file_io.hpp"
+#include "meko/internal/json_fields.hpp"
 #include "meko/meshgen/meshgen.hpp"
+#include "settings_fields.hpp"
 
 namespace meko::meshgen {
 namespace {
 
-using nlohmann::json;
+using Json = nlohmann::ordered_json;
+using detail::JsonFields;
+using detail::member_path;
 
 constexpr const char* format_tag = "meko-hull";
 constexpr int format_version = 1;
 
-// Reads the fields of one JSON object, rejecting unknown keys and wrong types with the field path.
-class ObjectReader {
-public:
-    ObjectReader(const json& object, std::string path, std::string_view source)
-        : mObject(object), mPath(std::move(path)), mSource(source)
-    {
-        if (!mObject.is_object()) fail(mPath, "must be an object");
-    }
-
-    [[noreturn]] void fail(const std::string& field, const std::string& problem) const
-    {
-        throw Error(std::string(mSource), field, problem);
-    }
-
-    std::string field(std::string_view key) const
-    {
-        return mPath.empty() ? std::string(key) : mPath + "." + std::string(key);
-    }
-
-    const json* find(std::string_view key)
-    {
-        mKnown.insert(std::string(key));
-        const auto it = mObject.find(key);
-        return it == mObject.end() ? nullptr : &*it;
-    }
-
-    const json& require(std::string_view key)
-    {
-        const json* value = find(key);
-        if (value == nullptr) fail(field(key), "is missing");
-        return *value;
-    }
-
-    void number(std::string_view key, double& out, double lo, double hi)
-    {
-        const json* value = find(key);
-        if (value == nullptr) return;
-        if (!value->is_number()) fail(field(key), "must be a number");
-        const double v = value->get<double>();
-        if (!std::isfinite(v) || v < lo || v > hi)
-            fail(field(key),
-                 "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + value->dump());
-        out = v;
-    }
-
-    void integer(std::string_view key, int& out, int lo, int hi)
-    {
-        const json* value = find(key);
-        if (value == nullptr) return;
-        if (!value->is_number_integer()) fail(field(key), "must be an integer");
-        const auto v = value->get<long long>();
-        if (v < lo || v > hi)
-            fail(field(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                 std::to_string(v));
-        out = static_cast<int>(v);
-    }
-
-    void boolean(std::string_view key, bool& out)
-    {
-        const json* value = find(key);
-        if (value == nullptr) return;
-        if (!value->is_boolean()) fail(field(key), "must be true or false");
-        out = value->get<bool>();
-    }
-
-    // Call last: every key the caller did not ask about is unknown.
-    void reject_unknown_keys() const
-    {
-        for (const auto& [key, value] : mObject.items())
-            if (mKnown.count(key) == 0) fail(field(key), "unknown key");
-    }
-
-private:
-    const json& mObject;
-    std::string mPath;
-    std::string_view mSource;
-    std::set<std::string> mKnown;
-};
-
-constexpr double max_coefficient = 1e12;
-
-void read_coefficients(ObjectReader& parent, std::string_view key, SpringCoefficients& out,
-                       std::string_view source)
+std::string number_text(double v)
 {
-    const json* value = parent.find(key);
-    if (value == nullptr) return;
-    ObjectReader reader(*value, parent.field(key), source);
-    reader.number("stiffness", out.stiffness, 0.0, max_coefficient);
-    reader.number("damping", out.damping, 0.0, max_coefficient);
-    reader.reject_unknown_keys();
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", v);
+    return text;
 }
 
-Material read_material(const json& object, std::string_view source)
+// The keys of a settings table, for the unknown-key check.
+template <class Table>
+constexpr auto key_names(const Table& table)
 {
-    Material m;
-    ObjectReader reader(object, "material", source);
-    if (const json* mode = reader.find("mode")) {
-        if (*mode == "raw")
-            m.mode = CoefficientMode::raw;
-        else if (*mode == "calibrated")
-            m.mode = CoefficientMode::calibrated;
-        else
-            reader.fail("material.mode", "must be \"raw\" or \"calibrated\", got " + mode->dump());
-    }
-    read_coefficients(reader, "hull", m.hull, source);
-    read_coefficients(reader, "internal", m.internal, source);
-    reader.number("particle_mass", m.particle_mass, 1e-9, 1e9);
-    reader.number("stiffness", m.stiffness, 0.0, max_coefficient);
-    reader.number("damping_ratio", m.damping_ratio, 0.0, 10.0);
-    reader.number("density", m.density, 1e-9, 1e9);
-    reader.number("external_factor", m.external_factor, 0.0, 1.0);
-    reader.boolean("stretch_limit", m.stretch_limit);
-    reader.number("stretch_stiffness_factor", m.stretch_stiffness_factor, 1.0, 1e6);
-    reader.number("stretch_damping_factor", m.stretch_damping_factor, 1.0, 1e6);
-    reader.number("pressure", m.pressure, 0.0, max_coefficient);
-    reader.number("shape_stiffness", m.shape_stiffness, 0.0, 1.0);
-    reader.number("shape_linear", m.shape_linear, 0.0, 1.0);
-    reader.reject_unknown_keys();
-    return m;
+    std::array<std::string_view, std::tuple_size_v<Table>> names{};
+    std::size_t k = 0;
+    fields::for_each_field(table, [&](const auto& field) { names[k++] = field.name; });
+    return names;
 }
 
-MeshOptions read_options(const json& object, std::string_view source)
+template <class Table, class Record>
+void read_settings(const JsonFields& f, const Json& object, const std::string& path, const Table& table,
+                   Record& record);
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range& range,
+                double& out)
 {
-    MeshOptions o;
-    ObjectReader reader(object, "meshing", source);
-    reader.number("min_angle_deg", o.min_angle_deg, 0.0, 60.0);
-    if (const json* finish = reader.find("greedy_finish")) {
-        const auto parsed =
-            finish->is_string() ? parse_greedy_finish(finish->get<std::string>()) : std::nullopt;
-        if (!parsed)
-            reader.fail("meshing.greedy_finish",
-                        "must be \"none\", \"greedy\" or \"cdt\", got " + finish->dump());
-        o.greedy_finish = *parsed;
-    }
-    reader.number("refine_min_angle_deg", o.refine_min_angle_deg, 1.0, 34.0);
-    reader.number("refine_max_edge", o.refine_max_edge, 0.0, max_mesh_length);
-    reader.integer("lloyd_iterations", o.lloyd_iterations, 0, 1000);
-    reader.number("resample_spacing", o.resample_spacing, 0.0, max_mesh_length);
-    reader.reject_unknown_keys();
-    return o;
+    const double x = f.number(v, at);
+    if (x < range.lo || x > range.hi)
+        f.fail(at,
+               "must be in [" + number_text(range.lo) + ", " + number_text(range.hi) + "], got " + v.dump());
+    out = x;
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range& range,
+                int& out)
+{
+    out = static_cast<int>(
+        f.integer(v, at, static_cast<std::int64_t>(range.lo), static_cast<std::int64_t>(range.hi)));
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&, bool& out)
+{
+    out = f.boolean(v, at);
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
+                CoefficientMode& out)
+{
+    const std::string name = v.is_string() ? v.get<std::string>() : "";
+    if (name != "raw" && name != "calibrated")
+        f.fail(at, "must be \"raw\" or \"calibrated\", got " + v.dump());
+    out = name == "raw" ? CoefficientMode::raw : CoefficientMode::calibrated;
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
+                GreedyFinish& out)
+{
+    const auto parsed = v.is_string() ? parse_greedy_finish(v.get<std::string>()) : std::nullopt;
+    if (!parsed) f.fail(at, "must be \"none\", \"greedy\" or \"cdt\", got " + v.dump());
+    out = *parsed;
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
+                SpringCoefficients& out)
+{
+    read_settings(f, v, at, settings::spring_coefficients_fields, out);
+}
+
+// A settings object: every key optional (the struct's default stays), unknown keys refused.
+template <class Table, class Record>
+void read_settings(const JsonFields& f, const Json& object, const std::string& path, const Table& table,
+                   Record& record)
+{
+    f.expect_object(object, path);
+    const auto known = key_names(table);
+    f.reject_unknown_keys(object, known, path);
+    fields::for_each_field(table, [&](const auto& field) {
+        if (const Json* v = JsonFields::find(object, field.name))
+            read_value(f, *v, member_path(path, field.name), field.range, record.*field.member);
+    });
+}
+
+template <class Table, class Record>
+nlohmann::json settings_json(const Table& table, const Record& record);
+
+template <class T>
+nlohmann::json value_json(const T& v)
+{
+    if constexpr (std::is_same_v<T, CoefficientMode>)
+        return v == CoefficientMode::raw ? "raw" : "calibrated";
+    else if constexpr (std::is_same_v<T, GreedyFinish>)
+        return to_string(v);
+    else if constexpr (std::is_same_v<T, SpringCoefficients>)
+        return settings_json(settings::spring_coefficients_fields, v);
+    else
+        return v;
+}
+
+// A settings object with every key, so that a file round-trips exactly.
+template <class Table, class Record>
+nlohmann::json settings_json(const Table& table, const Record& record)
+{
+    nlohmann::json out = nlohmann::json::object();
+    fields::for_each_field(
+        table, [&](const auto& field) { out[std::string(field.name)] = value_json(record.*field.member); });
+    return out;
 }
 
 void check_name(const std::string& name, std::string_view source)
@@ -175,7 +147,7 @@ void check_name(const std::string& name, std::string_view source)
     if (name == "." || name == "..") throw Error(std::string(source), "name", "must not be . or ..");
 }
 
-std::vector<Vec2> read_vertices(const json& array, std::string_view source)
+std::vector<Vec2> read_vertices(const Json& array, std::string_view source)
 {
     if (!array.is_array()) throw Error(std::string(source), "hull", "must be an array of [x, y] pairs");
     if (array.size() > max_hull_vertices)
@@ -184,7 +156,7 @@ std::vector<Vec2> read_vertices(const json& array, std::string_view source)
     std::vector<Vec2> vertices;
     vertices.reserve(array.size());
     for (std::size_t i = 0; i < array.size(); ++i) {
-        const json& v = array[i];
+        const Json& v = array[i];
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
             throw Error(std::string(source), "hull[" + std::to_string(i) + "]",
                         "must be a pair of numbers [x, y]");
@@ -193,45 +165,39 @@ std::vector<Vec2> read_vertices(const json& array, std::string_view source)
     return vertices;
 }
 
-json coefficients_json(const SpringCoefficients& c)
-{
-    return {{"stiffness", c.stiffness}, {"damping", c.damping}};
-}
-
 } // namespace
 
 void validate_settings(const Material& material, const MeshOptions& options, std::string_view source)
 {
     // Re-reading the encoded settings applies exactly the range checks a hull file gets.
-    const json root = json::parse(encode_hull_json({"settings", {}, material, options, 0}));
-    read_material(root.at("material"), source);
-    read_options(root.at("meshing"), source);
+    const Json root = detail::parse_json(encode_hull_json({"settings", {}, material, options, 0}), source);
+    const JsonFields f(source);
+    Material m;
+    MeshOptions o;
+    read_settings(f, root.at("material"), "material", settings::material_fields, m);
+    read_settings(f, root.at("meshing"), "meshing", settings::mesh_options_fields, o);
 }
 
 HullSource decode_hull_json(std::string_view text, std::string_view source)
 {
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::exception& e) { // a syntax error, or a number out of range (1e333)
-        throw Error(std::string(source), "", std::string("not valid JSON: ") + e.what());
-    }
-    ObjectReader reader(root, "", source);
-    const json& format = reader.require("format");
-    if (format != format_tag)
-        throw Error(std::string(source), "format", "expected \"meko-hull\", got " + format.dump());
-    const json& version = reader.require("version");
+    detail::check_json_shape(text, source, ".hull.json");
+    const Json root = detail::parse_json(text, source);
+    const JsonFields f(source);
+    f.expect_object(root, "");
+    f.reject_unknown_keys(root, {"format", "version", "name", "hull", "material", "meshing"}, "");
+    const std::string format = f.string(f.require(root, "format", ""), "format");
+    if (format != format_tag) f.fail("format", "expected \"meko-hull\", got \"" + format + "\"");
+    const std::int64_t version = f.integer(f.require(root, "version", ""), "version", INT32_MIN, INT32_MAX);
     if (version != format_version)
-        throw Error(std::string(source), "version", "unsupported version " + version.dump() + ", expected 1");
+        f.fail("version", "unsupported version " + std::to_string(version) + ", expected 1");
     HullSource hull;
-    const json& name = reader.require("name");
-    if (!name.is_string()) throw Error(std::string(source), "name", "must be a string");
-    hull.name = name.get<std::string>();
+    hull.name = f.string(f.require(root, "name", ""), "name");
     check_name(hull.name, source);
-    hull.hull = read_vertices(reader.require("hull"), source);
-    if (const json* material = reader.find("material")) hull.material = read_material(*material, source);
-    if (const json* meshing = reader.find("meshing")) hull.options = read_options(*meshing, source);
-    reader.reject_unknown_keys();
+    hull.hull = read_vertices(f.require(root, "hull", ""), source);
+    if (const Json* material = JsonFields::find(root, "material"))
+        read_settings(f, *material, "material", settings::material_fields, hull.material);
+    if (const Json* meshing = JsonFields::find(root, "meshing"))
+        read_settings(f, *meshing, "meshing", settings::mesh_options_fields, hull.options);
     normalised_hull(hull.hull, source);
     const auto* bytes = reinterpret_cast<const std::byte*>(text.data());
     hull.source_hash = fnv1a64({bytes, text.size()});
@@ -247,37 +213,15 @@ HullSource read_hull_file(const std::filesystem::path& path)
 
 std::string encode_hull_json(const HullSource& source)
 {
-    json hull = json::array();
+    nlohmann::json hull = nlohmann::json::array();
     for (Vec2 p : source.hull) hull.push_back({p.x, p.y});
-    const Material& m = source.material;
-    const MeshOptions& o = source.options;
-    const json root = {
+    const nlohmann::json root = {
         {"format", format_tag},
         {"version", format_version},
         {"name", source.name},
         {"hull", hull},
-        {"material",
-         {{"mode", m.mode == CoefficientMode::raw ? "raw" : "calibrated"},
-          {"hull", coefficients_json(m.hull)},
-          {"internal", coefficients_json(m.internal)},
-          {"particle_mass", m.particle_mass},
-          {"stiffness", m.stiffness},
-          {"damping_ratio", m.damping_ratio},
-          {"density", m.density},
-          {"external_factor", m.external_factor},
-          {"stretch_limit", m.stretch_limit},
-          {"stretch_stiffness_factor", m.stretch_stiffness_factor},
-          {"stretch_damping_factor", m.stretch_damping_factor},
-          {"pressure", m.pressure},
-          {"shape_stiffness", m.shape_stiffness},
-          {"shape_linear", m.shape_linear}}},
-        {"meshing",
-         {{"min_angle_deg", o.min_angle_deg},
-          {"greedy_finish", to_string(o.greedy_finish)},
-          {"refine_min_angle_deg", o.refine_min_angle_deg},
-          {"refine_max_edge", o.refine_max_edge},
-          {"lloyd_iterations", o.lloyd_iterations},
-          {"resample_spacing", o.resample_spacing}}},
+        {"material", settings_json(settings::material_fields, source.material)},
+        {"meshing", settings_json(settings::mesh_options_fields, source.options)},
     };
     return root.dump(2) + "\n";
 }

@@ -9,7 +9,7 @@ foreach(src IN LISTS MEKO_EDITOR_TESTS)
   if(name IN_LIST MEKO_EDITOR_DOCUMENT_TESTS)
     target_link_libraries(editor_${name} PRIVATE meko_editor_document Qt6::Test meko::warnings)
   else()
-    target_link_libraries(editor_${name} PRIVATE meko_editor_widgets Qt6::Test meko::warnings)
+    target_link_libraries(editor_${name} PRIVATE meko_editor_widgets meko::runtime_internal Qt6::Test meko::warnings)
   endif()
   if(name STREQUAL kill_test)
     target_link_libraries(editor_${name} PRIVATE meko::faults) # its child kills itself where told

@@ -12,11 +12,13 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "canvas.hpp"
 #include "document.hpp"
 #include "main_window.hpp"
 #include "meko/asset.hpp"
+#include "meko/internal/asset_fields.hpp"
 #include "meko/world.hpp"
 #include "mesh_pane.hpp"
 #include "mesh_view.hpp"
@@ -150,7 +152,11 @@ private slots:
         const Asset& cdt = *panes[1]->result().asset;
         QCOMPARE(cdt.triangles.size(), lShape.size() - 2);
         QCOMPARE(cdt.springs.size(), 2 * lShape.size() - 3);
-        QCOMPARE(panes[1]->metricsTable()->rowCount(), 15);
+        // One row per field of the QualityMetrics table, labelled as the table says.
+        constexpr auto metricCount = std::tuple_size_v<decltype(fields::quality_metrics_fields)>;
+        QCOMPARE(panes[1]->metricsTable()->rowCount(), int(metricCount));
+        QCOMPARE(panes[1]->metricsTable()->item(int(metricCount) - 1, 0)->text(),
+                 QString::fromUtf8(std::get<metricCount - 1>(fields::quality_metrics_fields).label.data()));
 
         QVERIFY(mWindow->exportPane(0, file("l-greedy.meko")));
         QVERIFY(mWindow->exportPane(1, file("l-cdt.meko.json")));

@@ -92,7 +92,7 @@ TEST(HullJson, RejectsUnknownFormatAndVersion)
         decode_error(R"({"format": "meko-hull", "version": 2, "name": "t", "hull": [[0,0],[1,0],[0,1]]})")
             .find("version: unsupported version 2"),
         std::string::npos);
-    EXPECT_NE(decode_error(R"({"version": 1, "name": "t", "hull": []})").find("format: is missing"),
+    EXPECT_NE(decode_error(R"({"version": 1, "name": "t", "hull": []})").find("format: missing"),
               std::string::npos);
 }
 
@@ -113,9 +113,9 @@ TEST(HullJson, RejectsUnknownKeys)
 
 TEST(HullJson, RejectsBadFieldValues)
 {
-    EXPECT_NE(decode_error("{not json").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(decode_error("{not json").find("invalid JSON"), std::string::npos);
     // A number beyond double's range is refused with a message, not an escaped exception (fuzzing).
-    EXPECT_NE(decode_error(hull_text("[[0,0],[1e333,0],[0,1]]")).find("not valid JSON"), std::string::npos);
+    EXPECT_NE(decode_error(hull_text("[[0,0],[1e333,0],[0,1]]")).find("invalid JSON"), std::string::npos);
     EXPECT_NE(decode_error(hull_text("[[0,0],[1],[0,1]]")).find("hull[1]: must be a pair"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"mode": "soft"})")).find("material.mode"),
@@ -130,7 +130,7 @@ TEST(HullJson, RejectsBadFieldValues)
                   .find("material.pressure: must be in"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "meshing": {"lloyd_iterations": 1.5})"))
-                  .find("meshing.lloyd_iterations: must be an integer"),
+                  .find("meshing.lloyd_iterations: expected an integer, got 1.5"),
               std::string::npos);
     EXPECT_NE(decode_error(hull_text(square, R"(, "meshing": {"refine_min_angle_deg": 40})"))
                   .find("meshing.refine_min_angle_deg"),
@@ -139,6 +139,23 @@ TEST(HullJson, RejectsBadFieldValues)
         decode_error(R"({"format": "meko-hull", "version": 1, "name": "a/b", "hull": [[0,0],[1,0],[0,1]]})")
             .find("name: must not contain path separators"),
         std::string::npos);
+}
+
+// The hull reader is the runtime's guarded JSON reader: the same refusals, each one line, as an
+// asset or scene file gets, before a document is built.
+TEST(HullJson, RefusesOverDeepRepeatedKeyAndOversizedFilesWithOneMessage)
+{
+    const std::string deep =
+        hull_text(square, R"(, "material": )" + std::string(40, '[') + std::string(40, ']'));
+    EXPECT_EQ(decode_error(deep), "t.hull.json: JSON nested deeper than 32 levels at byte 124");
+    EXPECT_EQ(decode_error(hull_text(square, R"(, "name": "u")")),
+              "t.hull.json: name: key appears twice in the same object");
+    EXPECT_EQ(decode_error(hull_text(square, R"(, "material": {"density": 2, "density": 3})")),
+              "t.hull.json: density: key appears twice in the same object");
+    std::string huge = hull_text(square, ", \"pad\": \"");
+    huge.resize((std::size_t{256} << 20) + 1, ' ');
+    EXPECT_EQ(decode_error(huge),
+              "t.hull.json: 268435457 bytes of JSON, more than the 256 MiB a .hull.json may have");
 }
 
 TEST(HullJson, RejectsInvalidPolygons)

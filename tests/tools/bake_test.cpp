@@ -38,7 +38,7 @@ TEST(BakeCli, BakesEverySampleWithEveryAlgorithm)
         EXPECT_EQ(asset.generator, r["algorithm"].get<std::string>());
         EXPECT_EQ(output.filename().string(), asset.name + "." + asset.generator + ".meko");
         EXPECT_EQ(asset.positions.size(), r["particles"].get<std::size_t>());
-        EXPECT_EQ(asset.metrics.floppy_modes, r["floppy_modes"].get<int>());
+        EXPECT_EQ(asset.metrics.floppy_modes, r["metrics"]["floppy_modes"].get<int>());
     }
 }
 
@@ -89,24 +89,31 @@ TEST(BakeCli, ReportFollowsTheSchema)
     ASSERT_EQ(report.size(), 1u);
     ASSERT_EQ(report["results"].size(), 2u);
     const auto& r = report["results"][0];
-    for (const char* key :
-         {"input", "algorithm", "ok", "error", "output", "particles", "springs", "triangles", "min_angle_deg",
-          "max_angle_deg", "floppy_modes", "stable_dt", "build_ms"})
+    for (const char* key : {"input", "algorithm", "ok", "error", "output", "particles", "metrics"})
         EXPECT_TRUE(r.contains(key)) << key;
-    EXPECT_EQ(r.size(), 13u);
+    EXPECT_EQ(r.size(), 7u);
     EXPECT_EQ(r["algorithm"], "cdt");
     EXPECT_EQ(report["results"][1]["algorithm"], "refined");
     EXPECT_TRUE(r["error"].is_null());
     EXPECT_EQ(r["particles"], 4);
-    EXPECT_EQ(r["springs"]["hull"], 4);
-    EXPECT_EQ(r["springs"]["internal"], 1);
-    EXPECT_EQ(r["springs"]["external"], 0);
-    EXPECT_EQ(r["triangles"], 2);
-    EXPECT_NEAR(r["min_angle_deg"].get<double>(), 45.0, 1e-9);
-    EXPECT_NEAR(r["max_angle_deg"].get<double>(), 90.0, 1e-9);
-    EXPECT_EQ(r["floppy_modes"], 0);
-    EXPECT_GT(r["stable_dt"].get<double>(), 0.0);
-    EXPECT_GE(r["build_ms"].get<double>(), 0.0);
+    // The metrics as the asset's .meko.json writes them: every field of the table, by its name.
+    const Asset asset = read_asset(r["output"][0].get<std::string>());
+    const auto written = nlohmann::json::parse(encode_asset_json(asset))["metrics"];
+    const auto& m = r["metrics"];
+    EXPECT_EQ(m.size(), written.size());
+    for (const auto& [key, value] : written.items()) {
+        ASSERT_TRUE(m.contains(key)) << key;
+        if (key != "build_ms") { // the report keeps the measured time
+            EXPECT_EQ(m[key], value) << key;
+        }
+    }
+    EXPECT_EQ(m["hull_springs"], 4);
+    EXPECT_EQ(m["internal_springs"], 1);
+    EXPECT_EQ(m["triangles"], 2);
+    EXPECT_NEAR(m["min_spring_angle_deg"].get<double>(), 45.0, 1e-9);
+    EXPECT_EQ(m["floppy_modes"], 0);
+    EXPECT_GT(m["stable_dt"].get<double>(), 0.0);
+    EXPECT_GE(m["build_ms"].get<double>(), 0.0);
 }
 
 TEST(BakeCli, CsvAndMarkdownReports)
@@ -119,8 +126,11 @@ TEST(BakeCli, CsvAndMarkdownReports)
     const std::string csv = slurp(dir / "r.csv");
     EXPECT_EQ(
         csv.substr(0, csv.find('\n')),
-        "input,algorithm,ok,error,output,particles,springs_hull,springs_internal,springs_external,triangles,"
-        "min_angle_deg,max_angle_deg,floppy_modes,stable_dt,build_ms");
+        "input,algorithm,ok,error,output,particles,hull_particles,added_particles,hull_springs,internal_"
+        "springs,"
+        "external_springs,triangles,floppy_modes,min_spring_angle_deg,max_spring_angle_deg,"
+        "min_triangle_angle_deg,max_triangle_angle_deg,p5_min_angle_deg,worst_radius_edge,stable_dt,build_ms,"
+        "critical_omega2,critical_damping");
     EXPECT_EQ(line_count(csv), 2u);
     ASSERT_EQ(run_meko("bake " + input + " --report '" + (dir / "r.md").string() + "'", dir).exit_code, 0);
     const std::string md = slurp(dir / "r.md");

@@ -1,45 +1,57 @@
 #include "metric_rows.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <type_traits>
+
+#include "meko/internal/asset_fields.hpp"
 #include "table.hpp"
 
 namespace meko::cli {
 namespace {
 
-MetricRow count(std::string label, std::uint32_t QualityMetrics::*field)
+template <class T>
+std::string rounded_text(T v)
 {
-    return {std::move(label), [field](const QualityMetrics& m) { return std::to_string(m.*field); }};
+    if constexpr (std::is_floating_point_v<T>)
+        return format_number(v, 4);
+    else
+        return std::to_string(v);
 }
 
-MetricRow number(std::string label, double QualityMetrics::*field, int digits = 4)
+template <class T>
+std::string exact_text(T v)
 {
-    return {std::move(label),
-            [field, digits](const QualityMetrics& m) { return format_number(m.*field, digits); }};
+    if constexpr (std::is_floating_point_v<T>)
+        return nlohmann::json(v).dump();
+    else
+        return std::to_string(v);
+}
+
+template <class Field>
+MetricRow row(const Field& field)
+{
+    const auto member = field.member;
+    const std::string zero(field.zero_text);
+    std::string label(field.label);
+    if (!field.unit.empty()) label += " (" + std::string(field.unit) + ")";
+    return {std::string(field.name), label,
+            [member, zero](const QualityMetrics& m) {
+                return m.*member == 0 && !zero.empty() ? zero : rounded_text(m.*member);
+            },
+            [member](const QualityMetrics& m) { return exact_text(m.*member); }};
 }
 
 } // namespace
 
 const std::vector<MetricRow>& metric_rows()
 {
-    static const std::vector<MetricRow> rows = {
-        count("hull particles", &QualityMetrics::hull_particles),
-        count("added particles", &QualityMetrics::added_particles),
-        count("hull springs", &QualityMetrics::hull_springs),
-        count("internal springs", &QualityMetrics::internal_springs),
-        count("external springs", &QualityMetrics::external_springs),
-        count("triangles", &QualityMetrics::triangles),
-        number("min spring angle (deg)", &QualityMetrics::min_spring_angle_deg),
-        number("max spring angle (deg)", &QualityMetrics::max_spring_angle_deg),
-        number("min triangle angle (deg)", &QualityMetrics::min_triangle_angle_deg),
-        number("max triangle angle (deg)", &QualityMetrics::max_triangle_angle_deg),
-        number("p5 min angle (deg)", &QualityMetrics::p5_min_angle_deg),
-        number("worst radius-edge", &QualityMetrics::worst_radius_edge),
-        {"floppy modes", [](const QualityMetrics& m) { return std::to_string(m.floppy_modes); }},
-        number("stable dt (s)", &QualityMetrics::stable_dt),
-        {"build (ms)",
-         [](const QualityMetrics& m) {
-             return m.build_ms > 0.0 ? format_number(m.build_ms, 3) : "not recorded";
-         }},
-    };
+    static const std::vector<MetricRow> rows = [] {
+        std::vector<MetricRow> all;
+        fields::for_each_field(fields::quality_metrics_fields,
+                               [&](const auto& field) { all.push_back(row(field)); });
+        return all;
+    }();
     return rows;
 }
 

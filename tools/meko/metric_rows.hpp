@@ -1,6 +1,7 @@
 #pragma once
 
-// The quality metrics as labelled table rows, shared by compare and inspect.
+// The quality metrics as labelled rows, one per row of the runtime's QualityMetrics field table
+// (meko/internal/asset_fields.hpp), shared by compare, inspect and the bake reports.
 
 #include <functional>
 #include <string>
@@ -10,13 +11,15 @@
 
 namespace meko::cli {
 
-// One metric: its label (with unit) and how to print it.
+// One metric: its names and how to print it.
 struct MetricRow {
-    std::string label;
-    std::function<std::string(const QualityMetrics&)> value;
+    std::string name;                                        // as the asset's .meko.json spells it
+    std::string label;                                       // for people, with its unit
+    std::function<std::string(const QualityMetrics&)> value; // rounded, or the field's text for 0
+    std::function<std::string(const QualityMetrics&)> exact; // every digit, in JSON number syntax
 };
 
-// Every QualityMetrics field, in the order tables show them.
+// Every QualityMetrics field, in table order.
 const std::vector<MetricRow>& metric_rows();
 
 } // namespace meko::cli

@@ -2,12 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <iomanip>
 #include <sstream>
 
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/internal/file_io.hpp"
+#include "metric_rows.hpp"
 
 namespace meko::cli {
 namespace {
@@ -19,26 +19,30 @@ std::string joined_outputs(const BakeResult& r)
     return out;
 }
 
+// The metrics exactly, one member per row of the QualityMetrics field table.
+nlohmann::json metrics_json(const QualityMetrics& m)
+{
+    nlohmann::json out = nlohmann::json::object();
+    for (const MetricRow& row : metric_rows()) out[row.name] = nlohmann::json::parse(row.exact(m));
+    return out;
+}
+
+std::uint64_t particle_count(const QualityMetrics& m)
+{
+    return std::uint64_t{m.hull_particles} + m.added_particles;
+}
+
 std::string json_report(const std::vector<BakeResult>& results)
 {
     nlohmann::json list = nlohmann::json::array();
     for (const BakeResult& r : results) {
-        const QualityMetrics& m = r.metrics;
-        list.push_back(
-            {{"input", r.input},
-             {"algorithm", r.algorithm},
-             {"ok", r.ok},
-             {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
-             {"output", r.ok ? nlohmann::json(r.outputs) : nlohmann::json::array()},
-             {"particles", m.hull_particles + m.added_particles},
-             {"springs",
-              {{"hull", m.hull_springs}, {"internal", m.internal_springs}, {"external", m.external_springs}}},
-             {"triangles", m.triangles},
-             {"min_angle_deg", m.min_spring_angle_deg},
-             {"max_angle_deg", m.max_spring_angle_deg},
-             {"floppy_modes", m.floppy_modes},
-             {"stable_dt", m.stable_dt},
-             {"build_ms", m.build_ms}});
+        list.push_back({{"input", r.input},
+                        {"algorithm", r.algorithm},
+                        {"ok", r.ok},
+                        {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
+                        {"output", r.ok ? nlohmann::json(r.outputs) : nlohmann::json::array()},
+                        {"particles", r.ok ? nlohmann::json(particle_count(r.metrics)) : nlohmann::json()},
+                        {"metrics", r.ok ? metrics_json(r.metrics) : nlohmann::json()}});
     }
     return nlohmann::json{{"results", list}}.dump(2) + "\n";
 }
@@ -52,33 +56,21 @@ std::string csv_cell(const std::string& text)
     return quoted + "\"";
 }
 
-std::vector<std::string> cells(const BakeResult& r)
+std::vector<std::string> csv_columns()
 {
-    const QualityMetrics& m = r.metrics;
-    auto num = [&](double v) { return r.ok ? nlohmann::json(v).dump() : std::string(); };
-    auto count = [&](std::uint32_t v) { return r.ok ? std::to_string(v) : std::string(); };
-    return {r.input,
-            r.algorithm,
-            r.ok ? "true" : "false",
-            r.error,
-            joined_outputs(r),
-            count(m.hull_particles + m.added_particles),
-            count(m.hull_springs),
-            count(m.internal_springs),
-            count(m.external_springs),
-            count(m.triangles),
-            num(m.min_spring_angle_deg),
-            num(m.max_spring_angle_deg),
-            r.ok ? std::to_string(m.floppy_modes) : std::string(),
-            num(m.stable_dt),
-            num(m.build_ms)};
+    std::vector<std::string> columns = {"input", "algorithm", "ok", "error", "output", "particles"};
+    for (const MetricRow& row : metric_rows()) columns.push_back(row.name);
+    return columns;
 }
 
-const std::vector<std::string> columns = {"input",        "algorithm",        "ok",
-                                          "error",        "output",           "particles",
-                                          "springs_hull", "springs_internal", "springs_external",
-                                          "triangles",    "min_angle_deg",    "max_angle_deg",
-                                          "floppy_modes", "stable_dt",        "build_ms"};
+std::vector<std::string> csv_cells(const BakeResult& r)
+{
+    std::vector<std::string> cells = {
+        r.input, r.algorithm,       r.ok ? "true" : "false",
+        r.error, joined_outputs(r), r.ok ? std::to_string(particle_count(r.metrics)) : ""};
+    for (const MetricRow& row : metric_rows()) cells.push_back(r.ok ? row.exact(r.metrics) : "");
+    return cells;
+}
 
 std::string csv_report(const std::vector<BakeResult>& results)
 {
@@ -87,16 +79,9 @@ std::string csv_report(const std::vector<BakeResult>& results)
         for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_cell(row[c]);
         out << '\n';
     };
-    line(columns);
-    for (const BakeResult& r : results) line(cells(r));
+    line(csv_columns());
+    for (const BakeResult& r : results) line(csv_cells(r));
     return out.str();
-}
-
-std::string rounded(double value)
-{
-    std::ostringstream s;
-    s << std::setprecision(4) << value;
-    return s.str();
 }
 
 std::string markdown_cell(const std::string& text)
@@ -110,23 +95,16 @@ std::string markdown_cell(const std::string& text)
 std::string markdown_report(const std::vector<BakeResult>& results)
 {
     std::ostringstream out;
-    out << "| input | algorithm | ok | particles | springs (hull/internal/external) | triangles | min angle "
-           "(deg) | "
-           "max angle (deg) | floppy modes | stable dt (s) | build (ms) | error |\n";
-    out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    out << "| input | algorithm | ok | particles |";
+    for (const MetricRow& row : metric_rows()) out << " " << row.label << " |";
+    out << " error |\n| --- | --- | --- | ---: |";
+    for (std::size_t k = 0; k < metric_rows().size(); ++k) out << " ---: |";
+    out << " --- |\n";
     for (const BakeResult& r : results) {
-        const QualityMetrics& m = r.metrics;
         out << "| " << markdown_cell(r.input) << " | " << r.algorithm << " | " << (r.ok ? "yes" : "no")
-            << " | ";
-        if (r.ok) {
-            out << m.hull_particles + m.added_particles << " | " << m.hull_springs << "/"
-                << m.internal_springs << "/" << m.external_springs << " | " << m.triangles << " | "
-                << rounded(m.min_spring_angle_deg) << " | " << rounded(m.max_spring_angle_deg) << " | "
-                << m.floppy_modes << " | " << rounded(m.stable_dt) << " | " << rounded(m.build_ms)
-                << " | |\n";
-        } else {
-            out << " | | | | | | | | " << markdown_cell(r.error) << " |\n";
-        }
+            << " | " << (r.ok ? std::to_string(particle_count(r.metrics)) : "") << " |";
+        for (const MetricRow& row : metric_rows()) out << " " << (r.ok ? row.value(r.metrics) : "") << " |";
+        out << " " << (r.ok ? "" : markdown_cell(r.error)) << " |\n";
     }
     return out.str();
 }

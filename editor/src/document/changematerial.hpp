@@ -29,7 +29,4 @@ private:
     int mSession;
 };
 
-// Field-by-field equality of materials.
-bool sameMaterial(const meshgen::Material& a, const meshgen::Material& b);
-
 } // namespace meko::editor

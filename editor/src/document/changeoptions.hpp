@@ -29,7 +29,4 @@ private:
     int mSession;
 };
 
-// Field-by-field equality of meshing options.
-bool sameOptions(const meshgen::MeshOptions& a, const meshgen::MeshOptions& b);
-
 } // namespace meko::editor

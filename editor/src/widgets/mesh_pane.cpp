@@ -19,11 +19,14 @@
 #include <QValueAxis>
 
 #include <algorithm>
+#include <string_view>
+#include <type_traits>
 
 #include "angle_histogram.hpp"
 #include "changeoptions.hpp"
 #include "document.hpp"
 #include "edit_session.hpp"
+#include "meko/internal/asset_fields.hpp"
 #include "mesh_view.hpp"
 
 namespace meko::editor {
@@ -58,9 +61,17 @@ QLabel* caption(const QString& text)
     return label;
 }
 
-QString number(double value, int decimals)
+// One metric's value for the table: a count, or a number with four significant digits and its unit
+// ("45 deg"), or the field's text for 0 ("not recorded").
+template <class T>
+QString metricText(T value, std::string_view unit, std::string_view zeroText)
 {
-    return QString::number(value, 'f', decimals);
+    if (value == 0 && !zeroText.empty())
+        return QString::fromUtf8(zeroText.data(), qsizetype(zeroText.size()));
+    if constexpr (!std::is_floating_point_v<T>) return QString::number(value);
+    QString text = QString::number(double(value), 'g', 4);
+    if (!unit.empty()) text += " " + QString::fromUtf8(unit.data(), qsizetype(unit.size()));
+    return text;
 }
 
 } // namespace
@@ -312,28 +323,16 @@ void MeshPane::showMetrics()
 {
     const QualityMetrics m = mResult.asset ? mResult.asset->metrics : QualityMetrics{};
     const bool have = mResult.asset.has_value();
-    const QList<QPair<QString, QString>> rows = {
-        {tr("hull particles"), QString::number(m.hull_particles)},
-        {tr("added particles"), QString::number(m.added_particles)},
-        {tr("hull springs"), QString::number(m.hull_springs)},
-        {tr("internal springs"), QString::number(m.internal_springs)},
-        {tr("external springs"), QString::number(m.external_springs)},
-        {tr("triangles"), QString::number(m.triangles)},
-        {tr("floppy modes"), QString::number(m.floppy_modes)},
-        {tr("min spring angle"), number(m.min_spring_angle_deg, 1) + "°"},
-        {tr("max spring angle"), number(m.max_spring_angle_deg, 1) + "°"},
-        {tr("min triangle angle"), number(m.min_triangle_angle_deg, 1) + "°"},
-        {tr("max triangle angle"), number(m.max_triangle_angle_deg, 1) + "°"},
-        {tr("p5 min angle"), number(m.p5_min_angle_deg, 1) + "°"},
-        {tr("worst radius/edge"), number(m.worst_radius_edge, 3)},
-        {tr("stable dt"), number(m.stable_dt * 1000.0, 3) + " ms"},
-        {tr("build"), number(m.build_ms, 1) + " ms"},
-    };
+    QList<QPair<QString, QString>> rows;
+    fields::for_each_field(fields::quality_metrics_fields, [&](const auto& field) {
+        rows.append({QString::fromUtf8(field.label.data(), qsizetype(field.label.size())),
+                     have ? metricText(m.*field.member, field.unit, field.zero_text) : QStringLiteral("–")});
+    });
     mMetrics->setRowCount(static_cast<int>(rows.size()));
     mMetrics->setMinimumHeight(mMetrics->verticalHeader()->defaultSectionSize() * mMetrics->rowCount() + 4);
     for (int r = 0; r < rows.size(); ++r) {
         mMetrics->setItem(r, 0, new QTableWidgetItem(rows[r].first));
-        auto* value = new QTableWidgetItem(have ? rows[r].second : QStringLiteral("–"));
+        auto* value = new QTableWidgetItem(rows[r].second);
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         mMetrics->setItem(r, 1, value);
     }

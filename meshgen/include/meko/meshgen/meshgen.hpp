@@ -31,6 +31,7 @@ std::span<const Algorithm> all_algorithms();
 struct SpringCoefficients {
     double stiffness = 0.0;
     double damping = 0.0;
+    bool operator==(const SpringCoefficients&) const = default;
 };
 
 // raw: per-kind coefficients and one mass per particle, as in the paper.
@@ -38,7 +39,8 @@ struct SpringCoefficients {
 // from triangle areas, so meshes of the same hull at different resolutions behave alike.
 enum class CoefficientMode { raw, calibrated };
 
-// How a hull's springs and masses are derived.
+// How a hull's springs and masses are derived. Its fields, their .hull.json keys and ranges are
+// listed once, in meshgen/src/settings_fields.hpp (the hull reader, writer and validate_settings).
 struct Material {
     CoefficientMode mode = CoefficientMode::raw;
     SpringCoefficients hull{2000.0, 10.0};     // raw mode: hull springs
@@ -56,6 +58,7 @@ struct Material {
     double pressure = 0.0;
     double shape_stiffness = 0.0;
     double shape_linear = 0.0;
+    bool operator==(const Material&) const = default;
 };
 
 // How greedy finishes the faces its stop angle leaves with more than three particles: not at all
@@ -68,7 +71,7 @@ const char* to_string(GreedyFinish finish);
 // Parses a greedy finish name; std::nullopt when unknown.
 std::optional<GreedyFinish> parse_greedy_finish(std::string_view name);
 
-// Meshing parameters.
+// Meshing parameters (listed once, like Material's, in meshgen/src/settings_fields.hpp).
 struct MeshOptions {
     double min_angle_deg = 15.0; // greedy: stop when the best candidate's min angle is below
     GreedyFinish greedy_finish = GreedyFinish::cdt; // greedy: how faces left open are finished
@@ -76,6 +79,7 @@ struct MeshOptions {
     double refine_max_edge = 0.0;                   // refined: longest allowed edge, 0 = no bound
     int lloyd_iterations = 0;                       // refined: Lloyd smoothing iterations after refinement
     double resample_spacing = 0.0; // resample the hull to this particle spacing first, 0 = off
+    bool operator==(const MeshOptions&) const = default;
 };
 
 // A hull source (.hull.json): the drawn polygon plus material and meshing options.
