@@ -322,7 +322,8 @@ private slots:
         for (int k = 0; k < steps; ++k) preview->stepOnce();
         QCOMPARE(preview->world(), &world);
         QVERIFY(std::abs(world.time() - steps * world.def().dt) < 1e-9);
-        for (std::uint32_t b = 0; b < 2; ++b) QVERIFY(world.center_of_mass(world.bodies()[b].id).y < startY[b]);
+        for (std::uint32_t b = 0; b < 2; ++b)
+            QVERIFY(world.center_of_mass(world.bodies()[b].id).y < startY[b]);
         // Nothing passes through the ground line y = 0.
         for (double y : world.positions_y()) QVERIFY(y >= 0.0);
         preview->reset();

@@ -184,7 +184,8 @@ private slots:
             const BodyId added = world->bodies()[static_cast<std::size_t>(n - 1)].id;
             for (std::uint32_t b = 0; b + 1 < static_cast<std::uint32_t>(n); ++b) {
                 QVERIFY(heightOf(*world, added).low > heightOf(*world, world->bodies()[b].id).high);
-                QVERIFY(std::abs(world->center_of_mass(added).x - world->center_of_mass(world->bodies()[b].id).x) < 0.1);
+                QVERIFY(std::abs(world->center_of_mass(added).x -
+                                 world->center_of_mass(world->bodies()[b].id).x) < 0.1);
             }
             QVERIFY(frames(preview));
         }
@@ -203,6 +204,42 @@ private slots:
         QCOMPARE(preview.world()->bodies().size(), std::size_t{1});
     }
 
+    // The button takes the lowest copy of each pane out of the running world: the stacks fall by
+    // about a body, every column keeps its other copies, and the drawing follows.
+    void takeOneOutRemovesTheLowestCopyOfEachPane()
+    {
+        Preview preview;
+        preview.setBodies({mSquare, mTriangle});
+        preview.setCopies(3);
+        const World* world = preview.world();
+        QCOMPARE(world->bodies().size(), std::size_t{6});
+        for (int k = 0; k < 480; ++k) preview.stepOnce(); // two seconds: the stacks settle
+        const auto highest = [&] {
+            double top = 0.0;
+            for (const Body& b : world->bodies()) top = std::max(top, heightOf(*world, b.id).high);
+            return top;
+        };
+        const double before = highest();
+        auto* button = preview.findChild<QToolButton*>("takeOneOutButton");
+        QVERIFY(button);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QCOMPARE(preview.world(), world); // the running world, not a new one
+        QCOMPARE(world->bodies().size(), std::size_t{4});
+        QCOMPARE(preview.copies(), 2);
+        QCOMPARE(preview.findChild<QSpinBox*>("copiesBox")->value(), 2);
+        for (int k = 0; k < 480; ++k) preview.stepOnce();
+        QVERIFY(highest() < before - 0.5); // square.hull.json is 1 m wide
+        QVERIFY(frames(preview));
+        // Both columns keep two copies: one more drop lands above each.
+        preview.dropAnother();
+        QCOMPARE(world->bodies().size(), std::size_t{6});
+        QTest::mouseClick(button, Qt::LeftButton);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QTest::mouseClick(button, Qt::LeftButton); // at one copy it stops
+        QCOMPARE(world->bodies().size(), std::size_t{2});
+        QCOMPARE(preview.copies(), 1);
+    }
+
     void theButtonDropsOneCopyOfEachPane()
     {
         Preview preview;
@@ -217,8 +254,8 @@ private slots:
         // Body k is in column k % 2: the squares on the left, the triangles on the right.
         for (std::uint32_t b = 0; b < 6; ++b) {
             QCOMPARE(world.bodies()[b].particle_count, world.bodies()[b % 2].particle_count);
-            QVERIFY(std::abs(world.center_of_mass(world.bodies()[b].id).x - world.center_of_mass(world.bodies()[b % 2].id).x) <
-                    0.1);
+            QVERIFY(std::abs(world.center_of_mass(world.bodies()[b].id).x -
+                             world.center_of_mass(world.bodies()[b % 2].id).x) < 0.1);
         }
         QVERIFY(world.center_of_mass(world.bodies()[0].id).x < world.center_of_mass(world.bodies()[1].id).x);
         QVERIFY(frames(preview));

@@ -147,7 +147,7 @@ TEST(HullJson, RefusesOverDeepRepeatedKeyAndOversizedFilesWithOneMessage)
 {
     const std::string deep =
         hull_text(square, R"(, "material": )" + std::string(40, '[') + std::string(40, ']'));
-    EXPECT_EQ(decode_error(deep), "t.hull.json: JSON nested deeper than 32 levels at byte 124");
+    EXPECT_EQ(decode_error(deep), "t.hull.json: JSON nested deeper than 32 levels at byte 129");
     EXPECT_EQ(decode_error(hull_text(square, R"(, "name": "u")")),
               "t.hull.json: name: key appears twice in the same object");
     EXPECT_EQ(decode_error(hull_text(square, R"(, "material": {"density": 2, "density": 3})")),

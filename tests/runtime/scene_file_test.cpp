@@ -171,8 +171,7 @@ TEST(SceneFile, NamesRoundTrip)
 {
     for (auto v : {ShapeKeeping::none, ShapeKeeping::perimeter, ShapeKeeping::area})
         EXPECT_EQ(parse_shape_keeping(to_string(v)), v);
-    for (auto v : all_integrators())
-        EXPECT_EQ(parse_integrator(to_string(v)), v);
+    for (auto v : all_integrators()) EXPECT_EQ(parse_integrator(to_string(v)), v);
     for (auto v : {TimeStepping::fixed, TimeStepping::variable})
         EXPECT_EQ(parse_time_stepping(to_string(v)), v);
     EXPECT_STREQ(to_string(Integrator::paper_euler), "paper-euler");

@@ -149,7 +149,7 @@ TEST(Update, KeepsForcesUntilAStepUsesThem)
     World world(def);
     world.add_body(test::grid_square(1.0, 2, 1.0));
     world.apply_body_force(world.bodies()[0].id, {4.0, 0.0}); // 1 m/s^2 on 4 kg
-    EXPECT_EQ(world.update(0.004), 0);             // too short for a fixed step
+    EXPECT_EQ(world.update(0.004), 0);                        // too short for a fixed step
     EXPECT_EQ(world.update(0.006), 1);
     EXPECT_NEAR(world.velocity(0).x, 0.01, 1e-12);
     EXPECT_EQ(world.update(0.01), 1); // cleared after the step that used it

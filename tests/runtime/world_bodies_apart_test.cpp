@@ -67,7 +67,8 @@ TEST_P(BodiesApart, SkippingThePairSweepChangesNoBit)
     EXPECT_GT(contact_steps, 10);
     for (std::uint32_t a = 0; a < 3; ++a) {
         for (std::uint32_t b = a + 1; b < 3; ++b) {
-            const Vec2 d = skipping.center_of_mass(skipping.bodies()[a].id) - skipping.center_of_mass(skipping.bodies()[b].id);
+            const Vec2 d = skipping.center_of_mass(skipping.bodies()[a].id) -
+                           skipping.center_of_mass(skipping.bodies()[b].id);
             EXPECT_GT(length(d), 0.4) << a << " " << b;
         }
     }
@@ -119,7 +120,9 @@ TEST(BodiesApartSleeping, WakingAStackEndsTheRoomsAndChangesNoBit)
         EXPECT_EQ(skipping.position(p).y, checking.position(p).y) << p;
     }
     // Still stacked: the top square on the bottom one, not in it.
-    EXPECT_GT(skipping.center_of_mass(skipping.bodies()[1].id).y - skipping.center_of_mass(skipping.bodies()[0].id).y, 0.45);
+    EXPECT_GT(skipping.center_of_mass(skipping.bodies()[1].id).y -
+                  skipping.center_of_mass(skipping.bodies()[0].id).y,
+              0.45);
 }
 
 TEST(BodiesApartSpeed, ABodyThrownFastAfterALongQuietStillHits)

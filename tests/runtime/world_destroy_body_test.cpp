@@ -138,7 +138,8 @@ TEST(WorldDestroyBody, LaterBodiesMoveDownWithTheirStateAndIndices)
         EXPECT_GE(world.spring_i()[s], moved.first_particle);
         EXPECT_LT(world.spring_j()[s], moved.first_particle + moved.particle_count);
     }
-    for (const AssetTriangle& t : world.triangles(last)) EXPECT_GE(std::min({t.a, t.b, t.c}), moved.first_particle);
+    for (const AssetTriangle& t : world.triangles(last))
+        EXPECT_GE(std::min({t.a, t.b, t.c}), moved.first_particle);
 }
 
 // Bodies far apart, each on its own floor, never interact: destroying one mid-run must leave the
@@ -160,7 +161,8 @@ World far_apart_world(Integrator integrator, bool with_middle, int substeps)
     limited.stretch_limit = true; // and both body models, so their arrays after the gap are checked
     limited.shape_stiffness = 0.2;
     limited.pressure = 50.0;
-    for (double x : {0.0, 100.0, 200.0}) world.add_obstacle(std::vector<Vec2>{{x - 5.0, -0.5}, {x + 5.0, -0.5}});
+    for (double x : {0.0, 100.0, 200.0})
+        world.add_obstacle(std::vector<Vec2>{{x - 5.0, -0.5}, {x + 5.0, -0.5}});
     world.add_body(blob, gas);
     if (with_middle) world.add_body(horseshoe, matched);
     world.add_body(square, limited);

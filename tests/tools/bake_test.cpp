@@ -219,8 +219,8 @@ TEST(BakeCli, WarnsOncePerFloppyMeshAndStrictMakesItAnError)
         << warned.err;
     EXPECT_TRUE(fs::exists(dir / "out" / "good.greedy.meko"));
     const auto report = nlohmann::json::parse(slurp(dir / "r.json"));
-    EXPECT_EQ(report["results"][0]["floppy_modes"], 1);
-    EXPECT_EQ(report["results"][1]["floppy_modes"], 0);
+    EXPECT_EQ(report["results"][0]["metrics"]["floppy_modes"], 1);
+    EXPECT_EQ(report["results"][1]["metrics"]["floppy_modes"], 0);
 
     fs::remove_all(dir / "out");
     const CliRun strict = run_meko(args + " --strict", dir);

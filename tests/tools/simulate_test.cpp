@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 // Runs the real `meko simulate` binary on the sample scenes and checks its outputs and exit codes.
 
@@ -177,6 +178,50 @@ TEST_F(Simulate, BodyContactCanBeSwitchedOff)
     EXPECT_GT(on.top_body_y, 1.5);
 }
 
+// --remove destroys a scene body mid-run: the trace has one body fewer from that frame on, the
+// state lists the bodies left by their scene index, and the bodies that stood on it fall.
+TEST_F(Simulate, RemoveDestroysABodyMidRunAndTheOutputsNameTheBodiesLeft)
+{
+    ASSERT_EQ(simulate(sample("pile.scene.json") + " --seconds 3 --out " + out("kept.json")), 0) << err;
+    const nlohmann::json kept = nlohmann::json::parse(read_text(dir / "kept.json"));
+    ASSERT_EQ(kept["bodies"].size(), 5u);
+    // The lowest body at t = 3 s, removed at 1.5 s, when the pile has settled.
+    std::size_t lowest = 0;
+    for (std::size_t k = 0; k < 5; ++k)
+        if (kept["bodies"][k]["center_of_mass"][1] < kept["bodies"][lowest]["center_of_mass"][1]) lowest = k;
+    ASSERT_EQ(simulate(sample("pile.scene.json") + " --seconds 3 --remove " + std::to_string(lowest) +
+                       "@1.5 --out " + out("state.json") + " --trace " + out("trace.jsonl") + " --frames " +
+                       out("frames") + " --frame-every 120"),
+              0)
+        << err;
+    const nlohmann::json state = nlohmann::json::parse(read_text(dir / "state.json"));
+    ASSERT_EQ(state["bodies"].size(), 4u);
+    ASSERT_EQ(state["removed"].size(), 1u);
+    EXPECT_EQ(state["removed"][0]["scene_body"], lowest);
+    std::vector<std::size_t> left;
+    for (const auto& body : state["bodies"]) left.push_back(body["scene_body"].get<std::size_t>());
+    EXPECT_EQ(std::count(left.begin(), left.end(), lowest), 0);
+    EXPECT_TRUE(std::is_sorted(left.begin(), left.end())) << "the bodies left keep the scene's order";
+    std::ifstream trace(dir / "trace.jsonl");
+    std::string line;
+    std::size_t before = 0, after = 0;
+    while (std::getline(trace, line)) {
+        const nlohmann::json frame = nlohmann::json::parse(line);
+        (frame["time"].get<double>() < 1.5 - 1e-9 ? before : after) += 1;
+        EXPECT_EQ(frame["bodies"].size(), frame["time"].get<double>() < 1.5 - 1e-9 ? 5u : 4u) << line;
+    }
+    EXPECT_GT(before, 0u);
+    EXPECT_GT(after, 0u);
+    EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000360.png")) << "frames drawn after the removal";
+    // Something rested on the removed body: the pile ends lower than without the removal.
+    double kept_top = 0.0, removed_top = 0.0;
+    for (const auto& body : kept["bodies"])
+        kept_top = std::max(kept_top, body["center_of_mass"][1].get<double>());
+    for (const auto& body : state["bodies"])
+        removed_top = std::max(removed_top, body["center_of_mass"][1].get<double>());
+    EXPECT_LT(removed_top, kept_top - 0.1);
+}
+
 TEST_F(Simulate, BodyModelsApplyToEveryBody)
 {
     auto state = [&](const std::string& flags) {
@@ -218,6 +263,10 @@ TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
         {sample("drop.scene.json") + " --pressure -5", "--pressure"},
         {sample("drop.scene.json") + " --shape-stiffness 1.5", "--shape-stiffness"},
         {sample("drop.scene.json") + " --shape-linear -1", "--shape-linear"},
+        {sample("drop.scene.json") + " --remove 0", "--remove"},
+        {sample("drop.scene.json") + " --remove 0@soon", "--remove"},
+        {sample("drop.scene.json") + " --remove 1@0.5", "the scene has 1 bodies"},
+        {sample("pile.scene.json") + " --remove 2@0.5 --remove 2@1", "removed twice"},
     };
     for (const auto& c : cases) {
         EXPECT_NE(simulate(c.args + " --out " + out("state.json")), 0) << c.args;

@@ -1,10 +1,12 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "meko/asset.hpp"
@@ -35,10 +37,62 @@ struct SimulateSettings {
     std::optional<double> shape_linear;      // every body's shape matching linear fraction, [0, 1]
     std::string out;
     std::optional<std::string> trace;
-    FrameOptions frames; // --frames DIR [--frame-every N] [--size WxH]
+    std::vector<std::string> remove; // BODY@SECONDS, repeatable
+    FrameOptions frames;             // --frames DIR [--frame-every N] [--size WxH]
 };
 
-const char* integrator_names = "paper-euler, euler, symplectic-euler, verlet, rk2, rk4, implicit-euler, xpbd";
+// "paper-euler, euler, ...": every integrator's scene-file name.
+std::string integrator_names()
+{
+    std::string names;
+    for (const Integrator integrator : all_integrators())
+        names += (names.empty() ? "" : ", ") + std::string(to_string(integrator));
+    return names;
+}
+
+// --remove BODY@SECONDS: scene body BODY (its index in the scene) is destroyed at the end of the
+// first frame that reaches SECONDS.
+struct Removal {
+    std::size_t body = 0;
+    double time = 0.0;
+    bool done = false;
+};
+
+std::vector<Removal> parse_removals(const std::vector<std::string>& texts, std::size_t scene_bodies)
+{
+    std::vector<Removal> removals;
+    for (const std::string& text : texts) {
+        const std::size_t at = text.find('@');
+        Removal r;
+        std::size_t body_used = 0, time_used = 0;
+        try {
+            if (at == std::string::npos || at == 0 || text[0] == '-') throw std::invalid_argument(text);
+            r.body = std::stoul(text.substr(0, at), &body_used);
+            r.time = std::stod(text.substr(at + 1), &time_used);
+        } catch (const std::exception&) {
+            body_used = time_used = 0;
+        }
+        if (at == std::string::npos || body_used != at || time_used == 0 ||
+            time_used != text.size() - at - 1 || !(r.time >= 0.0) || !std::isfinite(r.time))
+            throw Error("--remove", "",
+                        "expected BODY@SECONDS (a scene body index, a time >= 0), got '" + text + "'");
+        if (r.body >= scene_bodies)
+            throw Error("--remove", "",
+                        "body " + std::to_string(r.body) + ": the scene has " + std::to_string(scene_bodies) +
+                            " bodies");
+        for (const Removal& other : removals)
+            if (other.body == r.body)
+                throw Error("--remove", "", "body " + std::to_string(r.body) + " is removed twice");
+        removals.push_back(r);
+    }
+    return removals;
+}
+
+// Which scene body each body of the world is: the scene's k-th body got ids[k] when loaded.
+std::size_t scene_body_of(const std::vector<BodyId>& ids, BodyId id)
+{
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+}
 
 // --substeps: "auto" or an integer in [1, 1000].
 int parse_substeps(const std::string& text)
@@ -80,7 +134,7 @@ Scene scene_with_overrides(const SimulateSettings& s)
         const auto parsed = parse_integrator(*s.integrator);
         if (!parsed)
             throw Error("--integrator", "",
-                        "unknown integrator '" + *s.integrator + "' (known: " + integrator_names + ")");
+                        "unknown integrator '" + *s.integrator + "' (known: " + integrator_names() + ")");
         scene.world.integrator = *parsed;
     }
     if (s.dt) {
@@ -151,7 +205,8 @@ nlohmann::ordered_json body_state(const World& world, BodyId id, const SceneBody
     return body;
 }
 
-nlohmann::ordered_json final_state(const World& world, const Scene& scene, long long frames)
+nlohmann::ordered_json final_state(const World& world, const Scene& scene, const std::vector<BodyId>& ids,
+                                   const std::vector<Removal>& removals, long long frames)
 {
     nlohmann::ordered_json state = nlohmann::ordered_json::object();
     state["time"] = world.time();
@@ -162,15 +217,24 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, long 
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
-    for (std::uint32_t k = 0; k < world.bodies().size(); ++k)
-        bodies.push_back(body_state(world, world.bodies()[k].id, scene.bodies[k]));
+    for (const Body& b : world.bodies()) {
+        const std::size_t k = scene_body_of(ids, b.id);
+        bodies.push_back(body_state(world, b.id, scene.bodies[k]));
+        bodies.back()["scene_body"] = k;
+    }
     const nlohmann::json outlines = drawn_outlines(world); // what is drawn, shape keeping applied
     for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k]["outline"] = outlines[k];
     state["bodies"] = std::move(bodies);
+    if (!removals.empty()) {
+        nlohmann::ordered_json removed = nlohmann::ordered_json::array();
+        for (const Removal& r : removals)
+            if (r.done) removed.push_back({{"scene_body", r.body}, {"time", r.time}});
+        state["removed"] = std::move(removed);
+    }
     return state;
 }
 
-std::string trace_line(const World& world, long long frame)
+std::string trace_line(const World& world, const std::vector<BodyId>& ids, long long frame)
 {
     nlohmann::ordered_json line = nlohmann::ordered_json::object();
     line["step"] = frame;
@@ -186,7 +250,8 @@ std::string trace_line(const World& world, long long frame)
     for (std::uint32_t k = 0; k < world.bodies().size(); ++k) {
         const BodyId id = world.bodies()[k].id;
         const Box box = world.bounding_box(id);
-        bodies.push_back({{"center_of_mass", point(world.center_of_mass(id))},
+        bodies.push_back({{"scene_body", scene_body_of(ids, id)},
+                          {"center_of_mass", point(world.center_of_mass(id))},
                           {"area", world.hull_area(id)},
                           {"perimeter", world.hull_perimeter(id)},
                           {"min", point(box.min)},
@@ -204,21 +269,34 @@ void warn_if_unstable(const World& world, const Scene& scene, std::ostream& out)
     const std::string needed = w->substeps_needed > World::max_auto_substeps
                                    ? "more than " + std::to_string(World::max_auto_substeps)
                                    : std::to_string(w->substeps_needed);
-    const std::size_t body = world.body_index(w->body); // no body is destroyed: the scene's order
+    const std::size_t body = world.body_index(w->body); // before any removal: the scene's order
     std::ostringstream line;
     line.precision(3); // milliseconds to 3 significant digits
-    line << "meko simulate: warning: body " << body << " (" << scene.bodies[body].asset.generic_string() << ") is stable up to a step of "
-         << w->stable_step * 1e3 << " ms with " << to_string(scene.world.integrator) << ", the world steps "
-         << w->step * 1e3 << " ms: it will blow up; " << needed
-         << " substeps (or --substeps auto) would be stable\n";
+    line << "meko simulate: warning: body " << body << " (" << scene.bodies[body].asset.generic_string()
+         << ") is stable up to a step of " << w->stable_step * 1e3 << " ms with "
+         << to_string(scene.world.integrator) << ", the world steps " << w->step * 1e3
+         << " ms: it will blow up; " << needed << " substeps (or --substeps auto) would be stable\n";
     out << line.str();
+}
+
+// Destroys the bodies whose time has come (the frame's end reached it, within rounding).
+void remove_due(World& world, const std::vector<BodyId>& ids, std::vector<Removal>& removals)
+{
+    for (Removal& r : removals) {
+        if (r.done || !(world.time() >= r.time - 1e-12)) continue;
+        world.destroy_body(ids[r.body]);
+        r.done = true;
+    }
 }
 
 void run_simulate(const SimulateSettings& s)
 {
     const Scene scene = scene_with_overrides(s);
     const long long frames = frame_count(s, scene.world.dt);
+    std::vector<Removal> removals = parse_removals(s.remove, scene.bodies.size());
     World world = load_world(scene);
+    std::vector<BodyId> ids;
+    for (const Body& body : world.bodies()) ids.push_back(body.id);
     warn_if_unstable(world, scene, std::cerr);
     FrameWriter frame_writer(s.frames, scene, world);
     frame_writer.write(world, 0);
@@ -230,10 +308,11 @@ void run_simulate(const SimulateSettings& s)
         } else {
             world.step();
         }
-        if (s.trace) trace += trace_line(world, frame);
+        remove_due(world, ids, removals);
+        if (s.trace) trace += trace_line(world, ids, frame);
         frame_writer.write(world, frame);
     }
-    write_file_atomically(s.out, final_state(world, scene, frames).dump(2) + '\n');
+    write_file_atomically(s.out, final_state(world, scene, ids, removals, frames).dump(2) + '\n');
     if (s.trace) write_file_atomically(*s.trace, trace);
 }
 
@@ -258,7 +337,7 @@ void add_simulate_command(CLI::App& app, int& exit_code)
     sub->add_option("--sleeping", settings->sleeping,
                     "on or off: bodies at rest stop being integrated until woken (overrides the scene)");
     sub->add_option("--integrator", settings->integrator,
-                    std::string("integrator (overrides the scene): ") + integrator_names);
+                    std::string("integrator (overrides the scene): ") + integrator_names());
     sub->add_option("--body-contact", settings->body_contact,
                     "on or off: bodies collide with each other (overrides the scene's contact.bodies)");
     sub->add_option("--pressure", settings->pressure,
@@ -270,6 +349,9 @@ void add_simulate_command(CLI::App& app, int& exit_code)
                     "shape matching of every body: fraction of the goal that may squash and stretch");
     sub->add_option("--out", settings->out, "final state JSON file (written atomically)")->required();
     sub->add_option("--trace", settings->trace, "JSON Lines file with one line of metrics per frame");
+    sub->add_option("--remove", settings->remove,
+                    "BODY@SECONDS: destroy scene body BODY (its index in the scene) at the end of the first "
+                    "frame that reaches SECONDS; repeatable");
     add_frame_options(*sub, settings->frames);
     sub->callback([settings, &exit_code] {
         run_simulate(*settings);

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <span>
 
 #include "meko/world.hpp"
 #include "preview_scene.hpp"
@@ -65,6 +66,10 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     dropButton->setText(tr("Drop another"));
     dropButton->setObjectName("dropAnotherButton");
     dropButton->setToolTip(tr("Drop one more copy of each body onto the pile"));
+    auto* takeButton = new QToolButton;
+    takeButton->setText(tr("Take one out"));
+    takeButton->setObjectName("takeOneOutButton");
+    takeButton->setToolTip(tr("Remove the lowest copy of each body: the ones on it fall"));
     mCopiesBox = new QSpinBox;
     mCopiesBox->setObjectName("copiesBox");
     mCopiesBox->setRange(1, maxCopies);
@@ -87,7 +92,8 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mDtBox->setKeyboardTracking(false);
     mStiffnessBox = scaleBox(mStiffnessScale);
     mDampingBox = scaleBox(mDampingScale);
-    for (QWidget* w : std::initializer_list<QWidget*>{mPlayButton, stepButton, resetButton, dropButton})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{mPlayButton, stepButton, resetButton, dropButton, takeButton})
         controls->addWidget(w);
     controls->addSpacing(12);
     controls->addWidget(new QLabel(tr("integrator")));
@@ -114,6 +120,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     connect(stepButton, &QToolButton::clicked, this, &Preview::stepOnce);
     connect(resetButton, &QToolButton::clicked, this, &Preview::reset);
     connect(dropButton, &QToolButton::clicked, this, &Preview::dropAnother);
+    connect(takeButton, &QToolButton::clicked, this, &Preview::takeOneOut);
     connect(mCopiesBox, &QSpinBox::valueChanged, this, &Preview::readControls);
     connect(mBodyContactBox, &QCheckBox::toggled, this, &Preview::readControls);
     connect(mIntegratorBox, &QComboBox::currentIndexChanged, this, &Preview::readControls);
@@ -265,6 +272,7 @@ void Preview::reset()
     mColumns.clear();
     mColumnKeeping.clear();
     mColumnX.clear();
+    mColumnOfBody.clear();
     mFrame = QRectF();
     mMinFrame = QRectF();
     for (std::size_t k = 0; k < mAssets.size(); ++k)
@@ -299,7 +307,7 @@ void Preview::reset()
             mColumnX.push_back(x - e.low.x);
             x += e.high.x - e.low.x + gap;
         }
-        // Copy by copy, left to right, so that body k is in column k % columns.
+        // Copy by copy, left to right.
         std::vector<double> bottom(mColumns.size(), drop);
         double top = 0.0;
         for (int copy = 0; copy < mCopies; ++copy) {
@@ -340,6 +348,7 @@ double Preview::addCopy(std::size_t column, double bottom)
     body.damping_scale = mDampingScale;
     body.shape_keeping = mColumnKeeping[column];
     mWorld->add_body(asset, body);
+    mColumnOfBody.push_back(column);
     return bottom + e.high.y - e.low.y;
 }
 
@@ -354,7 +363,7 @@ void Preview::dropAnother()
         const Body& body = world.bodies()[b];
         for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p)
             if (std::isfinite(world.positions_y()[p]))
-                high[b % columns] = std::max(high[b % columns], world.positions_y()[p]);
+                high[mColumnOfBody[b]] = std::max(high[mColumnOfBody[b]], world.positions_y()[p]);
     }
     try {
         for (std::size_t c = 0; c < columns; ++c) addCopy(c, std::max(high[c], 0.0) + stackGapFactor * mSize);
@@ -364,6 +373,29 @@ void Preview::dropAnother()
         return;
     }
     mCopies += 1;
+    const QSignalBlocker blocker(mCopiesBox);
+    mCopiesBox->setValue(mCopies);
+    emit worldChanged();
+}
+
+void Preview::takeOneOut()
+{
+    if (!mWorld || mColumns.empty() || mCopies <= 1) return;
+    // The lowest body of each column (by its bounding box), then out they go, last index first.
+    std::vector<std::size_t> lowest(mColumns.size(), mColumnOfBody.size());
+    const std::span<const Body> bodies = mWorld->bodies();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+        std::size_t& low = lowest[mColumnOfBody[b]];
+        if (low == bodies.size() ||
+            mWorld->bounding_box(bodies[b].id).min.y < mWorld->bounding_box(bodies[low].id).min.y)
+            low = b;
+    }
+    std::sort(lowest.begin(), lowest.end());
+    for (auto k = lowest.rbegin(); k != lowest.rend(); ++k) {
+        mWorld->destroy_body(mWorld->bodies()[*k].id);
+        mColumnOfBody.erase(mColumnOfBody.begin() + static_cast<std::ptrdiff_t>(*k));
+    }
+    mCopies -= 1;
     const QSignalBlocker blocker(mCopiesBox);
     mCopiesBox->setValue(mCopies);
     emit worldChanged();

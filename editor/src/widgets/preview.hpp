@@ -76,6 +76,9 @@ public slots:
     // Drops one more copy of each pane's body into the running world, above the highest particle of
     // its column so that it lands on the others; one more copy after a reset.
     void dropAnother();
+    // Takes the lowest copy of each pane's body out of the running world (World::destroy_body), so
+    // that the ones stacked on it fall; keeps at least one copy.
+    void takeOneOut();
 
 signals:
     // The world advanced or was rebuilt.
@@ -104,6 +107,7 @@ private:
     std::vector<const Asset*> mColumns;
     std::vector<ShapeKeeping> mColumnKeeping;
     std::vector<double> mColumnX;
+    std::vector<std::size_t> mColumnOfBody; // per body, in World::bodies() order: its column
     double mSize = 0.0;
     QRectF mFrame;
     QRectF mMinFrame; // the ground and one copy per column at its drop position

@@ -124,7 +124,8 @@ public:
     // Bodies asleep now.
     std::size_t sleeping_bodies() const;
 
-    // Adds a body made from a validated asset; returns its id. Throws meko::Error on a bad definition.
+    // Adds a body made from an asset; returns its id. Throws meko::Error on a bad definition, or an
+    // asset that validate_asset would refuse for what the world reads (its text fields are not read).
     BodyId add_body(const Asset& asset, const BodyDef& def = default_body_def());
     // Removes a body: its particles, springs, hull and triangles leave the arrays, the bodies after it
     // move down (Body ranges, particle and spring indices, positions in bodies()), the bodies it

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "asset/asset_validate.hpp"
 #include "asset/json_syntax.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
@@ -76,11 +77,21 @@ bool is_non_negative_finite(double v)
 // Checks one asset; every problem names the field as the JSON form spells it.
 class AssetValidator {
 public:
-    AssetValidator(const Asset& asset, std::string_view source) : a(asset), mSource(source) {}
+    // `seen`: scratch for the hull check, kept by the caller so that validating allocates nothing.
+    AssetValidator(const Asset& asset, std::string_view source, std::vector<std::uint8_t>& seen)
+        : a(asset), mSource(source), mSeen(seen)
+    {
+    }
 
     void run() const
     {
         check_texts();
+        run_for_world();
+    }
+
+    // Everything a World reads: all but the text fields (name, generator, parameters).
+    void run_for_world() const
+    {
         check_features();
         check_metrics();
         check_particles();
@@ -136,14 +147,18 @@ private:
     }
 
     // A floating-point field against its table row's range; the message follows from the bounds.
-    void check_in_range(double v, const fields::Range& range, const std::string& field) const
+    // The field's path is put together only for a message.
+    void check_in_range(double v, const fields::Range& range, std::string_view prefix,
+                        std::string_view name) const
     {
+        const auto field = [&] { return std::string(prefix) + std::string(name); };
         if (range.hi == fields::any_finite.hi) {
-            check_finite(v, field);
-            if (v < range.lo) fail(field, "must be >= " + number_text(range.lo) + ", got " + number_text(v));
+            if (!is_finite(v)) fail_not_finite(v, field());
+            if (v < range.lo)
+                fail(field(), "must be >= " + number_text(range.lo) + ", got " + number_text(v));
         } else if (!(v >= range.lo && v <= range.hi)) {
-            fail(field, "must be in [" + number_text(range.lo) + ", " + number_text(range.hi) + "], got " +
-                            number_text(v));
+            fail(field(), "must be in [" + number_text(range.lo) + ", " + number_text(range.hi) + "], got " +
+                              number_text(v));
         }
     }
 
@@ -153,7 +168,7 @@ private:
     {
         fields::for_each_field(table, [&](const auto& field) {
             if constexpr (std::is_same_v<typename std::remove_cvref_t<decltype(field)>::value_type, double>)
-                check_in_range(record.*field.member, field.range, prefix + std::string(field.name));
+                check_in_range(record.*field.member, field.range, prefix, field.name);
         });
     }
 
@@ -302,7 +317,8 @@ private:
         if (a.hull.size() > a.positions.size())
             fail("hull", std::to_string(a.hull.size()) + " entries for " +
                              std::to_string(a.positions.size()) + " particles");
-        std::vector<bool> seen(a.positions.size(), false);
+        std::vector<std::uint8_t>& seen = mSeen;
+        seen.assign(a.positions.size(), 0);
         for (std::size_t k = 0; k < a.hull.size(); ++k) {
             const std::uint32_t index = a.hull[k];
             if (index >= seen.size() || seen[index]) name_bad_hull_entry(k);
@@ -371,6 +387,7 @@ private:
 
     const Asset& a;
     std::string_view mSource;
+    std::vector<std::uint8_t>& mSeen;
 };
 
 } // namespace
@@ -392,7 +409,14 @@ const char* asset_extension(AssetFormat format)
 
 void validate_asset(const Asset& asset, std::string_view source)
 {
-    AssetValidator(asset, source).run();
+    std::vector<std::uint8_t> seen;
+    AssetValidator(asset, source, seen).run();
+}
+
+void detail::validate_asset_for_world(const Asset& asset, std::string_view source,
+                                      std::vector<std::uint8_t>& seen)
+{
+    AssetValidator(asset, source, seen).run_for_world();
 }
 
 } // namespace meko

@@ -23,8 +23,8 @@
 #include <cmath>
 
 #include "body_models/body_models.hpp"
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
@@ -96,23 +96,23 @@ void WorldState::add_body_pressure(const Body& body, const double* x, const doub
         const double fy = half_p * (x[prev] - x[next]);
         mFX[here] += fx;
         mFY[here] += fy;
-        mAX[here] += fx * mInvMass[here];
-        mAY[here] += fy * mInvMass[here];
+        mScratch.ax[here] += fx * mInvMass[here];
+        mScratch.ay[here] += fy * mInvMass[here];
     }
 }
 
 void WorldState::add_pressure_forces(const double* x, const double* y)
 {
-    mPool->parallel_for(mPressureBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+    mPool->parallel_for(mModels.pressure_bodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k) {
-            const std::uint32_t b = mPressureBodies[k];
-            if (!mAsleep[b]) add_body_pressure(mBodies[b], x, y);
+            const std::uint32_t b = mModels.pressure_bodies[k];
+            if (!mSleep.asleep[b]) add_body_pressure(mBodies[b], x, y);
         }
     });
 }
 
-// xpbd: one implicit (Newton) step on the area mode, over the displacements dp in mSX, mSY: the
-// gas's impulse h^2 p(A) moves the hull along the area gradient g by
+// xpbd: one implicit (Newton) step on the area mode, over the displacements dp in mScratch.sx, mScratch.sy:
+// the gas's impulse h^2 p(A) moves the hull along the area gradient g by
 //   dlambda = h^2 p / (1 + h^2 k sum w |g|^2),   dp_i += w_i dlambda g_i,   k = P0 A0 / A^2,
 // which is the explicit impulse for a soft gas and the step to the gas's equilibrium area for a
 // stiff one (XPBD with the gas law linearised about the current area).
@@ -120,10 +120,10 @@ void WorldState::project_xpbd_pressure(const Body& body, double h)
 {
     const std::uint32_t* hull = mHull.data() + body.first_hull;
     const std::uint32_t n = body.hull_count;
-    double* gx = mAreaGradX.data() + body.first_hull;
-    double* gy = mAreaGradY.data() + body.first_hull;
-    const auto px = [&](std::uint32_t p) { return mX[p] + mSX[p]; };
-    const auto py = [&](std::uint32_t p) { return mY[p] + mSY[p]; };
+    double* gx = mModels.area_grad_x.data() + body.first_hull;
+    double* gy = mModels.area_grad_y.data() + body.first_hull;
+    const auto px = [&](std::uint32_t p) { return mX[p] + mScratch.sx[p]; };
+    const auto py = [&](std::uint32_t p) { return mY[p] + mScratch.sy[p]; };
     const double ox = px(hull[0]), oy = py(hull[0]);
     double twice = 0.0, gradient = 0.0;
     for (std::uint32_t k = 0; k < n; ++k) {
@@ -136,8 +136,8 @@ void WorldState::project_xpbd_pressure(const Body& body, double h)
     const double stiffness = gas_stiffness(body, 0.5 * twice);
     const double dlambda = h * h * gauge_pressure(body, 0.5 * twice) / (1.0 + h * h * stiffness * gradient);
     for (std::uint32_t k = 0; k < n; ++k) {
-        mSX[hull[k]] += mInvMass[hull[k]] * dlambda * gx[k];
-        mSY[hull[k]] += mInvMass[hull[k]] * dlambda * gy[k];
+        mScratch.sx[hull[k]] += mInvMass[hull[k]] * dlambda * gx[k];
+        mScratch.sy[hull[k]] += mInvMass[hull[k]] * dlambda * gy[k];
     }
 }
 
@@ -149,19 +149,19 @@ void WorldState::assemble_implicit_pressure(std::uint32_t b, double h)
     const Body& body = mBodies[b];
     const std::uint32_t* hull = mHull.data() + body.first_hull;
     const std::uint32_t n = body.hull_count;
-    mGasStiffness[b] = h * h * gas_stiffness(body, loop_area(hull, n, mX.data(), mY.data()));
+    mModels.gas_stiffness[b] = h * h * gas_stiffness(body, loop_area(hull, n, mX.data(), mY.data()));
     double gv = 0.0;
     for (std::uint32_t k = 0; k < n; ++k) {
         const std::uint32_t prev = hull[(k + n - 1) % n], here = hull[k], next = hull[(k + 1) % n];
         const double gx = 0.5 * (mY[next] - mY[prev]), gy = 0.5 * (mX[prev] - mX[next]);
-        mAreaGradX[body.first_hull + k] = gx;
-        mAreaGradY[body.first_hull + k] = gy;
+        mModels.area_grad_x[body.first_hull + k] = gx;
+        mModels.area_grad_y[body.first_hull + k] = gy;
         gv += gx * mVX[here] + gy * mVY[here];
     }
-    double* bx = mCG.data();
+    double* bx = mScratch.cg.data();
     for (std::uint32_t k = 0; k < n; ++k) {
-        bx[6 * hull[k]] -= mGasStiffness[b] * gv * mAreaGradX[body.first_hull + k];
-        bx[6 * hull[k] + 1] -= mGasStiffness[b] * gv * mAreaGradY[body.first_hull + k];
+        bx[6 * hull[k]] -= mModels.gas_stiffness[b] * gv * mModels.area_grad_x[body.first_hull + k];
+        bx[6 * hull[k] + 1] -= mModels.gas_stiffness[b] * gv * mModels.area_grad_y[body.first_hull + k];
     }
 }
 
@@ -169,13 +169,13 @@ void WorldState::apply_implicit_pressure(std::uint32_t b, std::size_t d, std::si
 {
     const Body& body = mBodies[b];
     const std::uint32_t* hull = mHull.data() + body.first_hull;
-    const double* gx = mAreaGradX.data() + body.first_hull;
-    const double* gy = mAreaGradY.data() + body.first_hull;
-    double* cg = mCG.data();
+    const double* gx = mModels.area_grad_x.data() + body.first_hull;
+    const double* gy = mModels.area_grad_y.data() + body.first_hull;
+    double* cg = mScratch.cg.data();
     double gd = 0.0;
     for (std::uint32_t k = 0; k < body.hull_count; ++k)
         gd += gx[k] * cg[6 * hull[k] + d] + gy[k] * cg[6 * hull[k] + d + 1];
-    const double scaled = mGasStiffness[b] * gd;
+    const double scaled = mModels.gas_stiffness[b] * gd;
     for (std::uint32_t k = 0; k < body.hull_count; ++k) {
         cg[6 * hull[k] + out] += scaled * gx[k];
         cg[6 * hull[k] + out + 1] += scaled * gy[k];
@@ -187,7 +187,7 @@ void WorldState::apply_implicit_pressure(std::uint32_t b, std::size_t d, std::si
 double WorldState::gas_energy() const
 {
     double sum = 0.0;
-    for (const std::uint32_t b : mPressureBodies) {
+    for (const std::uint32_t b : mModels.pressure_bodies) {
         const Body& body = mBodies[b];
         const double area = loop_area(mHull.data() + body.first_hull, body.hull_count, mX.data(), mY.data());
         const double a0 = body.rest_area, as = linear_fraction * a0;

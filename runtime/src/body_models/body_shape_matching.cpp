@@ -23,8 +23,8 @@
 #include <cmath>
 
 #include "body_models/body_models.hpp"
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
@@ -71,19 +71,16 @@ void WorldState::add_body_models(std::span<const Vec2> rest)
 {
     const auto index = static_cast<std::uint32_t>(mBodies.size() - 1);
     const Body& body = mBodies.back();
-    if (body.model.pressure > 0.0) mPressureBodies.push_back(index);
-    mGasStiffness.resize(mBodies.size(), 0.0);
-    mAreaGradX.resize(mHull.size(), 0.0);
-    mAreaGradY.resize(mHull.size(), 0.0);
+    if (body.model.pressure > 0.0) mModels.pressure_bodies.push_back(index);
     if (!(body.model.shape_stiffness > 0.0)) return;
     ShapeMatch match;
     match.body = index;
-    match.first_rest = static_cast<std::uint32_t>(mShapeRestX.size());
+    match.first_rest = static_cast<std::uint32_t>(mModels.shape_rest_x.size());
     double xx = 0.0, xy = 0.0, yy = 0.0;
     for (std::uint32_t k = 0; k < body.particle_count; ++k) {
         const double m = mMass[body.first_particle + k];
-        mShapeRestX.push_back(rest[k].x);
-        mShapeRestY.push_back(rest[k].y);
+        mModels.shape_rest_x.push_back(rest[k].x);
+        mModels.shape_rest_y.push_back(rest[k].y);
         xx += m * rest[k].x * rest[k].x;
         xy += m * rest[k].x * rest[k].y;
         yy += m * rest[k].y * rest[k].y;
@@ -92,7 +89,7 @@ void WorldState::add_body_models(std::span<const Vec2> rest)
     match.aqq_xx = yy / det;
     match.aqq_xy = -xy / det;
     match.aqq_yy = xx / det;
-    mShapeMatches.push_back(match);
+    mModels.shape_matches.push_back(match);
 }
 
 void WorldState::match_shape(const ShapeMatch& match, double h)
@@ -104,8 +101,8 @@ void WorldState::match_shape(const ShapeMatch& match, double h)
     double* __restrict y = mY.data() + body.first_particle;
     double* __restrict vx = mVX.data() + body.first_particle;
     double* __restrict vy = mVY.data() + body.first_particle;
-    const double* __restrict qx = mShapeRestX.data() + match.first_rest;
-    const double* __restrict qy = mShapeRestY.data() + match.first_rest;
+    const double* __restrict qx = mModels.shape_rest_x.data() + match.first_rest;
+    const double* __restrict qy = mModels.shape_rest_y.data() + match.first_rest;
     // One pass for the centre and the moment matrix. As sum m q = 0, A_pq = sum m (x - o) q^T for any
     // origin o: the first particle, so that far from the origin no digits are lost.
     const double ox = x[0], oy = y[0];
@@ -135,9 +132,9 @@ void WorldState::match_shape(const ShapeMatch& match, double h)
 
 void WorldState::match_shapes(double h)
 {
-    mPool->parallel_for(mShapeMatches.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+    mPool->parallel_for(mModels.shape_matches.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k) {
-            if (!mAsleep[mShapeMatches[k].body]) match_shape(mShapeMatches[k], h);
+            if (!mSleep.asleep[mModels.shape_matches[k].body]) match_shape(mModels.shape_matches[k], h);
         }
     });
 }

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "meko/internal/collision.hpp"
 #include "contact/orientation_filter.hpp"
+#include "meko/internal/collision.hpp"
 
 namespace meko {
 namespace {

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <limits>
 
-#include "meko/internal/collision.hpp"
 #include "contact/orientation_filter.hpp"
+#include "meko/internal/collision.hpp"
 
 // Exact orientation for double inputs: a floating-point filter with Shewchuk's error bound, and an
 // exact expansion sum when the filter cannot decide. Exact signs make every collision decision

@@ -2,9 +2,9 @@
 #include <atomic>
 #include <cmath>
 
-#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 // Bodies apart: when body contact finds no pair of overlapping boxes, each body gets a room, its
 // box grown by a margin shared by all (under half the smallest gap between two boxes that could
@@ -31,21 +31,23 @@ double separation(const Box& a, const Box& b)
 
 // A margin shared by every body such that the boxes grown by it do not overlap (for the pairs the
 // sweep looks at, sweep_looks_at): under half the smallest separation, at most the smallest box's
-// size. Zero when two such boxes are too close. mBodyOrder is sorted by box min x.
+// size. Zero when two such boxes are too close. mContacts.order is sorted by box min x.
 double WorldState::room_margin() const
 {
     double limit = INFINITY;
-    for (const Box& b : mBodyBoxes) limit = std::min(limit, std::max(b.max.x - b.min.x, b.max.y - b.min.y));
+    for (const Box& b : mContacts.boxes)
+        limit = std::min(limit, std::max(b.max.x - b.min.x, b.max.y - b.min.y));
     double closest = 2.0 * limit;
     double scale = 0.0;
-    for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
-        const Box& box = mBodyBoxes[mBodyOrder[i]];
+    for (std::size_t i = 0; i < mContacts.order.size(); ++i) {
+        const Box& box = mContacts.boxes[mContacts.order[i]];
         scale = std::max(
             {scale, std::abs(box.min.x), std::abs(box.min.y), std::abs(box.max.x), std::abs(box.max.y)});
-        for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
-            const Box& other = mBodyBoxes[mBodyOrder[j]];
-            if (other.min.x - box.max.x >= closest) break;               // and so are the boxes after it
-            if (!sweep_looks_at(mBodyOrder[i], mBodyOrder[j])) continue; // waking a sleeper ends the rooms
+        for (std::size_t j = i + 1; j < mContacts.order.size(); ++j) {
+            const Box& other = mContacts.boxes[mContacts.order[j]];
+            if (other.min.x - box.max.x >= closest) break; // and so are the boxes after it
+            if (!sweep_looks_at(mContacts.order[i], mContacts.order[j]))
+                continue; // waking a sleeper ends the rooms
             closest = std::min(closest, separation(box, other));
         }
     }
@@ -56,66 +58,66 @@ double WorldState::room_margin() const
 // After a pair sweep that found nothing: gives every body its room, unless bodies are too close.
 void WorldState::keep_bodies_apart()
 {
-    if (mStepCount < mApartRetryStep || mDef.contact.self) return;
+    if (mStepCount < mContacts.apart_retry_step || mDef.contact.self) return;
     const double margin = room_margin();
     if (!(margin > 0.0) || !std::isfinite(margin)) {
-        mApartRetryStep = mStepCount + retry_steps;
+        mContacts.apart_retry_step = mStepCount + retry_steps;
         return;
     }
     for (std::size_t k = 0; k < mBodies.size(); ++k) {
-        mBodyRoom[k] = grown(mBodyBoxes[k], margin);
-        mBodyRoomSlack[k] = margin;
+        mContacts.room[k] = grown(mContacts.boxes[k], margin);
+        mContacts.room_slack[k] = margin;
     }
-    mBodiesApart = true;
+    mContacts.apart = true;
 }
 
 // Whether every body is still inside its room after this step's moves; the pair sweep can then be
 // skipped. A body found outside ends the rooms (the sweep runs, and gives new ones).
-bool WorldState::bodies_still_apart()
+bool WorldState::bodies_still_apart(double drift)
 {
-    if (!mBodiesApart) return false;
+    if (!mContacts.apart) return false;
     std::atomic<bool> apart{true};
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [&](std::size_t begin, std::size_t end, unsigned) {
                             for (std::size_t k = begin; k < end && apart.load(std::memory_order_relaxed);
                                  ++k) {
-                                if (!body_in_room(static_cast<std::uint32_t>(k)))
+                                if (!body_in_room(static_cast<std::uint32_t>(k), drift))
                                     apart.store(false, std::memory_order_relaxed);
                             }
                         });
-    mBodiesApart = apart.load();
-    return mBodiesApart;
+    mContacts.apart = apart.load();
+    return mContacts.apart;
 }
 
-bool WorldState::body_in_room(std::uint32_t k)
+bool WorldState::body_in_room(std::uint32_t k, double drift)
 {
-    if (mAsleep[k]) return true; // a sleeping body does not move
+    if (mSleep.asleep[k]) return true; // a sleeping body does not move
     // Moved by the integrator alone: by at most its drift bound (plus rounding) in x and in y.
-    const bool integrated_only = mObstacles.empty() || mBodyClearStep[k] == mStepCount;
-    const double used = mStepDrift * (1.0 + 1e-9) + 1e-12;
-    if (integrated_only && mBodyRoomSlack[k] > used) {
-        mBodyRoomSlack[k] -= used;
+    const bool integrated_only = mObstacles.empty() || mObstacleContact.clear_step[k] == mStepCount;
+    const double used = drift * (1.0 + 1e-9) + 1e-12;
+    if (integrated_only && mContacts.room_slack[k] > used) {
+        mContacts.room_slack[k] -= used;
         return true;
     }
-    if (mBodyBoundsStep[k] != mStepCount) { // the obstacle pass moved it, or did not box it
+    if (mObstacleContact.bounds_step[k] != mStepCount) { // the obstacle pass moved it, or did not box it
         const Body& body = mBodies[k];
         const std::uint32_t first = body.first_particle;
         // The boxes are exact for finite positions only (particle_bounds.hpp); a body that is not
         // finite ends the rooms, and the sweep does what it always did.
         if (!all_finite(&mX[first], &mY[first], &mVX[first], &mVY[first], body.particle_count)) return false;
-        const ParticleBounds bounds =
-            particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
-        mBodySwept[k] = bounds.swept;
-        mBodyEnd[k] = bounds.end;
-        mBodyBoundsStep[k] = mStepCount;
+        const ParticleBounds bounds = particle_bounds(&mScratch.x0[first], &mScratch.y0[first], &mX[first],
+                                                      &mY[first], body.particle_count);
+        mObstacleContact.swept[k] = bounds.swept;
+        mObstacleContact.end[k] = bounds.end;
+        mObstacleContact.bounds_step[k] = mStepCount;
     }
-    const Box& room = mBodyRoom[k];
-    const Box swept = grown(mBodySwept[k], mContactReach);
+    const Box& room = mContacts.room[k];
+    const Box swept = grown(mObstacleContact.swept[k], mContacts.reach);
     const bool inside = swept.min.x >= room.min.x && swept.min.y >= room.min.y && swept.max.x <= room.max.x &&
                         swept.max.y <= room.max.y;
     if (!inside) return false;
-    const Box end = grown(mBodyEnd[k], mContactReach);
-    mBodyRoomSlack[k] = std::min(
+    const Box end = grown(mObstacleContact.end[k], mContacts.reach);
+    mContacts.room_slack[k] = std::min(
         {end.min.x - room.min.x, end.min.y - room.min.y, room.max.x - end.max.x, room.max.y - end.max.y});
     return true;
 }

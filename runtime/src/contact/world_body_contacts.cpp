@@ -4,9 +4,9 @@
 
 #include "contact/edge_contact.hpp"
 #include "meko/internal/collision.hpp"
-#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 // Body contact: hull particles of one body against the hull edges of another (and of itself with
 // self-contact), and obstacle corners against hull edges. Each step, after the obstacle contacts:
@@ -98,7 +98,7 @@ void consider_nearest(EdgeChoice& choice, std::uint32_t h, Vec2 p0, Vec2 p1, Vec
     take_if_nearest(choice, h, p0, p1, a1, b1, closest, d2);
 }
 
-// A body's hull edges this step as separate arrays (WorldState::HullEdgeArrays, from its first edge).
+// A body's hull edges this step as separate arrays (HullEdgeArrays, from its first edge).
 struct EdgeArrays {
     const double *min_x, *min_y, *max_x, *max_y;
     const double *end_ax, *end_ay, *end_bx, *end_by;
@@ -245,13 +245,8 @@ bool WorldState::sweep_looks_at(std::uint32_t a, std::uint32_t b) const
 {
     const Body& p = mBodies[a];
     const Body& q = mBodies[b];
-    return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 && !(mAsleep[a] && mAsleep[b]);
-}
-
-void WorldState::HullEdgeArrays::resize(std::size_t count)
-{
-    for (std::vector<double>* v : {&min_x, &min_y, &max_x, &max_y, &end_ax, &end_ay, &end_bx, &end_by})
-        v->resize(count);
+    return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 &&
+           !(mSleep.asleep[a] && mSleep.asleep[b]);
 }
 
 void WorldState::update_body_boxes(bool pairs)
@@ -270,23 +265,23 @@ void WorldState::update_body_box(std::uint32_t k, bool pairs)
 {
     // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without a
     // pair sweep, nothing needs its boxes.
-    if (!pairs && mBodyClearStep[k] == mStepCount) return;
+    if (!pairs && mObstacleContact.clear_step[k] == mStepCount) return;
     const Body& body = mBodies[k];
     const std::uint32_t first = body.first_particle;
-    const ParticleBounds bounds =
-        mBodyBoundsStep[k] == mStepCount
-            ? ParticleBounds{mBodySwept[k], mBodyEnd[k]}
-            : particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
-    const double r = mContactReach;
+    const ParticleBounds bounds = mObstacleContact.bounds_step[k] == mStepCount
+                                      ? ParticleBounds{mObstacleContact.swept[k], mObstacleContact.end[k]}
+                                      : particle_bounds(&mScratch.x0[first], &mScratch.y0[first], &mX[first],
+                                                        &mY[first], body.particle_count);
+    const double r = mContacts.reach;
     // Grown a little, so that no rounding of the inside test's crossings can reach beyond it.
-    mBodyEndBoxes[k] = grown(bounds.end, r);
-    mBodyBoxes[k] = grown(bounds.swept, r);
+    mContacts.end_boxes[k] = grown(bounds.end, r);
+    mContacts.boxes[k] = grown(bounds.swept, r);
     // An obstacle corner inside the box: the body's edges are needed this step.
-    const Box& box = mBodyBoxes[k];
-    auto c = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
+    const Box& box = mContacts.boxes[k];
+    auto c = std::lower_bound(mContacts.corners.begin(), mContacts.corners.end(), box.min.x,
                               [](Vec2 corner, double x) { return corner.x < x; });
-    for (; c != mCorners.end() && c->x <= box.max.x && !mBodyNeedsEdges[k]; ++c)
-        mBodyNeedsEdges[k] = c->y >= box.min.y && c->y <= box.max.y;
+    for (; c != mContacts.corners.end() && c->x <= box.max.x && !mContacts.needs_edges[k]; ++c)
+        mContacts.needs_edges[k] = c->y >= box.min.y && c->y <= box.max.y;
 }
 
 // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has turned
@@ -296,7 +291,7 @@ void WorldState::update_body_turn(std::uint32_t k)
 {
     const double area = hull_area(static_cast<std::uint32_t>(k));
     const double flat = 0.1 * mBodies[k].rest_area;
-    mBodyTurn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
+    mContacts.turn[k] = area > flat ? 1 : (area < -flat ? -1 : 0);
 }
 
 // The hull edges of a body that may touch something this step, and the obstacles around it.
@@ -304,16 +299,20 @@ void WorldState::prepare_body_edges(std::uint32_t k)
 {
     const Body& body = mBodies[k];
     // Edges run with the body's inside on their left, so a mirrored hull is walked backwards.
-    const bool mirrored = mBodyTurn[k] < 0;
+    const bool mirrored = mContacts.turn[k] < 0;
     const std::uint32_t* hull = &mHull[body.first_hull];
     for (std::uint32_t h = 0; h < body.hull_count; ++h) {
         std::uint32_t a = hull[h];
         std::uint32_t b = hull[h + 1 == body.hull_count ? 0 : h + 1];
         if (mirrored) std::swap(a, b);
         const std::uint32_t index = body.first_hull + h;
-        const HullEdge& e =
-            mHullEdges[index] = {{mX0[a], mY0[a]}, {mX[a], mY[a]}, {mX0[b], mY0[b]}, {mX[b], mY[b]}, a, b};
-        HullEdgeArrays& arrays = mHullEdgeArrays;
+        const HullEdge& e = mContacts.hull_edges[index] = {{mScratch.x0[a], mScratch.y0[a]},
+                                                           {mX[a], mY[a]},
+                                                           {mScratch.x0[b], mScratch.y0[b]},
+                                                           {mX[b], mY[b]},
+                                                           a,
+                                                           b};
+        HullEdgeArrays& arrays = mContacts.hull_edge_arrays;
         arrays.min_x[index] = std::min({e.a0.x, e.a1.x, e.b0.x, e.b1.x});
         arrays.min_y[index] = std::min({e.a0.y, e.a1.y, e.b0.y, e.b1.y});
         arrays.max_x[index] = std::max({e.a0.x, e.a1.x, e.b0.x, e.b1.x});
@@ -325,9 +324,9 @@ void WorldState::prepare_body_edges(std::uint32_t k)
     }
     // A box around the body, half its size wider, and the obstacles that touch it: a contact move
     // that stays inside the box can touch only those.
-    const Box& box = mBodyBoxes[k];
+    const Box& box = mContacts.boxes[k];
     const Box around = grown(box, 0.5 * std::max(box.max.x - box.min.x, box.max.y - box.min.y));
-    ObstaclesAround& near = mBodyObstacles[k];
+    ObstaclesAround& near = mContacts.obstacles_around[k];
     near.box = around;
     near.count = 0;
     mObstacles.visit_near(around.min, around.max, [&near](std::uint32_t segment) {
@@ -342,8 +341,8 @@ void WorldState::prepare_body_edges(std::uint32_t k)
 
 bool WorldState::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const
 {
-    const Vec2 from{mX0[particle], mY0[particle]};
-    const ObstaclesAround& near = mBodyObstacles[body];
+    const Vec2 from{mScratch.x0[particle], mScratch.y0[particle]};
+    const ObstaclesAround& near = mContacts.obstacles_around[body];
     const Box& b = near.box; // holds the particle's start position
     if (moved.x >= b.min.x && moved.x <= b.max.x && moved.y >= b.min.y && moved.y <= b.max.y &&
         near.count != ObstaclesAround::too_many) {
@@ -356,7 +355,7 @@ bool WorldState::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 
         }
         if (!touches) return true;
     }
-    return path_is_clear(mObstacles, from, moved, mBodyStartCentres[body]);
+    return path_is_clear(mObstacles, from, moved, mObstacleContact.start_centres[body]);
 }
 
 // Insertion sort by box min x, ties by index (so the order depends only on this step's boxes):
@@ -364,34 +363,35 @@ bool WorldState::move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 
 void WorldState::sort_bodies_by_box()
 {
     const auto after = [this](std::uint32_t a, std::uint32_t b) {
-        const double xa = mBodyBoxes[a].min.x;
-        const double xb = mBodyBoxes[b].min.x;
+        const double xa = mContacts.boxes[a].min.x;
+        const double xb = mContacts.boxes[b].min.x;
         return xa > xb || (xa == xb && a > b);
     };
-    for (std::size_t k = 1; k < mBodyOrder.size(); ++k) {
-        const std::uint32_t body = mBodyOrder[k];
+    for (std::size_t k = 1; k < mContacts.order.size(); ++k) {
+        const std::uint32_t body = mContacts.order[k];
         std::size_t j = k;
-        while (j > 0 && after(mBodyOrder[j - 1], body)) {
-            mBodyOrder[j] = mBodyOrder[j - 1];
+        while (j > 0 && after(mContacts.order[j - 1], body)) {
+            mContacts.order[j] = mContacts.order[j - 1];
             --j;
         }
-        mBodyOrder[j] = body;
+        mContacts.order[j] = body;
     }
 }
 
 void WorldState::detect_particle_contacts(std::uint32_t particle, std::uint32_t own, std::uint32_t other,
-                                     std::vector<EdgeContact>& out) const
+                                          std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[other];
-    const Vec2 p0{mX0[particle], mY0[particle]};
+    const Vec2 p0{mScratch.x0[particle], mScratch.y0[particle]};
     const Vec2 p1{mX[particle], mY[particle]};
     const bool self = own == other;
-    if (mBodyTurn[other] == 0 || (!self && !boxes_overlap(path_box(p0, p1), mBodyBoxes[other]))) return;
-    const HullEdge* edges = &mHullEdges[body.first_hull];
+    if (mContacts.turn[other] == 0 || (!self && !boxes_overlap(path_box(p0, p1), mContacts.boxes[other])))
+        return;
+    const HullEdge* edges = &mContacts.hull_edges[body.first_hull];
     EdgeChoice choice;
     const std::uint32_t skip = self ? particle : no_particle;
-    if (!choose_edge(p0, p1, edges, edge_arrays(mHullEdgeArrays, body.first_hull), body.hull_count, skip,
-                     self, mContactReach, mBodyEndBoxes[other], choice))
+    if (!choose_edge(p0, p1, edges, edge_arrays(mContacts.hull_edge_arrays, body.first_hull), body.hull_count,
+                     skip, self, mContacts.reach, mContacts.end_boxes[other], choice))
         return;
     const HullEdge& e = edges[choice.edge];
     EdgeContact contact;
@@ -405,7 +405,7 @@ void WorldState::detect_particle_contacts(std::uint32_t particle, std::uint32_t 
 }
 
 void WorldState::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
-                                 std::vector<EdgeContact>& out) const
+                                      std::vector<EdgeContact>& out) const
 {
     const Body& a = mBodies[first];
     if (first == second) {
@@ -416,12 +416,12 @@ void WorldState::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
     const Body& b = mBodies[second];
     const std::uint32_t pairs[2][2] = {{first, second}, {second, first}};
     for (const auto& [from, to] : pairs) {
-        if (mBodyTurn[to] == 0) continue; // a body crushed flat pushes nothing out
+        if (mContacts.turn[to] == 0) continue; // a body crushed flat pushes nothing out
         const Body& body = from == first ? a : b;
-        const Box& target = mBodyBoxes[to];
+        const Box& target = mContacts.boxes[to];
         for (std::uint32_t h = body.first_hull; h < body.first_hull + body.hull_count; ++h) {
             const std::uint32_t p = mHull[h];
-            if (!boxes_overlap(path_box({mX0[p], mY0[p]}, {mX[p], mY[p]}), target)) continue;
+            if (!boxes_overlap(path_box({mScratch.x0[p], mScratch.y0[p]}, {mX[p], mY[p]}), target)) continue;
             detect_particle_contacts(p, from, to, out);
         }
     }
@@ -430,16 +430,18 @@ void WorldState::detect_pair_contacts(std::uint32_t first, std::uint32_t second,
 void WorldState::detect_corner_contacts(std::uint32_t index, std::vector<EdgeContact>& out) const
 {
     const Body& body = mBodies[index];
-    const Box& box = mBodyBoxes[index];
-    if (!mBodyNeedsEdges[index] || mBodyTurn[index] == 0 || mAsleep[index]) return; // no corner in its box
-    const HullEdge* edges = &mHullEdges[body.first_hull];
-    const auto first = std::lower_bound(mCorners.begin(), mCorners.end(), box.min.x,
+    const Box& box = mContacts.boxes[index];
+    if (!mContacts.needs_edges[index] || mContacts.turn[index] == 0 || mSleep.asleep[index])
+        return; // no corner in its box
+    const HullEdge* edges = &mContacts.hull_edges[body.first_hull];
+    const auto first = std::lower_bound(mContacts.corners.begin(), mContacts.corners.end(), box.min.x,
                                         [](Vec2 c, double x) { return c.x < x; });
-    for (auto c = first; c != mCorners.end() && c->x <= box.max.x; ++c) {
+    for (auto c = first; c != mContacts.corners.end() && c->x <= box.max.x; ++c) {
         if (c->y < box.min.y || c->y > box.max.y) continue;
         EdgeChoice choice;
-        if (!choose_edge(*c, *c, edges, edge_arrays(mHullEdgeArrays, body.first_hull), body.hull_count,
-                         no_particle, false, mContactReach, mBodyEndBoxes[index], choice))
+        if (!choose_edge(*c, *c, edges, edge_arrays(mContacts.hull_edge_arrays, body.first_hull),
+                         body.hull_count, no_particle, false, mContacts.reach, mContacts.end_boxes[index],
+                         choice))
             continue;
         const HullEdge& e = edges[choice.edge];
         EdgeContact contact;
@@ -454,27 +456,28 @@ void WorldState::detect_corner_contacts(std::uint32_t index, std::vector<EdgeCon
 }
 
 // Runs detect(item, out) for items [0, count) over the workers, each chunk of items into its
-// worker's buffer, then joins the chunks into mEdgeContacts in item order: the contact list (and
+// worker's buffer, then joins the chunks into mContacts.contacts in item order: the contact list (and
 // so the solve) is the same for any number of workers.
 template <class Detect>
 void WorldState::collect_contacts(std::size_t count, Detect&& detect)
 {
     const std::size_t grain = mPool->grain_for(count, 64);
-    mContactChunks.resize((count + grain - 1) / grain);
+    mContacts.chunks.resize((count + grain - 1) / grain);
     mPool->parallel_for(count, grain, [&](std::size_t begin, std::size_t end, unsigned worker) {
-        std::vector<EdgeContact>& out = mWorkerContacts[worker];
+        std::vector<EdgeContact>& out = mContacts.worker_contacts[worker];
         for (std::size_t chunk = begin; chunk < end; chunk += grain) {
             const std::size_t from = out.size();
             for (std::size_t item = chunk; item < std::min(chunk + grain, end); ++item) detect(item, out);
-            mContactChunks[chunk / grain] = {worker, from, out.size()};
+            mContacts.chunks[chunk / grain] = {worker, from, out.size()};
         }
     });
-    for (const ContactChunk& chunk : mContactChunks) {
-        const std::vector<EdgeContact>& from = mWorkerContacts[chunk.worker];
-        mEdgeContacts.insert(mEdgeContacts.end(), from.begin() + static_cast<std::ptrdiff_t>(chunk.begin),
-                             from.begin() + static_cast<std::ptrdiff_t>(chunk.end));
+    for (const ContactChunk& chunk : mContacts.chunks) {
+        const std::vector<EdgeContact>& from = mContacts.worker_contacts[chunk.worker];
+        mContacts.contacts.insert(mContacts.contacts.end(),
+                                  from.begin() + static_cast<std::ptrdiff_t>(chunk.begin),
+                                  from.begin() + static_cast<std::ptrdiff_t>(chunk.end));
     }
-    for (std::vector<EdgeContact>& out : mWorkerContacts) out.clear();
+    for (std::vector<EdgeContact>& out : mContacts.worker_contacts) out.clear();
 }
 
 // Moves a particle for contact unless the straight path from its start of step would then touch an
@@ -485,22 +488,22 @@ void WorldState::move_contact_particle(std::uint32_t particle, std::uint32_t bod
 {
     const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
     if (!mObstacles.empty() && !move_is_clear(particle, body, moved)) {
-        mPinned[particle] = 1;
+        mContacts.pinned[particle] = 1;
         return;
     }
-    mObstacleClearance[body] = 0.0; // moved past the integrator's drift bound
-    mBodyRoomSlack[body] = 0.0;
+    mObstacleContact.clearance[body] = 0.0; // moved past the integrator's drift bound
+    mContacts.room_slack[body] = 0.0;
     mX[particle] = moved.x;
     mY[particle] = moved.y;
 }
 
 void WorldState::solve_edge_contact_positions()
 {
-    const std::size_t count = mEdgeContacts.size();
+    const std::size_t count = mContacts.contacts.size();
     for (int iteration = 0; iteration < position_iterations; ++iteration) {
         // Forward, then backward: symmetric Gauss-Seidel, so the order of contacts biases no direction.
         for (std::size_t k = 0; k < count; ++k) {
-            EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
+            EdgeContact& c = mContacts.contacts[iteration % 2 == 0 ? k : count - 1 - k];
             correct_contact_position(c);
         }
     }
@@ -518,18 +521,18 @@ void WorldState::correct_contact_position(EdgeContact& c)
     const double depth = std::min(contact_skin - dot(p - (a + (b - a) * s), n), c.budget);
     if (!(depth > 0.0)) return;
     c.budget -= depth;
-    const double wp = corner || mPinned[c.particle] ? 0.0 : mInvMass[c.particle];
-    const double wa = mPinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
-    const double wb = mPinned[c.b] ? 0.0 : s * mInvMass[c.b];
+    const double wp = corner || mContacts.pinned[c.particle] ? 0.0 : mInvMass[c.particle];
+    const double wa = mContacts.pinned[c.a] ? 0.0 : (1.0 - s) * mInvMass[c.a];
+    const double wb = mContacts.pinned[c.b] ? 0.0 : s * mInvMass[c.b];
     const double w = wp + (1.0 - s) * wa + s * wb;
     if (!(w > 0.0)) return;
     // Normal: out of the edge. Tangential (static friction, Coulomb-bounded): undo the particle's
     // slide along the edge during this step, so projecting onto a tilted edge does not make
     // resting bodies creep.
     const Vec2 t = perp(n);
-    const Vec2 p0 = corner ? c.corner : Vec2{mX0[c.particle], mY0[c.particle]};
-    const Vec2 a0{mX0[c.a], mY0[c.a]};
-    const Vec2 b0{mX0[c.b], mY0[c.b]};
+    const Vec2 p0 = corner ? c.corner : Vec2{mScratch.x0[c.particle], mScratch.y0[c.particle]};
+    const Vec2 a0{mScratch.x0[c.a], mScratch.y0[c.a]};
+    const Vec2 b0{mScratch.x0[c.b], mScratch.y0[c.b]};
     const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
     const double limit = mDef.contact.friction * depth;
     const Vec2 change = n * depth - t * std::clamp(slide, -limit, limit);
@@ -564,7 +567,7 @@ void WorldState::solve_edge_contact_velocities()
         mVX[c.b] -= impulse.x * kb;
         mVY[c.b] -= impulse.y * kb;
     };
-    for (EdgeContact& c : mEdgeContacts) {
+    for (EdgeContact& c : mContacts.contacts) {
         const Vec2 p = c.particle == no_particle ? c.corner : position(c.particle);
         const Vec2 a = position(c.a);
         const Vec2 b = position(c.b);
@@ -579,10 +582,10 @@ void WorldState::solve_edge_contact_velocities()
         c.tangent_impulse = 0.0;
     }
     const double friction = model.friction;
-    const std::size_t count = mEdgeContacts.size();
+    const std::size_t count = mContacts.contacts.size();
     for (int iteration = 0; iteration < velocity_iterations; ++iteration) {
         for (std::size_t k = 0; k < count; ++k) {
-            EdgeContact& c = mEdgeContacts[iteration % 2 == 0 ? k : count - 1 - k];
+            EdgeContact& c = mContacts.contacts[iteration % 2 == 0 ? k : count - 1 - k];
             // An impulse along the normal changes the relative velocity along the normal only (the
             // three particles take it in one direction), so one relative velocity serves both.
             const Vec2 v = relative_velocity(c);
@@ -602,53 +605,54 @@ void WorldState::solve_edge_contact_velocities()
 void WorldState::resolve_body_contacts(bool pairs)
 {
     mLastBodyContacts = 0;
-    mEdgeContacts.clear();
-    mBodyPairs.clear();
-    std::fill(mBodyNeedsEdges.begin(), mBodyNeedsEdges.end(), std::uint8_t{0});
+    mContacts.contacts.clear();
+    mContacts.pairs.clear();
+    std::fill(mContacts.needs_edges.begin(), mContacts.needs_edges.end(), std::uint8_t{0});
     update_body_boxes(pairs);
     if (pairs) {
         sort_bodies_by_box();
         find_body_pairs();
-        if (mBodyPairs.empty()) keep_bodies_apart();
-        for (const auto& [a, b] : mBodyPairs) mBodyNeedsEdges[a] = mBodyNeedsEdges[b] = 1;
+        if (mContacts.pairs.empty()) keep_bodies_apart();
+        for (const auto& [a, b] : mContacts.pairs) mContacts.needs_edges[a] = mContacts.needs_edges[b] = 1;
     }
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [this](std::size_t begin, std::size_t end, unsigned) {
                             for (std::size_t k = begin; k < end; ++k) {
-                                if (!mBodyNeedsEdges[k]) continue;
+                                if (!mContacts.needs_edges[k]) continue;
                                 update_body_turn(static_cast<std::uint32_t>(k));
                                 prepare_body_edges(static_cast<std::uint32_t>(k));
                             }
                         });
     // Two bodies crushed flat have no edges that push: nothing between them.
-    std::erase_if(mBodyPairs, [this](const auto& pair) {
-        return pair.first != pair.second && mBodyTurn[pair.first] == 0 && mBodyTurn[pair.second] == 0;
+    std::erase_if(mContacts.pairs, [this](const auto& pair) {
+        return pair.first != pair.second && mContacts.turn[pair.first] == 0 &&
+               mContacts.turn[pair.second] == 0;
     });
-    if (!mBodyPairs.empty()) {
-        collect_contacts(mBodyPairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
-            detect_pair_contacts(mBodyPairs[k].first, mBodyPairs[k].second, out);
+    if (!mContacts.pairs.empty()) {
+        collect_contacts(mContacts.pairs.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
+            detect_pair_contacts(mContacts.pairs[k].first, mContacts.pairs[k].second, out);
         });
     }
-    if (!mCorners.empty()) {
+    if (!mContacts.corners.empty()) {
         collect_contacts(mBodies.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_corner_contacts(static_cast<std::uint32_t>(k), out);
         });
     }
-    mLastBodyContacts = static_cast<std::uint32_t>(mEdgeContacts.size());
-    if (mEdgeContacts.empty()) return;
-    if (mSleepingCount > 0) {
+    mLastBodyContacts = static_cast<std::uint32_t>(mContacts.contacts.size());
+    if (mContacts.contacts.empty()) return;
+    if (mSleep.sleeping > 0) {
         // A contact between an awake body and a sleeping one wakes the sleeper's island.
-        for (const EdgeContact& c : mEdgeContacts) {
+        for (const EdgeContact& c : mContacts.contacts) {
             if (c.particle != no_particle) wake_island(c.particle_body);
             wake_island(c.edge_body);
         }
     }
     solve_edge_contact_positions();
     solve_edge_contact_velocities();
-    for (const EdgeContact& c : mEdgeContacts) {
-        if (c.particle != no_particle) mPinned[c.particle] = 0;
-        mPinned[c.a] = 0;
-        mPinned[c.b] = 0;
+    for (const EdgeContact& c : mContacts.contacts) {
+        if (c.particle != no_particle) mContacts.pinned[c.particle] = 0;
+        mContacts.pinned[c.a] = 0;
+        mContacts.pinned[c.b] = 0;
     }
 }
 
@@ -656,19 +660,19 @@ void WorldState::resolve_body_contacts(bool pairs)
 // filters let them touch (and each body with itself under self-contact), in sweep order.
 void WorldState::find_body_pairs()
 {
-    mBodyPairs.clear();
+    mContacts.pairs.clear();
     const bool self = mDef.contact.self;
-    for (std::size_t i = 0; i < mBodyOrder.size(); ++i) {
-        const std::uint32_t a = mBodyOrder[i];
-        const Box& box = mBodyBoxes[a];
-        if (self) mBodyPairs.emplace_back(a, a);
-        for (std::size_t j = i + 1; j < mBodyOrder.size(); ++j) {
-            const std::uint32_t b = mBodyOrder[j];
-            const Box& other = mBodyBoxes[b];
+    for (std::size_t i = 0; i < mContacts.order.size(); ++i) {
+        const std::uint32_t a = mContacts.order[i];
+        const Box& box = mContacts.boxes[a];
+        if (self) mContacts.pairs.emplace_back(a, a);
+        for (std::size_t j = i + 1; j < mContacts.order.size(); ++j) {
+            const std::uint32_t b = mContacts.order[j];
+            const Box& other = mContacts.boxes[b];
             if (other.min.x > box.max.x) break;
             if (other.min.y > box.max.y || box.min.y > other.max.y) continue;
             if (!sweep_looks_at(a, b)) continue;
-            mBodyPairs.emplace_back(std::min(a, b), std::max(a, b));
+            mContacts.pairs.emplace_back(std::min(a, b), std::max(a, b));
         }
     }
 }

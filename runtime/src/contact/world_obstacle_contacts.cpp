@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "meko/internal/collision.hpp"
-#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
@@ -71,11 +71,10 @@ double gather_nearby(const Obstacles& obstacles, double reach, const Box& swept,
 // and end positions (grown by the resting distance) touch no obstacle's box is skipped, and so is
 // each particle of a body near obstacles whose own path is far from them: contact resolution would
 // leave them as they are. Bodies are independent here, so they are split over the workers.
-void WorldState::resolve_obstacle_contacts()
+std::size_t WorldState::resolve_obstacle_contacts(double drift)
 {
     mLastContacts = 0;
-    mClearBodies = 0;
-    if (mObstacles.empty()) return;
+    if (mObstacles.empty()) return 0;
     std::atomic<std::uint32_t> contacts{0};
     std::atomic<std::size_t> clear{0};
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
@@ -83,14 +82,14 @@ void WorldState::resolve_obstacle_contacts()
                             std::uint32_t found = 0;
                             std::size_t skipped = 0;
                             for (std::size_t index = begin; index < end; ++index) {
-                                found += resolve_body_obstacle_contacts(index);
-                                skipped += mBodyClearStep[index] == mStepCount;
+                                found += resolve_body_obstacle_contacts(index, drift);
+                                skipped += mObstacleContact.clear_step[index] == mStepCount;
                             }
                             contacts.fetch_add(found);
                             clear.fetch_add(skipped);
                         });
     mLastContacts = contacts.load();
-    mClearBodies = clear.load();
+    return clear.load();
 }
 
 // Far-field skipping: a body found clear of every obstacle keeps, as its clearance, how far its
@@ -98,55 +97,57 @@ void WorldState::resolve_obstacle_contacts()
 // segment's box. While the drift of the steps since then (the integrator's bound, plus rounding)
 // stays below it, the box test would find nothing again, and the body costs one comparison.
 // Anything else that moves its particles (body contact, a new obstacle) zeroes the clearance.
-bool WorldState::still_clear(std::size_t index)
+bool WorldState::still_clear(std::size_t index, double drift)
 {
-    const double used = mStepDrift * (1.0 + 1e-9) + 1e-12;
-    if (!(mObstacleClearance[index] > used)) return false;
-    mObstacleClearance[index] -= used;
-    mBodyClearStep[index] = mStepCount;
+    const double used = drift * (1.0 + 1e-9) + 1e-12;
+    if (!(mObstacleContact.clearance[index] > used)) return false;
+    mObstacleContact.clearance[index] -= used;
+    mObstacleContact.clear_step[index] = mStepCount;
     return true;
 }
 
-std::uint32_t WorldState::resolve_body_obstacle_contacts(std::size_t index)
+std::uint32_t WorldState::resolve_body_obstacle_contacts(std::size_t index, double drift)
 {
     const double reach = mDef.contact.resting_distance;
-    if (mAsleep[index]) return 0; // still, and it was clear of obstacles when it fell asleep
-    if (still_clear(index)) return 0;
+    if (mSleep.asleep[index]) return 0; // still, and it was clear of obstacles when it fell asleep
+    if (still_clear(index, drift)) return 0;
     const Body& body = mBodies[index];
     const std::uint32_t first = body.first_particle;
     const std::uint32_t end = first + body.particle_count;
-    const ParticleBounds bounds =
-        particle_bounds(&mX0[first], &mY0[first], &mX[first], &mY[first], body.particle_count);
+    const ParticleBounds bounds = particle_bounds(&mScratch.x0[first], &mScratch.y0[first], &mX[first],
+                                                  &mY[first], body.particle_count);
     const bool finite = all_finite(&mX[first], &mY[first], &mVX[first], &mVY[first], body.particle_count);
     NearbySegments nearby;
     // Grown by body contact's reach (never less than the resting distance): a body found clear then
     // has no obstacle corner in the box body contact grows by that reach.
-    const double clear = gather_nearby(mObstacles, mContactReach, bounds.swept, nearby);
+    const double clear = gather_nearby(mObstacles, mContacts.reach, bounds.swept, nearby);
     if (finite && nearby.count == 0) {
         // Nothing here moves the body: body contact can take its boxes as they are.
-        mBodySwept[index] = bounds.swept;
-        mBodyEnd[index] = bounds.end;
-        mBodyBoundsStep[index] = mStepCount;
-        mObstacleClearance[index] = clear;
+        mObstacleContact.swept[index] = bounds.swept;
+        mObstacleContact.end[index] = bounds.end;
+        mObstacleContact.bounds_step[index] = mStepCount;
+        mObstacleContact.clearance[index] = clear;
         return 0;
     }
-    mObstacleClearance[index] = 0.0;
+    mObstacleContact.clearance[index] = 0.0;
     // The side a particle starting exactly on a segment keeps: its body's centre at the start.
     Vec2 weighted;
     double mass = 0.0;
     for (std::uint32_t p = first; p < end; ++p) {
-        weighted += Vec2{mX0[p], mY0[p]} * mMass[p];
+        weighted += Vec2{mScratch.x0[p], mScratch.y0[p]} * mMass[p];
         mass += mMass[p];
     }
-    const Vec2 reference = mass > 0.0 ? weighted / mass : Vec2{mX0[first], mY0[first]};
-    mBodyStartCentres[index] = reference; // body contact judges its moves from the same side
+    const Vec2 reference = mass > 0.0 ? weighted / mass : Vec2{mScratch.x0[first], mScratch.y0[first]};
+    mObstacleContact.start_centres[index] = reference; // body contact judges its moves from the same side
     std::uint32_t contacts = 0;
     for (std::uint32_t p = first; p < end; ++p) {
-        if (finite && !nearby.touch({std::min(mX0[p], mX[p]) - reach, std::min(mY0[p], mY[p]) - reach},
-                                    {std::max(mX0[p], mX[p]) + reach, std::max(mY0[p], mY[p]) + reach}))
+        if (finite &&
+            !nearby.touch({std::min(mScratch.x0[p], mX[p]) - reach, std::min(mScratch.y0[p], mY[p]) - reach},
+                          {std::max(mScratch.x0[p], mX[p]) + reach, std::max(mScratch.y0[p], mY[p]) + reach}))
             continue;
-        const ParticleMove move = resolve_particle_move(mObstacles, mDef.contact, {mX0[p], mY0[p]},
-                                                        {mX[p], mY[p]}, {mVX[p], mVY[p]}, reference);
+        const ParticleMove move =
+            resolve_particle_move(mObstacles, mDef.contact, {mScratch.x0[p], mScratch.y0[p]}, {mX[p], mY[p]},
+                                  {mVX[p], mVY[p]}, reference);
         mX[p] = move.position.x;
         mY[p] = move.position.y;
         mVX[p] = move.velocity.x;

@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
@@ -38,15 +38,15 @@ struct SpringBlock {
 
 } // namespace
 
-// Fills each spring's block and the right-hand side (slots 0, 1 of mCG) of one body.
+// Fills each spring's block and the right-hand side (slots 0, 1 of mScratch.cg) of one body.
 void WorldState::assemble_implicit(const Body& body, double h)
 {
-    auto* blocks = reinterpret_cast<SpringBlock*>(mSpringBlocks.data());
-    double* bx = mCG.data();
+    auto* blocks = reinterpret_cast<SpringBlock*>(mScratch.spring_blocks.data());
+    double* bx = mScratch.cg.data();
     const std::uint32_t first = body.first_particle, end = first + body.particle_count;
     for (std::uint32_t p = first; p < end; ++p) { // h f (gravity and external forces included)
-        bx[6 * p] = h * mMass[p] * mAX[p];
-        bx[6 * p + 1] = h * mMass[p] * mAY[p];
+        bx[6 * p] = h * mMass[p] * mScratch.ax[p];
+        bx[6 * p + 1] = h * mMass[p] * mScratch.ay[p];
     }
     for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
         const std::uint32_t i = mSpringI[s], j = mSpringJ[s];
@@ -77,11 +77,11 @@ void WorldState::assemble_implicit(const Body& body, double h)
     }
 }
 
-// out = A d over one body's particles (d and out are particle-strided views into mCG).
+// out = A d over one body's particles (d and out are particle-strided views into mScratch.cg).
 void WorldState::apply_implicit_matrix(const Body& body, std::size_t d, std::size_t out)
 {
-    const auto* blocks = reinterpret_cast<const SpringBlock*>(mSpringBlocks.data());
-    double* cg = mCG.data();
+    const auto* blocks = reinterpret_cast<const SpringBlock*>(mScratch.spring_blocks.data());
+    double* cg = mScratch.cg.data();
     const std::uint32_t first = body.first_particle, end = first + body.particle_count;
     for (std::uint32_t p = first; p < end; ++p) {
         cg[6 * p + out] = mMass[p] * cg[6 * p + d];
@@ -103,8 +103,8 @@ void WorldState::apply_implicit_matrix(const Body& body, std::size_t d, std::siz
 // The inverse of each particle's 2x2 diagonal block, m I + sum of its springs' blocks.
 void WorldState::invert_implicit_diagonal(const Body& body)
 {
-    const auto* blocks = reinterpret_cast<const SpringBlock*>(mSpringBlocks.data());
-    double* inv = mCGDiagonal.data();
+    const auto* blocks = reinterpret_cast<const SpringBlock*>(mScratch.spring_blocks.data());
+    double* inv = mScratch.cg_diagonal.data();
     const std::uint32_t first = body.first_particle, end = first + body.particle_count;
     for (std::uint32_t p = first; p < end; ++p) {
         inv[3 * p] = mMass[p];
@@ -131,13 +131,13 @@ void WorldState::invert_implicit_diagonal(const Body& body)
     }
 }
 
-// Preconditioned conjugate gradients on one body. mCG holds, per particle, six doubles: the
+// Preconditioned conjugate gradients on one body. mScratch.cg holds, per particle, six doubles: the
 // right-hand side then residual r (0, 1), the search direction (2, 3), and A times it, then the
-// preconditioned residual z (4, 5); mDVX/mDVY hold dv, the starting guess on entry.
+// preconditioned residual z (4, 5); mScratch.dvx/mScratch.dvy hold dv, the starting guess on entry.
 void WorldState::solve_implicit_body(const Body& body)
 {
-    double* cg = mCG.data();
-    const double* inv = mCGDiagonal.data();
+    double* cg = mScratch.cg.data();
+    const double* inv = mScratch.cg_diagonal.data();
     const std::uint32_t first = body.first_particle, end = first + body.particle_count;
     const auto precondition = [&](std::uint32_t p, double& zx, double& zy) {
         zx = inv[3 * p] * cg[6 * p] + inv[3 * p + 1] * cg[6 * p + 1];
@@ -149,11 +149,11 @@ void WorldState::solve_implicit_body(const Body& body)
         double zx = 0.0, zy = 0.0;
         precondition(p, zx, zy);
         rhs_norm += zx * cg[6 * p] + zy * cg[6 * p + 1];
-        cg[6 * p + 2] = mDVX[p];
-        cg[6 * p + 3] = mDVY[p];
+        cg[6 * p + 2] = mScratch.dvx[p];
+        cg[6 * p + 3] = mScratch.dvy[p];
     }
     if (!(rhs_norm > 0.0)) {
-        for (std::uint32_t p = first; p < end; ++p) mDVX[p] = mDVY[p] = 0.0;
+        for (std::uint32_t p = first; p < end; ++p) mScratch.dvx[p] = mScratch.dvy[p] = 0.0;
         return;
     }
     apply_implicit_matrix(body, 2, 4);
@@ -181,8 +181,8 @@ void WorldState::solve_implicit_body(const Body& body)
         const double alpha = rz / pap;
         double next_rz = 0.0;
         for (std::uint32_t p = first; p < end; ++p) {
-            mDVX[p] += alpha * cg[6 * p + 2];
-            mDVY[p] += alpha * cg[6 * p + 3];
+            mScratch.dvx[p] += alpha * cg[6 * p + 2];
+            mScratch.dvy[p] += alpha * cg[6 * p + 3];
             cg[6 * p] -= alpha * cg[6 * p + 4];
             cg[6 * p + 1] -= alpha * cg[6 * p + 5];
             double zx = 0.0, zy = 0.0;
@@ -202,10 +202,11 @@ void WorldState::solve_implicit_body(const Body& body)
 
 void WorldState::integrate_implicit_euler(double h)
 {
-    evaluate(mX.data(), mY.data(), mVX.data(), mVY.data()); // f at the step's start, into mAX, mAY
+    evaluate(mX.data(), mY.data(), mVX.data(),
+             mVY.data()); // f at the step's start, into mScratch.ax, mScratch.ay
     mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t b = begin; b < end; ++b) {
-            if (mAsleep[b]) continue;
+            if (mSleep.asleep[b]) continue;
             const Body& body = mBodies[b];
             assemble_implicit(body, h);
             if (body.model.pressure > 0.0) assemble_implicit_pressure(static_cast<std::uint32_t>(b), h);
@@ -213,10 +214,10 @@ void WorldState::integrate_implicit_euler(double h)
             solve_implicit_body(body);
             const std::uint32_t first = body.first_particle, last = first + body.particle_count;
             for (std::uint32_t p = first; p < last; ++p) {
-                mX0[p] = mX[p];
-                mY0[p] = mY[p];
-                mVX[p] += mDVX[p];
-                mVY[p] += mDVY[p];
+                mScratch.x0[p] = mX[p];
+                mScratch.y0[p] = mY[p];
+                mVX[p] += mScratch.dvx[p];
+                mVY[p] += mScratch.dvy[p];
                 mX[p] += h * mVX[p];
                 mY[p] += h * mVY[p];
             }

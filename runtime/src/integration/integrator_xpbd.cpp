@@ -14,15 +14,15 @@
 
 #include <cmath>
 
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 
 void WorldState::project_xpbd_springs(const Body& body, double h)
 {
-    double* dx = mSX.data();
-    double* dy = mSY.data();
+    double* dx = mScratch.sx.data();
+    double* dy = mScratch.sy.data();
     for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
         const std::uint32_t i = mSpringI[s], j = mSpringJ[s];
         const double ddx = dx[i] - dx[j], ddy = dy[i] - dy[j];
@@ -51,24 +51,24 @@ void WorldState::integrate_xpbd(double h)
     const bool external = !mForcedParticles.empty();
     mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t b = begin; b < end; ++b) {
-            if (mAsleep[b]) continue;
+            if (mSleep.asleep[b]) continue;
             const Body& body = mBodies[b];
             const std::uint32_t first = body.first_particle, last = first + body.particle_count;
             for (std::uint32_t p = first; p < last; ++p) {
                 const double ax = gx + (external ? mExtFX[p] * mInvMass[p] : 0.0);
                 const double ay = gy + (external ? mExtFY[p] * mInvMass[p] : 0.0);
-                mSX[p] = h * (mVX[p] + h * ax);
-                mSY[p] = h * (mVY[p] + h * ay);
+                mScratch.sx[p] = h * (mVX[p] + h * ax);
+                mScratch.sy[p] = h * (mVY[p] + h * ay);
             }
             project_xpbd_springs(body, h);
             if (body.model.pressure > 0.0) project_xpbd_pressure(body, h);
             for (std::uint32_t p = first; p < last; ++p) {
-                mX0[p] = mX[p];
-                mY0[p] = mY[p];
-                mX[p] += mSX[p];
-                mY[p] += mSY[p];
-                mVX[p] = mSX[p] / h;
-                mVY[p] = mSY[p] / h;
+                mScratch.x0[p] = mX[p];
+                mScratch.y0[p] = mY[p];
+                mX[p] += mScratch.sx[p];
+                mY[p] += mScratch.sy[p];
+                mVX[p] = mScratch.sx[p] / h;
+                mVY[p] = mScratch.sy[p] / h;
             }
         }
     });

@@ -2,39 +2,39 @@
 #include <atomic>
 #include <limits>
 
-#include "world/world_state.hpp"
 #include "world/particle_bounds.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 // One integrator step of h for every particle, without contacts. Every method reads the state at
-// the start of the step, keeps the start positions (mX0, mY0: contacts follow the straight path
-// from there) and leaves the new positions and velocities in place; contacts are then resolved
-// once, on the final displacement of the step, so intermediate stages of rk2, rk4 and verlet may
-// evaluate forces at positions beyond an obstacle. Each loop is one pass over particles, split
-// into chunks over the workers: a particle's update reads and writes only that particle.
+// the start of the step, keeps the start positions (mScratch.x0, mScratch.y0: contacts follow the straight
+// path from there) and leaves the new positions and velocities in place; contacts are then resolved once, on
+// the final displacement of the step, so intermediate stages of rk2, rk4 and verlet may evaluate forces at
+// positions beyond an obstacle. Each loop is one pass over particles, split into chunks over the workers: a
+// particle's update reads and writes only that particle.
 
 namespace meko {
 
 template <class Pass>
 void WorldState::for_awake_particles(Pass& pass)
 {
-    mPool->parallel_for(mAwakeRanges.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
+    mPool->parallel_for(mSleep.awake_ranges.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t k = begin; k < end; ++k)
-            pass(std::size_t{mAwakeRanges[k].begin}, std::size_t{mAwakeRanges[k].end});
+            pass(std::size_t{mSleep.awake_ranges[k].begin}, std::size_t{mSleep.awake_ranges[k].end});
     });
 }
 
-void WorldState::integrate(double h)
+double WorldState::integrate(double h)
 {
-    if (mAwakeRangesStale) rebuild_awake_ranges();
+    if (mSleep.awake_ranges_stale) rebuild_awake_ranges();
     double* x = mX.data();
     double* y = mY.data();
     double* vx = mVX.data();
     double* vy = mVY.data();
-    double* x0 = mX0.data();
-    double* y0 = mY0.data();
-    const double* ax = mAX.data();
-    const double* ay = mAY.data();
+    double* x0 = mScratch.x0.data();
+    double* y0 = mScratch.y0.data();
+    const double* ax = mScratch.ax.data();
+    const double* ay = mScratch.ay.data();
     const auto each = [this](auto&& pass) { for_awake_particles(pass); };
     const auto keep_start = [&](std::size_t b, std::size_t e) {
         std::copy(x + b, x + e, x0 + b);
@@ -48,7 +48,6 @@ void WorldState::integrate(double h)
         for (double seen = fastest.load(); v > seen && !fastest.compare_exchange_weak(seen, v);) {
         }
     };
-    mStepDrift = std::numeric_limits<double>::infinity();
     switch (mDef.integrator) {
     case Integrator::paper_euler: // the paper: velocity first, then position with the new velocity
         evaluate(x, y, vx, vy);
@@ -89,8 +88,8 @@ void WorldState::integrate(double h)
         // The second half kick needs forces at the end velocity, unknown yet: damping there is
         // evaluated at the predicted v + h a (off by O(h^2)), which keeps the method second order.
         const double half = 0.5 * h;
-        double* pvx = mSVX.data();
-        double* pvy = mSVY.data();
+        double* pvx = mScratch.svx.data();
+        double* pvy = mScratch.svy.data();
         evaluate(x, y, vx, vy);
         each([&](std::size_t b, std::size_t e) {
             keep_start(b, e);
@@ -114,10 +113,10 @@ void WorldState::integrate(double h)
     }
     case Integrator::rk2: { // explicit midpoint
         const double half = 0.5 * h;
-        double* sx = mSX.data();
-        double* sy = mSY.data();
-        double* svx = mSVX.data();
-        double* svy = mSVY.data();
+        double* sx = mScratch.sx.data();
+        double* sy = mScratch.sy.data();
+        double* svx = mScratch.svx.data();
+        double* svy = mScratch.svy.data();
         evaluate(x, y, vx, vy);
         each([&](std::size_t b, std::size_t e) {
             for (std::size_t p = b; p < e; ++p) {
@@ -146,7 +145,8 @@ void WorldState::integrate(double h)
     const Integrator method = mDef.integrator;
     if (method == Integrator::paper_euler || method == Integrator::euler ||
         method == Integrator::symplectic_euler)
-        mStepDrift = fastest.load() * h;
+        return fastest.load() * h;
+    return std::numeric_limits<double>::infinity();
 }
 
 // Classic fourth order, weights 1 2 2 1.
@@ -157,16 +157,16 @@ void WorldState::integrate_rk4(double h)
     double* y = mY.data();
     double* vx = mVX.data();
     double* vy = mVY.data();
-    double* sx = mSX.data();
-    double* sy = mSY.data();
-    double* svx = mSVX.data();
-    double* svy = mSVY.data();
-    double* kx = mKX.data();
-    double* ky = mKY.data();
-    double* kvx = mKVX.data();
-    double* kvy = mKVY.data();
-    const double* ax = mAX.data();
-    const double* ay = mAY.data();
+    double* sx = mScratch.sx.data();
+    double* sy = mScratch.sy.data();
+    double* svx = mScratch.svx.data();
+    double* svy = mScratch.svy.data();
+    double* kx = mScratch.kx.data();
+    double* ky = mScratch.ky.data();
+    double* kvx = mScratch.kvx.data();
+    double* kvy = mScratch.kvy.data();
+    const double* ax = mScratch.ax.data();
+    const double* ay = mScratch.ay.data();
     const auto each = [this](auto&& pass) { for_awake_particles(pass); };
     evaluate(x, y, vx, vy);
     each([&](std::size_t b, std::size_t e) {
@@ -200,8 +200,8 @@ void WorldState::integrate_rk4(double h)
     evaluate(sx, sy, svx, svy);
     const double sixth = h / 6.0;
     each([&](std::size_t b, std::size_t e) {
-        std::copy(x + b, x + e, mX0.data() + b);
-        std::copy(y + b, y + e, mY0.data() + b);
+        std::copy(x + b, x + e, mScratch.x0.data() + b);
+        std::copy(y + b, y + e, mScratch.y0.data() + b);
         for (std::size_t p = b; p < e; ++p) {
             x[p] += (kx[p] + svx[p]) * sixth;
             y[p] += (ky[p] + svy[p]) * sixth;

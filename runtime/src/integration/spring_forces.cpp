@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 // The source paper's eq. (1) with its damping along the spring (its section 3, docs/paper.md):
 //   u = (p_i - p_j) / |p_i - p_j|,  F_i = (-k (|p_i - p_j| - d) - c (v_i - v_j).u) u,  F_j = -F_i.
@@ -125,7 +125,7 @@ MEKO_SPRING_KERNEL void limited_spring_forces(std::size_t count, const SpringArr
 } // namespace
 
 void WorldState::compute_spring_forces(std::size_t begin, std::size_t end, const double* x, const double* y,
-                                  const double* vx, const double* vy)
+                                       const double* vx, const double* vy)
 {
     // The first run that ends after `begin`; runs are sorted and cover every spring.
     auto run = std::upper_bound(mSpringRuns.begin(), mSpringRuns.end(), begin,
@@ -175,8 +175,8 @@ void WorldState::gather_forces(std::size_t begin, std::size_t end, bool external
         mFX[p] = fx;
         mFY[p] = fy;
         // Gravity is added as an acceleration, not as m g / m, so free fall is exact.
-        mAX[p] = fx * mInvMass[p] + gx;
-        mAY[p] = fy * mInvMass[p] + gy;
+        mScratch.ax[p] = fx * mInvMass[p] + gx;
+        mScratch.ay[p] = fy * mInvMass[p] + gy;
     }
 }
 
@@ -211,7 +211,7 @@ void WorldState::evaluate(const double* x, const double* y, const double* vx, co
     if (few_forced) {
         for (const std::uint32_t p : mForcedParticles) gather_forces(p, p + 1, true);
     }
-    if (!mPressureBodies.empty()) add_pressure_forces(x, y);
+    if (!mModels.pressure_bodies.empty()) add_pressure_forces(x, y);
 }
 
 // Appends the spring lists of a body just added (its particles and springs are the last ones).

@@ -111,7 +111,8 @@ void RenderGeometryBuilder::remove_bodies_from(std::size_t first)
     g.particles.resize(range.first_particle);
     g.fill_indices.resize(range.first_fill_index);
     g.outline.resize(range.first_outline_point);
-    for (int kind = 0; kind < spring_kind_count; ++kind) g.spring_indices[kind].resize(range.first_spring_index[kind]);
+    for (int kind = 0; kind < spring_kind_count; ++kind)
+        g.spring_indices[kind].resize(range.first_spring_index[kind]);
     g.bodies.resize(first);
     mOutlines.erase(mOutlines.begin() + static_cast<std::ptrdiff_t>(first), mOutlines.end());
 }

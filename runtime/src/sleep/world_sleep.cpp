@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <atomic>
 
-#include "world/world_state.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 // Sleeping, Box2D's rule for soft bodies: a body whose every particle has been slower than
 // sleep_speed for sleep_time, together with every body it touched (its contact island), stops
@@ -20,14 +20,14 @@ constexpr std::uint32_t range_grain = 8192; // particles per chunk, as the integ
 
 std::size_t WorldState::sleeping_bodies() const
 {
-    return mSleepingCount;
+    return mSleep.sleeping;
 }
 
 bool WorldState::block_asleep(const ForceBlock& block) const
 {
-    if (mSleepingCount == 0) return false;
+    if (mSleep.sleeping == 0) return false;
     for (std::uint32_t b = block.first_body; b < block.end_body; ++b) {
-        if (!mAsleep[b]) return false;
+        if (!mSleep.asleep[b]) return false;
     }
     return true;
 }
@@ -35,32 +35,32 @@ bool WorldState::block_asleep(const ForceBlock& block) const
 // The awake particles as ranges of at most range_grain, cut the same way whatever the workers.
 void WorldState::rebuild_awake_ranges()
 {
-    mAwakeRanges.clear();
+    mSleep.awake_ranges.clear();
     const auto add = [this](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t b = begin; b < end; b += range_grain)
-            mAwakeRanges.push_back({b, std::min(b + range_grain, end)});
+            mSleep.awake_ranges.push_back({b, std::min(b + range_grain, end)});
     };
     std::uint32_t begin = 0;
     bool open = false;
     for (std::size_t k = 0; k < mBodies.size(); ++k) {
         const Body& body = mBodies[k];
-        if (mAsleep[k] && open) {
+        if (mSleep.asleep[k] && open) {
             add(begin, body.first_particle);
             open = false;
-        } else if (!mAsleep[k] && !open) {
+        } else if (!mSleep.asleep[k] && !open) {
             begin = body.first_particle;
             open = true;
         }
     }
     if (open) add(begin, static_cast<std::uint32_t>(mX.size()));
-    mAwakeRangesStale = false;
+    mSleep.awake_ranges_stale = false;
 }
 
 std::uint32_t WorldState::island_root(std::uint32_t body)
 {
-    while (mIsland[body] != body) {
-        mIsland[body] = mIsland[mIsland[body]];
-        body = mIsland[body];
+    while (mSleep.island[body] != body) {
+        mSleep.island[body] = mSleep.island[mSleep.island[body]];
+        body = mSleep.island[body];
     }
     return body;
 }
@@ -74,35 +74,35 @@ void WorldState::update_sleep(double h)
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),
                         [&](std::size_t begin, std::size_t end, unsigned) {
                             for (std::size_t k = begin; k < end; ++k) {
-                                if (mAsleep[k]) continue;
+                                if (mSleep.asleep[k]) continue;
                                 const Body& body = mBodies[k];
                                 double fastest = 0.0;
                                 for (std::uint32_t p = body.first_particle;
                                      p < body.first_particle + body.particle_count; ++p)
                                     fastest = std::max(fastest, mVX[p] * mVX[p] + mVY[p] * mVY[p]);
-                                mSleepTimer[k] = fastest < limit ? mSleepTimer[k] + h : 0.0;
+                                mSleep.timer[k] = fastest < limit ? mSleep.timer[k] + h : 0.0;
                             }
                         });
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
-        if (!mAsleep[k]) mIsland[k] = k; // asleep bodies keep their island's id
+        if (!mSleep.asleep[k]) mSleep.island[k] = k; // asleep bodies keep their island's id
     }
-    for (const EdgeContact& c : mEdgeContacts) {
+    for (const EdgeContact& c : mContacts.contacts) {
         if (c.particle == no_particle) continue; // an obstacle corner: static
         const std::uint32_t a = island_root(c.particle_body);
         const std::uint32_t b = island_root(c.edge_body);
-        if (a != b) mIsland[std::max(a, b)] = std::min(a, b);
+        if (a != b) mSleep.island[std::max(a, b)] = std::min(a, b);
     }
     // An island's timer is its least settled body's; roots are the islands' lowest body index.
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
         const std::uint32_t root = island_root(k);
-        if (root != k) mSleepTimer[root] = std::min(mSleepTimer[root], mSleepTimer[k]);
+        if (root != k) mSleep.timer[root] = std::min(mSleep.timer[root], mSleep.timer[k]);
     }
     // One pass: a body falls asleep when its island's timer is up (roots come first, so a member's
     // parent chain still leads to its root).
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
-        if (mAsleep[k]) continue;
+        if (mSleep.asleep[k]) continue;
         const std::uint32_t root = island_root(k);
-        if (mSleepTimer[root] >= mDef.sleep_time) fall_asleep(k, root);
+        if (mSleep.timer[root] >= mDef.sleep_time) fall_asleep(k, root);
     }
 }
 
@@ -112,28 +112,28 @@ void WorldState::fall_asleep(std::uint32_t index, std::uint32_t island)
     for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
         mVX[p] = 0.0;
         mVY[p] = 0.0;
-        mX0[p] = mX[p]; // the swept box and contact paths of a still body
-        mY0[p] = mY[p];
+        mScratch.x0[p] = mX[p]; // the swept box and contact paths of a still body
+        mScratch.y0[p] = mY[p];
     }
-    mAsleep[index] = 1;
-    mIsland[index] = island;
-    ++mSleepingCount;
-    mAwakeRangesStale = true;
+    mSleep.asleep[index] = 1;
+    mSleep.island[index] = island;
+    ++mSleep.sleeping;
+    mSleep.awake_ranges_stale = true;
 }
 
 // Wakes every body of the island `body` fell asleep with (island ids are kept while asleep).
 void WorldState::wake_island(std::uint32_t body)
 {
-    if (!mAsleep[body]) return;
-    mBodiesApart = false; // its room may overlap another sleeper's
-    const std::uint32_t island = mIsland[body];
+    if (!mSleep.asleep[body]) return;
+    mContacts.apart = false; // its room may overlap another sleeper's
+    const std::uint32_t island = mSleep.island[body];
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
-        if (!mAsleep[k] || mIsland[k] != island) continue;
-        mAsleep[k] = 0;
-        mSleepTimer[k] = 0.0;
-        --mSleepingCount;
+        if (!mSleep.asleep[k] || mSleep.island[k] != island) continue;
+        mSleep.asleep[k] = 0;
+        mSleep.timer[k] = 0.0;
+        --mSleep.sleeping;
     }
-    mAwakeRangesStale = true;
+    mSleep.awake_ranges_stale = true;
 }
 
 void WorldState::wake(std::uint32_t body)
@@ -149,7 +149,7 @@ void WorldState::wake_particle_body(std::uint32_t particle)
     const auto after = std::upper_bound(mBodies.begin(), mBodies.end(), particle,
                                         [](std::uint32_t p, const Body& b) { return p < b.first_particle; });
     const auto body = static_cast<std::uint32_t>(after - mBodies.begin() - 1);
-    mSleepTimer[body] = 0.0;
+    mSleep.timer[body] = 0.0;
     wake_island(body);
 }
 

@@ -29,9 +29,12 @@ std::uint32_t WorldState::index_of(BodyId id) const
 {
     if (is_valid(id)) return mSlotIndex[id.slot];
     const char* problem = "is not a body of this world";
-    if (id.generation == 0) problem = "is null (no body)";
-    else if (id.world != mWorldNumber) problem = "belongs to another world";
-    else if (id.slot < mSlotIndex.size()) problem = "names a destroyed body";
+    if (id.generation == 0)
+        problem = "is null (no body)";
+    else if (id.world != mWorldNumber)
+        problem = "belongs to another world";
+    else if (id.slot < mSlotIndex.size())
+        problem = "names a destroyed body";
     throw Error("world", id_text(id), problem);
 }
 
@@ -42,7 +45,8 @@ BodyId WorldState::new_body_id(std::uint32_t index)
         slot = static_cast<std::uint32_t>(mSlotIndex.size());
         mSlotIndex.push_back(index);
         mSlotGeneration.push_back(1);
-        if (mFreeSlots.capacity() < mSlotIndex.size()) mFreeSlots.reserve(2 * mSlotIndex.size()); // free_body_id never allocates
+        if (mFreeSlots.capacity() < mSlotIndex.size())
+            mFreeSlots.reserve(2 * mSlotIndex.size()); // free_body_id never allocates
     } else {
         slot = mFreeSlots.back();
         mFreeSlots.pop_back();

@@ -38,14 +38,28 @@ void WorldState::destroy_body(std::uint32_t index)
     const Removed stretch{gone.first_stretch, gone.stretch_limit ? gone.spring_count : 0};
     const Removed hull{gone.first_hull, gone.hull_count};
     const Removed triangles{gone.first_triangle, gone.triangle_count};
+    const Removed in_bodies{index, 1};
     drop_external_forces(particles);
-    erase_particles(particles);
+    erase_particles(particles, springs);
     erase_springs(springs, stretch, particles);
     erase_hull(hull, springs, particles);
     erase(mTriangles, triangles);
-    for (AssetTriangle& t : mTriangles) t = {particles.moved(t.a), particles.moved(t.b), particles.moved(t.c)};
+    for (AssetTriangle& t : mTriangles)
+        t = {particles.moved(t.a), particles.moved(t.b), particles.moved(t.c)};
     erase_body_models(index, particles);
-    erase_per_body(index);
+    erase_stage_arrays(in_bodies, particles, hull);
+    // What is not one entry per body: island roots and the sweep order name bodies.
+    for (std::uint32_t& root : mSleep.island) root = in_bodies.moved(root); // the woken island held no other
+    std::erase(mContacts.order, index);
+    for (std::uint32_t& b : mContacts.order) b = in_bodies.moved(b);
+    // Contacts, pairs and rooms are this step's, found again from the bodies left.
+    mContacts.contacts.clear();
+    for (auto& out : mContacts.worker_contacts) out.clear();
+    mContacts.pairs.clear();
+    mContacts.chunks.clear();
+    mContacts.apart = false;
+    mSleep.awake_ranges_stale = true;
+    erase_at(mBodies, index);
     for (std::uint32_t k = index; k < mBodies.size(); ++k) {
         Body& body = mBodies[k];
         body.first_particle -= particles.count;
@@ -72,15 +86,12 @@ void WorldState::drop_external_forces(Removed particles)
     mForcedParticles.resize(kept);
 }
 
-void WorldState::erase_particles(Removed particles)
+void WorldState::erase_particles(Removed particles, Removed springs)
 {
-    for (auto* v : {&mX, &mY, &mVX, &mVY, &mInvMass, &mMass, &mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX,
-                    &mAY, &mSX, &mSY, &mSVX, &mSVY, &mKX, &mKY, &mKVX, &mKVY, &mDVX, &mDVY})
+    for (auto* v : {&mX, &mY, &mVX, &mVY, &mInvMass, &mMass, &mFX, &mFY, &mExtFX, &mExtFY})
         erase(*v, particles);
     erase(mForced, particles);
-    erase(mPinned, particles);
-    erase(mCG, particles, 6);
-    erase(mCGDiagonal, particles, 3);
+    mScratch.erase(particles.first, particles.count, springs.first, springs.count);
 }
 
 void WorldState::erase_springs(Removed springs, Removed stretch, Removed particles)
@@ -91,7 +102,6 @@ void WorldState::erase_springs(Removed springs, Removed stretch, Removed particl
     }
     for (auto* v : {&mRest, &mStiffness, &mDamping, &mSpringFX, &mSpringFY}) erase(*v, springs);
     erase(mKind, springs);
-    erase(mSpringBlocks, springs, 4);
     erase(mStretchStiffness, stretch);
     erase(mStretchDamping, stretch);
 }
@@ -103,53 +113,24 @@ void WorldState::erase_hull(Removed hull, Removed springs, Removed particles)
     erase(mHullSprings, hull);
     for (std::uint32_t& s : mHullSprings)
         if (s != no_spring) s = springs.moved(s);
-    for (auto* v : {&mHullRest, &mAreaGradX, &mAreaGradY}) erase(*v, hull);
-    erase(mHullEdges, hull);
-    mHullEdgeArrays.resize(mHull.size()); // this step's scratch
+    erase(mHullRest, hull);
 }
 
 void WorldState::erase_body_models(std::uint32_t index, Removed particles)
 {
     const Removed body{index, 1};
-    std::erase(mPressureBodies, index);
-    for (std::uint32_t& b : mPressureBodies) b = body.moved(b);
-    const auto match = std::find_if(mShapeMatches.begin(), mShapeMatches.end(),
+    std::erase(mModels.pressure_bodies, index);
+    for (std::uint32_t& b : mModels.pressure_bodies) b = body.moved(b);
+    const auto match = std::find_if(mModels.shape_matches.begin(), mModels.shape_matches.end(),
                                     [&](const ShapeMatch& m) { return m.body == index; });
-    if (match != mShapeMatches.end()) {
+    if (match != mModels.shape_matches.end()) {
         const Removed rest{match->first_rest, particles.count};
-        erase(mShapeRestX, rest);
-        erase(mShapeRestY, rest);
-        mShapeMatches.erase(match);
-        for (ShapeMatch& m : mShapeMatches) m.first_rest = rest.moved(m.first_rest);
+        erase(mModels.shape_rest_x, rest);
+        erase(mModels.shape_rest_y, rest);
+        mModels.shape_matches.erase(match);
+        for (ShapeMatch& m : mModels.shape_matches) m.first_rest = rest.moved(m.first_rest);
     }
-    for (ShapeMatch& m : mShapeMatches) m.body = body.moved(m.body);
-    erase_at(mGasStiffness, index);
-}
-
-void WorldState::erase_per_body(std::uint32_t index)
-{
-    const Removed body{index, 1};
-    for (auto* v : {&mBodyStableStep, &mBodyAutoStep, &mSleepTimer, &mObstacleClearance, &mBodyRoomSlack})
-        erase_at(*v, index);
-    for (auto* v : {&mBodyBoxes, &mBodyEndBoxes, &mBodySwept, &mBodyEnd, &mBodyRoom}) erase_at(*v, index);
-    for (auto* v : {&mBodyBoundsStep, &mBodyClearStep}) erase_at(*v, index);
-    erase_at(mAsleep, index);
-    erase_at(mBodyNeedsEdges, index);
-    erase_at(mBodyTurn, index);
-    erase_at(mBodyStartCentres, index);
-    erase_at(mBodyObstacles, index);
-    erase_at(mIsland, index);
-    for (std::uint32_t& root : mIsland) root = body.moved(root); // the woken island held no other
-    std::erase(mBodyOrder, index);
-    for (std::uint32_t& b : mBodyOrder) b = body.moved(b);
-    erase_at(mBodies, index);
-    // Contacts, pairs and rooms are this step's, found again from the bodies left.
-    mEdgeContacts.clear();
-    for (auto& out : mWorkerContacts) out.clear();
-    mBodyPairs.clear();
-    mContactChunks.clear();
-    mBodiesApart = false;
-    mAwakeRangesStale = true;
+    for (ShapeMatch& m : mModels.shape_matches) m.body = body.moved(m.body);
 }
 
 void WorldState::rebuild_spring_incidence()

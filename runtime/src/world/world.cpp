@@ -3,22 +3,17 @@
 #include <string>
 #include <thread>
 
+#include "asset/asset_validate.hpp"
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
-#include "world/world_state.hpp"
+#include "world/capacity.hpp"
 #include "world/task_pool.hpp"
+#include "world/world_state.hpp"
 
 namespace meko {
 namespace {
 
 constexpr int max_workers = 256;
-
-// Reserves room for `size` elements, growing geometrically: adding bodies one by one stays linear.
-template <class Vector>
-void reserve_room(Vector& v, std::size_t size)
-{
-    if (v.capacity() < size) v.reserve(std::max(size, 2 * v.capacity()));
-}
 
 void check_world_def(const WorldDef& def)
 {
@@ -54,25 +49,25 @@ unsigned resolve_workers(int workers)
     return std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(max_workers));
 }
 
-void check_body_def(const BodyDef& def, const std::string& source)
+void check_body_def(const BodyDef& def, std::string_view source)
 {
     if (!std::isfinite(def.position.x) || !std::isfinite(def.position.y))
-        throw Error(source, "position", "must be finite");
+        throw Error(std::string(source), "position", "must be finite");
     if (!std::isfinite(def.velocity.x) || !std::isfinite(def.velocity.y))
-        throw Error(source, "velocity", "must be finite");
-    if (!std::isfinite(def.rotation)) throw Error(source, "rotation", "must be finite");
+        throw Error(std::string(source), "velocity", "must be finite");
+    if (!std::isfinite(def.rotation)) throw Error(std::string(source), "rotation", "must be finite");
     if (!(def.scale > 0.0) || !std::isfinite(def.scale))
-        throw Error(source, "scale", "must be a finite number > 0");
+        throw Error(std::string(source), "scale", "must be a finite number > 0");
     if (!(def.stiffness_scale > 0.0) || !std::isfinite(def.stiffness_scale))
-        throw Error(source, "stiffness_scale", "must be a finite number > 0");
+        throw Error(std::string(source), "stiffness_scale", "must be a finite number > 0");
     if (!(def.damping_scale >= 0.0) || !std::isfinite(def.damping_scale))
-        throw Error(source, "damping_scale", "must be a finite number >= 0");
+        throw Error(std::string(source), "damping_scale", "must be a finite number >= 0");
     if (def.pressure && (!(*def.pressure >= 0.0) || !std::isfinite(*def.pressure)))
-        throw Error(source, "pressure", "must be a finite number >= 0");
+        throw Error(std::string(source), "pressure", "must be a finite number >= 0");
     if (def.shape_stiffness && !(*def.shape_stiffness >= 0.0 && *def.shape_stiffness <= 1.0))
-        throw Error(source, "shape_stiffness", "must be in [0, 1]");
+        throw Error(std::string(source), "shape_stiffness", "must be in [0, 1]");
     if (def.shape_linear && !(*def.shape_linear >= 0.0 && *def.shape_linear <= 1.0))
-        throw Error(source, "shape_linear", "must be in [0, 1]");
+        throw Error(std::string(source), "shape_linear", "must be in [0, 1]");
 }
 
 // The asset's body model with the definition's overrides.
@@ -104,13 +99,14 @@ Vec2 center_of_mass_of(const Asset& asset)
 
 } // namespace
 
-WorldState::WorldState(const WorldDef& def, std::uint32_t world_number) : mWorldNumber(world_number), mDef(def)
+WorldState::WorldState(const WorldDef& def, std::uint32_t world_number)
+    : mWorldNumber(world_number), mDef(def)
 {
     check_world_def(def);
     choose_substeps();
     mPool = std::make_unique<TaskPool>(resolve_workers(def.workers));
     // Body contact keeps resting particles within this distance; never below its projection skin.
-    mContactReach = std::max(def.contact.resting_distance, 1e-6);
+    mContacts.reach = std::max(def.contact.resting_distance, 1e-6);
 }
 
 WorldState::~WorldState() = default;
@@ -122,8 +118,9 @@ unsigned WorldState::workers() const
 
 BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
 {
-    const std::string source = asset.name.empty() ? std::string("asset") : asset.name;
-    validate_asset(asset, source);
+    const std::string_view source =
+        asset.name.empty() ? std::string_view("asset") : std::string_view(asset.name);
+    detail::validate_asset_for_world(asset, source, mHullSeenScratch);
     check_body_def(def, source);
 
     Body body;
@@ -177,7 +174,8 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
                                         def.stiffness_scale);
             mStretchDamping.push_back(std::max(spring.stretch_damping, spring.damping) * def.damping_scale);
         }
-        spring_of_pair.push_back({pair_key(spring.i, spring.j), body.first_spring + static_cast<std::uint32_t>(k)});
+        spring_of_pair.push_back(
+            {pair_key(spring.i, spring.j), body.first_spring + static_cast<std::uint32_t>(k)});
     }
     std::sort(spring_of_pair.begin(), spring_of_pair.end()); // by pair, then spring: the first one wins
 
@@ -187,7 +185,8 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
         mHull.push_back(body.first_particle + a);
         const std::uint64_t key = pair_key(a, b);
         const auto found = std::lower_bound(spring_of_pair.begin(), spring_of_pair.end(), SpringPair{key, 0});
-        const std::uint32_t spring = found == spring_of_pair.end() || found->first != key ? no_spring : found->second;
+        const std::uint32_t spring =
+            found == spring_of_pair.end() || found->first != key ? no_spring : found->second;
         mHullSprings.push_back(spring);
         mHullRest.push_back(spring == no_spring ? length(rest[b] - rest[a]) : mRest[spring]);
         body.rest_perimeter += length(rest[b] - rest[a]);
@@ -199,44 +198,18 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     }
 
     add_spring_incidence(body, static_cast<std::uint32_t>(mBodies.size()));
-    mBodyStableStep.push_back(body_stable_step(asset, def, body.stretch_limit, mDef.integrator));
-    mBodyAutoStep.push_back(
+    mStability.stable_step.push_back(body_stable_step(asset, def, body.stretch_limit, mDef.integrator));
+    mStability.auto_step.push_back(
         mDef.integrator == Integrator::xpbd
             ? body_stable_step(asset, def, body.stretch_limit, Integrator::symplectic_euler)
-            : mBodyStableStep.back());
+            : mStability.stable_step.back());
     body.id = new_body_id(static_cast<std::uint32_t>(mBodies.size()));
     mBodies.push_back(body);
     add_body_models(rest);
     choose_substeps();
-    mBodyBoxes.resize(mBodies.size());
-    mBodyEndBoxes.resize(mBodies.size());
-    mBodySwept.resize(mBodies.size());
-    mBodyEnd.resize(mBodies.size());
-    mBodyBoundsStep.resize(mBodies.size(), ~std::uint64_t{0});
-    mObstacleClearance.resize(mBodies.size(), 0.0);
-    mBodyClearStep.resize(mBodies.size(), ~std::uint64_t{0});
-    mBodyRoom.resize(mBodies.size());
-    mBodyRoomSlack.resize(mBodies.size(), 0.0);
-    mBodiesApart = false; // the new body has no room
-    mBodyTurn.resize(mBodies.size(), 1);
-    mBodyStartCentres.resize(mBodies.size());
-    mBodyObstacles.resize(mBodies.size());
-    mBodyNeedsEdges.resize(mBodies.size(), 0);
-    mAsleep.resize(mBodies.size(), 0);
-    mSleepTimer.resize(mBodies.size(), 0.0);
-    mIsland.resize(mBodies.size(), 0);
-    mAwakeRangesStale = true;
-    reserve_room(mAwakeRanges, mX.size() / 8192 + mBodies.size() + 1);
-    mHullEdges.resize(mHull.size());
-    mHullEdgeArrays.resize(mHull.size());
-    mWorkerContacts.resize(mPool->workers());
-    for (auto& out : mWorkerContacts) reserve_room(out, 2 * mHull.size() / mWorkerContacts.size() + 16);
-    reserve_room(mBodyPairs, 8 * mBodies.size());
-    reserve_room(mContactChunks, 8 * mBodies.size() / 64 + 1);
-    mBodyOrder.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
-    mPinned.resize(mX.size(), 0);
-    // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.
-    reserve_room(mEdgeContacts, 2 * mHull.size());
+    mContacts.apart = false; // the new body has no room
+    mContacts.order.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
+    size_stage_arrays();
     const ContactModel& contact = mDef.contact;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();
@@ -246,7 +219,8 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
 std::size_t WorldState::add_obstacle(std::span<const Vec2> polyline)
 {
     const std::size_t first = mObstacles.add_polyline(polyline);
-    std::fill(mObstacleClearance.begin(), mObstacleClearance.end(), 0.0); // the clearances were without it
+    std::fill(mObstacleContact.clearance.begin(), mObstacleContact.clearance.end(),
+              0.0); // the clearances were without it
     // Corners that can poke into a body between its particles: every end point, except joints
     // where the polyline goes straight on (within a nanometre: a straight floor cut into pieces at
     // rounded coordinates has thousands of such joints, and none can poke into anything).
@@ -259,36 +233,22 @@ std::size_t WorldState::add_obstacle(std::span<const Vec2> polyline)
                 off_chord <= straight_tolerance)
                 continue;
         }
-        mCorners.push_back(polyline[k]);
+        mContacts.corners.push_back(polyline[k]);
     }
-    std::sort(mCorners.begin(), mCorners.end(),
+    std::sort(mContacts.corners.begin(), mContacts.corners.end(),
               [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    mCorners.erase(std::unique(mCorners.begin(), mCorners.end()), mCorners.end());
+    mContacts.corners.erase(std::unique(mContacts.corners.begin(), mContacts.corners.end()),
+                            mContacts.corners.end());
     return first;
 }
 
 void WorldState::resize_scratch()
 {
     const std::size_t n = mX.size();
-    for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY, &mX0, &mY0, &mAX, &mAY}) v->resize(n, 0.0);
+    for (auto* v : {&mFX, &mFY, &mExtFX, &mExtFY}) v->resize(n, 0.0);
     mForced.resize(n, 0);
     reserve_room(mForcedParticles, n); // apply_force never allocates
-    const Integrator integrator = mDef.integrator;
-    if (integrator == Integrator::rk2 || integrator == Integrator::rk4 || integrator == Integrator::verlet) {
-        for (auto* v : {&mSX, &mSY, &mSVX, &mSVY}) v->resize(n, 0.0);
-    }
-    if (integrator == Integrator::xpbd) {
-        for (auto* v : {&mSX, &mSY}) v->resize(n, 0.0); // each particle's displacement over the step
-    }
-    if (integrator == Integrator::implicit_euler) {
-        for (auto* v : {&mDVX, &mDVY}) v->resize(n, 0.0);
-        mCG.resize(6 * n, 0.0);
-        mCGDiagonal.resize(3 * n, 0.0);
-        mSpringBlocks.resize(4 * mSpringI.size(), 0.0);
-    }
-    if (mDef.integrator == Integrator::rk4) {
-        for (auto* v : {&mKX, &mKY, &mKVX, &mKVY}) v->resize(n, 0.0);
-    }
+    mScratch.resize(mDef.integrator, n, mSpringI.size());
 }
 
 void WorldState::apply_force(std::uint32_t particle, Vec2 force)

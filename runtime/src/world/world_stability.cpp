@@ -60,7 +60,7 @@ LimitingMode stretch_factors(const Asset& asset)
 } // namespace
 
 double WorldState::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
-                               Integrator integrator) const
+                                    Integrator integrator) const
 {
     if (asset.springs.empty() && !(def.pressure.value_or(asset.model.pressure) > 0.0)) return unbounded;
     const QualityMetrics& m = asset.metrics;
@@ -81,8 +81,8 @@ double WorldState::body_stable_step(const Asset& asset, const BodyDef& def, bool
 
 int WorldState::stable_substeps(double step) const
 {
-    if (!(mShortestAutoStep < unbounded)) return 1;
-    const double allowed = substep_margin * mShortestAutoStep;
+    if (!(mStability.shortest_auto_step < unbounded)) return 1;
+    const double allowed = substep_margin * mStability.shortest_auto_step;
     const double needed = std::ceil(step / allowed);
     return needed > static_cast<double>(max_auto_substeps) ? max_auto_substeps + 1
                                                            : std::max(1, static_cast<int>(needed));
@@ -90,10 +90,12 @@ int WorldState::stable_substeps(double step) const
 
 void WorldState::choose_substeps()
 {
-    mShortestStableStep = mShortestAutoStep = unbounded;
-    for (const double h : mBodyStableStep) mShortestStableStep = std::min(mShortestStableStep, h);
+    mStability.shortest_stable_step = mStability.shortest_auto_step = unbounded;
+    for (const double h : mStability.stable_step)
+        mStability.shortest_stable_step = std::min(mStability.shortest_stable_step, h);
     // xpbd's bodies hold their shape at the explicit resolution: Macklin et al.'s small steps.
-    for (const double h : mBodyAutoStep) mShortestAutoStep = std::min(mShortestAutoStep, h);
+    for (const double h : mStability.auto_step)
+        mStability.shortest_auto_step = std::min(mStability.shortest_auto_step, h);
     if (mDef.substeps != auto_substeps) {
         mSubsteps = mDef.substeps;
         return;
@@ -104,10 +106,10 @@ void WorldState::choose_substeps()
 std::optional<StabilityWarning> WorldState::stability_warning() const
 {
     const double step = mDef.dt / mSubsteps;
-    if (!(mShortestStableStep < step)) return std::nullopt;
-    const auto shortest = std::min_element(mBodyStableStep.begin(), mBodyStableStep.end());
+    if (!(mStability.shortest_stable_step < step)) return std::nullopt;
+    const auto shortest = std::min_element(mStability.stable_step.begin(), mStability.stable_step.end());
     StabilityWarning warning;
-    warning.body = mBodies[static_cast<std::size_t>(shortest - mBodyStableStep.begin())].id;
+    warning.body = mBodies[static_cast<std::size_t>(shortest - mStability.stable_step.begin())].id;
     warning.stable_step = *shortest;
     warning.step = step;
     warning.substeps_needed = stable_substeps(mDef.dt);

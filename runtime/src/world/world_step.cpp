@@ -8,19 +8,20 @@ namespace meko {
 
 void WorldState::integrate_step(double h)
 {
-    integrate(h); // keeps the start positions in mX0, mY0
-    if (!mShapeMatches.empty()) {
+    StepContext step{h};
+    step.drift = integrate(h); // keeps the start positions in mScratch.x0, mScratch.y0
+    if (!mModels.shape_matches.empty()) {
         match_shapes(h);
-        mStepDrift = std::numeric_limits<double>::infinity(); // it moves particles past the drift bound
+        step.drift = std::numeric_limits<double>::infinity(); // it moves particles past the drift bound
     }
-    resolve_obstacle_contacts();
+    step.clear_bodies = resolve_obstacle_contacts(step.drift);
     // Obstacle corners alone, and every body skipped by the obstacle pass as far from obstacles:
     // no corner can be near a body either. Bodies still apart: no pair to look for.
-    const bool pairs = mBodyContact && !bodies_still_apart();
-    if (pairs || (!mCorners.empty() && mClearBodies < mBodies.size())) {
+    const bool pairs = mBodyContact && !bodies_still_apart(step.drift);
+    if (pairs || (!mContacts.corners.empty() && step.clear_bodies < mBodies.size())) {
         resolve_body_contacts(pairs);
     } else {
-        mEdgeContacts.clear();
+        mContacts.contacts.clear();
         mLastBodyContacts = 0;
     }
     update_sleep(h);

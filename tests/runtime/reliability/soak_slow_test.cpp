@@ -163,8 +163,7 @@ TEST_P(Soak, BoundedFiniteFlatAndDeterministic)
         << to_string(GetParam()) << ": the second run (two workers) ended in a different state";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Soak,
-                         ::testing::ValuesIn(all_integrators()),
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Soak, ::testing::ValuesIn(all_integrators()),
                          [](const ::testing::TestParamInfo<Integrator>& param) {
                              std::string name = to_string(param.param);
                              for (char& c : name)
