@@ -174,7 +174,10 @@ private:
     void read_record(const Json& v, const Table& table, const char* path, Record& record)
     {
         f.expect_object(v, path);
-        for (const auto& [key, member] : v.items()) {
+        for (const auto& item : v.items()) {
+            // Named copies, not structured bindings: Clang 14 cannot capture those in the lambda.
+            const std::string& key = item.key();
+            const Json& member = item.value();
             const std::string at = member_path(path, key);
             bool known = false;
             fields::for_each_field(table, [&](const auto& field) {
