@@ -58,15 +58,15 @@ struct ContactChunk { // where one chunk of detection left its contacts
 struct BodyContactState {
     std::vector<HullEdge> hull_edges; // this step's hull edges, like the hull
     HullEdgeArrays hull_edge_arrays;
-    std::vector<std::uint8_t> needs_edges;                      // per body: in a pair or near an obstacle corner
-    std::vector<ObstaclesAround> obstacles_around;              // per body
+    std::vector<std::uint8_t> needs_edges;         // per body: in a pair or near an obstacle corner
+    std::vector<ObstaclesAround> obstacles_around; // per body
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs; // bodies whose boxes overlap this step
     std::vector<std::vector<EdgeContact>> worker_contacts;      // detection output per worker
     std::vector<ContactChunk> chunks;
-    std::vector<Box> boxes;             // per body: swept box over the step, grown by the reach
-    std::vector<Box> end_boxes;         // per body: box at the end of the step, grown by the reach
-    std::vector<std::int8_t> turn;      // per body: hull runs +1 counter-clockwise, -1 mirrored, 0 flat
-    std::vector<std::uint32_t> order;   // bodies sorted by box min x, then index (sweep and prune)
+    std::vector<Box> boxes;           // per body: swept box over the step, grown by the reach
+    std::vector<Box> end_boxes;       // per body: box at the end of the step, grown by the reach
+    std::vector<std::int8_t> turn;    // per body: hull runs +1 counter-clockwise, -1 mirrored, 0 flat
+    std::vector<std::uint32_t> order; // bodies sorted by box min x, then index (sweep and prune)
     // Bodies apart (world_bodies_apart.cpp): while `apart`, each body's boxes (grown by the reach)
     // stay inside its room, and no two rooms overlap. room_slack: how much farther (m) its particles
     // may drift in x or y and stay inside (0 when unknown). apart_retry_step: the first step to try
@@ -101,7 +101,8 @@ struct BodyContactState {
     {
         visit(hull_edges, HullEdge{});
         HullEdgeArrays& e = hull_edge_arrays;
-        for (std::vector<double>* v : {&e.min_x, &e.min_y, &e.max_x, &e.max_y, &e.end_ax, &e.end_ay, &e.end_bx, &e.end_by})
+        for (std::vector<double>* v :
+             {&e.min_x, &e.min_y, &e.max_x, &e.max_y, &e.end_ax, &e.end_ay, &e.end_bx, &e.end_by})
             visit(*v, 0.0);
     }
 };

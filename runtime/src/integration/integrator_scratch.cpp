@@ -32,7 +32,8 @@ void IntegratorScratch::resize(Integrator integrator, std::size_t n, std::size_t
     }
 }
 
-void IntegratorScratch::erase(std::size_t first, std::size_t count, std::size_t first_spring, std::size_t springs)
+void IntegratorScratch::erase(std::size_t first, std::size_t count, std::size_t first_spring,
+                              std::size_t springs)
 {
     for (auto* v : {&x0, &y0, &sx, &sy, &svx, &svy, &kx, &ky, &kvx, &kvy, &ax, &ay, &dvx, &dvy})
         erase_entries(*v, first, count, 1);

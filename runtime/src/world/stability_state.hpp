@@ -7,8 +7,8 @@
 namespace meko {
 
 struct StabilityState {
-    std::vector<double> stable_step; // per body (s), with the world's integrator
-    std::vector<double> auto_step;   // per body: the step auto keeps below (s), see choose_substeps
+    std::vector<double> stable_step;   // per body (s), with the world's integrator
+    std::vector<double> auto_step;     // per body: the step auto keeps below (s), see choose_substeps
     double shortest_stable_step = 0.0; // over bodies (s), +infinity when none limits
     double shortest_auto_step = 0.0;
 

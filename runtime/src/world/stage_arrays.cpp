@@ -49,7 +49,8 @@ void WorldState::size_stage_arrays()
     mSleep.awake_ranges_stale = true;
     reserve_room(mSleep.awake_ranges, particles / 8192 + bodies + 1);
     mContacts.worker_contacts.resize(mPool->workers());
-    for (auto& out : mContacts.worker_contacts) reserve_room(out, 2 * hull / mContacts.worker_contacts.size() + 16);
+    for (auto& out : mContacts.worker_contacts)
+        reserve_room(out, 2 * hull / mContacts.worker_contacts.size() + 16);
     reserve_room(mContacts.pairs, 8 * bodies);
     reserve_room(mContacts.chunks, 8 * bodies / 64 + 1);
     // Room for two contacts per hull particle; the buffer grows past that only in crowded steps.
