@@ -1,3 +1,4 @@
+cmake_policy(VERSION 3.25)
 # Fails unless the installed runtime headers (PREFIX/include/meko, meshgen and raster are not
 # installed) are the eight public headers plus the umbrella meko.hpp, with no internal header.
 set(expected asset.hpp error.hpp meko.hpp obstacle.hpp render_geometry.hpp scene.hpp vec2.hpp world.hpp
@@ -44,12 +45,12 @@ endforeach()
 
 # World keeps its state behind one pointer: its private section holds that and nothing else, and
 # world.hpp stays short enough to read as an API.
-file(STRINGS "${PREFIX}/include/meko/world.hpp" world_lines)
-list(LENGTH world_lines world_line_count)
+file(READ "${PREFIX}/include/meko/world.hpp" world)
+string(REGEX MATCHALL "\n" world_newlines "${world}")
+list(LENGTH world_newlines world_line_count)
 if(world_line_count GREATER 320)
   message(FATAL_ERROR "meko/world.hpp has ${world_line_count} lines, more than 320")
 endif()
-file(READ "${PREFIX}/include/meko/world.hpp" world)
 string(FIND "${world}" "\nclass World {" world_start)
 string(SUBSTRING "${world}" ${world_start} -1 world_class)
 string(FIND "${world_class}" "\n};" world_end)
