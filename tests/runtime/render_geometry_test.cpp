@@ -107,6 +107,38 @@ TEST(RenderGeometry, ClearKeepsNothing)
     EXPECT_TRUE(builder.geometry().bodies.empty());
 }
 
+// Bodies added by hand before add_world stay as they are when the world's bodies are laid out
+// again after a destroy: only the world's part of each buffer is cut and rebuilt.
+TEST(RenderGeometry, ARelayoutAfterADestroyKeepsTheBodiesAddedByHand)
+{
+    const meko::Asset square = square_asset();
+    meko::RenderGeometryBuilder builder;
+    builder.add_body(square, 2.0, meko::ShapeKeeping::none);
+    const std::vector<meko::Vec2> own(square.positions.size(), meko::Vec2{7.0, 7.0});
+    builder.update_body(0, own);
+    meko::World world;
+    world.add_body(square);
+    meko::BodyDef def;
+    def.position = {3.0, 0.0};
+    const meko::BodyId kept = world.add_body(square, def);
+    builder.add_world(world);
+    const meko::RenderGeometry before = builder.geometry();
+    world.destroy_body(world.bodies()[0].id);
+    builder.update(world);
+    const meko::RenderGeometry& g = builder.geometry();
+    ASSERT_EQ(builder.body_count(), 2u);
+    EXPECT_EQ(g.bodies[0].first_particle, before.bodies[0].first_particle);
+    EXPECT_EQ(g.bodies[0].particle_count, before.bodies[0].particle_count);
+    for (std::uint32_t p = 0; p < g.bodies[0].particle_count; ++p) EXPECT_EQ(g.particles[p].x, 7.0);
+    // The world's body left now starts where the world's first one did, drawn where it is.
+    EXPECT_EQ(g.bodies[1].first_particle, before.bodies[1].first_particle);
+    EXPECT_EQ(g.bodies[1].first_outline_point, before.bodies[1].first_outline_point);
+    EXPECT_EQ(g.particles.size(), before.particles.size() - square.positions.size());
+    EXPECT_NEAR(g.particles[g.bodies[1].first_particle + 4].x,
+                world.position(world.body(kept).first_particle + 4).x, 1e-12);
+    EXPECT_EQ(g.fill_indices.size(), 2 * 3 * square.triangles.size());
+}
+
 // The builder follows one world's bodies: a second add_world and an update without add_world are
 // clear errors, not reads past the buffers; bodies added or destroyed since are laid out again.
 TEST(RenderGeometry, FollowsOneWorldOrSaysWhy)
