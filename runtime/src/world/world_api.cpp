@@ -1,4 +1,4 @@
-// The public World: each call resolves its BodyIds and forwards to World::State.
+// The public World: each call resolves its BodyIds and forwards to WorldState.
 
 #include <atomic>
 
