@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -63,17 +64,14 @@ std::vector<Removal> parse_removals(const std::vector<std::string>& texts, std::
     std::vector<Removal> removals;
     for (const std::string& text : texts) {
         const std::size_t at = text.find('@');
+        const char* const begin = text.data();
+        const char* const end = begin + text.size();
         Removal r;
-        std::size_t body_used = 0, time_used = 0;
-        try {
-            if (at == std::string::npos || at == 0 || text[0] == '-') throw std::invalid_argument(text);
-            r.body = std::stoul(text.substr(0, at), &body_used);
-            r.time = std::stod(text.substr(at + 1), &time_used);
-        } catch (const std::exception&) {
-            body_used = time_used = 0;
-        }
-        if (at == std::string::npos || body_used != at || time_used == 0 ||
-            time_used != text.size() - at - 1 || !(r.time >= 0.0) || !std::isfinite(r.time))
+        const bool parsed =
+            at != std::string::npos &&
+            std::from_chars(begin, begin + at, r.body) == std::from_chars_result{begin + at, {}} &&
+            std::from_chars(begin + at + 1, end, r.time) == std::from_chars_result{end, {}};
+        if (!parsed || !(r.time >= 0.0) || !std::isfinite(r.time))
             throw Error("--remove", "",
                         "expected BODY@SECONDS (a scene body index, a time >= 0), got '" + text + "'");
         if (r.body >= scene_bodies)
@@ -88,10 +86,13 @@ std::vector<Removal> parse_removals(const std::vector<std::string>& texts, std::
     return removals;
 }
 
-// Which scene body each body of the world is: the scene's k-th body got ids[k] when loaded.
-std::size_t scene_body_of(const std::vector<BodyId>& ids, BodyId id)
+// Calls f(k, id) for each scene body k still in the world, in scene order (which destroy_body keeps):
+// the scene's k-th body got ids[k] when loaded.
+template <class F>
+void for_each_scene_body(const World& world, const std::vector<BodyId>& ids, F&& f)
 {
-    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+    for (std::size_t k = 0; k < ids.size(); ++k)
+        if (world.is_valid(ids[k])) f(k, ids[k]);
 }
 
 // --substeps: "auto" or an integer in [1, 1000].
@@ -217,11 +218,10 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, const
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
-    for (const Body& b : world.bodies()) {
-        const std::size_t k = scene_body_of(ids, b.id);
-        bodies.push_back(body_state(world, b.id, scene.bodies[k]));
+    for_each_scene_body(world, ids, [&](std::size_t k, BodyId id) {
+        bodies.push_back(body_state(world, id, scene.bodies[k]));
         bodies.back()["scene_body"] = k;
-    }
+    });
     const nlohmann::json outlines = drawn_outlines(world); // what is drawn, shape keeping applied
     for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k]["outline"] = outlines[k];
     state["bodies"] = std::move(bodies);
@@ -247,16 +247,15 @@ std::string trace_line(const World& world, const std::vector<BodyId>& ids, long 
     line["contacts"] = world.last_contacts();
     line["body_contacts"] = world.last_body_contacts();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
-    for (std::uint32_t k = 0; k < world.bodies().size(); ++k) {
-        const BodyId id = world.bodies()[k].id;
+    for_each_scene_body(world, ids, [&](std::size_t k, BodyId id) {
         const Box box = world.bounding_box(id);
-        bodies.push_back({{"scene_body", scene_body_of(ids, id)},
+        bodies.push_back({{"scene_body", k},
                           {"center_of_mass", point(world.center_of_mass(id))},
                           {"area", world.hull_area(id)},
                           {"perimeter", world.hull_perimeter(id)},
                           {"min", point(box.min)},
                           {"max", point(box.max)}});
-    }
+    });
     line["bodies"] = std::move(bodies);
     return line.dump() + '\n';
 }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <span>
 
 #include "meko/world.hpp"
@@ -382,13 +383,16 @@ void Preview::takeOneOut()
 {
     if (!mWorld || mColumns.empty() || mCopies <= 1) return;
     // The lowest body of each column (by its bounding box), then out they go, last index first.
-    std::vector<std::size_t> lowest(mColumns.size(), mColumnOfBody.size());
+    std::vector<std::size_t> lowest(mColumns.size(), 0);
+    std::vector<double> lowestY(mColumns.size(), std::numeric_limits<double>::infinity());
     const std::span<const Body> bodies = mWorld->bodies();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
-        std::size_t& low = lowest[mColumnOfBody[b]];
-        if (low == bodies.size() ||
-            mWorld->bounding_box(bodies[b].id).min.y < mWorld->bounding_box(bodies[low].id).min.y)
-            low = b;
+        const double y = mWorld->bounding_box(bodies[b].id).min.y;
+        const std::size_t column = mColumnOfBody[b];
+        if (y < lowestY[column]) {
+            lowestY[column] = y;
+            lowest[column] = b;
+        }
     }
     std::sort(lowest.begin(), lowest.end());
     for (auto k = lowest.rbegin(); k != lowest.rend(); ++k) {

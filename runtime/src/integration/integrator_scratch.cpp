@@ -1,17 +1,8 @@
 #include "integration/integrator_scratch.hpp"
 
+#include "world/capacity.hpp"
+
 namespace meko {
-namespace {
-
-void erase_entries(std::vector<double>& v, std::size_t first, std::size_t count, std::size_t per)
-{
-    if (v.empty()) return; // not used by this integrator
-    v.erase(v.begin() + static_cast<std::ptrdiff_t>(per * first),
-            v.begin() + static_cast<std::ptrdiff_t>(per * (first + count)));
-}
-
-} // namespace
-
 void IntegratorScratch::resize(Integrator integrator, std::size_t n, std::size_t springs)
 {
     for (auto* v : {&x0, &y0, &ax, &ay}) v->resize(n, 0.0);

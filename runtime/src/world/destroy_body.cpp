@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "world/capacity.hpp"
 #include "world/world_state.hpp"
 
 namespace meko {
@@ -11,14 +12,10 @@ namespace {
 
 using Removed = WorldState::Removed;
 
-// Erases `per` entries per element of `range` from v; a vector left empty (an array the integrator
-// does not use) stays empty.
 template <class T>
-void erase(std::vector<T>& v, Removed range, std::size_t per = 1)
+void erase(std::vector<T>& v, Removed range)
 {
-    if (v.empty()) return;
-    v.erase(v.begin() + static_cast<std::ptrdiff_t>(per * range.first),
-            v.begin() + static_cast<std::ptrdiff_t>(per * range.end()));
+    erase_entries(v, range.first, range.count);
 }
 
 template <class T>

@@ -25,10 +25,7 @@ void erase_stage(Stage& stage, WorldState::Removed body, WorldState::Removed par
                  WorldState::Removed hull)
 {
     const auto cut = [](WorldState::Removed range) {
-        return [range](auto& v, auto) {
-            v.erase(v.begin() + static_cast<std::ptrdiff_t>(range.first),
-                    v.begin() + static_cast<std::ptrdiff_t>(range.end()));
-        };
+        return [range](auto& v, auto) { erase_entries(v, range.first, range.count); };
     };
     if constexpr (requires { stage.per_body(cut(body)); }) stage.per_body(cut(body));
     if constexpr (requires { stage.per_particle(cut(particles)); }) stage.per_particle(cut(particles));
