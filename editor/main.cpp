@@ -90,11 +90,13 @@ int main(int argc, char** argv)
                                   "OUT.png");
     QCommandLineOption algorithms("algorithms", "Comma-separated pane algorithms, e.g. greedy,cdt.", "LIST");
     QCommandLineOption simulate("simulate", "With --screenshot: run the preview this long first.", "SECONDS");
+    QCommandLineOption size("size", "With --screenshot: the window's size (default 1600x1000).", "WxH");
     QCommandLineOption copies("copies", "Copies of each body stacked in the preview (default 1).", "N");
     parser.addOption(screenshot);
     parser.addOption(copies);
     parser.addOption(algorithms);
     parser.addOption(simulate);
+    parser.addOption(size);
     parser.addPositionalArgument("file", "A .hull.json file to open, or an image or SVG file to import.",
                                  "[FILE]");
     parser.process(app);
@@ -102,7 +104,19 @@ int main(int argc, char** argv)
     const bool shooting = parser.isSet(screenshot);
 
     meko::editor::MainWindow window;
-    if (shooting) window.setPrompter(printPrompt);
+    if (shooting) {
+        window.setPrompter(printPrompt);
+        // A fixed size, not the screen's: screenshots are the same on every machine.
+        const QStringList wh = parser.value(size).split('x');
+        const int w = wh.size() == 2 ? wh[0].toInt() : 0;
+        const int h = wh.size() == 2 ? wh[1].toInt() : 0;
+        if (parser.isSet(size) && (w <= 0 || h <= 0)) {
+            std::fprintf(stderr, "meko-editor: --size: '%s' is not WIDTHxHEIGHT\n",
+                         qPrintable(parser.value(size)));
+            return 1;
+        }
+        window.resize(parser.isSet(size) ? QSize(w, h) : QSize(1600, 1000));
+    }
     if (parser.isSet(algorithms) && !setAlgorithms(window, parser.value(algorithms))) return 1;
     if (!shooting) {
         window.restoreWindowState();

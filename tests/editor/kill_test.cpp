@@ -68,9 +68,11 @@ meshgen::HullSource projectOf(const std::vector<Vec2>& points)
     return source;
 }
 
-// The same paths for parent and child: settings and the autosave copy live under `dir`.
+// The same paths for parent and child: settings and the autosave copies live under `dir` (the
+// application data folder is ~/.qttest/share in test mode).
 void useTestPaths(const QString& dir)
 {
+    qputenv("HOME", QDir(dir).filePath("home").toLocal8Bit());
     QStandardPaths::setTestModeEnabled(true);
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, QDir(dir).filePath("settings"));
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QDir(dir).filePath("settings"));
@@ -89,7 +91,9 @@ QString projectPath(const QString& dir)
 }
 
 // The child: saves (mode "save") or autosaves (mode "autosave") the new hull once, or (`repeat`
-// "loop") until it is killed, touching `ready` after its first write.
+// "loop") until it is killed, touching `ready` after its first write. Each window autosaves to a
+// file of its own, so in mode "autosave" the child first autosaves the old hull (its process's
+// first write), then the new one (the second, where the kill points are set).
 int runChild(const QString& dir, const QString& mode, const QString& repeat)
 {
     try {
@@ -102,6 +106,11 @@ int runChild(const QString& dir, const QString& mode, const QString& repeat)
     MainWindow window;
     window.setPrompter(discard);
     for (MeshPane* pane : window.panes()) pane->setAlgorithm(meshgen::Algorithm::cdt);
+    if (mode == "autosave") {
+        window.document()->reset(projectOf(oldHull), true, QString());
+        window.document()->markRecovered();
+        window.writeAutosave();
+    }
     window.document()->reset(projectOf(newHull), true, QString());
     window.document()->markRecovered(); // unsaved, so autosave writes it
     for (bool first = true;; first = false) {
@@ -109,7 +118,7 @@ int runChild(const QString& dir, const QString& mode, const QString& repeat)
             if (!window.saveTo(projectPath(dir))) return 2;
         } else {
             window.writeAutosave();
-            if (!QFileInfo::exists(MainWindow::autosavePath())) return 3;
+            if (!QFileInfo::exists(window.autosavePath())) return 3;
         }
         if (repeat != "loop") return notKilled;
         if (first) QFile(QDir(dir).filePath("ready")).open(QIODevice::WriteOnly);
@@ -137,6 +146,14 @@ std::optional<std::vector<Vec2>> hullIn(const QString& path)
     }
 }
 
+// The one autosave copy in the application data folder (the killed child's).
+QString onlyAutosave()
+{
+    const QDir dir(MainWindow::autosaveDirectory());
+    const QStringList names = dir.entryList({"autosave*.hull.json"}, QDir::Files);
+    return names.size() == 1 ? dir.filePath(names.front()) : QString();
+}
+
 } // namespace
 
 class KillTest : public QObject {
@@ -153,7 +170,10 @@ class KillTest : public QObject {
         child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
         QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
         environment.remove(faults::kill_point_variable);
-        if (!killPoint.isEmpty()) environment.insert(faults::kill_point_variable, killPoint);
+        // In mode "autosave" the child's second write is the one killed (see runChild).
+        if (!killPoint.isEmpty())
+            environment.insert(faults::kill_point_variable,
+                               mode == "autosave" ? killPoint + "@2" : killPoint);
         child.setProcessEnvironment(environment);
         const QString repeat = killPoint.isEmpty() ? "loop" : "once";
         child.start(QCoreApplication::applicationFilePath(), {"--child", mDir.path(), mode, repeat});
@@ -204,16 +224,6 @@ class KillTest : public QObject {
         }
     }
 
-    // The kill from outside may land while the child's Qt writes its settings (the recent files,
-    // the autosave's original) and leave their lock file empty. Qt takes an empty lock over only
-    // once it is 30 s old (QLockFile's stale time), so this process's next settings write would
-    // wait that long. The child is dead: its lock is removed, as that wait would remove it.
-    static void removeDeadSettingsLock()
-    {
-        const QString lock = QSettings().fileName() + ".lock";
-        if (QFileInfo(lock).exists() && QFileInfo(lock).size() == 0) QFile::remove(lock);
-    }
-
     // A new editor in this process finds the autosave and brings back `expected`, unsaved.
     static void checkRecovered(const std::vector<Vec2>& expected)
     {
@@ -226,29 +236,38 @@ class KillTest : public QObject {
         QVERIFY(recovered.document()->isDirty());
         recovered.setPrompter(discard);
         QVERIFY(recovered.close());
+        QCOMPARE(onlyAutosave(), QString()); // recovered, then gone with the clean exit
     }
 
-    // Kills the child in `mode` at each point of its write, the file at `path` holding the old hull
-    // before each; then once from outside, at a random moment.
-    void killAtEveryPoint(const QString& mode, const QString& path)
+    // Kills the child in `mode` at each point of its write, the file it writes holding the old hull
+    // before each (in mode "save" written here at `path`; in mode "autosave" the child's own
+    // autosave, found after the kill); then once from outside, at a random moment.
+    void killAtEveryPoint(const QString& mode, QString path)
     {
-        const QString folder = QFileInfo(path).absolutePath();
+        const bool autosave = mode == "autosave";
+        const QString folder = autosave ? MainWindow::autosaveDirectory() : QFileInfo(path).absolutePath();
         for (const faults::KillPointInfo& point : faults::kill_points) {
             QDir().mkpath(folder);
-            writeProject(projectOf(oldHull), path);
+            if (!autosave) writeProject(projectOf(oldHull), path);
             removeTemporaries(folder);
             runKilledChild(mode,
                            QString::fromUtf8(point.name.data(), static_cast<qsizetype>(point.name.size())));
             if (QTest::currentTestFailed()) return;
+            if (autosave) path = onlyAutosave();
+            QVERIFY2(!path.isEmpty(), "the killed child left no autosave, or more than one");
             checkLeft(path, point);
             if (QTest::currentTestFailed()) return;
             if (mode == "autosave") checkRecovered(point.replaced ? newHull : oldHull);
             if (QTest::currentTestFailed()) return;
         }
-        writeProject(projectOf(oldHull), path);
+        if (!autosave) writeProject(projectOf(oldHull), path);
         runKilledChild(mode, QString());
         if (QTest::currentTestFailed()) return;
-        removeDeadSettingsLock();
+        // The kill may land while the child's Qt writes its settings (the recent files) and leave
+        // their lock file empty: the editor's next start removes it (no other editor runs), or this
+        // process's next settings write would wait 30 s for it.
+        if (autosave) path = onlyAutosave();
+        QVERIFY2(!path.isEmpty(), "the killed child left no autosave, or more than one");
         const auto hull = hullIn(path);
         QVERIFY2(hull && (*hull == oldHull || *hull == newHull), "an external kill left a cut project");
         if (mode == "autosave") checkRecovered(*hull);
@@ -263,7 +282,7 @@ private slots:
 
     void killedSaveLeavesTheOldOrTheNewProject() { killAtEveryPoint("save", projectPath(mDir.path())); }
 
-    void killedAutosaveIsWholeAndRecovered() { killAtEveryPoint("autosave", MainWindow::autosavePath()); }
+    void killedAutosaveIsWholeAndRecovered() { killAtEveryPoint("autosave", QString()); }
 
     // A kill point that is not one: meko-editor says so in one line and exits 2, before it opens.
     void badKillPointIsRefused()

@@ -2,6 +2,7 @@
 // generate both meshes, export them, save, reopen, recover an autosave, drop a file, preview.
 #include <QAction>
 #include <QComboBox>
+#include <QDir>
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
@@ -85,6 +86,8 @@ private slots:
     void initTestCase()
     {
         QVERIFY(mDir.isValid());
+        // The application data folder (autosaves) is this test's own: ~/.qttest/share in test mode.
+        qputenv("HOME", mDir.filePath("home").toLocal8Bit());
         QStandardPaths::setTestModeEnabled(true);
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, mDir.filePath("settings"));
         QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, mDir.filePath("settings"));
@@ -94,7 +97,7 @@ private slots:
 
     void init()
     {
-        QFile::remove(MainWindow::autosavePath());
+        QDir(MainWindow::autosaveDirectory()).removeRecursively();
         mWindow = std::make_unique<MainWindow>();
         mQuestions.clear();
         mAnswer = QMessageBox::Discard;
@@ -214,14 +217,15 @@ private slots:
     {
         drawL();
         mWindow->writeAutosave();
-        QVERIFY(QFileInfo::exists(MainWindow::autosavePath()));
+        const QString autosave = mWindow->autosavePath();
+        QVERIFY(QFileInfo::exists(autosave));
         // A crash: the window goes away without closeEvent, the autosave copy stays.
         mWindow->setPrompter([](const QString&, const QString&, QMessageBox::StandardButtons) {
             return QMessageBox::Discard;
         });
         mWindow->hide();
         mWindow.reset();
-        QVERIFY(QFileInfo::exists(MainWindow::autosavePath()));
+        QVERIFY(QFileInfo::exists(autosave));
 
         MainWindow recovered;
         recovered.setPrompter(
@@ -231,11 +235,14 @@ private slots:
         for (std::size_t k = 0; k < lShape.size(); ++k)
             QVERIFY(recovered.document()->points()[k] == lShape[k]);
         QVERIFY(recovered.document()->isDirty());
+        // The recovered copy is the new window's autosave now, and goes with its clean exit.
+        QVERIFY(!QFileInfo::exists(autosave));
+        QVERIFY(QFileInfo::exists(recovered.autosavePath()));
         recovered.setPrompter([](const QString&, const QString&, QMessageBox::StandardButtons) {
             return QMessageBox::Discard;
         });
         QVERIFY(recovered.close());
-        QVERIFY(!QFileInfo::exists(MainWindow::autosavePath()));
+        QVERIFY(!QFileInfo::exists(recovered.autosavePath()));
     }
 
     void droppedHullFileOpens()

@@ -11,8 +11,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -20,8 +23,10 @@
 #include <QToolBar>
 #include <QUndoView>
 
+#include <algorithm>
 #include <exception>
 
+#include "autosave_session.hpp"
 #include "canvas.hpp"
 #include "document.hpp"
 #include "import_panel.hpp"
@@ -38,6 +43,30 @@ namespace {
 
 constexpr int maxRecentFiles = 8;
 constexpr int defaultAutosaveMs = 30000;
+// The window's size when the screen has room for it.
+constexpr QSize preferredSize(1600, 1000);
+// Room left around the window for its frame, which is not known before it is shown.
+constexpr QSize frameRoom(16, 48);
+// The version of the saved dock layout: a layout saved by an older editor is not restored.
+constexpr int layoutVersion = 1;
+
+// A panel in a scroll area: a dock may be shorter than the panel, and never makes the window taller.
+QScrollArea* scrolled(QWidget* panel)
+{
+    auto* area = new QScrollArea;
+    area->setWidget(panel);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+}
+
+// True when `rect` lies inside the available geometry of one of the screens.
+bool fitsOnAScreen(const QRect& rect)
+{
+    for (const QScreen* screen : QGuiApplication::screens())
+        if (screen->availableGeometry().contains(rect)) return true;
+    return false;
+}
 
 QMessageBox::StandardButton askWithDialog(QWidget* parent, const QString& title, const QString& text,
                                           QMessageBox::StandardButtons buttons)
@@ -65,14 +94,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     mDocument = new Document(this);
     mCanvas = new Canvas(mDocument);
 
+    // The canvas and the panes share the centre in splitters: the canvas 40 %, the panes the rest
+    // evenly, so with two panes the canvas is the widest.
     mPaneSplitter = new QSplitter(Qt::Horizontal);
-    auto* central = new QSplitter(Qt::Horizontal);
-    central->addWidget(mCanvas);
-    central->addWidget(mPaneSplitter);
-    central->setStretchFactor(0, 2);
-    central->setStretchFactor(1, 5);
-    central->setSizes({420, 950});
-    setCentralWidget(central);
+    mPaneSplitter->setObjectName("paneSplitter");
+    mPaneSplitter->setChildrenCollapsible(false);
+    mCentralSplitter = new QSplitter(Qt::Horizontal);
+    mCentralSplitter->setObjectName("centralSplitter");
+    mCentralSplitter->setChildrenCollapsible(false);
+    mCentralSplitter->addWidget(mCanvas);
+    mCentralSplitter->addWidget(mPaneSplitter);
+    mCentralSplitter->setStretchFactor(0, 2);
+    mCentralSplitter->setStretchFactor(1, 3);
+    mCentralSplitter->setSizes({400, 600});
+    setCentralWidget(mCentralSplitter);
 
     createDocks();
     createActions();
@@ -90,11 +125,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(mDocument, &Document::dirtyChanged, this, &MainWindow::updateTitle);
     connect(mDocument, &Document::filePathChanged, this, &MainWindow::updateTitle);
 
+    mAutosave = std::make_unique<AutosaveSession>(autosaveDirectory());
     mAutosaveTimer.setInterval(defaultAutosaveMs);
     connect(&mAutosaveTimer, &QTimer::timeout, this, &MainWindow::writeAutosave);
     mAutosaveTimer.start();
 
-    resize(1600, 1000);
+    fitToScreen();
     updateTitle();
     updateStatus();
 }
@@ -116,13 +152,13 @@ void MainWindow::createDocks()
 
     auto* materialDock = new QDockWidget(tr("Material"), this);
     materialDock->setObjectName("MaterialDock");
-    materialDock->setWidget(new MaterialPanel(mDocument));
+    materialDock->setWidget(scrolled(new MaterialPanel(mDocument)));
     addDockWidget(Qt::LeftDockWidgetArea, materialDock);
 
     mImportDock = new QDockWidget(tr("Import"), this);
     mImportDock->setObjectName("ImportDock");
     mImportPanel = new ImportPanel;
-    mImportDock->setWidget(mImportPanel);
+    mImportDock->setWidget(scrolled(mImportPanel));
     addDockWidget(Qt::LeftDockWidgetArea, mImportDock);
     tabifyDockWidget(materialDock, mImportDock);
     materialDock->raise();
@@ -133,9 +169,12 @@ void MainWindow::createDocks()
     previewDock->setObjectName("PreviewDock");
     mPreview = new Preview;
     previewDock->setWidget(mPreview);
+    // The left docks take the whole height; the preview spans the canvas and the panes only.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     addDockWidget(Qt::BottomDockWidgetArea, previewDock);
-    resizeDocks({previewDock}, {260}, Qt::Vertical);
+    resizeDocks({previewDock}, {230}, Qt::Vertical);
     resizeDocks({historyDock}, {230}, Qt::Horizontal);
+    resizeDocks({historyDock, materialDock}, {150, 350}, Qt::Vertical);
 }
 
 void MainWindow::createActions()
@@ -206,6 +245,7 @@ MeshPane* MainWindow::addPane(meshgen::Algorithm algorithm)
     auto* pane = new MeshPane(mDocument, algorithm);
     mPanes.append(pane);
     mPaneSplitter->addWidget(pane);
+    mPaneSplitter->setSizes(QList<int>(mPanes.size(), 1)); // evenly
     connect(pane, &MeshPane::meshUpdated, this, &MainWindow::refreshPreview);
     connect(pane, &MeshPane::exportRequested, this, &MainWindow::exportDialog);
     connect(pane, &MeshPane::keepingChanged, this, &MainWindow::refreshPreview);
@@ -379,7 +419,7 @@ bool MainWindow::saveTo(const QString& path)
         return false;
     }
     mDocument->markSaved(path);
-    QFile::remove(autosavePath());
+    mAutosave->removeAutosave();
     addRecentFile(path);
     return true;
 }
@@ -448,10 +488,14 @@ void MainWindow::rebuildRecentMenu()
     mRecentMenu->setEnabled(!recent.isEmpty());
 }
 
-QString MainWindow::autosavePath()
+QString MainWindow::autosaveDirectory()
 {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    return QDir(dir).filePath(QStringLiteral("autosave.hull.json"));
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+}
+
+QString MainWindow::autosavePath() const
+{
+    return mAutosave->path();
 }
 
 void MainWindow::setAutosaveInterval(int milliseconds)
@@ -463,13 +507,11 @@ void MainWindow::writeAutosave()
 {
     // Only a meshable hull can be written as a hull file: while it is broken the last good copy stays.
     if (!mDocument->isDirty() || !mDocument->isMeshable()) return;
-    const QString path = autosavePath();
-    QDir().mkpath(QFileInfo(path).absolutePath());
     try {
         meshgen::HullSource source = mDocument->toSource();
         if (source.name.empty()) source.name = "untitled";
-        writeProject(source, path);
-        QSettings().setValue("autosave/original", mDocument->filePath());
+        mAutosave->setOriginal(mDocument->filePath());
+        writeProject(source, mAutosave->path());
     } catch (const std::exception& e) {
         mValidationLabel->setText(tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
     }
@@ -477,31 +519,68 @@ void MainWindow::writeAutosave()
 
 bool MainWindow::recoverAutosave()
 {
-    const QString path = autosavePath();
-    if (!QFileInfo::exists(path)) return false;
-    const auto answer =
-        mPrompter(tr("Recover"), tr("meko editor did not exit cleanly. Recover the unsaved project?"),
-                  QMessageBox::Yes | QMessageBox::No);
-    if (answer != QMessageBox::Yes) {
-        QFile::remove(path);
-        return false;
+    removeDeadSettingsLock();
+    for (OrphanedAutosave& orphan : mAutosave->orphans()) {
+        const QString project =
+            orphan.original.isEmpty() ? tr("an untitled project") : QFileInfo(orphan.original).fileName();
+        const auto answer =
+            mPrompter(tr("Recover"),
+                      tr("A meko editor that did not exit cleanly left unsaved changes to %1 (autosaved %2). "
+                         "Recover them?")
+                          .arg(project, QLocale().toString(orphan.written, QLocale::ShortFormat)),
+                      QMessageBox::Yes | QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            AutosaveSession::discard(orphan);
+            continue;
+        }
+        try {
+            const meshgen::HullSource source = readProject(orphan.path);
+            mDocument->reset(source, true, orphan.original);
+            mDocument->markRecovered();
+        } catch (const std::exception& e) {
+            error(QString::fromStdString(e.what()));
+            return false;
+        }
+        // This window's autosave from now on: a crash before the next autosave loses nothing.
+        mAutosave->adopt(orphan);
+        return true;
     }
-    try {
-        const meshgen::HullSource source = readProject(path);
-        mDocument->reset(source, true, QSettings().value("autosave/original").toString());
-        mDocument->markRecovered();
-    } catch (const std::exception& e) {
-        error(QString::fromStdString(e.what()));
-        return false;
-    }
-    return true;
+    return false;
+}
+
+// Qt's settings lock is a QLockFile too: an editor killed between creating it and writing its
+// process id into it leaves it empty, and Qt takes an empty lock over only once it is 30 s old,
+// so the next editor's first settings write would wait that long. When no other editor session
+// is running, nobody is writing the settings: such a lock is dead and is removed.
+void MainWindow::removeDeadSettingsLock()
+{
+    const QFileInfo lock(QSettings().fileName() + ".lock");
+    if (!lock.exists() || lock.size() != 0 || mAutosave->othersRunning()) return;
+    QFile::remove(lock.filePath());
+}
+
+void MainWindow::fitToScreen()
+{
+    const QRect available = screen()->availableGeometry();
+    const QSize size = preferredSize.boundedTo(available.size() - frameRoom).expandedTo(minimumSizeHint());
+    resize(size);
+    move(available.x() + std::max(0, (available.width() - size.width() - frameRoom.width()) / 2),
+         available.y() + std::max(0, (available.height() - size.height() - frameRoom.height()) / 2));
 }
 
 void MainWindow::restoreWindowState()
 {
     QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    const QByteArray geometry = settings.value("window/geometry").toByteArray();
+    // A geometry saved on a screen that is gone, or larger than this one, is ignored.
+    if (!geometry.isEmpty() && (!restoreGeometry(geometry) || !fitsOnAScreen(frameGeometry()))) {
+        setWindowState(Qt::WindowNoState);
+        fitToScreen();
+    }
+    restoreState(settings.value("window/state").toByteArray(), layoutVersion);
+    mCentralSplitter->restoreState(settings.value("window/centralSplitter").toByteArray());
+    const QByteArray panes = settings.value("window/paneSplitter").toByteArray();
+    if (settings.value("window/paneCount").toInt() == mPanes.size()) mPaneSplitter->restoreState(panes);
     if (auto* snap = findChild<QAction*>("snapAction"))
         snap->setChecked(settings.value("view/snap", true).toBool());
     if (auto* grid = findChild<QAction*>("gridAction"))
@@ -512,7 +591,10 @@ void MainWindow::saveWindowState()
 {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
+    settings.setValue("window/state", saveState(layoutVersion));
+    settings.setValue("window/centralSplitter", mCentralSplitter->saveState());
+    settings.setValue("window/paneSplitter", mPaneSplitter->saveState());
+    settings.setValue("window/paneCount", static_cast<int>(mPanes.size()));
     settings.setValue("view/snap", mCanvas->snapToGrid());
     settings.setValue("view/grid", mCanvas->showGrid());
 }
@@ -525,7 +607,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
     }
     saveWindowState();
     // A clean exit: nothing to recover next time.
-    QFile::remove(autosavePath());
+    mAutosave->removeAutosave();
     event->accept();
 }
 

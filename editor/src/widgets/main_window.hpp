@@ -19,6 +19,7 @@ class QUndoView;
 
 namespace meko::editor {
 
+class AutosaveSession;
 class Canvas;
 class Document;
 class ImportPanel;
@@ -65,15 +66,24 @@ public:
     // Asks whether to save unsaved changes; false when the user cancels.
     bool maybeSave();
 
-    // Where the autosave copy lives, and how often it is written.
-    static QString autosavePath();
+    // The folder of every window's autosave copy and lock (the application data folder).
+    static QString autosaveDirectory();
+    // This window's autosave copy (its own: each window is an autosave session with a lock), and
+    // how often it is written.
+    QString autosavePath() const;
     void setAutosaveInterval(int milliseconds);
     // Writes the autosave copy now when there are unsaved, savable changes.
     void writeAutosave();
-    // Offers to recover an autosave copy left by a crash; true when one was loaded.
+    // Offers to recover an autosave copy left by an editor that is no longer running (killed or
+    // crashed: its lock is free or stale), newest first; true when one was loaded. An autosave
+    // of an editor still running is never offered.
     bool recoverAutosave();
-    // Restores the window geometry, dock layout and view options saved on the last exit.
+    // Restores the window geometry (unless it would not fit on a current screen), dock layout,
+    // splitter sizes and view options saved on the last exit.
     void restoreWindowState();
+    // Sizes the window to its default (at most 1600 x 1000, never larger than the screen's
+    // available geometry) and centres it there.
+    void fitToScreen();
 
 public slots:
     void newProject();
@@ -97,12 +107,14 @@ private:
     void rebuildRecentMenu();
     void refreshPreview();
     void saveWindowState();
+    void removeDeadSettingsLock();
     void error(const QString& text);
     void retrace(const import::TraceOptions& options, const QString& setting);
     void endImport();
 
     Document* mDocument = nullptr;
     Canvas* mCanvas = nullptr;
+    QSplitter* mCentralSplitter = nullptr;
     QSplitter* mPaneSplitter = nullptr;
     QList<MeshPane*> mPanes;
     Preview* mPreview = nullptr;
@@ -115,6 +127,7 @@ private:
     QLabel* mValidationLabel = nullptr;
     QLabel* mCursorLabel = nullptr;
     QTimer mAutosaveTimer;
+    std::unique_ptr<AutosaveSession> mAutosave;
     Prompter mPrompter;
 };
 

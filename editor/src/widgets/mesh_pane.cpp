@@ -26,6 +26,7 @@
 #include "changeoptions.hpp"
 #include "document.hpp"
 #include "edit_session.hpp"
+#include "flow_layout.hpp"
 #include "meko/internal/asset_fields.hpp"
 #include "mesh_view.hpp"
 
@@ -83,7 +84,8 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
 
-    auto* controls = new QHBoxLayout;
+    // The controls flow onto more rows as the pane narrows: a pane never widens the window.
+    auto* controls = new FlowLayout;
     mAlgorithmBox = new QComboBox;
     for (meshgen::Algorithm a : meshgen::all_algorithms())
         mAlgorithmBox->addItem(QString::fromUtf8(meshgen::to_string(a)), static_cast<int>(a));
@@ -115,19 +117,13 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
                                 : tr("finish %1").arg(QString::fromUtf8(to_string(f))),
                             static_cast<int>(f));
 
-    auto* minAngleLabel = caption(tr("min"));
-    mGreedyWidgets = {minAngleLabel, mMinAngle, mFinishBox};
-    controls->addWidget(minAngleLabel);
-    controls->addWidget(mMinAngle);
-    controls->addWidget(mFinishBox);
-    auto* refineLabel = caption(tr("angle"));
-    auto* edgeLabel = caption(tr("edge"));
-    auto* lloydLabel = caption(tr("lloyd"));
-    mRefinedWidgets = {refineLabel, mRefineAngle, edgeLabel, mMaxEdge, lloydLabel, mLloyd};
-    for (QWidget* w : mRefinedWidgets) controls->addWidget(w);
-    controls->addWidget(caption(tr("spacing")));
-    controls->addWidget(mSpacing);
-    controls->addStretch(1);
+    // Each caption flows with its field.
+    mGreedyWidgets = {FlowLayout::group({caption(tr("min")), mMinAngle}), mFinishBox};
+    mRefinedWidgets = {FlowLayout::group({caption(tr("angle")), mRefineAngle}),
+                       FlowLayout::group({caption(tr("edge")), mMaxEdge}),
+                       FlowLayout::group({caption(tr("lloyd")), mLloyd})};
+    for (QWidget* w : mGreedyWidgets + mRefinedWidgets) controls->addWidget(w);
+    controls->addWidget(FlowLayout::group({caption(tr("spacing")), mSpacing}));
 
     mKeepingBox = new QComboBox;
     mKeepingBox->setObjectName("keepingBox");
@@ -158,9 +154,10 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     mView = new MeshView;
     splitter->addWidget(mView);
 
-    auto* details = new QWidget;
-    auto* detailsLayout = new QHBoxLayout(details);
-    detailsLayout->setContentsMargins(0, 0, 0, 0);
+    // The metrics and the histogram side by side, in a splitter of their own, each narrow enough
+    // that two panes and the canvas fit a laptop screen.
+    auto* details = new QSplitter(Qt::Horizontal);
+    details->setChildrenCollapsible(false);
     mMetrics = new QTableWidget(0, 2);
     mMetrics->horizontalHeader()->setVisible(false);
     mMetrics->verticalHeader()->setVisible(false);
@@ -169,10 +166,10 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     mMetrics->verticalHeader()->setDefaultSectionSize(18);
     mMetrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mMetrics->setSelectionMode(QAbstractItemView::NoSelection);
-    mMetrics->setMinimumWidth(190);
-    mMetrics->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    mMetrics->setMinimumSize(140, 60);
+    mMetrics->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded); // every row reachable in a short pane
     mMetrics->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    detailsLayout->addWidget(mMetrics, 1);
+    details->addWidget(mMetrics);
 
     mChart = new QChart;
     mChart->legend()->hide();
@@ -209,8 +206,10 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     scale->attachAxis(counts);
     auto* chartView = new QChartView(mChart);
     chartView->setRenderHint(QPainter::Antialiasing);
-    chartView->setMinimumWidth(200);
-    detailsLayout->addWidget(chartView, 1);
+    chartView->setMinimumSize(120, 60);
+    details->addWidget(chartView);
+    details->setSizes({1, 1});
+    splitter->setChildrenCollapsible(false);
     splitter->addWidget(details);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);

@@ -15,6 +15,7 @@
 #include <limits>
 #include <span>
 
+#include "flow_layout.hpp"
 #include "meko/world.hpp"
 #include "preview_scene.hpp"
 
@@ -54,7 +55,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    auto* controls = new QHBoxLayout;
+    auto* controls = new FlowLayout;
     mPlayButton = new QToolButton;
     mPlayButton->setText(tr("Play"));
     mPlayButton->setCheckable(true);
@@ -93,22 +94,15 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mDtBox->setKeyboardTracking(false);
     mStiffnessBox = scaleBox(mStiffnessScale);
     mDampingBox = scaleBox(mDampingScale);
-    for (QWidget* w :
-         std::initializer_list<QWidget*>{mPlayButton, stepButton, resetButton, dropButton, takeButton})
-        controls->addWidget(w);
-    controls->addSpacing(12);
-    controls->addWidget(new QLabel(tr("integrator")));
-    controls->addWidget(mIntegratorBox);
-    controls->addWidget(new QLabel(tr("dt")));
-    controls->addWidget(mDtBox);
-    controls->addWidget(new QLabel(tr("stiffness")));
-    controls->addWidget(mStiffnessBox);
-    controls->addWidget(new QLabel(tr("damping")));
-    controls->addWidget(mDampingBox);
-    controls->addWidget(new QLabel(tr("copies")));
-    controls->addWidget(mCopiesBox);
+    // The controls flow onto more rows in a narrow dock; each caption flows with its field.
+    controls->addWidget(FlowLayout::group({mPlayButton, stepButton, resetButton}));
+    controls->addWidget(FlowLayout::group({dropButton, takeButton}));
+    controls->addWidget(FlowLayout::group({new QLabel(tr("integrator")), mIntegratorBox}));
+    controls->addWidget(FlowLayout::group({new QLabel(tr("dt")), mDtBox}));
+    controls->addWidget(FlowLayout::group({new QLabel(tr("stiffness")), mStiffnessBox}));
+    controls->addWidget(FlowLayout::group({new QLabel(tr("damping")), mDampingBox}));
+    controls->addWidget(FlowLayout::group({new QLabel(tr("copies")), mCopiesBox}));
     controls->addWidget(mBodyContactBox);
-    controls->addStretch(1);
     mStatus = new QLabel;
     controls->addWidget(mStatus);
     layout->addLayout(controls);
