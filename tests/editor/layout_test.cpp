@@ -104,8 +104,6 @@ private slots:
         QVERIFY2(laptop.contains(window.frameGeometry()),
                  qPrintable(QString("the window is %1 x %2").arg(window.width()).arg(window.height())));
         checkReachable(window, window.rect(), laptop);
-        QString path = mDir.filePath("laptop-default.png");
-        QVERIFY(window.grab().save(path));
     }
 
     void fitsAWindowOfALaptopScreensSize()
@@ -154,7 +152,11 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window, untilReady));
         QVERIFY2(laptop.contains(window.frameGeometry()),
-                 qPrintable(QString("the window is at %1,%2").arg(window.x()).arg(window.y())));
+                 qPrintable(QString("the window's frame is at %1,%2 %3 x %4")
+                                .arg(window.frameGeometry().x())
+                                .arg(window.frameGeometry().y())
+                                .arg(window.frameGeometry().width())
+                                .arg(window.frameGeometry().height())));
     }
 };
 

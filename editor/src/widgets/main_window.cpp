@@ -173,7 +173,7 @@ void MainWindow::createDocks()
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     addDockWidget(Qt::BottomDockWidgetArea, previewDock);
     resizeDocks({previewDock}, {230}, Qt::Vertical);
-    resizeDocks({historyDock}, {230}, Qt::Horizontal);
+    resizeDocks({historyDock}, {275}, Qt::Horizontal);
     resizeDocks({historyDock, materialDock}, {150, 350}, Qt::Vertical);
 }
 
@@ -572,8 +572,11 @@ void MainWindow::restoreWindowState()
 {
     QSettings settings;
     const QByteArray geometry = settings.value("window/geometry").toByteArray();
-    // A geometry saved on a screen that is gone, or larger than this one, is ignored.
-    if (!geometry.isEmpty() && (!restoreGeometry(geometry) || !fitsOnAScreen(frameGeometry()))) {
+    // A geometry saved on a screen that is gone, or larger than this one, is ignored (Qt would move
+    // it partly onto this screen).
+    const QRect frame = settings.value("window/frame").toRect();
+    if (!geometry.isEmpty() &&
+        (!fitsOnAScreen(frame) || !restoreGeometry(geometry) || !fitsOnAScreen(frameGeometry()))) {
         setWindowState(Qt::WindowNoState);
         fitToScreen();
     }
@@ -591,6 +594,7 @@ void MainWindow::saveWindowState()
 {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/frame", frameGeometry());
     settings.setValue("window/state", saveState(layoutVersion));
     settings.setValue("window/centralSplitter", mCentralSplitter->saveState());
     settings.setValue("window/paneSplitter", mPaneSplitter->saveState());

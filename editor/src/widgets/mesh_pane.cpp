@@ -206,13 +206,13 @@ MeshPane::MeshPane(Document* document, meshgen::Algorithm algorithm, QWidget* pa
     scale->attachAxis(counts);
     auto* chartView = new QChartView(mChart);
     chartView->setRenderHint(QPainter::Antialiasing);
-    chartView->setMinimumSize(120, 60);
+    chartView->setMinimumSize(100, 60);
     details->addWidget(chartView);
-    details->setSizes({1, 1});
+    details->setSizes({3, 2});
     splitter->setChildrenCollapsible(false);
     splitter->addWidget(details);
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 2);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 1);
     layout->addWidget(splitter, 1);
 
     connect(&mJob, &MeshJob::started, this, [this] { mStatus->setText(tr("generating…")); });
@@ -328,7 +328,6 @@ void MeshPane::showMetrics()
                      have ? metricText(m.*field.member, field.unit, field.zero_text) : QStringLiteral("–")});
     });
     mMetrics->setRowCount(static_cast<int>(rows.size()));
-    mMetrics->setMinimumHeight(mMetrics->verticalHeader()->defaultSectionSize() * mMetrics->rowCount() + 4);
     for (int r = 0; r < rows.size(); ++r) {
         mMetrics->setItem(r, 0, new QTableWidgetItem(rows[r].first));
         auto* value = new QTableWidgetItem(rows[r].second);
