@@ -66,6 +66,9 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
     imported.scale = chosen_scale(chosen, options.scale);
     imported.holes_dropped = outlines.holes;
     imported.unit = outlines.unit;
+    imported.tolerance = outlines.tolerance;
+    imported.grid = outlines.grid;
+    imported.warnings = outlines.warnings;
     const std::string base = options.name.empty() ? std::string(default_name) : options.name;
     for (std::size_t i = 0; i < count; ++i) {
         const std::string label =
@@ -79,7 +82,16 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
         for (const Vec2 p : chosen[i]) scaled.push_back(p * imported.scale);
         meshgen::HullSource hull;
         hull.name = hull_name(base, i, count);
-        hull.hull = meshgen::normalised_hull(repaired(std::move(scaled)), label);
+        Repair repair = repaired(std::move(scaled));
+        if (repair.pieces_dropped > 0) {
+            const double kept = std::abs(signed_area(repair.outline));
+            const double share = 100.0 * repair.area_dropped / std::max(kept + repair.area_dropped, 1e-300);
+            imported.warnings.push_back(
+                (count > 1 ? "shape " + std::to_string(i + 1) + ": " : std::string()) + "the outline touched itself: " +
+                std::to_string(repair.pieces_dropped) + " piece(s) cut off there, " + number(share) +
+                "% of its area (the larger side kept)");
+        }
+        hull.hull = meshgen::normalised_hull(std::move(repair.outline), label);
         imported.hulls.push_back(std::move(hull));
     }
     return imported;
@@ -99,8 +111,9 @@ void validate_options(const ImportOptions& options)
     const TraceOptions& t = options.trace;
     if (!(t.threshold > 0.0 && t.threshold <= 1.0))
         throw Error("--threshold", "", "must be in (0, 1], got " + number(t.threshold));
-    if (!(t.tolerance > 0.0 && std::isfinite(t.tolerance)))
-        throw Error("--tolerance", "", "must be a positive number, got " + number(t.tolerance));
+    if (!(t.tolerance >= 0.0 && std::isfinite(t.tolerance)))
+        throw Error("--tolerance", "", "must be a positive number (or 0 for 1/500 of the picture), got " +
+                                           number(t.tolerance));
     if (!(t.smoothness >= 0.0 && t.smoothness <= 1.3334))
         throw Error("--smoothness", "", "must be in [0, 1.3334], got " + number(t.smoothness));
     if (!(options.scale >= 0.0 && std::isfinite(options.scale)))

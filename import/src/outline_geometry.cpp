@@ -50,4 +50,25 @@ void sort_largest_first(std::vector<Outline>& outlines)
     });
 }
 
+void sort_chosen_first(std::vector<Outline>& outlines, double row)
+{
+    sort_largest_first(outlines);
+    if (outlines.size() < 2) return;
+    const double largest = std::abs(signed_area(outlines.front()));
+    std::size_t equal = 1;
+    while (equal < outlines.size() &&
+           std::abs(signed_area(outlines[equal])) >= (1.0 - equal_area_share) * largest)
+        ++equal;
+    if (equal == 1) return;
+    std::vector<std::array<Vec2, 2>> boxes;
+    for (std::size_t i = 0; i < equal; ++i) boxes.push_back(bounds_of(std::span<const Outline>(&outlines[i], 1)));
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& box : boxes) top = std::max(top, box[1].y);
+    std::size_t chosen = equal;
+    for (std::size_t i = 0; i < equal; ++i)
+        if (boxes[i][1].y >= top - row && (chosen == equal || boxes[i][0].x < boxes[chosen][0].x)) chosen = i;
+    std::rotate(outlines.begin(), outlines.begin() + static_cast<std::ptrdiff_t>(chosen),
+                outlines.begin() + static_cast<std::ptrdiff_t>(chosen) + 1);
+}
+
 } // namespace meko::import

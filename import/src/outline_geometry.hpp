@@ -17,5 +17,9 @@ std::array<Vec2, 2> bounds_of(std::span<const Outline> outlines);
 Outline without_repeats(Outline outline, double epsilon);
 // Sorts outlines by decreasing absolute area.
 void sort_largest_first(std::vector<Outline>& outlines);
+// Sorts outlines largest first, then moves the chosen one to the front: of those whose area is
+// within equal_area_share of the largest, the topmost (highest point, y up, within `row` of the
+// highest), then the leftmost (smallest x).
+void sort_chosen_first(std::vector<Outline>& outlines, double row);
 
 } // namespace meko::import

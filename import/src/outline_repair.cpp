@@ -46,10 +46,17 @@ Outline starting_at(std::optional<Vec2> point, Outline loop)
     return loop;
 }
 
-// The larger by area of two loops.
-Outline larger(Outline one, Outline other)
+// The larger by area of two loops, and the area of the other.
+struct Split {
+    Outline kept;
+    double dropped_area = 0.0;
+};
+
+Split larger(Outline one, Outline other)
 {
-    return std::abs(signed_area(one)) >= std::abs(signed_area(other)) ? one : other;
+    const double a = std::abs(signed_area(one));
+    const double b = std::abs(signed_area(other));
+    return a >= b ? Split{std::move(one), b} : Split{std::move(other), a};
 }
 
 Outline without_vertex(Outline outline, std::size_t vertex)
@@ -59,7 +66,7 @@ Outline without_vertex(Outline outline, std::size_t vertex)
 }
 
 // The outline with `problem` mended, or nothing when splitting cannot mend it.
-std::optional<Outline> mended(const Outline& outline, const HullProblem& problem)
+std::optional<Split> mended(const Outline& outline, const HullProblem& problem)
 {
     const auto& v = problem.vertices;
     const auto& e = problem.edges;
@@ -67,11 +74,11 @@ std::optional<Outline> mended(const Outline& outline, const HullProblem& problem
     switch (problem.kind) {
     case HullProblemKind::duplicate_vertex: // vertices v0 < v1 coincide: each side keeps one of them
         return larger(loop(outline, v.at(0), v.at(1) - 1), loop(outline, v.at(1), v.at(0) + n - 1));
-    case HullProblemKind::zero_length_edge: return without_vertex(outline, v.at(1));
+    case HullProblemKind::zero_length_edge: return Split{without_vertex(outline, v.at(1))};
     case HullProblemKind::overlapping_edges: {
         // The vertex the two edges share is the tip of a spike.
         const std::size_t tip = e.at(0) + 1 == e.at(1) ? e.at(1) : (e.at(1) + 1) % n;
-        return without_vertex(outline, tip);
+        return Split{without_vertex(outline, tip)};
     }
     case HullProblemKind::crossing_edges:
     case HullProblemKind::touching_edges: { // edges e0 < e1: the sides run between them, from where they meet
@@ -87,16 +94,22 @@ std::optional<Outline> mended(const Outline& outline, const HullProblem& problem
 
 } // namespace
 
-Outline repaired(Outline outline)
+Repair repaired(Outline outline)
 {
+    Repair repair;
     for (std::size_t budget = outline.size(); budget > 0 && outline.size() >= 3; --budget) {
         const meshgen::HullReport report = meshgen::check_hull(outline, 1);
         if (report.valid()) break;
-        std::optional<Outline> next = mended(outline, report.problems.front());
-        if (!next || next->size() < 3 || next->size() >= outline.size()) break;
-        outline = std::move(*next);
+        std::optional<Split> next = mended(outline, report.problems.front());
+        if (!next || next->kept.size() < 3 || next->kept.size() >= outline.size()) break;
+        if (next->dropped_area > 0.0) {
+            ++repair.pieces_dropped;
+            repair.area_dropped += next->dropped_area;
+        }
+        outline = std::move(next->kept);
     }
-    return outline;
+    repair.outline = std::move(outline);
+    return repair;
 }
 
 } // namespace meko::import

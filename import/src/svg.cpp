@@ -138,12 +138,17 @@ Coverage alpha_of(cairo_surface_t* surface)
     return coverage;
 }
 
-Rendering rendered(RsvgHandle* handle, const Drawing& drawing, double tolerance, const std::string& name)
+// The finest pixel a drawing is rendered at (CSS pixels).
+double finest_pixel(const Drawing& drawing)
+{
+    return std::max(drawing.drawn.width, drawing.drawn.height) / max_render_pixels;
+}
+
+Rendering rendered(RsvgHandle* handle, const Drawing& drawing, double pixel, const std::string& name)
 {
     Rendering rendering;
     rendering.drawn = drawing.drawn;
-    const double longest = std::max(drawing.drawn.width, drawing.drawn.height);
-    rendering.unit_per_pixel = std::max(tolerance / pixels_per_tolerance, longest / max_render_pixels);
+    rendering.unit_per_pixel = std::max(pixel, finest_pixel(drawing));
     const double p = rendering.unit_per_pixel;
     const int width = static_cast<int>(std::ceil(drawing.drawn.width / p)) + 2 * margin_pixels;
     const int height = static_cast<int>(std::ceil(drawing.drawn.height / p)) + 2 * margin_pixels;
@@ -172,6 +177,20 @@ Vec2 in_svg_units(Vec2 traced, const Rendering& rendering)
     return {x, -y_down}; // SVG's y grows downwards, a hull's upwards
 }
 
+// Whether less than three quarters of what a rendering draws (its alpha summed) is in pixels as
+// opaque as the threshold: lines thinner than the pixel (hairlines) stay faint, or reach the
+// threshold only where they cross.
+bool mostly_faint(const Coverage& coverage, double threshold)
+{
+    double drawn = 0.0;
+    double solid = 0.0;
+    for (const float alpha : coverage.values) {
+        drawn += alpha;
+        if (alpha >= threshold) solid += alpha;
+    }
+    return drawn > 0.0 && solid < 0.75 * drawn;
+}
+
 } // namespace
 
 bool looks_like_svg(std::span<const std::byte> bytes)
@@ -189,7 +208,11 @@ Outlines parse_svg(std::string_view text, const TraceOptions& options, std::stri
     const std::string name(source);
     const Handle handle = parsed(text, name);
     const Drawing drawing = drawing_of(handle.get(), name);
-    const Rendering rendering = rendered(handle.get(), drawing, options.tolerance, name);
+    const double tolerance =
+        resolved_tolerance(options.tolerance, std::max(drawing.drawn.width, drawing.drawn.height), false);
+    Rendering rendering = rendered(handle.get(), drawing, tolerance / pixels_per_tolerance, name);
+    if (rendering.unit_per_pixel > 1.01 * finest_pixel(drawing) && mostly_faint(rendering.coverage, options.threshold))
+        rendering = rendered(handle.get(), drawing, finest_pixel(drawing), name);
     const bool visible = std::any_of(rendering.coverage.values.begin(), rendering.coverage.values.end(),
                                      [&](float alpha) { return alpha >= options.threshold; });
     if (!visible)
@@ -197,13 +220,17 @@ Outlines parse_svg(std::string_view text, const TraceOptions& options, std::stri
                     "draws nothing visible: no pixel is opaque enough (alpha " + number(options.threshold) +
                         ")");
     TraceOptions in_pixels = options;
-    in_pixels.tolerance = options.tolerance / rendering.unit_per_pixel;
+    in_pixels.tolerance = tolerance / rendering.unit_per_pixel;
     Outlines outlines = trace_coverage(rendering.coverage, in_pixels, source);
     for (Outline& outline : outlines.outer)
         for (Vec2& p : outline) p = in_svg_units(p, rendering);
+    const double p = rendering.unit_per_pixel;
     outlines.unit = "SVG unit";
     outlines.width = 0.0;
     outlines.height = 0.0;
+    outlines.tolerance = tolerance;
+    outlines.grid = {rendering.coverage.width, rendering.coverage.height, p, rendering.drawn.x - margin_pixels * p,
+                     rendering.drawn.y - margin_pixels * p};
     return outlines;
 }
 

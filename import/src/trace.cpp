@@ -2,6 +2,7 @@
 
 #include <potracelib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -74,7 +75,37 @@ Outline flattened(const potrace_curve_t& curve, double tolerance)
     return out;
 }
 
+// Share of the pixels beyond which an opaque picture gives no clear shape from its darkness:
+// mid-grey ones (coverage in [0.25, 0.75], neither ink nor paper), or dark ones (the "shape" is the
+// whole picture, as with a dark background).
+constexpr double unclear_grey_share = 0.1;
+constexpr double unclear_dark_share = 0.9;
+
+// A warning line when coverage from luminance does not separate a shape from its background.
+std::string unclear_shape(const Coverage& coverage, std::size_t inside)
+{
+    if (coverage.from_alpha) return {};
+    const std::size_t count = coverage.values.size();
+    const auto grey = static_cast<std::size_t>(std::count_if(
+        coverage.values.begin(), coverage.values.end(), [](float c) { return c >= 0.25f && c <= 0.75f; }));
+    const auto percent = [&](std::size_t n) { return number(std::round(1000.0 * n / count) / 10.0) + "%"; };
+    const std::string opaque = "opaque picture (no transparency) traced by its darkness, but ";
+    const std::string advice = "; give it an alpha channel, or try --threshold";
+    if (grey > unclear_grey_share * count)
+        return opaque + percent(grey) + " of its pixels are mid-grey: no clear shape" + advice;
+    if (inside > unclear_dark_share * count)
+        return opaque + percent(inside) + " of its pixels are dark: the shape is the whole picture" + advice;
+    return {};
+}
+
 } // namespace
+
+double resolved_tolerance(double given, double longer_side, bool raster)
+{
+    if (given > 0.0) return given;
+    const double relative = relative_tolerance * longer_side;
+    return raster ? std::min(1.0, relative) : relative;
+}
 
 Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, std::string_view source)
 {
@@ -87,6 +118,9 @@ Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, s
     std::unique_ptr<potrace_param_t, ParamFree> param(potrace_param_default());
     if (!param) throw Error(name, "", "out of memory for the tracer");
     param->alphamax = options.smoothness;
+    // Pixels touching only at a corner are separate shapes (4-connected regions), as a flood fill
+    // finds them: potrace joins them by default when the white around them is the minority.
+    param->turnpolicy = POTRACE_TURNPOLICY_WHITE;
     std::unique_ptr<potrace_state_t, StateFree> state(potrace_trace(param.get(), &bits->bitmap));
     if (!state || state->status != POTRACE_STATUS_OK)
         throw Error(name, "", "the tracer failed (out of memory?)");
@@ -94,19 +128,24 @@ Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, s
     Outlines outlines;
     outlines.width = coverage.width;
     outlines.height = coverage.height;
+    outlines.tolerance =
+        resolved_tolerance(options.tolerance, std::max(coverage.width, coverage.height), true);
+    outlines.grid = {coverage.width, coverage.height, 1.0, 0.0, 0.0};
+    if (std::string warning = unclear_shape(coverage, bits->inside); !warning.empty())
+        outlines.warnings.push_back(std::move(warning));
     // Curves are flattened to a tenth of the tolerance, leaving the rest to the simplification.
     for (const potrace_path_t* path = state->plist; path; path = path->next) {
         if (path->sign == '-') {
             ++outlines.holes;
             continue;
         }
-        Outline outline = without_repeats(flattened(path->curve, 0.1 * options.tolerance), 1e-9);
-        outline = simplified(outline, 0.9 * options.tolerance);
+        Outline outline = without_repeats(flattened(path->curve, 0.1 * outlines.tolerance), 1e-9);
+        outline = simplified(outline, 0.9 * outlines.tolerance);
         if (outline.size() >= 3) outlines.outer.push_back(std::move(outline));
     }
     if (outlines.outer.empty())
         throw Error(name, "", "no shape left after tracing (every region is smaller than 3 pixels)");
-    sort_largest_first(outlines.outer);
+    sort_chosen_first(outlines.outer, 1.0);
     return outlines;
 }
 

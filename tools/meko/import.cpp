@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "meko/asset.hpp"
@@ -21,6 +23,7 @@ struct ImportSettings {
     std::string input;
     std::string output; // empty: <name>.hull.json in the current folder
     import::ImportOptions options;
+    bool verbose = false;
 };
 
 constexpr std::string_view hull_suffix = ".hull.json";
@@ -46,12 +49,27 @@ void print_summary(const ImportSettings& settings, const import::Imported& impor
     std::cout << '\n';
 }
 
+// The pixels traced and the tolerance, with every digit, so that another renderer can draw the same
+// pixels (bench/real_art.py does).
+void print_grid(const ImportSettings& settings, const import::Imported& imported)
+{
+    const import::Grid& g = imported.grid;
+    std::ostringstream line;
+    line << std::setprecision(17) << "meko import: " << settings.input << ": traced " << g.columns << " x "
+         << g.rows << " pixels of " << g.pixel << " " << imported.unit << " from (" << g.x << ", " << g.y
+         << "), tolerance " << imported.tolerance << " " << imported.unit << "\n";
+    std::cerr << line.str();
+}
+
 void run_import(const ImportSettings& settings)
 {
     const import::Imported imported = import::import_file(settings.input, settings.options);
+    if (settings.verbose) print_grid(settings, imported);
     if (imported.holes_dropped > 0)
         std::cerr << "meko import: warning: " << settings.input << ": " << imported.holes_dropped
                   << " hole(s) dropped (hulls have none)\n";
+    for (const std::string& warning : imported.warnings)
+        std::cerr << "meko import: warning: " << settings.input << ": " << warning << "\n";
     // Every hull is made and validated before any file is written.
     std::vector<fs::path> paths;
     for (std::size_t i = 0; i < imported.hulls.size(); ++i)
@@ -80,8 +98,9 @@ void add_import_command(CLI::App& app, int& exit_code)
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     sub->add_option("--tolerance", t.tolerance,
-                    "the hull stays this close to the traced outline, in pixels or SVG units")
-        ->check(CLI::PositiveNumber)
+                    "the hull stays this close to the traced outline, in pixels or SVG units; 0 = 1/500 of "
+                    "the picture's longer side (for a raster image at most 1 pixel)")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     sub->add_option("--smoothness", t.smoothness, "potrace corner threshold, 0 = sharp corners, 1.33 = round")
         ->check(CLI::Range(0.0, 1.3334))
@@ -93,6 +112,9 @@ void add_import_command(CLI::App& app, int& exit_code)
                     "hull name (default: the input's file name up to its first dot)");
     sub->add_flag("--all", settings->options.all,
                   "one hull per shape (largest first) instead of the largest only");
+    sub->add_flag("--verbose", settings->verbose,
+                  "also print the pixels traced (an SVG's rendering: size, pixel, top-left corner) and the "
+                  "tolerance used, on stderr");
     sub->callback([settings, &exit_code] {
         run_import(*settings);
         exit_code = 0;

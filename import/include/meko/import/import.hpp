@@ -30,10 +30,15 @@ struct Imported {
     double scale = 1.0;                     // metres per input unit used
     std::size_t holes_dropped = 0;
     const char* unit = "pixel";
+    double tolerance = 0.0;            // input units, as used (given or relative)
+    Grid grid;                         // the pixels traced
+    std::vector<std::string> warnings; // one line each, without the file's name: a picture with no
+                                       // clear shape, pieces the repair cut off
 };
 
 // Scales, names and validates outlines (meshgen::normalised_hull), each first repaired where it
-// touches itself (split there, the larger side kept); throws meko::Error naming `source` when an
+// touches itself (split there, the larger side kept, a warning naming the share of the area cut
+// off when it is more than a hair); throws meko::Error naming `source` when an
 // outline is still not a valid hull (fewer than 3 vertices, no area).
 Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std::string_view source,
                     std::string_view default_name);
