@@ -87,9 +87,9 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
             const double kept = std::abs(signed_area(repair.outline));
             const double share = 100.0 * repair.area_dropped / std::max(kept + repair.area_dropped, 1e-300);
             imported.warnings.push_back(
-                (count > 1 ? "shape " + std::to_string(i + 1) + ": " : std::string()) + "the outline touched itself: " +
-                std::to_string(repair.pieces_dropped) + " piece(s) cut off there, " + number(share) +
-                "% of its area (the larger side kept)");
+                (count > 1 ? "shape " + std::to_string(i + 1) + ": " : std::string()) +
+                "the outline touched itself: " + std::to_string(repair.pieces_dropped) +
+                " piece(s) cut off there, " + number(share) + "% of its area (the larger side kept)");
         }
         hull.hull = meshgen::normalised_hull(std::move(repair.outline), label);
         imported.hulls.push_back(std::move(hull));
@@ -112,8 +112,8 @@ void validate_options(const ImportOptions& options)
     if (!(t.threshold > 0.0 && t.threshold <= 1.0))
         throw Error("--threshold", "", "must be in (0, 1], got " + number(t.threshold));
     if (!(t.tolerance >= 0.0 && std::isfinite(t.tolerance)))
-        throw Error("--tolerance", "", "must be a positive number (or 0 for 1/500 of the picture), got " +
-                                           number(t.tolerance));
+        throw Error("--tolerance", "",
+                    "must be a positive number (or 0 for 1/500 of the picture), got " + number(t.tolerance));
     if (!(t.smoothness >= 0.0 && t.smoothness <= 1.3334))
         throw Error("--smoothness", "", "must be in [0, 1.3334], got " + number(t.smoothness));
     if (!(options.scale >= 0.0 && std::isfinite(options.scale)))

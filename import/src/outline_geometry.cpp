@@ -61,7 +61,8 @@ void sort_chosen_first(std::vector<Outline>& outlines, double row)
         ++equal;
     if (equal == 1) return;
     std::vector<std::array<Vec2, 2>> boxes;
-    for (std::size_t i = 0; i < equal; ++i) boxes.push_back(bounds_of(std::span<const Outline>(&outlines[i], 1)));
+    for (std::size_t i = 0; i < equal; ++i)
+        boxes.push_back(bounds_of(std::span<const Outline>(&outlines[i], 1)));
     double top = -std::numeric_limits<double>::infinity();
     for (const auto& box : boxes) top = std::max(top, box[1].y);
     std::size_t chosen = equal;

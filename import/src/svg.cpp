@@ -211,7 +211,8 @@ Outlines parse_svg(std::string_view text, const TraceOptions& options, std::stri
     const double tolerance =
         resolved_tolerance(options.tolerance, std::max(drawing.drawn.width, drawing.drawn.height), false);
     Rendering rendering = rendered(handle.get(), drawing, tolerance / pixels_per_tolerance, name);
-    if (rendering.unit_per_pixel > 1.01 * finest_pixel(drawing) && mostly_faint(rendering.coverage, options.threshold))
+    if (rendering.unit_per_pixel > 1.01 * finest_pixel(drawing) &&
+        mostly_faint(rendering.coverage, options.threshold))
         rendering = rendered(handle.get(), drawing, finest_pixel(drawing), name);
     const bool visible = std::any_of(rendering.coverage.values.begin(), rendering.coverage.values.end(),
                                      [&](float alpha) { return alpha >= options.threshold; });
@@ -229,8 +230,8 @@ Outlines parse_svg(std::string_view text, const TraceOptions& options, std::stri
     outlines.width = 0.0;
     outlines.height = 0.0;
     outlines.tolerance = tolerance;
-    outlines.grid = {rendering.coverage.width, rendering.coverage.height, p, rendering.drawn.x - margin_pixels * p,
-                     rendering.drawn.y - margin_pixels * p};
+    outlines.grid = {rendering.coverage.width, rendering.coverage.height, p,
+                     rendering.drawn.x - margin_pixels * p, rendering.drawn.y - margin_pixels * p};
     return outlines;
 }
 

@@ -49,15 +49,16 @@ void print_summary(const ImportSettings& settings, const import::Imported& impor
     std::cout << '\n';
 }
 
-// The pixels traced and the tolerance, with every digit, so that another renderer can draw the same
-// pixels (bench/real_art.py does).
+// The pixels traced, the tolerance and the scale, with every digit, so that another renderer can draw the
+// same pixels (bench/real_art.py does).
 void print_grid(const ImportSettings& settings, const import::Imported& imported)
 {
     const import::Grid& g = imported.grid;
     std::ostringstream line;
     line << std::setprecision(17) << "meko import: " << settings.input << ": traced " << g.columns << " x "
          << g.rows << " pixels of " << g.pixel << " " << imported.unit << " from (" << g.x << ", " << g.y
-         << "), tolerance " << imported.tolerance << " " << imported.unit << "\n";
+         << "), tolerance " << imported.tolerance << " " << imported.unit << ", scale " << imported.scale
+         << " m per " << imported.unit << "\n";
     std::cerr << line.str();
 }
 
