@@ -72,10 +72,11 @@ def make_list(root, count, seed, path):
 
 
 # Folders and names of frozen-bubble's gfx that are not character or object sprites: backgrounds,
-# fonts (sprite sheets), menus, flags, panels and the game's text and network indicators.
+# fonts (sprite sheets), menus, flags, panels, the game's text and network indicators, and effects
+# (stick_effect: the faint glow rings drawn when a bubble sticks, thin rings of 1-pixel pieces).
 SPRITE_SKIP = re.compile(r"(^|/)(back_|backgrnd|.*background|font|intro/|menu/|flags/|hiscore|file_list|key_shortcuts|"
                          r"level_editor|loading|.*_panel|void_|list_arrow|pause|netspot|hurry|attack|net_lose|"
-                         r"left-rp|dot_)", re.I)
+                         r"left-rp|dot_|.*stick_effect)", re.I)
 
 
 def make_sprite_list(root, path, every):
@@ -105,7 +106,7 @@ def make_sprite_list(root, path, every):
             chosen.append(rel)
     with open(path, "w") as out:
         out.write("# %d PNG sprites (characters, balls, objects) of the %d PNG files under %s that are not backgrounds, fonts, panels, "
-                  "menus or flags: with transparency and some pixel at alpha >= 0.5, 64 px^2 to 512 px across, every %d-th animation frame; "
+                  "menus, flags or effects: with transparency and some pixel at alpha >= 0.5, 64 px^2 to 512 px across, every %d-th animation frame; "
                   "bench/real_art.py --make-sprite-list\n" % (len(chosen), considered, root, every))
         out.writelines(name + "\n" for name in chosen)
 
