@@ -95,10 +95,8 @@ void check_fill(std::span<const Vec2> positions, std::span<const AssetTriangle> 
 }
 
 // The generator parameters that shaped this asset, as JSON object text.
-std::string parameters_json(const HullSource& source, Algorithm algorithm)
+std::string parameters_json(const MeshOptions& o, const Material& m, Algorithm algorithm)
 {
-    const MeshOptions& o = source.options;
-    const Material& m = source.material;
     nlohmann::json p = nlohmann::json::object();
     if (algorithm == Algorithm::greedy) {
         p["min_angle_deg"] = o.min_angle_deg;
@@ -110,7 +108,11 @@ std::string parameters_json(const HullSource& source, Algorithm algorithm)
         p["lloyd_iterations"] = o.lloyd_iterations;
     }
     p["resample_spacing"] = o.resample_spacing;
-    p["coefficients"] = m.mode == CoefficientMode::raw ? "raw" : "calibrated";
+    p["coefficients"] = to_string(m.mode);
+    if (m.mode == CoefficientMode::preset) {
+        p["preset"] = to_string(m.preset);
+        p["sag"] = m.sag > 0.0 ? m.sag : preset_sag(m.preset);
+    }
     if (m.mode == CoefficientMode::raw) {
         p["hull"] = {{"stiffness", m.hull.stiffness}, {"damping", m.hull.damping}};
         p["internal"] = {{"stiffness", m.internal.stiffness}, {"damping", m.internal.damping}};
@@ -159,9 +161,9 @@ Asset build_mesh(const HullSource& source, Algorithm algorithm)
     Asset asset;
     asset.name = source.name;
     asset.generator = to_string(algorithm);
-    asset.parameters = parameters_json(source, algorithm);
     asset.source_hash = source.source_hash;
-    weight_mesh(mesh, source.material, asset);
+    const Material used = weight_mesh(mesh, source.material, asset);
+    asset.parameters = parameters_json(source.options, used, algorithm);
     check_fill(asset.positions, asset.triangles, algorithm, source.name);
     count_elements(asset, asset.metrics);
     asset.metrics.build_ms = std::chrono::duration<double, std::milli>(stop - start).count();

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "floor_rest.hpp"
 #include "polygon.hpp"
 
 namespace meko::meshgen {
@@ -95,6 +96,28 @@ void weight_calibrated(const SpringMesh& mesh, const Material& material, Asset& 
     }
 }
 
+// The material stiffness at which this mesh sags by the preset's fraction: the mesh weighted at
+// stiffness 1, then scaled (sag falls as the stiffness rises; the masses do not depend on it).
+double preset_stiffness(const SpringMesh& mesh, const Material& material)
+{
+    Material unit = material;
+    unit.stiffness = 1.0;
+    Asset probe;
+    weight_calibrated(mesh, unit, probe);
+    for (std::size_t k = 0; k < mesh.springs.size(); ++k) {
+        AssetSpring& s = probe.springs[k];
+        s.i = mesh.springs[k].i;
+        s.j = mesh.springs[k].j;
+        s.rest_length = length(mesh.positions[s.i] - mesh.positions[s.j]);
+        s.stretch_stiffness = material.stretch_stiffness_factor * s.stiffness;
+    }
+    probe.positions = mesh.positions;
+    probe.triangles = mesh.triangles;
+    probe.features = material.stretch_limit ? feature::stretch_limit : 0u;
+    const double sag = material.sag > 0.0 ? material.sag : preset_sag(material.preset);
+    return stiffness_scale_for_sag(probe, sag);
+}
+
 Vec2 centre_of_mass(std::span<const Vec2> positions, std::span<const double> masses)
 {
     Vec2 sum;
@@ -108,8 +131,10 @@ Vec2 centre_of_mass(std::span<const Vec2> positions, std::span<const double> mas
 
 } // namespace
 
-void weight_mesh(const SpringMesh& mesh, const Material& material, Asset& asset)
+Material weight_mesh(const SpringMesh& mesh, const Material& chosen, Asset& asset)
 {
+    Material material = chosen;
+    if (material.mode == CoefficientMode::preset) material.stiffness = preset_stiffness(mesh, material);
     asset.springs.clear();
     if (material.mode == CoefficientMode::raw)
         weight_raw(mesh, material, asset);
@@ -133,6 +158,7 @@ void weight_mesh(const SpringMesh& mesh, const Material& material, Asset& asset)
     asset.triangles = mesh.triangles;
     asset.features = material.stretch_limit ? feature::stretch_limit : 0u;
     asset.model = {material.pressure, material.shape_stiffness, material.shape_linear};
+    return material;
 }
 
 } // namespace meko::meshgen

@@ -74,10 +74,17 @@ void read_value(const JsonFields& f, const Json& v, const std::string& at, const
 void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
                 CoefficientMode& out)
 {
-    const std::string name = v.is_string() ? v.get<std::string>() : "";
-    if (name != "raw" && name != "calibrated")
-        f.fail(at, "must be \"raw\" or \"calibrated\", got " + v.dump());
-    out = name == "raw" ? CoefficientMode::raw : CoefficientMode::calibrated;
+    const auto parsed = v.is_string() ? parse_coefficient_mode(v.get<std::string>()) : std::nullopt;
+    if (!parsed) f.fail(at, "must be \"raw\", \"calibrated\" or \"preset\", got " + v.dump());
+    out = *parsed;
+}
+
+void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
+                MaterialPreset& out)
+{
+    const auto parsed = v.is_string() ? parse_material_preset(v.get<std::string>()) : std::nullopt;
+    if (!parsed) f.fail(at, "must be \"jelly\", \"rubber\" or \"firm\", got " + v.dump());
+    out = *parsed;
 }
 
 void read_value(const JsonFields& f, const Json& v, const std::string& at, const fields::Range&,
@@ -114,9 +121,8 @@ nlohmann::json settings_json(const Table& table, const Record& record);
 template <class T>
 nlohmann::json value_json(const T& v)
 {
-    if constexpr (std::is_same_v<T, CoefficientMode>)
-        return v == CoefficientMode::raw ? "raw" : "calibrated";
-    else if constexpr (std::is_same_v<T, GreedyFinish>)
+    if constexpr (std::is_same_v<T, CoefficientMode> || std::is_same_v<T, MaterialPreset> ||
+                  std::is_same_v<T, GreedyFinish>)
         return to_string(v);
     else if constexpr (std::is_same_v<T, SpringCoefficients>)
         return settings_json(settings::spring_coefficients_fields, v);

@@ -28,6 +28,8 @@ inline constexpr auto spring_coefficients_fields = std::tuple{
 
 inline constexpr auto material_fields = std::tuple{
     Field<Material, CoefficientMode>{"mode", &Material::mode, "mode"},
+    Field<Material, MaterialPreset>{"preset", &Material::preset, "preset"},
+    Field<Material, double>{"sag", &Material::sag, "sag", "", {0.0, 0.3}},
     Field<Material, SpringCoefficients>{"hull", &Material::hull, "hull springs"},
     Field<Material, SpringCoefficients>{"internal", &Material::internal, "internal springs"},
     Field<Material, double>{"particle_mass", &Material::particle_mass, "particle mass", "kg", {1e-9, 1e9}},

@@ -37,18 +37,42 @@ struct SpringCoefficients {
 // raw: per-kind coefficients and one mass per particle, as in the paper.
 // calibrated: a material stiffness and density give per-spring stiffness and per-particle masses
 // from triangle areas, so meshes of the same hull at different resolutions behave alike.
-enum class CoefficientMode { raw, calibrated };
+// preset: calibrated, with the stiffness found at bake time so that the body, resting on a floor
+// under standard gravity, sags by its preset's fraction of its height (docs/meshgen.md, "Presets").
+enum class CoefficientMode { raw, calibrated, preset };
+
+// "raw", "calibrated", "preset".
+const char* to_string(CoefficientMode mode);
+// Parses a coefficient mode name; std::nullopt when unknown.
+std::optional<CoefficientMode> parse_coefficient_mode(std::string_view name);
+
+// Materials named by how a body looks at rest: how far it sags under its own weight on a floor.
+enum class MaterialPreset { jelly, rubber, firm };
+
+// "jelly", "rubber", "firm".
+const char* to_string(MaterialPreset preset);
+// Parses a preset name; std::nullopt when unknown.
+std::optional<MaterialPreset> parse_material_preset(std::string_view name);
+// Every preset, softest first.
+std::span<const MaterialPreset> all_material_presets();
+// The sag that defines a preset, as a fraction of the body's height: 0.10, 0.03, 0.01.
+double preset_sag(MaterialPreset preset);
+
+// Standard gravity (m/s^2), under which presets are computed.
+inline constexpr double standard_gravity = 9.81;
 
 // How a hull's springs and masses are derived. Its fields, their .hull.json keys and ranges are
 // listed once, in meshgen/src/settings_fields.hpp (the hull reader, writer and validate_settings).
 struct Material {
-    CoefficientMode mode = CoefficientMode::raw;
+    CoefficientMode mode = CoefficientMode::preset;
+    MaterialPreset preset = MaterialPreset::rubber; // preset mode: which preset
+    double sag = 0.0;                               // preset mode: sag fraction instead, 0 = the preset's
     SpringCoefficients hull{2000.0, 10.0};     // raw mode: hull springs
     SpringCoefficients internal{2000.0, 10.0}; // raw mode: internal springs
     double particle_mass = 1.0;                // raw mode: kg per particle
     double stiffness = 2000.0;                 // calibrated mode: material stiffness (N/m)
-    double damping_ratio = 0.05;               // calibrated mode: fraction of critical damping per spring
-    double density = 1.0;                      // calibrated mode: kg per square unit
+    double damping_ratio = 0.05;               // calibrated and preset: fraction of critical damping per spring
+    double density = 1.0;                      // calibrated and preset: kg per square unit
     double external_factor = 0.25;             // external springs' coefficients = factor * internal's
     bool stretch_limit = false;                // bake the stretch-limit feature flag
     double stretch_stiffness_factor = 10.0;    // stretch stiffness = factor * stiffness
@@ -132,5 +156,20 @@ Asset bake(const HullSource& source, Algorithm algorithm);
 
 // Measures an asset's mesh quality (angles, rigidity, stable time step); build_ms is left as is.
 QualityMetrics measure_quality(const Asset& asset);
+
+// How an asset rests on a floor under its own weight (standard gravity, drawn upright, particles
+// that touch the floor held where they land): its sag, the fraction of its height it loses, and
+// whether it rests at all (false when the springs cannot hold it: a fill triangle turns over or no
+// equilibrium is found, as with the paper's raw material on most imported sprites).
+struct Sag {
+    double fraction = 0.0;
+    bool rests = false;
+};
+
+// The static equilibrium behind presets (meshgen/src/floor_rest.cpp).
+Sag predicted_sag(const Asset& asset);
+
+// The sag of a material on a mesh as the user reads it: "3.0%", or "collapses".
+std::string sag_text(const Sag& sag);
 
 } // namespace meko::meshgen
