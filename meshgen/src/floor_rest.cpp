@@ -23,8 +23,6 @@
 #include <cmath>
 #include <limits>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
 
 #include "meko/world_def.hpp"
 #include "polygon.hpp"
@@ -372,6 +370,65 @@ double linear_sag(const Asset& asset)
     return sag > 0.0 && std::isfinite(sag) ? sag : 1.0;
 }
 
+// The pose a rigid copy of the body rolls to from the one it is drawn in: while its centre of mass
+// is not above its lowest points, it turns about the outermost of them, towards the centre of mass,
+// until another particle reaches the floor. Returns the angle (counter-clockwise, radians).
+double rolled_angle(const Asset& asset)
+{
+    Vec2 centre;
+    double mass = 0.0;
+    for (std::size_t i = 0; i < asset.positions.size(); ++i) {
+        centre += asset.positions[i] * asset.masses[i];
+        mass += asset.masses[i];
+    }
+    centre = centre / mass;
+    const double pi = std::acos(-1.0);
+    double angle = 0.0;
+    for (std::size_t turn = 0; turn <= asset.positions.size(); ++turn) {
+        const double c = std::cos(angle), s = std::sin(angle);
+        std::vector<Vec2> q;
+        double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+        for (Vec2 p : asset.positions) {
+            const Vec2 r = p - centre;
+            q.push_back({c * r.x - s * r.y, s * r.x + c * r.y});
+            lowest = std::min(lowest, q.back().y);
+            highest = std::max(highest, q.back().y);
+        }
+        const double tolerance = 1e-9 * (highest - lowest);
+        double left = std::numeric_limits<double>::infinity(), right = -left;
+        std::size_t left_pivot = 0, right_pivot = 0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            if (q[i].y > lowest + tolerance) continue;
+            if (q[i].x < left) left = q[i].x, left_pivot = i;
+            if (q[i].x > right) right = q[i].x, right_pivot = i;
+        }
+        if (left <= tolerance && right >= -tolerance) return angle;
+        // Centre left of the support: turn counter-clockwise about its left end; right: clockwise.
+        const bool ccw = left > tolerance;
+        const Vec2 pivot = q[ccw ? left_pivot : right_pivot];
+        double step = pi;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const Vec2 v = q[i] - pivot;
+            if (length(v) <= tolerance) continue;
+            const double a = std::clamp(std::atan2(v.y, v.x), 0.0, pi);
+            step = std::min(step, ccw ? pi - a : a);
+        }
+        if (!(step > 0.0)) return angle;
+        angle += ccw ? step : -step;
+    }
+    return angle;
+}
+
+// The asset turned to the pose it rests in (rolled_angle).
+Asset rolled(const Asset& asset)
+{
+    Asset turned = asset;
+    const double angle = rolled_angle(asset);
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (Vec2& p : turned.positions) p = {c * p.x - s * p.y, s * p.x + c * p.y};
+    return turned;
+}
+
 } // namespace
 
 Sag floor_sag(const Asset& asset, double stiffness_scale)
@@ -384,24 +441,23 @@ Sag floor_sag(const Asset& asset, double stiffness_scale)
     bool settled = settle(p, state, budget);
     for (int round = 0; settled && round < max_contact_rounds && update_contacts(p, state); ++round)
         settled = settle(p, state, budget);
-    const bool st = stable(p, state);
-    if (std::getenv("MEKO_SAG_DEBUG")) { int ns=0, nl=0; for (auto c : state.contact) { ns += c==Contact::stuck; nl += c==Contact::sliding; } std::fprintf(stderr, "scale %g settled %d stable %d budget %d stuck %d sliding %d sag %g\n", stiffness_scale, settled, st, budget, ns, nl, sag_of(asset, state.x, p.floor)); }
-    settled = settled && st;
+    settled = settled && stable(p, state);
     const double sag = sag_of(asset, state.x, p.floor);
     return {sag, settled && sag < 0.5};
 }
 
 Sag predicted_sag(const Asset& asset)
 {
-    return floor_sag(asset, 1.0);
+    return floor_sag(rolled(asset), 1.0);
 }
 
 // A safeguarded secant search on log(scale): sag goes as scale^-p (p = 1 for a linear body), and
 // the bracket [soft, stiff] keeps it honest where the sag jumps (a part that buckles under its own
 // weight below some stiffness). Where no scale gives the target, the stiff side of the jump wins:
 // a body firmer than asked rather than one that folds.
-double stiffness_scale_for_sag(const Asset& asset, double target)
+double stiffness_scale_for_sag(const Asset& drawn, double target)
 {
+    const Asset asset = rolled(drawn);
     double scale = linear_sag(asset) / target;
     double soft = 0.0, stiff = std::numeric_limits<double>::infinity();
     double last_scale = 0.0, last_sag = 0.0;

@@ -8,12 +8,12 @@
 
 namespace meko::meshgen {
 
-// The asset's sag on a floor under standard gravity with every spring's stiffness multiplied by
-// `stiffness_scale` (masses as they are).
+// The asset's sag on a floor under standard gravity, in the pose its positions give, with every
+// spring's stiffness multiplied by `stiffness_scale` (masses as they are).
 Sag floor_sag(const Asset& asset, double stiffness_scale);
 
-// The stiffness scale at which the asset sags by `target` (a fraction of its height), within
-// 0.5% of it; the asset's springs give the stiffness at scale 1.
+// The stiffness scale at which the asset sags by `target` (a fraction of its height), within 1% of
+// it, in the pose it rolls to from the one it is drawn in; its springs give the stiffness at scale 1.
 double stiffness_scale_for_sag(const Asset& asset, double target);
 
 } // namespace meko::meshgen

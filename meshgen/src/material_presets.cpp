@@ -57,8 +57,8 @@ std::span<const MaterialPreset> all_material_presets()
 double preset_sag(MaterialPreset preset)
 {
     switch (preset) {
-    case MaterialPreset::jelly: return 0.05;
-    case MaterialPreset::rubber: return 0.03;
+    case MaterialPreset::jelly: return 0.04;
+    case MaterialPreset::rubber: return 0.02;
     case MaterialPreset::firm: return 0.01;
     }
     return 0.03;

@@ -71,7 +71,7 @@ struct Material {
     SpringCoefficients internal{2000.0, 10.0}; // raw mode: internal springs
     double particle_mass = 1.0;                // raw mode: kg per particle
     double stiffness = 2000.0;                 // calibrated mode: material stiffness (N/m)
-    double damping_ratio = 0.05;               // calibrated and preset: fraction of critical damping per spring
+    double damping_ratio = 0.5;                // calibrated and preset: fraction of critical damping per spring
     double density = 1.0;                      // calibrated and preset: kg per square unit
     double external_factor = 0.25;             // external springs' coefficients = factor * internal's
     bool stretch_limit = false;                // bake the stretch-limit feature flag
