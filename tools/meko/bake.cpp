@@ -156,6 +156,7 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
         }
         result.metrics = asset.metrics;
         result.metrics.build_ms = build_ms;
+        if (!settings.report.empty()) result.sag = meshgen::predicted_sag(asset);
         result.ok = true;
     } catch (const std::exception& e) {
         result.error = e.what();
@@ -218,7 +219,7 @@ int bake(const BakeSettings& settings)
         if (failed) std::cerr << input.error << '\n';
         for (meshgen::Algorithm a : algorithms) {
             if (!input.hull) {
-                report.push_back({input.path, meshgen::to_string(a), false, input.error, {}, {}});
+                report.push_back({input.path, meshgen::to_string(a), false, input.error, {}, {}, {}});
                 continue;
             }
             const BakeResult& r = baked[next_baked++];

@@ -12,6 +12,7 @@
 #include "meko/asset.hpp"
 #include "meko/world.hpp"
 #include "metric_rows.hpp"
+#include "report.hpp"
 #include "table.hpp"
 
 namespace meko::cli {
@@ -141,6 +142,8 @@ void print_text(const Asset& asset)
     metrics.print(std::cout);
     std::cout << '\n';
     print_stable_steps(asset);
+    std::cout << "\nsag at rest: " << meshgen::sag_text(meshgen::predicted_sag(asset))
+              << " of its height, on a floor under standard gravity\n";
 }
 
 // The metrics object exactly as the asset's .meko.json form writes it (one mapping, in the runtime).
@@ -189,7 +192,8 @@ void print_json(const Asset& asset)
                                 {"springs", springs},
                                 {"triangles", asset.triangles.size()},
                                 {"metrics", metrics_json(asset)},
-                                {"stable_steps", stable_steps_json(asset)}};
+                                {"stable_steps", stable_steps_json(asset)},
+                                {"sag", sag_json(meshgen::predicted_sag(asset))}};
     std::cout << out.dump(2) << '\n';
 }
 

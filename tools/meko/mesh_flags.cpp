@@ -23,8 +23,21 @@ void add_mesh_flags(CLI::App& command, MeshOverrides& o)
         ->check(CLI::Range(0, 1000));
     command.add_option("--resample", o.resample_spacing, "resample the hull to this spacing first, 0 = off")
         ->check(CLI::Range(0.0, meshgen::max_mesh_length));
-    command.add_option("--coefficients", o.coefficients, "coefficient mode")
-        ->check(CLI::IsMember({"raw", "calibrated"}));
+    command
+        .add_option("--coefficients", o.coefficients,
+                    "coefficient mode: preset (the default: stiffness from a sag), calibrated (material "
+                    "stiffness and density) or raw (the paper's per-kind values)")
+        ->check(CLI::IsMember({"raw", "calibrated", "preset"}));
+    command
+        .add_option("--preset", o.preset,
+                    "material preset by sag under its own weight on a floor: jelly (4%), rubber (2%, the "
+                    "default) or firm (1%); implies --coefficients preset")
+        ->check(CLI::IsMember({"jelly", "rubber", "firm"}));
+    command
+        .add_option("--sag", o.sag,
+                    "sag under its own weight as a fraction of the body's height (0.02 = 2%), instead of "
+                    "the preset's; implies --coefficients preset")
+        ->check(CLI::Range(0.001, 0.3));
     command
         .add_option("--external-factor", o.external_factor,
                     "external springs' coefficients relative to internal")
@@ -52,9 +65,16 @@ void apply(const MeshOverrides& o, meshgen::HullSource& source)
     if (o.refine_max_edge) options.refine_max_edge = *o.refine_max_edge;
     if (o.lloyd_iterations) options.lloyd_iterations = *o.lloyd_iterations;
     if (o.resample_spacing) options.resample_spacing = *o.resample_spacing;
-    if (o.coefficients)
-        material.mode =
-            *o.coefficients == "raw" ? meshgen::CoefficientMode::raw : meshgen::CoefficientMode::calibrated;
+    if (o.coefficients) material.mode = *meshgen::parse_coefficient_mode(*o.coefficients);
+    if (o.preset) {
+        material.mode = meshgen::CoefficientMode::preset;
+        material.preset = *meshgen::parse_material_preset(*o.preset);
+        material.sag = 0.0;
+    }
+    if (o.sag) {
+        material.mode = meshgen::CoefficientMode::preset;
+        material.sag = *o.sag;
+    }
     if (o.external_factor) material.external_factor = *o.external_factor;
     if (o.stretch_limit) material.stretch_limit = true;
     if (o.pressure) material.pressure = *o.pressure;

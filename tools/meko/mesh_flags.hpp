@@ -21,7 +21,9 @@ struct MeshOverrides {
     std::optional<double> refine_max_edge;
     std::optional<int> lloyd_iterations;
     std::optional<double> resample_spacing;
-    std::optional<std::string> coefficients; // "raw" or "calibrated"
+    std::optional<std::string> coefficients; // "raw", "calibrated" or "preset"
+    std::optional<std::string> preset;       // "jelly", "rubber" or "firm"; implies preset mode
+    std::optional<double> sag;               // preset mode's sag fraction; implies preset mode
     std::optional<double> external_factor;
     bool stretch_limit = false;
     std::optional<double> pressure;        // N/m
@@ -30,8 +32,8 @@ struct MeshOverrides {
 };
 
 // Registers --min-angle, --greedy-finish, --refine-min-angle, --max-edge, --lloyd, --resample,
-// --coefficients,
-// --external-factor and --stretch-limit on `command`.
+// --coefficients, --preset, --sag, --external-factor, --stretch-limit, --pressure, --shape-stiffness
+// and --shape-linear on `command`.
 void add_mesh_flags(CLI::App& command, MeshOverrides& overrides);
 
 // Applies the overrides to a hull source read from a file.

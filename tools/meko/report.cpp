@@ -32,6 +32,11 @@ std::uint64_t particle_count(const QualityMetrics& m)
     return std::uint64_t{m.hull_particles} + m.added_particles;
 }
 
+std::string sag_cell(const meshgen::Sag& sag)
+{
+    return sag.rests ? nlohmann::json(sag.fraction).dump() : "collapses";
+}
+
 std::string json_report(const std::vector<BakeResult>& results)
 {
     nlohmann::json list = nlohmann::json::array();
@@ -42,7 +47,8 @@ std::string json_report(const std::vector<BakeResult>& results)
                         {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
                         {"output", r.ok ? nlohmann::json(r.outputs) : nlohmann::json::array()},
                         {"particles", r.ok ? nlohmann::json(particle_count(r.metrics)) : nlohmann::json()},
-                        {"metrics", r.ok ? metrics_json(r.metrics) : nlohmann::json()}});
+                        {"metrics", r.ok ? metrics_json(r.metrics) : nlohmann::json()},
+                        {"sag", r.ok ? sag_json(r.sag) : nlohmann::json()}});
     }
     return nlohmann::json{{"results", list}}.dump(2) + "\n";
 }
@@ -60,6 +66,7 @@ std::vector<std::string> csv_columns()
 {
     std::vector<std::string> columns = {"input", "algorithm", "ok", "error", "output", "particles"};
     for (const MetricRow& row : metric_rows()) columns.push_back(row.name);
+    columns.push_back("sag");
     return columns;
 }
 
@@ -69,6 +76,7 @@ std::vector<std::string> csv_cells(const BakeResult& r)
         r.input, r.algorithm,       r.ok ? "true" : "false",
         r.error, joined_outputs(r), r.ok ? std::to_string(particle_count(r.metrics)) : ""};
     for (const MetricRow& row : metric_rows()) cells.push_back(r.ok ? row.exact(r.metrics) : "");
+    cells.push_back(r.ok ? sag_cell(r.sag) : "");
     return cells;
 }
 
@@ -97,19 +105,25 @@ std::string markdown_report(const std::vector<BakeResult>& results)
     std::ostringstream out;
     out << "| input | algorithm | ok | particles |";
     for (const MetricRow& row : metric_rows()) out << " " << row.label << " |";
-    out << " error |\n| --- | --- | --- | ---: |";
-    for (std::size_t k = 0; k < metric_rows().size(); ++k) out << " ---: |";
+    out << " sag at rest | error |\n| --- | --- | --- | ---: |";
+    for (std::size_t k = 0; k <= metric_rows().size(); ++k) out << " ---: |";
     out << " --- |\n";
     for (const BakeResult& r : results) {
         out << "| " << markdown_cell(r.input) << " | " << r.algorithm << " | " << (r.ok ? "yes" : "no")
             << " | " << (r.ok ? std::to_string(particle_count(r.metrics)) : "") << " |";
         for (const MetricRow& row : metric_rows()) out << " " << (r.ok ? row.value(r.metrics) : "") << " |";
-        out << " " << (r.ok ? "" : markdown_cell(r.error)) << " |\n";
+        out << " " << (r.ok ? meshgen::sag_text(r.sag) : "") << " | " << (r.ok ? "" : markdown_cell(r.error))
+            << " |\n";
     }
     return out.str();
 }
 
 } // namespace
+
+nlohmann::json sag_json(const meshgen::Sag& sag)
+{
+    return {{"fraction", sag.rests ? nlohmann::json(sag.fraction) : nlohmann::json()}, {"rests", sag.rests}};
+}
 
 bool is_report_path(const std::filesystem::path& path)
 {
