@@ -32,8 +32,10 @@ namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
 
-constexpr int max_newton_steps = 1000;
+constexpr int max_newton_steps = 400;
 constexpr int max_contact_rounds = 60;
+constexpr int max_searches = 24; // floor solves per stiffness search
+constexpr int max_unrested = 4;  // solves in a row that find no rest before the search gives up
 
 enum class Contact : unsigned char { free, stuck, sliding };
 
@@ -451,20 +453,36 @@ Sag predicted_sag(const Asset& asset)
     return floor_sag(rolled(asset), 1.0);
 }
 
+// The stiffness scale at which a uniform column of the body's height and density would sag by
+// `target`: rho g H / (2 E) (the calibrated springs give the lattice Young's modulus E).
+double column_scale(const Asset& asset, double target)
+{
+    const Problem p = problem_for(asset, 1.0);
+    double area = 0.0;
+    for (const AssetTriangle& t : asset.triangles)
+        area += std::abs(triangle_area(asset.positions[t.a], asset.positions[t.b], asset.positions[t.c]));
+    return p.weight / std::max(area, 1e-300) * p.height / (2.0 * target);
+}
+
 // A safeguarded secant search on log(scale): sag goes as scale^-p (p = 1 for a linear body), and
 // the bracket [soft, stiff] keeps it honest where the sag jumps (a part that buckles under its own
 // weight below some stiffness). Where no scale gives the target, the stiff side of the jump wins:
-// a body firmer than asked rather than one that folds.
+// a body firmer than asked rather than one that folds. A mesh that rests at no stiffness tried
+// (one with floppy modes folds at any) gets the column's scale.
 double stiffness_scale_for_sag(const Asset& drawn, double target)
 {
     const Asset asset = rolled(drawn);
-    double scale = linear_sag(asset) / target;
+    const double column = column_scale(asset, target);
+    const double guess = linear_sag(asset) / target;
+    double scale = std::isfinite(guess) && guess > 0.0 ? guess : column;
     double soft = 0.0, stiff = std::numeric_limits<double>::infinity();
     double last_scale = 0.0, last_sag = 0.0;
-    for (int iteration = 0; iteration < 40; ++iteration) {
+    int unrested = 0;
+    for (int solve = 0; solve < max_searches && unrested < max_unrested; ++solve) {
         const Sag sag = floor_sag(asset, scale);
         const bool rests = sag.rests && sag.fraction > 0.0;
         if (rests && std::abs(sag.fraction / target - 1.0) < 0.01) return scale;
+        unrested = rests ? 0 : unrested + 1;
         if (rests && sag.fraction < target)
             stiff = std::min(stiff, scale);
         else
@@ -483,7 +501,7 @@ double stiffness_scale_for_sag(const Asset& drawn, double target)
         if (!std::isfinite(stiff) && next <= soft) next = soft * 4.0;
         scale = next;
     }
-    return std::isfinite(stiff) ? stiff : scale;
+    return std::isfinite(stiff) ? stiff : column;
 }
 
 } // namespace meko::meshgen

@@ -57,6 +57,7 @@ HullSource source_of(const std::vector<Vec2>& polygon)
     HullSource source;
     source.name = "random";
     source.hull = polygon;
+    source.material.mode = meko::meshgen::CoefficientMode::raw; // what is measured is the topology
     return source;
 }
 

@@ -83,6 +83,24 @@ TEST(HullJson, EncodeRoundTrips)
     EXPECT_EQ(encode_hull_json(back), encode_hull_json(s));
 }
 
+TEST(HullJson, WithoutAMaterialAHullIsRubberAndPresetsRoundTrip)
+{
+    const HullSource plain = decode_hull_json(hull_text(square), "t.hull.json");
+    EXPECT_EQ(plain.material.mode, CoefficientMode::preset);
+    EXPECT_EQ(plain.material.preset, MaterialPreset::rubber);
+    EXPECT_EQ(plain.material.sag, 0.0);
+    const HullSource jelly = decode_hull_json(
+        hull_text(square, R"(, "material": {"preset": "jelly", "sag": 0.05})"), "t.hull.json");
+    EXPECT_EQ(jelly.material.preset, MaterialPreset::jelly);
+    EXPECT_EQ(jelly.material.sag, 0.05);
+    EXPECT_EQ(decode_hull_json(encode_hull_json(jelly), "back").material, jelly.material);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"preset": "jely"})"))
+                  .find("material.preset: must be \"jelly\", \"rubber\" or \"firm\", got \"jely\""),
+              std::string::npos);
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"sag": 0.5})")).find("material.sag: must be in [0, 0.3]"),
+              std::string::npos);
+}
+
 TEST(HullJson, RejectsUnknownFormatAndVersion)
 {
     EXPECT_NE(decode_error(R"({"format": "other", "version": 1, "name": "t", "hull": [[0,0],[1,0],[0,1]]})")

@@ -182,6 +182,7 @@ TEST(StableStep, LargeMeshUsesLanczosAndMatchesPowerIteration)
 TEST(StableStep, StretchLimitTightensTheStep)
 {
     HullSource hull = test::hull_of("tri", {{0, 0}, {1, 0}, {0.5, 0.9}});
+    hull.material.mode = CoefficientMode::raw;
     hull.material.hull.damping = hull.material.internal.damping = 0.0;
     const double loose = bake(hull, Algorithm::cdt).metrics.stable_dt;
     hull.material.stretch_limit = true;

@@ -42,6 +42,21 @@ TEST(BakeCli, BakesEverySampleWithEveryAlgorithm)
     }
 }
 
+// Greedy's fan of slivers on the 200-gon needs a stiffness so high for the preset's sag that no
+// default World can keep it stable; the bake says so and names the way out. Its refined mesh is fine.
+TEST(BakeCli, WarnsWhenAPresetMeshNeedsMoreSubstepsThanTheWorldTakes)
+{
+    const fs::path dir = scratch_dir("bake_substeps");
+    const CliRun run = run_meko("bake '" + samples_hulls() + "/circle200.hull.json' --preset rubber -a greedy -a refined -o '" +
+                                    (dir / "out").string() + "'",
+                                dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: its stable step"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("substeps of a 120 Hz step"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("try -a refined"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("(refined): warning"), std::string::npos) << run.err;
+}
+
 // Two bakes of the same hulls, each on two threads that take the jobs in whatever order they come:
 // every asset is the same, byte for byte (CGAL's edge order and the build time used to differ).
 TEST(BakeCli, TwoBakesGiveTheSameBytes)
@@ -89,9 +104,12 @@ TEST(BakeCli, ReportFollowsTheSchema)
     ASSERT_EQ(report.size(), 1u);
     ASSERT_EQ(report["results"].size(), 2u);
     const auto& r = report["results"][0];
-    for (const char* key : {"input", "algorithm", "ok", "error", "output", "particles", "metrics"})
+    for (const char* key : {"input", "algorithm", "ok", "error", "output", "particles", "metrics", "sag"})
         EXPECT_TRUE(r.contains(key)) << key;
-    EXPECT_EQ(r.size(), 7u);
+    EXPECT_EQ(r.size(), 8u);
+    // The default material is a preset: rubber, 2% of the body's height.
+    EXPECT_TRUE(r["sag"]["rests"]);
+    EXPECT_NEAR(r["sag"]["fraction"].get<double>(), 0.02, 0.2 * 0.02);
     EXPECT_EQ(r["algorithm"], "cdt");
     EXPECT_EQ(report["results"][1]["algorithm"], "refined");
     EXPECT_TRUE(r["error"].is_null());
@@ -130,7 +148,7 @@ TEST(BakeCli, CsvAndMarkdownReports)
         "springs,"
         "external_springs,triangles,floppy_modes,min_spring_angle_deg,max_spring_angle_deg,"
         "min_triangle_angle_deg,max_triangle_angle_deg,p5_min_angle_deg,worst_radius_edge,stable_dt,build_ms,"
-        "critical_omega2,critical_damping");
+        "critical_omega2,critical_damping,sag");
     EXPECT_EQ(line_count(csv), 2u);
     ASSERT_EQ(run_meko("bake " + input + " --report '" + (dir / "r.md").string() + "'", dir).exit_code, 0);
     const std::string md = slurp(dir / "r.md");

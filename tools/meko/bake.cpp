@@ -14,9 +14,11 @@
 #include "meko/asset.hpp"
 #include "meko/error.hpp"
 #include "meko/meshgen/meshgen.hpp"
+#include "meko/world.hpp"
 #include "mesh_flags.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "table.hpp"
 
 namespace meko::cli {
 namespace {
@@ -128,6 +130,18 @@ struct Job {
     meshgen::Algorithm algorithm{};
 };
 
+// Empty, or why a World at its default step cannot keep this body stable: its stable step needs
+// more substeps than the world takes (a stiff material on a weak mesh, e.g. slivers).
+std::string substeps_problem(const QualityMetrics& metrics)
+{
+    const double dt = WorldDef{}.dt;
+    if (!(metrics.stable_dt > 0.0) || dt / metrics.stable_dt <= World::max_auto_substeps) return {};
+    return "its stable step (" + format_number(metrics.stable_dt * 1e6, 3) + " us) needs more than " +
+           std::to_string(World::max_auto_substeps) + " substeps of a " + format_number(1.0 / dt, 3) +
+           " Hz step: the mesh is weak for its material (min triangle angle " +
+           format_number(metrics.min_triangle_angle_deg, 2) + " deg); try -a refined";
+}
+
 BakeResult run_job(const Job& job, const BakeSettings& settings)
 {
     BakeResult result;
@@ -226,6 +240,9 @@ int bake(const BakeSettings& settings)
             if (!r.ok) std::cerr << r.input << " (" << r.algorithm << "): " << r.error << '\n';
             if (r.ok && r.metrics.floppy_modes > 0)
                 std::cerr << r.input << " (" << r.algorithm << "): warning: " << floppy_problem(r.metrics)
+                          << '\n';
+            if (r.ok && !substeps_problem(r.metrics).empty())
+                std::cerr << r.input << " (" << r.algorithm << "): warning: " << substeps_problem(r.metrics)
                           << '\n';
             failed = failed || !r.ok;
             written += r.outputs.size();
