@@ -121,8 +121,9 @@ Sparse hessian(const Problem& p, const State& state, const Numbering& n, bool ex
         const Vec2 u = d / l;
         const double strain_term = k * (l - s.rest_length) / l;
         const double geometric = exact ? strain_term : std::max(0.0, strain_term);
-        const double block[2][2] = {{k * u.x * u.x + geometric * (1.0 - u.x * u.x), (k - geometric) * u.x * u.y},
-                                    {(k - geometric) * u.x * u.y, k * u.y * u.y + geometric * (1.0 - u.y * u.y)}};
+        const double block[2][2] = {
+            {k * u.x * u.x + geometric * (1.0 - u.x * u.x), (k - geometric) * u.x * u.y},
+            {(k - geometric) * u.x * u.y, k * u.y * u.y + geometric * (1.0 - u.y * u.y)}};
         largest = std::max(largest, k);
         const std::uint32_t ends[2] = {s.i, s.j};
         for (int a = 0; a < 2; ++a)
@@ -132,7 +133,8 @@ Sparse hessian(const Problem& p, const State& state, const Numbering& n, bool ex
                 const double sign = a == b ? 1.0 : -1.0;
                 for (int r = 0; r < 2; ++r)
                     for (int c = 0; c < 2; ++c)
-                        if (rows[r] >= 0 && cols[c] >= 0) entries.emplace_back(rows[r], cols[c], sign * block[r][c]);
+                        if (rows[r] >= 0 && cols[c] >= 0)
+                            entries.emplace_back(rows[r], cols[c], sign * block[r][c]);
             }
     }
     double heaviest = 0.0;
@@ -150,8 +152,8 @@ Sparse hessian(const Problem& p, const State& state, const Numbering& n, bool ex
 enum class Step { moved, landed, done };
 
 // The largest fraction of `step` before a free particle reaches the floor, and which one does.
-double fraction_to_floor(const Problem& p, const State& state, const Numbering& n, const Eigen::VectorXd& step,
-                         std::size_t& lands)
+double fraction_to_floor(const Problem& p, const State& state, const Numbering& n,
+                         const Eigen::VectorXd& step, std::size_t& lands)
 {
     double to_floor = 1.0;
     lands = state.x.size();
@@ -187,7 +189,8 @@ Step newton_step(const Problem& p, State& state, double& residual)
     const Eigen::VectorXd step = solver.solve(rhs);
     std::size_t lands = 0;
     const double to_floor = fraction_to_floor(p, state, n, step, lands);
-    double alpha = std::min({1.0, 0.05 * p.height / std::max(step.lpNorm<Eigen::Infinity>(), 1e-300), to_floor});
+    double alpha =
+        std::min({1.0, 0.05 * p.height / std::max(step.lpNorm<Eigen::Infinity>(), 1e-300), to_floor});
     if (alpha < to_floor) lands = state.x.size();
     const double e0 = energy(p, state, state.x);
     const double slope = -rhs.dot(step);
@@ -492,12 +495,14 @@ double stiffness_scale_for_sag(const Asset& drawn, double target)
         if (rests) {
             double power = 1.0;
             if (last_scale > 0.0 && last_scale != scale)
-                power = std::clamp(std::log(last_sag / sag.fraction) / std::log(scale / last_scale), 0.25, 4.0);
+                power =
+                    std::clamp(std::log(last_sag / sag.fraction) / std::log(scale / last_scale), 0.25, 4.0);
             next = scale * std::pow(sag.fraction / target, 1.0 / power);
             last_scale = scale;
             last_sag = sag.fraction;
         }
-        if (std::isfinite(stiff) && soft > 0.0 && !(next > soft && next < stiff)) next = std::sqrt(soft * stiff);
+        if (std::isfinite(stiff) && soft > 0.0 && !(next > soft && next < stiff))
+            next = std::sqrt(soft * stiff);
         if (!std::isfinite(stiff) && next <= soft) next = soft * 4.0;
         scale = next;
     }

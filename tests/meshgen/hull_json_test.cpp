@@ -97,7 +97,8 @@ TEST(HullJson, WithoutAMaterialAHullIsRubberAndPresetsRoundTrip)
     EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"preset": "jely"})"))
                   .find("material.preset: must be \"jelly\", \"rubber\" or \"firm\", got \"jely\""),
               std::string::npos);
-    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"sag": 0.5})")).find("material.sag: must be in [0, 0.3]"),
+    EXPECT_NE(decode_error(hull_text(square, R"(, "material": {"sag": 0.5})"))
+                  .find("material.sag: must be in [0, 0.3]"),
               std::string::npos);
 }
 

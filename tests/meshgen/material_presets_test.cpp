@@ -81,7 +81,9 @@ double resting_angle(const Asset& asset)
 {
     const double step = 1e-3 * std::acos(-1.0) / 180.0;
     const double h0 = centre_height(asset, 0.0);
-    const double direction = centre_height(asset, step) < h0 ? 1.0 : centre_height(asset, -step) < h0 ? -1.0 : 0.0;
+    const double direction = centre_height(asset, step) < h0    ? 1.0
+                             : centre_height(asset, -step) < h0 ? -1.0
+                                                                : 0.0;
     double angle = 0.0;
     while (direction != 0.0 && centre_height(asset, angle + direction * step) < centre_height(asset, angle))
         angle += direction * step;
@@ -176,7 +178,8 @@ std::vector<Case> cases()
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, PresetSag, testing::ValuesIn(cases()), [](const auto& info) {
-    return std::string(to_string(info.param.preset)) + "_" + std::to_string(static_cast<int>(info.param.size * 100)) + "cm";
+    return std::string(to_string(info.param.preset)) + "_" +
+           std::to_string(static_cast<int>(info.param.size * 100)) + "cm";
 });
 
 } // namespace

@@ -47,11 +47,13 @@ TEST(BakeCli, BakesEverySampleWithEveryAlgorithm)
 TEST(BakeCli, WarnsWhenAPresetMeshNeedsMoreSubstepsThanTheWorldTakes)
 {
     const fs::path dir = scratch_dir("bake_substeps");
-    const CliRun run = run_meko("bake '" + samples_hulls() + "/circle200.hull.json' --preset rubber -a greedy -a refined -o '" +
+    const CliRun run = run_meko("bake '" + samples_hulls() +
+                                    "/circle200.hull.json' --preset rubber -a greedy -a refined -o '" +
                                     (dir / "out").string() + "'",
                                 dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: its stable step"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: its stable step"), std::string::npos)
+        << run.err;
     EXPECT_NE(run.err.find("substeps of a 120 Hz step"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("try -a refined"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("(refined): warning"), std::string::npos) << run.err;

@@ -18,6 +18,7 @@ MeshResult generateMesh(const meshgen::HullSource& source, meshgen::Algorithm al
         Asset asset = meshgen::bake(source, algorithm);
         result.triangleAngles = triangleAnglesDeg(asset);
         if (asset.metrics.floppy_modes > 0) result.floppyMode = floppyModeToAnimate(asset);
+        result.sag = meshgen::predicted_sag(asset);
         result.asset = std::move(asset);
     } catch (const std::exception& error) {
         result.error = QString::fromStdString(error.what());

@@ -22,6 +22,7 @@ struct MeshResult {
     QString error;
     std::vector<Vec2> floppyMode;       // floppyModeToAnimate(); empty when the mesh is rigid
     std::vector<double> triangleAngles; // degrees, for the histogram
+    meshgen::Sag sag;                   // how the body rests on a floor (meshgen::predicted_sag)
 };
 
 // Bakes `source` with `algorithm` and analyses the result; never throws. Runs on a worker thread.

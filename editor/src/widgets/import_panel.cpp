@@ -20,7 +20,9 @@ ImportPanel::ImportPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("file"), mFile);
     mThreshold = addBox(QStringLiteral("threshold"), 0.01, 1.0, 0.05, 2);
     form->addRow(tr("threshold (alpha)"), mThreshold);
-    mTolerance = addBox(QStringLiteral("tolerance"), 0.01, 1000.0, 0.5, 2);
+    mTolerance = addBox(QStringLiteral("tolerance"), 0.0, 1000.0, 0.5, 2);
+    // 0, the importer's default, is a tolerance relative to the picture (1/500 of its longer side).
+    mTolerance->setSpecialValueText(tr("auto (1/500 of the picture)"));
     form->addRow(tr("tolerance"), mTolerance);
     mSmoothness = addBox(QStringLiteral("smoothness"), 0.0, 1.33, 0.1, 2);
     form->addRow(tr("smoothness"), mSmoothness);

@@ -16,10 +16,20 @@ MaterialPanel::MaterialPanel(Document* document, QWidget* parent) : QWidget(pare
     auto* form = new QFormLayout(this);
     form->setContentsMargins(6, 6, 6, 6);
     mMode = new QComboBox;
-    mMode->addItem(tr("raw"), static_cast<int>(meshgen::CoefficientMode::raw));
+    mMode->addItem(tr("preset"), static_cast<int>(meshgen::CoefficientMode::preset));
     mMode->addItem(tr("calibrated"), static_cast<int>(meshgen::CoefficientMode::calibrated));
+    mMode->addItem(tr("raw"), static_cast<int>(meshgen::CoefficientMode::raw));
     form->addRow(tr("coefficients"), mMode);
+    mPreset = new QComboBox;
+    mPreset->setToolTip(tr("How far the body sags under its own weight resting on a floor"));
+    for (meshgen::MaterialPreset preset : meshgen::all_material_presets())
+        mPreset->addItem(tr("%1 (sags %2%)")
+                             .arg(QString::fromUtf8(meshgen::to_string(preset)))
+                             .arg(100.0 * meshgen::preset_sag(preset)),
+                         static_cast<int>(preset));
+    form->addRow(tr("preset"), mPreset);
     using M = meshgen::Material;
+    addField(form, tr("sag (0 = preset's)"), 0.0, 0.3, 3, [](M& m) -> double& { return m.sag; });
     addField(form, tr("hull stiffness (N/m)"), 0.0, 1e9, 1, [](M& m) -> double& { return m.hull.stiffness; });
     addField(form, tr("hull damping (N·s/m)"), 0.0, 1e9, 2, [](M& m) -> double& { return m.hull.damping; });
     addField(form, tr("internal stiffness"), 0.0, 1e9, 1,
@@ -44,6 +54,11 @@ MaterialPanel::MaterialPanel(Document* document, QWidget* parent) : QWidget(pare
     connect(mMode, &QComboBox::currentIndexChanged, this, [this] {
         meshgen::Material m = mDocument->material();
         m.mode = static_cast<meshgen::CoefficientMode>(mMode->currentData().toInt());
+        push(m);
+    });
+    connect(mPreset, &QComboBox::currentIndexChanged, this, [this] {
+        meshgen::Material m = mDocument->material();
+        m.preset = static_cast<meshgen::MaterialPreset>(mPreset->currentData().toInt());
         push(m);
     });
     connect(mStretch, &QCheckBox::toggled, this, [this](bool on) {
@@ -79,6 +94,11 @@ void MaterialPanel::sync()
     {
         const QSignalBlocker blocker(mMode);
         mMode->setCurrentIndex(mMode->findData(static_cast<int>(m.mode)));
+    }
+    {
+        const QSignalBlocker blocker(mPreset);
+        mPreset->setCurrentIndex(mPreset->findData(static_cast<int>(m.preset)));
+        mPreset->setEnabled(m.mode == meshgen::CoefficientMode::preset);
     }
     {
         const QSignalBlocker blocker(mStretch);

@@ -37,6 +37,7 @@ private:
 
     Document* mDocument;
     QComboBox* mMode = nullptr;
+    QComboBox* mPreset = nullptr; // preset mode: jelly, rubber or firm
     QCheckBox* mStretch = nullptr;
     std::vector<Field> mFields;
 };

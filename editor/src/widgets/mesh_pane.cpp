@@ -326,6 +326,10 @@ void MeshPane::showMetrics()
     fields::for_each_field(fields::quality_metrics_fields, [&](const auto& field) {
         rows.append({QString::fromUtf8(field.label.data(), qsizetype(field.label.size())),
                      have ? metricText(m.*field.member, field.unit, field.zero_text) : QStringLiteral("–")});
+        // The sag at rest reads best next to the stable step (both say how the material behaves).
+        if (field.name == std::string_view("stable_dt"))
+            rows.append({tr("sag at rest"), have ? QString::fromStdString(meshgen::sag_text(mResult.sag))
+                                                 : QStringLiteral("–")});
     });
     mMetrics->setRowCount(static_cast<int>(rows.size()));
     for (int r = 0; r < rows.size(); ++r) {

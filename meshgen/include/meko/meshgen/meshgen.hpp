@@ -67,16 +67,16 @@ struct Material {
     CoefficientMode mode = CoefficientMode::preset;
     MaterialPreset preset = MaterialPreset::rubber; // preset mode: which preset
     double sag = 0.0;                               // preset mode: sag fraction instead, 0 = the preset's
-    SpringCoefficients hull{2000.0, 10.0};     // raw mode: hull springs
-    SpringCoefficients internal{2000.0, 10.0}; // raw mode: internal springs
-    double particle_mass = 1.0;                // raw mode: kg per particle
-    double stiffness = 2000.0;                 // calibrated mode: material stiffness (N/m)
-    double damping_ratio = 0.5;                // calibrated and preset: fraction of critical damping per spring
-    double density = 1.0;                      // calibrated and preset: kg per square unit
-    double external_factor = 0.25;             // external springs' coefficients = factor * internal's
-    bool stretch_limit = false;                // bake the stretch-limit feature flag
-    double stretch_stiffness_factor = 10.0;    // stretch stiffness = factor * stiffness
-    double stretch_damping_factor = 10.0;      // stretch damping = factor * damping
+    SpringCoefficients hull{2000.0, 10.0};          // raw mode: hull springs
+    SpringCoefficients internal{2000.0, 10.0};      // raw mode: internal springs
+    double particle_mass = 1.0;                     // raw mode: kg per particle
+    double stiffness = 2000.0;                      // calibrated mode: material stiffness (N/m)
+    double damping_ratio = 0.5;             // calibrated and preset: fraction of critical damping per spring
+    double density = 1.0;                   // calibrated and preset: kg per square unit
+    double external_factor = 0.25;          // external springs' coefficients = factor * internal's
+    bool stretch_limit = false;             // bake the stretch-limit feature flag
+    double stretch_stiffness_factor = 10.0; // stretch stiffness = factor * stiffness
+    double stretch_damping_factor = 10.0;   // stretch damping = factor * damping
     // The asset's body model (meko::BodyModel): gas pressure (N/m), shape matching stiffness and
     // linear fraction; all 0 = plain springs.
     double pressure = 0.0;
