@@ -3,11 +3,14 @@
 #include "coefficients.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <utility>
 
 #include "floor_rest.hpp"
+#include "meko/world_def.hpp"
+#include "quality.hpp"
 #include "polygon.hpp"
 
 namespace meko::meshgen {
@@ -110,12 +113,18 @@ double preset_stiffness(const SpringMesh& mesh, const Material& material)
         s.j = mesh.springs[k].j;
         s.rest_length = length(mesh.positions[s.i] - mesh.positions[s.j]);
         s.stretch_stiffness = material.stretch_stiffness_factor * s.stiffness;
+        s.stretch_damping = material.stretch_damping_factor * s.damping;
     }
     probe.positions = mesh.positions;
     probe.triangles = mesh.triangles;
     probe.features = material.stretch_limit ? feature::stretch_limit : 0u;
     const double sag = material.sag > 0.0 ? material.sag : preset_sag(material.preset);
-    return stiffness_scale_for_sag(probe, sag);
+    const double stiffness = stiffness_scale_for_sag(probe, sag);
+    // Stiffness E scales k by E and the damping by sqrt(E), so the stable step by 1 / sqrt(E).
+    const double unit_step = stable_time_step(probe);
+    const double smallest_step = WorldDef{}.dt / preset_substep_budget;
+    if (!(unit_step > 0.0)) return stiffness;
+    return std::min(stiffness, (unit_step / smallest_step) * (unit_step / smallest_step));
 }
 
 Vec2 centre_of_mass(std::span<const Vec2> positions, std::span<const double> masses)

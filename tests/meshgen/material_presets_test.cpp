@@ -145,27 +145,32 @@ Asset baked(HullSource hull, MaterialPreset preset, double size, Algorithm algor
     return bake(hull, algorithm);
 }
 
+// A mesh carries its preset when its predicted sag is the preset's; one too weak for it within
+// preset_substep_budget substeps sags more (and meko bake warns).
+bool carries(const Asset& asset, double target)
+{
+    const Sag predicted = predicted_sag(asset);
+    return predicted.rests && std::abs(predicted.fraction - target) <= 0.2 * target;
+}
+
 // The default algorithm for every sample hull. Greedy's mesh of the 200-gon is a fan of slivers
-// (angles under 1 degree) that needs a stiffness so high for the preset's sag that its stable step
-// is a few microseconds, past World::max_auto_substeps: the world says so, and that hull is then
-// measured with the refined mesh instead (the one docs/meshgen.md recommends for such hulls).
+// (angles under 1 degree) that would need a stiffness so high for the preset's sag that its stable
+// step would be microseconds: it cannot carry its preset, and that hull is measured with the
+// refined mesh instead (the one docs/meshgen.md recommends for such hulls).
 TEST_P(PresetSag, EverySampleHullSagsByItsPresetWithinAFifthOnceAtRestOnAFloor)
 {
     const Case c = GetParam();
     const double target = preset_sag(c.preset);
     for (const HullSource& hull : test::sample_hulls()) {
         Asset asset = baked(hull, c.preset, c.size, Algorithm::greedy);
-        std::optional<double> sag = simulated_sag(asset, c.size);
-        if (!sag) {
-            EXPECT_EQ(hull.name, "circle200") << "the world cannot keep this greedy mesh stable";
+        if (!carries(asset, target)) {
+            EXPECT_EQ(hull.name, "circle200") << "greedy cannot carry the preset on this hull";
             asset = baked(hull, c.preset, c.size, Algorithm::refined);
-            sag = simulated_sag(asset, c.size);
         }
-        ASSERT_TRUE(sag) << hull.name;
+        EXPECT_TRUE(carries(asset, target)) << hull.name;
+        const std::optional<double> sag = simulated_sag(asset, c.size);
+        ASSERT_TRUE(sag) << hull.name << ": the world cannot keep it stable";
         EXPECT_NEAR(*sag, target, 0.2 * target) << hull.name << " at " << c.size << " m";
-        const Sag predicted = predicted_sag(asset);
-        EXPECT_TRUE(predicted.rests) << hull.name;
-        EXPECT_NEAR(predicted.fraction, target, 0.2 * target) << hull.name;
     }
 }
 

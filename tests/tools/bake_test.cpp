@@ -5,6 +5,7 @@
 
 #include "bake_cli.hpp"
 #include "meko/asset.hpp"
+#include "meko/world.hpp"
 
 namespace meko::cli::test {
 namespace {
@@ -42,9 +43,11 @@ TEST(BakeCli, BakesEverySampleWithEveryAlgorithm)
     }
 }
 
-// Greedy's fan of slivers on the 200-gon needs a stiffness so high for the preset's sag that no
-// default World can keep it stable; the bake says so and names the way out. Its refined mesh is fine.
-TEST(BakeCli, WarnsWhenAPresetMeshNeedsMoreSubstepsThanTheWorldTakes)
+// Greedy's fan of slivers on the 200-gon would need a stiffness so high for the preset's sag that
+// its stable step would be a few microseconds: the preset stops at the stiffness its mesh can carry
+// within meshgen::preset_substep_budget substeps, and the bake says how much it sags instead and
+// names the way out. Its refined mesh carries the preset.
+TEST(BakeCli, WarnsWhenAMeshCannotCarryItsPreset)
 {
     const fs::path dir = scratch_dir("bake_substeps");
     const CliRun run = run_meko("bake '" + samples_hulls() +
@@ -52,11 +55,12 @@ TEST(BakeCli, WarnsWhenAPresetMeshNeedsMoreSubstepsThanTheWorldTakes)
                                     (dir / "out").string() + "'",
                                 dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: its stable step"), std::string::npos)
-        << run.err;
-    EXPECT_NE(run.err.find("substeps of a 120 Hz step"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: sags "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("instead of the preset's 2%"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("try -a refined"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("(refined): warning"), std::string::npos) << run.err;
+    const Asset greedy = read_asset(dir / "out" / "circle200.greedy.meko");
+    EXPECT_GE(greedy.metrics.stable_dt, WorldDef{}.dt / World::max_auto_substeps * 0.999);
 }
 
 // Two bakes of the same hulls, each on two threads that take the jobs in whatever order they come:

@@ -142,6 +142,19 @@ std::string substeps_problem(const QualityMetrics& metrics)
            format_number(metrics.min_triangle_angle_deg, 2) + " deg); try -a refined";
 }
 
+// Empty, or how a preset body sags when its mesh could not carry the preset's stiffness within
+// meshgen::preset_substep_budget substeps (or no stiffness made it rest).
+std::string preset_problem(const meshgen::Material& material, const meshgen::Sag& sag,
+                           const QualityMetrics& metrics)
+{
+    const double target = material.sag > 0.0 ? material.sag : meshgen::preset_sag(material.preset);
+    if (sag.rests && std::abs(sag.fraction - target) <= 0.2 * target) return {};
+    return "sags " + meshgen::sag_text(sag) + " at rest instead of the preset's " +
+           format_number(100.0 * target, 3) + "%: the mesh cannot carry that stiffness within " +
+           std::to_string(meshgen::preset_substep_budget) + " substeps (min triangle angle " +
+           format_number(metrics.min_triangle_angle_deg, 2) + " deg); try -a refined";
+}
+
 BakeResult run_job(const Job& job, const BakeSettings& settings)
 {
     BakeResult result;
@@ -170,7 +183,11 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
         }
         result.metrics = asset.metrics;
         result.metrics.build_ms = build_ms;
-        if (!settings.report.empty()) result.sag = meshgen::predicted_sag(asset);
+        const bool preset = hull.material.mode == meshgen::CoefficientMode::preset;
+        if (preset || !settings.report.empty()) result.sag = meshgen::predicted_sag(asset);
+        // A floppy mesh folds whatever its stiffness; its own warning says so.
+        if (preset && asset.metrics.floppy_modes == 0)
+            result.sag_warning = preset_problem(hull.material, result.sag, asset.metrics);
         result.ok = true;
     } catch (const std::exception& e) {
         result.error = e.what();
@@ -233,7 +250,7 @@ int bake(const BakeSettings& settings)
         if (failed) std::cerr << input.error << '\n';
         for (meshgen::Algorithm a : algorithms) {
             if (!input.hull) {
-                report.push_back({input.path, meshgen::to_string(a), false, input.error, {}, {}, {}});
+                report.push_back({input.path, meshgen::to_string(a), false, input.error, {}, {}, {}, {}});
                 continue;
             }
             const BakeResult& r = baked[next_baked++];
@@ -241,6 +258,8 @@ int bake(const BakeSettings& settings)
             if (r.ok && r.metrics.floppy_modes > 0)
                 std::cerr << r.input << " (" << r.algorithm << "): warning: " << floppy_problem(r.metrics)
                           << '\n';
+            if (r.ok && !r.sag_warning.empty())
+                std::cerr << r.input << " (" << r.algorithm << "): warning: " << r.sag_warning << '\n';
             if (r.ok && !substeps_problem(r.metrics).empty())
                 std::cerr << r.input << " (" << r.algorithm << "): warning: " << substeps_problem(r.metrics)
                           << '\n';

@@ -22,6 +22,7 @@ struct BakeResult {
     std::vector<std::string> outputs; // files written
     QualityMetrics metrics;           // when ok
     meshgen::Sag sag;                 // when ok: how the body rests on a floor (predicted_sag)
+    std::string sag_warning;          // a preset the mesh could not carry: what it sags instead
 };
 
 // Writes the report atomically; the format follows the extension (.json, .csv or .md).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "meko/asset.hpp"
+#include "meko/world.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko::meshgen {
@@ -57,6 +58,12 @@ std::optional<MaterialPreset> parse_material_preset(std::string_view name);
 std::span<const MaterialPreset> all_material_presets();
 // The sag that defines a preset, as a fraction of the body's height: 0.10, 0.03, 0.01.
 double preset_sag(MaterialPreset preset);
+
+// A preset's stiffness never asks for more symplectic Euler substeps of a World's default step
+// (1/120 s) than the world takes (World::max_auto_substeps), so a preset body never outruns its
+// world: a mesh too weak to carry its preset within them (slivers, tiny edges) gets the stiffest
+// material it can, and sags more than its preset (meko bake warns; a refined mesh helps).
+inline constexpr int preset_substep_budget = World::max_auto_substeps;
 
 // Standard gravity (m/s^2), under which presets are computed.
 inline constexpr double standard_gravity = 9.81;
