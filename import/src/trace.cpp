@@ -85,16 +85,17 @@ constexpr double unclear_dark_share = 0.9;
 std::string unclear_shape(const Coverage& coverage, std::size_t inside)
 {
     if (coverage.from_alpha) return {};
-    const std::size_t count = coverage.values.size();
-    const auto grey = static_cast<std::size_t>(std::count_if(
-        coverage.values.begin(), coverage.values.end(), [](float c) { return c >= 0.25f && c <= 0.75f; }));
-    const auto percent = [&](std::size_t n) { return number(std::round(1000.0 * n / count) / 10.0) + "%"; };
+    const auto count = static_cast<double>(coverage.values.size());
+    const auto grey = static_cast<double>(std::count_if(coverage.values.begin(), coverage.values.end(),
+                                                        [](float c) { return c >= 0.25f && c <= 0.75f; }));
+    const auto percent = [&](double n) { return number(std::round(1000.0 * n / count) / 10.0) + "%"; };
     const std::string opaque = "opaque picture (no transparency) traced by its darkness, but ";
     const std::string advice = "; give it an alpha channel, or try --threshold";
     if (grey > unclear_grey_share * count)
         return opaque + percent(grey) + " of its pixels are mid-grey: no clear shape" + advice;
-    if (inside > unclear_dark_share * count)
-        return opaque + percent(inside) + " of its pixels are dark: the shape is the whole picture" + advice;
+    if (static_cast<double>(inside) > unclear_dark_share * count)
+        return opaque + percent(static_cast<double>(inside)) +
+               " of its pixels are dark: the shape is the whole picture" + advice;
     return {};
 }
 

@@ -2,16 +2,16 @@
 
 #include "coefficients.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <utility>
 
 #include "floor_rest.hpp"
 #include "meko/world_def.hpp"
-#include "quality.hpp"
 #include "polygon.hpp"
+#include "quality.hpp"
 
 namespace meko::meshgen {
 namespace {

@@ -155,11 +155,18 @@ private slots:
         const Asset& cdt = *panes[1]->result().asset;
         QCOMPARE(cdt.triangles.size(), lShape.size() - 2);
         QCOMPARE(cdt.springs.size(), 2 * lShape.size() - 3);
-        // One row per field of the QualityMetrics table, labelled as the table says.
+        // One row per field of the QualityMetrics table, labelled as the table says, and the sag at
+        // rest after the stable step; the default material (the rubber preset) sags 2%.
         constexpr auto metricCount = std::tuple_size_v<decltype(fields::quality_metrics_fields)>;
-        QCOMPARE(panes[1]->metricsTable()->rowCount(), int(metricCount));
-        QCOMPARE(panes[1]->metricsTable()->item(int(metricCount) - 1, 0)->text(),
+        QCOMPARE(panes[1]->metricsTable()->rowCount(), int(metricCount) + 1);
+        QCOMPARE(panes[1]->metricsTable()->item(int(metricCount), 0)->text(),
                  QString::fromUtf8(std::get<metricCount - 1>(fields::quality_metrics_fields).label.data()));
+        int sagRow = -1;
+        for (int r = 0; r < panes[1]->metricsTable()->rowCount(); ++r)
+            if (panes[1]->metricsTable()->item(r, 0)->text() == QStringLiteral("sag at rest")) sagRow = r;
+        QVERIFY(sagRow > 0);
+        QCOMPARE(panes[1]->metricsTable()->item(sagRow - 1, 0)->text(), QStringLiteral("stable dt"));
+        QCOMPARE(panes[1]->metricsTable()->item(sagRow, 1)->text(), QStringLiteral("2.0%"));
 
         QVERIFY(mWindow->exportPane(0, file("l-greedy.meko")));
         QVERIFY(mWindow->exportPane(1, file("l-cdt.meko.json")));

@@ -182,9 +182,9 @@ std::vector<Case> cases()
     return all;
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, PresetSag, testing::ValuesIn(cases()), [](const auto& info) {
-    return std::string(to_string(info.param.preset)) + "_" +
-           std::to_string(static_cast<int>(info.param.size * 100)) + "cm";
+INSTANTIATE_TEST_SUITE_P(Presets, PresetSag, testing::ValuesIn(cases()), [](const auto& param_info) {
+    return std::string(to_string(param_info.param.preset)) + "_" +
+           std::to_string(static_cast<int>(param_info.param.size * 100)) + "cm";
 });
 
 } // namespace

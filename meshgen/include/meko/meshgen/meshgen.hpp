@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "meko/asset.hpp"
-#include "meko/world.hpp"
 #include "meko/vec2.hpp"
+#include "meko/world.hpp"
 
 namespace meko::meshgen {
 
