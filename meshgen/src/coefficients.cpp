@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "floor_rest.hpp"
-#include "meko/world_def.hpp"
+#include "meko/world.hpp"
 #include "polygon.hpp"
 #include "quality.hpp"
 
@@ -122,7 +122,8 @@ double preset_stiffness(const SpringMesh& mesh, const Material& material)
     const double stiffness = stiffness_scale_for_sag(probe, sag);
     // Stiffness E scales k by E and the damping by sqrt(E), so the stable step by 1 / sqrt(E).
     const double unit_step = stable_time_step(probe);
-    const double smallest_step = WorldDef{}.dt / preset_substep_budget;
+    // The world keeps its substeps a margin below the stable step (World::substep_margin).
+    const double smallest_step = WorldDef{}.dt / (preset_substep_budget * World::substep_margin);
     if (!(unit_step > 0.0)) return stiffness;
     return std::min(stiffness, (unit_step / smallest_step) * (unit_step / smallest_step));
 }

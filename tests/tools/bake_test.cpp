@@ -60,7 +60,9 @@ TEST(BakeCli, WarnsWhenAMeshCannotCarryItsPreset)
     EXPECT_NE(run.err.find("try -a refined"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("(refined): warning"), std::string::npos) << run.err;
     const Asset greedy = read_asset(dir / "out" / "circle200.greedy.meko");
-    EXPECT_GE(greedy.metrics.stable_dt, WorldDef{}.dt / World::max_auto_substeps * 0.999);
+    // Within the world's substeps, with the margin the world keeps below the stable step.
+    EXPECT_GE(greedy.metrics.stable_dt * World::substep_margin,
+              WorldDef{}.dt / World::max_auto_substeps * 0.999);
 }
 
 // Two bakes of the same hulls, each on two threads that take the jobs in whatever order they come:

@@ -60,9 +60,9 @@ std::span<const MaterialPreset> all_material_presets();
 double preset_sag(MaterialPreset preset);
 
 // A preset's stiffness never asks for more symplectic Euler substeps of a World's default step
-// (1/120 s) than the world takes (World::max_auto_substeps), so a preset body never outruns its
-// world: a mesh too weak to carry its preset within them (slivers, tiny edges) gets the stiffest
-// material it can, and sags more than its preset (meko bake warns; a refined mesh helps).
+// (1/120 s) than the world takes (World::max_auto_substeps, with its substep_margin), so a preset
+// body never outruns its world: a mesh too weak to carry its preset within them (slivers, tiny edges) gets
+// the stiffest material it can, and sags more than its preset (meko bake warns; a refined mesh helps).
 inline constexpr int preset_substep_budget = World::max_auto_substeps;
 
 // Standard gravity (m/s^2), under which presets are computed.
