@@ -55,8 +55,10 @@ TEST(BakeCli, WarnsWhenAMeshCannotCarryItsPreset)
                                     (dir / "out").string() + "'",
                                 dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: sags "), std::string::npos) << run.err;
-    EXPECT_NE(run.err.find("instead of the preset's 2%"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("circle200.hull.json (greedy): warning: "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("the preset's 2%: the mesh cannot carry that stiffness within 256 substeps"),
+              std::string::npos)
+        << run.err;
     EXPECT_NE(run.err.find("try -a refined"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("(refined): warning"), std::string::npos) << run.err;
     const Asset greedy = read_asset(dir / "out" / "circle200.greedy.meko");

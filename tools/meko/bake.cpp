@@ -149,8 +149,10 @@ std::string preset_problem(const meshgen::Material& material, const meshgen::Sag
 {
     const double target = material.sag > 0.0 ? material.sag : meshgen::preset_sag(material.preset);
     if (sag.rests && std::abs(sag.fraction - target) <= 0.2 * target) return {};
-    return "sags " + meshgen::sag_text(sag) + " at rest instead of the preset's " +
-           format_number(100.0 * target, 3) + "%: the mesh cannot carry that stiffness within " +
+    const std::string instead =
+        sag.rests ? "sags " + meshgen::sag_text(sag) + " at rest instead of the preset's "
+                  : "cannot rest (its springs do not hold it) instead of sagging the preset's ";
+    return instead + format_number(100.0 * target, 3) + "%: the mesh cannot carry that stiffness within " +
            std::to_string(meshgen::preset_substep_budget) + " substeps (min triangle angle " +
            format_number(metrics.min_triangle_angle_deg, 2) + " deg); try -a refined";
 }
