@@ -104,20 +104,12 @@ void weight_calibrated(const SpringMesh& mesh, const Material& material, Asset& 
 double preset_stiffness(const SpringMesh& mesh, const Material& material)
 {
     Material unit = material;
+    unit.mode = CoefficientMode::calibrated;
     unit.stiffness = 1.0;
     Asset probe;
-    weight_calibrated(mesh, unit, probe);
-    for (std::size_t k = 0; k < mesh.springs.size(); ++k) {
-        AssetSpring& s = probe.springs[k];
-        s.i = mesh.springs[k].i;
-        s.j = mesh.springs[k].j;
-        s.rest_length = length(mesh.positions[s.i] - mesh.positions[s.j]);
-        s.stretch_stiffness = material.stretch_stiffness_factor * s.stiffness;
-        s.stretch_damping = material.stretch_damping_factor * s.damping;
-    }
+    weight_mesh(mesh, unit, probe);
+    // As meshed, not centred: the search's floor solves start from the same coordinates as the mesh.
     probe.positions = mesh.positions;
-    probe.triangles = mesh.triangles;
-    probe.features = material.stretch_limit ? feature::stretch_limit : 0u;
     const double sag = material.sag > 0.0 ? material.sag : preset_sag(material.preset);
     const double stiffness = stiffness_scale_for_sag(probe, sag);
     // Stiffness E scales k by E and the damping by sqrt(E), so the stable step by 1 / sqrt(E).

@@ -149,6 +149,19 @@ Sparse hessian(const Problem& p, const State& state, const Numbering& n, bool ex
     return h;
 }
 
+// Minus the gradient over the free coordinates (the Newton system's right-hand side); returns its
+// largest magnitude.
+double free_force(const State& state, const Numbering& n, const std::vector<Vec2>& g, Eigen::VectorXd& rhs)
+{
+    rhs.resize(n.count);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < state.x.size(); ++i) {
+        if (n.x[i] >= 0) largest = std::max(largest, std::abs(rhs[n.x[i]] = -g[i].x));
+        if (n.y[i] >= 0) largest = std::max(largest, std::abs(rhs[n.y[i]] = -g[i].y));
+    }
+    return largest;
+}
+
 enum class Step { moved, landed, done };
 
 // The largest fraction of `step` before a free particle reaches the floor, and which one does.
@@ -173,13 +186,8 @@ double fraction_to_floor(const Problem& p, const State& state, const Numbering& 
 Step newton_step(const Problem& p, State& state, double& residual)
 {
     const Numbering n = numbering(state);
-    const std::vector<Vec2> g = gradient(p, state);
-    Eigen::VectorXd rhs(n.count);
-    residual = 0.0;
-    for (std::size_t i = 0; i < state.x.size(); ++i) {
-        if (n.x[i] >= 0) residual = std::max(residual, std::abs(rhs[n.x[i]] = -g[i].x));
-        if (n.y[i] >= 0) residual = std::max(residual, std::abs(rhs[n.y[i]] = -g[i].y));
-    }
+    Eigen::VectorXd rhs;
+    residual = free_force(state, n, gradient(p, state), rhs);
     if (n.count == 0 || residual <= 1e-7 * p.weight) return Step::done;
     // The exact Hessian while it is positive definite (quadratic convergence), else the safe one.
     Eigen::SimplicialLDLT<Sparse> solver(hessian(p, state, n, true));
@@ -282,18 +290,22 @@ bool update_contacts(const Problem& p, State& state)
     return changed;
 }
 
+Vec2 centre_of_mass(const std::vector<Vec2>& x, const std::vector<double>& masses)
+{
+    Vec2 sum;
+    double mass = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sum += x[i] * masses[i];
+        mass += masses[i];
+    }
+    return sum / mass;
+}
+
 // 1 - height now / height of the rest shape turned by the best-fit rotation (about the centres of mass).
 double sag_of(const Asset& asset, const std::vector<Vec2>& x, double floor)
 {
-    Vec2 rest_centre, centre;
-    double mass = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        rest_centre += asset.positions[i] * asset.masses[i];
-        centre += x[i] * asset.masses[i];
-        mass += asset.masses[i];
-    }
-    rest_centre = rest_centre / mass;
-    centre = centre / mass;
+    const Vec2 rest_centre = centre_of_mass(asset.positions, asset.masses);
+    const Vec2 centre = centre_of_mass(x, asset.masses);
     double cos_part = 0.0, sin_part = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i) {
         const Vec2 r = asset.positions[i] - rest_centre;
@@ -356,12 +368,8 @@ double linear_sag(const Asset& asset)
     const Problem p = problem_for(asset, 1.0);
     State state = resting_on(asset, p, 0.01);
     const Numbering n = numbering(state);
-    const std::vector<Vec2> g = gradient(p, state);
-    Eigen::VectorXd rhs(n.count);
-    for (std::size_t i = 0; i < state.x.size(); ++i) {
-        if (n.x[i] >= 0) rhs[n.x[i]] = -g[i].x;
-        if (n.y[i] >= 0) rhs[n.y[i]] = -g[i].y;
-    }
+    Eigen::VectorXd rhs;
+    free_force(state, n, gradient(p, state), rhs);
     const Eigen::SimplicialLDLT<Sparse> solver(hessian(p, state, n, true));
     if (n.count == 0 || solver.info() != Eigen::Success) return 1.0;
     const Eigen::VectorXd step = solver.solve(rhs);
@@ -380,13 +388,7 @@ double linear_sag(const Asset& asset)
 // until another particle reaches the floor. Returns the angle (counter-clockwise, radians).
 double rolled_angle(const Asset& asset)
 {
-    Vec2 centre;
-    double mass = 0.0;
-    for (std::size_t i = 0; i < asset.positions.size(); ++i) {
-        centre += asset.positions[i] * asset.masses[i];
-        mass += asset.masses[i];
-    }
-    centre = centre / mass;
+    const Vec2 centre = centre_of_mass(asset.positions, asset.masses);
     const double pi = std::acos(-1.0);
     double angle = 0.0;
     for (std::size_t turn = 0; turn <= asset.positions.size(); ++turn) {
