@@ -32,9 +32,8 @@ void check_refinement_size(std::span<const Vec2> hull, const MeshOptions& option
                         std::to_string(static_cast<long long>(max_refined_particles)));
 }
 
-// The polygon moved so that its bounding box is centred on the origin: the algorithms then work
-// with small coordinates wherever the hull was drawn (the asset is centred anyway).
-std::vector<Vec2> recentred(std::span<const Vec2> polygon)
+// The centre of a polygon's bounding box.
+Vec2 box_centre(std::span<const Vec2> polygon)
 {
     Vec2 lo = polygon[0];
     Vec2 hi = polygon[0];
@@ -42,7 +41,13 @@ std::vector<Vec2> recentred(std::span<const Vec2> polygon)
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
     }
-    const Vec2 centre = (lo + hi) * 0.5;
+    return (lo + hi) * 0.5;
+}
+
+// The polygon moved so that its bounding box is centred on the origin: the algorithms then work
+// with small coordinates wherever the hull was drawn (the asset is centred anyway).
+std::vector<Vec2> recentred(std::span<const Vec2> polygon, Vec2 centre)
+{
     std::vector<Vec2> moved;
     moved.reserve(polygon.size());
     for (Vec2 p : polygon) moved.push_back(p - centre);
@@ -142,14 +147,30 @@ std::vector<Vec2> validated_resampling(std::span<const Vec2> hull, const HullSou
     }
 }
 
+// Each particle's place on the hull's picture, from its rest position where the hull was drawn
+// (`centre` is what the mesh was moved by); the image reference stays relative to the hull file.
+AssetTexture baked_texture(const HullTexture& texture, std::span<const Vec2> meshed, Vec2 centre)
+{
+    AssetTexture baked;
+    if (!texture.textured()) return baked;
+    baked.image = texture.image;
+    baked.width = texture.width;
+    baked.height = texture.height;
+    baked.skirt = texture.skirt;
+    baked.coords.reserve(meshed.size());
+    for (Vec2 p : meshed) baked.coords.push_back(texture_coordinate(texture, p + centre));
+    return baked;
+}
+
 } // namespace
 
 Asset build_mesh(const HullSource& source, Algorithm algorithm)
 {
     validate_settings(source.material, source.options, source.name);
     // Validated where drawn, then again after the move (which rounds coordinates).
-    std::vector<Vec2> hull =
-        normalised_hull(recentred(normalised_hull(source.hull, source.name)), source.name);
+    const std::vector<Vec2> drawn = normalised_hull(source.hull, source.name);
+    const Vec2 centre = box_centre(drawn);
+    std::vector<Vec2> hull = normalised_hull(recentred(drawn, centre), source.name);
     if (source.options.resample_spacing > 0.0) hull = validated_resampling(hull, source);
     if (algorithm == Algorithm::refined) check_refinement_size(hull, source.options, source.name);
 
@@ -165,6 +186,7 @@ Asset build_mesh(const HullSource& source, Algorithm algorithm)
     const Material used = weight_mesh(mesh, source.material, asset);
     asset.parameters = parameters_json(source.options, used, algorithm);
     check_fill(asset.positions, asset.triangles, algorithm, source.name);
+    asset.texture = baked_texture(source.texture, mesh.positions, centre);
     count_elements(asset, asset.metrics);
     asset.metrics.build_ms = std::chrono::duration<double, std::milli>(stop - start).count();
     return asset;

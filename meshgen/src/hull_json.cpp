@@ -171,12 +171,62 @@ std::vector<Vec2> read_vertices(const Json& array, std::string_view source)
     return vertices;
 }
 
+// A picture path as an asset may carry it: relative, '/' separators, no control characters.
+void check_image_path(const JsonFields& f, const std::string& image)
+{
+    if (image.empty()) f.fail("texture.image", "must not be empty");
+    if (image.front() == '/' || (image.size() > 1 && image[1] == ':'))
+        f.fail("texture.image", "\"" + image + "\" is absolute: give a path relative to the hull file");
+    for (char c : image)
+        if (c == '\\' || static_cast<unsigned char>(c) < 0x20)
+            f.fail("texture.image", "\"" + image + "\" has a backslash or a control character (use '/')");
+}
+
+HullTexture read_texture(const JsonFields& f, const Json& v)
+{
+    f.expect_object(v, "texture");
+    f.reject_unknown_keys(v, {"image", "size", "metres_per_pixel", "origin", "skirt"}, "texture");
+    HullTexture t;
+    t.image = f.string(f.require(v, "image", "texture"), "texture.image");
+    check_image_path(f, t.image);
+    const Json& size = f.require(v, "size", "texture");
+    if (!size.is_array() || size.size() != 2) f.fail("texture.size", "expected [width, height] in pixels");
+    t.width = static_cast<std::uint32_t>(f.integer(size[0], "texture.size[0]", 1, max_texture_side));
+    t.height = static_cast<std::uint32_t>(f.integer(size[1], "texture.size[1]", 1, max_texture_side));
+    t.metres_per_pixel = f.number(f.require(v, "metres_per_pixel", "texture"), "texture.metres_per_pixel");
+    if (!(t.metres_per_pixel > 0.0))
+        f.fail("texture.metres_per_pixel", "must be positive, got " + number_text(t.metres_per_pixel));
+    t.origin = f.vec2(f.require(v, "origin", "texture"), "texture.origin");
+    if (const Json* skirt = JsonFields::find(v, "skirt")) {
+        t.skirt = f.number(*skirt, "texture.skirt");
+        if (t.skirt < 0.0) f.fail("texture.skirt", "must be >= 0, got " + number_text(t.skirt));
+    }
+    return t;
+}
+
+nlohmann::json texture_json(const HullTexture& t)
+{
+    return {{"image", t.image},
+            {"size", {t.width, t.height}},
+            {"metres_per_pixel", t.metres_per_pixel},
+            {"origin", {t.origin.x, t.origin.y}},
+            {"skirt", t.skirt}};
+}
+
 } // namespace
+
+Vec2 texture_coordinate(const HullTexture& texture, Vec2 p)
+{
+    const double px = (p.x - texture.origin.x) / texture.metres_per_pixel;
+    const double py = (texture.origin.y - p.y) / texture.metres_per_pixel;
+    return {px / texture.width, py / texture.height};
+}
 
 void validate_settings(const Material& material, const MeshOptions& options, std::string_view source)
 {
     // Re-reading the encoded settings applies exactly the range checks a hull file gets.
-    const Json root = detail::parse_json(encode_hull_json({"settings", {}, material, options, 0}), source);
+    const Json root =
+        detail::parse_json(encode_hull_json({"settings", {}, material, options, 0, {}}), source);
     const JsonFields f(source);
     Material m;
     MeshOptions o;
@@ -190,7 +240,7 @@ HullSource decode_hull_json(std::string_view text, std::string_view source)
     const Json root = detail::parse_json(text, source);
     const JsonFields f(source);
     f.expect_object(root, "");
-    f.reject_unknown_keys(root, {"format", "version", "name", "hull", "material", "meshing"}, "");
+    f.reject_unknown_keys(root, {"format", "version", "name", "hull", "material", "meshing", "texture"}, "");
     const std::string format = f.string(f.require(root, "format", ""), "format");
     if (format != format_tag) f.fail("format", "expected \"meko-hull\", got \"" + format + "\"");
     const std::int64_t version = f.integer(f.require(root, "version", ""), "version", INT32_MIN, INT32_MAX);
@@ -204,6 +254,7 @@ HullSource decode_hull_json(std::string_view text, std::string_view source)
         read_settings(f, *material, "material", settings::material_fields, hull.material);
     if (const Json* meshing = JsonFields::find(root, "meshing"))
         read_settings(f, *meshing, "meshing", settings::mesh_options_fields, hull.options);
+    if (const Json* texture = JsonFields::find(root, "texture")) hull.texture = read_texture(f, *texture);
     normalised_hull(hull.hull, source);
     const auto* bytes = reinterpret_cast<const std::byte*>(text.data());
     hull.source_hash = fnv1a64({bytes, text.size()});
@@ -221,7 +272,7 @@ std::string encode_hull_json(const HullSource& source)
 {
     nlohmann::json hull = nlohmann::json::array();
     for (Vec2 p : source.hull) hull.push_back({p.x, p.y});
-    const nlohmann::json root = {
+    nlohmann::json root = {
         {"format", format_tag},
         {"version", format_version},
         {"name", source.name},
@@ -229,6 +280,7 @@ std::string encode_hull_json(const HullSource& source)
         {"material", settings_json(settings::material_fields, source.material)},
         {"meshing", settings_json(settings::mesh_options_fields, source.options)},
     };
+    if (source.texture.textured()) root["texture"] = texture_json(source.texture);
     return root.dump(2) + "\n";
 }
 

@@ -23,7 +23,7 @@ message(STATUS "${n} headers installed: the 8 public ones and meko.hpp")
 # Public header = public API. Every type the installed headers declare is on this list, each one a
 # type a game passes, gets back or derives from (WorldState: the one pointer World keeps, opaque).
 set(allowed_types
-  Asset AssetFormat AssetSpring AssetTriangle Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange
+  Asset AssetFormat AssetSpring AssetTexture AssetTriangle Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange
   Box ContactModel Error HullShape Integrator Obstacles QualityMetrics RenderGeometry
   RenderGeometryBuilder Scene SceneBody Segment ShapeKeeping SpringKind StabilityWarning TimeStepping
   Vec2 World WorldDef WorldState)

@@ -87,7 +87,7 @@ TEST(AssetBinary, IsLittleEndianWithTheDocumentedHeader)
     // The first particle's x, -0.5, is 0xBFE0000000000000 stored low byte first.
     EXPECT_EQ(get_le(image, section_offset(image, "PART"), 8), 0xBFE0000000000000ull);
     // The image rebuilt from its own sections by the test's independent layout is identical.
-    EXPECT_EQ(build_image(1, 2, split_sections(image)), image);
+    EXPECT_EQ(build_image(1, asset_minor_version, split_sections(image)), image);
 }
 
 TEST(AssetBinary, RejectsEveryTruncation)
@@ -118,14 +118,14 @@ TEST(AssetBinary, RejectsAnUnknownMajorVersion)
     put_le(image, 8, 2, 2);
     reseal(image);
     EXPECT_STREQ(expect_error([&] { decode_asset_binary(image, "a.meko"); }).what(),
-                 "a.meko: version: unsupported major version 2.2 (this runtime reads 1.x)");
+                 "a.meko: version: unsupported major version 2.3 (this runtime reads 1.x)");
 }
 
 TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
 {
     const Asset square = square_asset();
     std::vector<Section> sections = split_sections(encode_asset_binary(square));
-    // A future 1.3 writer appends 8 bytes to every spring record and adds a section we do not know.
+    // A future writer appends 8 bytes to every spring record and adds a section we do not know.
     for (Section& s : sections)
         if (s.tag == "SPRG") {
             std::vector<std::byte> longer;
@@ -137,9 +137,12 @@ TEST(AssetBinary, AcceptsANewerMinorVersionWithExtraSectionsAndLongerRecords)
             s.record_bytes = 64;
         }
     sections.push_back({"XTRA", 1, 3, {std::byte{1}, std::byte{2}, std::byte{3}}});
-    expect_same_asset(decode_asset_binary(build_image(1, 3, sections), "future.meko"), square);
-    // The same image claiming to be 1.1 is rejected: then those are errors, not extensions.
-    EXPECT_EQ(expect_error([&] { decode_asset_binary(build_image(1, 2, sections), "a.meko"); }).problem(),
+    const auto future = static_cast<std::uint16_t>(asset_minor_version + 1);
+    expect_same_asset(decode_asset_binary(build_image(1, future, sections), "future.meko"), square);
+    // The same image claiming to be this version is rejected: then those are errors, not extensions.
+    EXPECT_EQ(expect_error([&] {
+                  decode_asset_binary(build_image(1, asset_minor_version, sections), "a.meko");
+              }).problem(),
               "record size 64 bytes, expected 56");
 }
 
@@ -184,6 +187,56 @@ TEST(AssetBinary, CarriesTheBodyModelAndReadsVersion1_1WithoutIt)
                  "a.meko: section BODY: missing");
 }
 
+TEST(AssetBinary, CarriesATextureInTwoSectionsThatAnUntexturedAssetLacks)
+{
+    const Asset textured = textured_square_asset();
+    const std::vector<std::byte> image = encode_asset_binary(textured);
+    expect_same_asset(decode_asset_binary(image, "square"), textured);
+    // TXTR: width, height, skirt, the path's length and bytes; TXUV: (u, v) per particle as f64.
+    const std::size_t txtr = section_offset(image, "TXTR");
+    EXPECT_EQ(get_le(image, txtr, 4), 64u);
+    EXPECT_EQ(get_le(image, txtr + 4, 4), 32u);
+    EXPECT_EQ(get_le(image, txtr + 8, 8), std::bit_cast<std::uint64_t>(0.015625));
+    EXPECT_EQ(get_le(image, txtr + 16, 4), 10u);
+    EXPECT_EQ(get_le(image, section_offset(image, "TXUV") + 16, 8), std::bit_cast<std::uint64_t>(1.0));
+    // An untextured asset writes neither: its file is what it was before textures existed, but for
+    // the minor version in the header.
+    std::set<std::string> tags;
+    for (const Section& s : split_sections(encode_asset_binary(square_asset()))) tags.insert(s.tag);
+    EXPECT_EQ(tags.count("TXTR") + tags.count("TXUV"), 0u);
+}
+
+TEST(AssetBinary, RefusesHalfATexture)
+{
+    std::vector<Section> sections = split_sections(encode_asset_binary(textured_square_asset()));
+    std::vector<Section> without_coords;
+    for (const Section& s : sections)
+        if (s.tag != "TXUV") without_coords.push_back(s);
+    EXPECT_STREQ(expect_error([&] {
+                     decode_asset_binary(build_image(1, asset_minor_version, without_coords), "a.meko");
+                 }).what(),
+                 "a.meko: section TXUV: missing (a textured asset has both TXTR and TXUV)");
+    // Coordinates for three of the four particles.
+    Asset short_coords = textured_square_asset();
+    short_coords.texture.coords.pop_back();
+    EXPECT_EQ(expect_error([&] { encode_asset_binary(short_coords); }).problem(),
+              "3 coordinates for 4 particles");
+    Asset absolute = textured_square_asset();
+    absolute.texture.image = "/home/me/square.png";
+    EXPECT_EQ(expect_error([&] { encode_asset_binary(absolute); }).field(), "texture.image");
+    Asset stray = square_asset();
+    stray.texture.width = 3;
+    EXPECT_EQ(expect_error([&] { encode_asset_binary(stray); }).problem(),
+              "is empty, but the texture has coordinates, a size or a skirt");
+}
+
+TEST(AssetBinary, ReadsTheVersion1_2GoldenSquare)
+{
+    // Committed before textures: still loads, untextured.
+    const Asset old = read_asset(data_path("assets/square-1.2.meko"));
+    expect_same_asset(old, square_asset());
+}
+
 TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
 {
     // Records exactly as this runtime writes them are copied a section at a time; longer ones
@@ -201,7 +254,8 @@ TEST(AssetBinary, ReadsLongerRecordsOfEverySectionFromANewerMinorVersion)
         s.payload = longer;
         s.record_bytes += 4;
     }
-    expect_same_asset(decode_asset_binary(build_image(1, 3, sections), "future.meko"), grid);
+    expect_same_asset(decode_asset_binary(build_image(1, asset_minor_version + 1, sections), "future.meko"),
+                      grid);
 }
 
 TEST(AssetBinary, RejectsABadChecksum)

@@ -14,6 +14,13 @@ TEST(AssetGolden, BinaryEncodingIsByteExact)
     EXPECT_EQ(encode_asset_binary(square_asset()), read_file_bytes(data_path("assets/square.meko")));
 }
 
+TEST(AssetGolden, TexturedBinaryEncodingIsByteExact)
+{
+    EXPECT_EQ(encode_asset_binary(textured_square_asset()),
+              read_file_bytes(data_path("assets/square-textured.meko")));
+    expect_same_asset(read_asset(data_path("assets/square-textured.meko")), textured_square_asset());
+}
+
 TEST(AssetGolden, JsonEncodingIsByteExact)
 {
     EXPECT_EQ(encode_asset_json(square_asset()), read_text(data_path("assets/square.meko.json")));

@@ -44,6 +44,18 @@ inline Asset square_asset()
     return a;
 }
 
+// The golden square with a picture: each corner at the matching corner of a 64 x 32 sprite.
+inline Asset textured_square_asset()
+{
+    Asset a = square_asset();
+    a.texture.image = "square.png";
+    a.texture.width = 64;
+    a.texture.height = 32;
+    a.texture.skirt = 0.015625;
+    a.texture.coords = {{0.0, 1.0}, {1.0, 1.0}, {1.0, 0.0}, {0.0, 0.0}};
+    return a;
+}
+
 // A centred n x n grid of particles with hull, internal and external springs and fill triangles.
 inline Asset grid_asset(std::uint32_t n)
 {
@@ -110,6 +122,7 @@ inline void expect_same_asset(const Asset& a, const Asset& b)
             << "spring " << k;
     }
     EXPECT_EQ(a.hull, b.hull);
+    EXPECT_EQ(a.texture, b.texture);
     ASSERT_EQ(a.triangles.size(), b.triangles.size());
     for (std::size_t k = 0; k < a.triangles.size(); ++k)
         EXPECT_TRUE(a.triangles[k].a == b.triangles[k].a && a.triangles[k].b == b.triangles[k].b &&

@@ -174,6 +174,8 @@ BakeResult run_job(const Job& job, const BakeSettings& settings)
         for (AssetFormat format : chosen_formats(settings.format)) {
             const fs::path out = fs::path(settings.output_dir) /
                                  (hull.name + "." + result.algorithm + asset_extension(format));
+            // The picture first: an asset never points at a picture that is not there.
+            meshgen::place_texture(asset, fs::path(job.input->path).parent_path(), out);
             write_asset(asset, out, format);
             result.outputs.push_back(out.string());
         }

@@ -92,6 +92,23 @@ struct BodyModel {
     bool operator==(const BodyModel&) const = default;
 };
 
+// The picture drawn on a body (docs/formats.md, "Texture"). Untextured assets leave it empty.
+struct AssetTexture {
+    // Where the picture is: a path relative to the folder of the asset file (`meko bake` copies the
+    // picture there, named after the hull), with '/' separators. Empty = no texture.
+    std::string image;
+    std::uint32_t width = 0; // picture size in pixels, > 0 when textured
+    std::uint32_t height = 0;
+    // How far the picture reaches outside the hull (m, at body scale 1): the import tolerance.
+    // Renderers draw a skirt this wide along the hull so the sprite's rim is not clipped.
+    double skirt = 0.0;
+    // Texture coordinate of each particle (asset order): u = x / width and v = y / height of its rest
+    // position on the picture, in pixels from the picture's top-left corner (v grows downwards).
+    std::vector<Vec2> coords;
+    bool textured() const { return !image.empty(); }
+    bool operator==(const AssetTexture&) const = default;
+};
+
 // A baked soft body: everything the runtime needs, nothing it must compute.
 // Rest positions are centred on the centre of mass.
 struct Asset {
@@ -107,19 +124,21 @@ struct Asset {
     std::vector<AssetTriangle> triangles; // fill triangles for rendering
     QualityMetrics metrics;               // mesh quality at bake time
     BodyModel model;                      // default pressure and shape matching of bodies made from it
+    AssetTexture texture;                 // the picture drawn on it, if any (since 1.3)
 };
 
 // Files: the binary .meko and the text .meko.json forms (docs/formats.md).
 
 // Binary format version this runtime writes; it reads any minor version of this major.
 inline constexpr std::uint16_t asset_major_version = 1;
-inline constexpr std::uint16_t asset_minor_version = 2;
+inline constexpr std::uint16_t asset_minor_version = 3;
 
 // Limits enforced on load so that a corrupt count cannot request absurd memory.
 inline constexpr std::uint32_t max_asset_particles = 1u << 22;
 inline constexpr std::uint32_t max_asset_springs = 1u << 24;
 inline constexpr std::uint32_t max_asset_triangles = 1u << 23;
 inline constexpr std::uint32_t max_asset_text_bytes = 1u << 20;
+inline constexpr std::uint32_t max_texture_side = 1u << 16; // pixels
 
 // On-disk form of an asset.
 enum class AssetFormat { binary, json };

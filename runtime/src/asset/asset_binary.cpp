@@ -29,9 +29,21 @@ constexpr std::size_t crc_offset = 12;
 constexpr std::size_t checked_from = 16; // the CRC covers every byte from here to the end
 constexpr std::size_t section_alignment = 8;
 
-// The sections of version 1.2, in file order (1.0 had the first seven, with a shorter QUAL record;
-// 1.2 added BODY). QUAL and BODY records are laid out by their field tables (asset_fields.hpp).
-enum class SectionId { text, info, metrics, particles, springs, hull, triangles, model };
+// The sections of version 1.3, in file order (1.0 had the first seven, with a shorter QUAL record;
+// 1.2 added BODY; 1.3 added TXTR and TXUV, written only for a textured asset). QUAL and BODY records
+// are laid out by their field tables (asset_fields.hpp).
+enum class SectionId {
+    text,
+    info,
+    metrics,
+    particles,
+    springs,
+    hull,
+    triangles,
+    model,
+    texture,
+    texture_coords
+};
 struct SectionKind {
     SectionId id;
     const char tag[5];
@@ -39,9 +51,12 @@ struct SectionKind {
     std::uint64_t max_count;
     const char* field;             // the field name used in error messages, as in the JSON form
     std::uint16_t since_minor = 0; // the minor version that added the section (older files lack it)
+    bool optional = false;         // present only when the asset has what it holds
 };
 constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
-constexpr std::array<SectionKind, 8> section_kinds{{
+// TXTR: u32 width, u32 height, f64 skirt, u32 image path length, the path's bytes.
+constexpr std::uint64_t texture_header_bytes = 20;
+constexpr std::array<SectionKind, 10> section_kinds{{
     {SectionId::text, "TEXT", 1, max_text_section_bytes, "text"},
     {SectionId::info, "INFO", 16, 1, "info"},
     {SectionId::metrics, "QUAL", 0, 1, "metrics"},
@@ -50,7 +65,15 @@ constexpr std::array<SectionKind, 8> section_kinds{{
     {SectionId::hull, "HULL", 4, max_asset_particles, "hull"},
     {SectionId::triangles, "TRIS", 12, max_asset_triangles, "triangles"},
     {SectionId::model, "BODY", 0, 1, "model", 2},
+    {SectionId::texture, "TXTR", 1, texture_header_bytes + max_asset_text_bytes, "texture", 3, true},
+    {SectionId::texture_coords, "TXUV", 16, max_asset_particles, "texture.coords", 3, true},
 }};
+
+// The sections this asset's file holds: every one but the optional sections it has nothing for.
+bool writes_section(const SectionKind& kind, const Asset& a)
+{
+    return !kind.optional || a.texture.textured();
+}
 
 // BODY records are 32 bytes since 1.2, the fields' 24 and a reserved zero double.
 constexpr std::size_t body_record_min_bytes = 32;
@@ -171,6 +194,19 @@ void write_section(LittleEndianWriter& w, const SectionKind& kind, const Asset& 
         }
         break;
     case SectionId::model: write_record(w, fields::body_model_fields, a.model, bytes); break;
+    case SectionId::texture:
+        w.u32(a.texture.width);
+        w.u32(a.texture.height);
+        w.f64(a.texture.skirt);
+        w.u32(static_cast<std::uint32_t>(a.texture.image.size()));
+        w.bytes(text_bytes(a.texture.image));
+        break;
+    case SectionId::texture_coords:
+        for (Vec2 uv : a.texture.coords) {
+            w.f64(uv.x);
+            w.f64(uv.y);
+        }
+        break;
     }
 }
 
@@ -185,6 +221,8 @@ std::uint64_t record_count(SectionId id, const Asset& a)
     case SectionId::springs: return a.springs.size();
     case SectionId::hull: return a.hull.size();
     case SectionId::triangles: return a.triangles.size();
+    case SectionId::texture: return texture_header_bytes + a.texture.image.size();
+    case SectionId::texture_coords: return a.texture.coords.size();
     }
     return 0;
 }
@@ -239,6 +277,7 @@ public:
         read_hull(asset);
         read_triangles(asset);
         read_model(asset.model);
+        read_texture(asset.texture);
         return asset;
     }
 
@@ -303,8 +342,11 @@ private:
             slot = entry;
         }
         for (const SectionKind& kind : section_kinds)
-            if (!mSections[static_cast<std::size_t>(kind.id)] && mMinor >= kind.since_minor)
+            if (!mSections[static_cast<std::size_t>(kind.id)] && mMinor >= kind.since_minor && !kind.optional)
                 fail(std::string("section ") + kind.tag, "missing");
+        if (has(SectionId::texture) != has(SectionId::texture_coords))
+            fail(has(SectionId::texture) ? "section TXUV" : "section TXTR",
+                 "missing (a textured asset has both TXTR and TXUV)");
     }
 
     static const SectionKind* find_kind(const std::string& tag)
@@ -334,6 +376,7 @@ private:
     }
 
     const std::byte* at(std::uint64_t offset) const { return mBytes.data() + offset; }
+    bool has(SectionId id) const { return mSections[static_cast<std::size_t>(id)].has_value(); }
     const SectionEntry& section(SectionId id) const { return *mSections[static_cast<std::size_t>(id)]; }
     const std::byte* record(SectionId id, std::uint64_t k) const
     {
@@ -383,6 +426,31 @@ private:
         if (!mSections[static_cast<std::size_t>(SectionId::model)]) return; // before 1.2: plain springs
         read_record(record(SectionId::model, 0), section(SectionId::model).record_bytes,
                     fields::body_model_fields, m);
+    }
+
+    void read_texture(AssetTexture& t) const
+    {
+        if (!has(SectionId::texture)) return; // untextured, or before 1.3
+        const SectionEntry& e = section(SectionId::texture);
+        if (e.count < texture_header_bytes)
+            fail("section TXTR", std::to_string(e.count) + " bytes, shorter than its " +
+                                     std::to_string(texture_header_bytes) + "-byte header");
+        const std::byte* r = at(e.offset);
+        t.width = detail::load_u32(r);
+        t.height = detail::load_u32(r + 4);
+        t.skirt = detail::load_f64(r + 8);
+        const std::uint32_t length = detail::load_u32(r + 16);
+        if (length > e.count - texture_header_bytes)
+            fail("texture.image", std::to_string(length) + " bytes extend past the end of section TXTR");
+        if (length != e.count - texture_header_bytes && !newer_minor())
+            fail("section TXTR", std::to_string(e.count - texture_header_bytes - length) +
+                                     " unexpected bytes after the image path");
+        t.image.assign(reinterpret_cast<const char*>(r + texture_header_bytes), length);
+        const Records uv = records(SectionId::texture_coords);
+        t.coords.resize(uv.count);
+        const std::byte* p = uv.first;
+        for (std::uint64_t k = 0; k < uv.count; ++k, p += uv.stride)
+            t.coords[k] = {detail::load_f64(p), detail::load_f64(p + 8)};
     }
 
     // Where a section's records start and how far apart they are (a newer minor version may
@@ -486,12 +554,15 @@ std::vector<std::byte> encode_asset_binary_unchecked(const Asset& asset)
     w.u16(asset_minor_version);
     w.u32(0); // CRC, filled in last
     w.u64(0); // file size, filled in last
-    w.u32(static_cast<std::uint32_t>(section_kinds.size()));
+    std::vector<const SectionKind*> written;
+    for (const SectionKind& kind : section_kinds)
+        if (writes_section(kind, asset)) written.push_back(&kind);
+    w.u32(static_cast<std::uint32_t>(written.size()));
     w.u32(0);
     const std::size_t table_at = w.size();
-    w.zeros(section_kinds.size() * section_entry_bytes);
-    for (std::size_t k = 0; k < section_kinds.size(); ++k) {
-        const SectionKind& kind = section_kinds[k];
+    w.zeros(written.size() * section_entry_bytes);
+    for (std::size_t k = 0; k < written.size(); ++k) {
+        const SectionKind& kind = *written[k];
         w.pad_to(section_alignment);
         const std::size_t offset = w.size();
         write_section(w, kind, asset);

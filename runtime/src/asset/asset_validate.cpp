@@ -100,6 +100,7 @@ public:
         check_hull_orientation();
         check_triangles();
         check_model();
+        check_texture();
     }
 
 private:
@@ -341,6 +342,43 @@ private:
     }
 
     void check_model() const { check_record(fields::body_model_fields, a.model, "model."); }
+
+    // A textured asset names its picture (a relative path), gives its size and a coordinate per
+    // particle; an untextured one carries no texture data at all.
+    void check_texture() const
+    {
+        const AssetTexture& t = a.texture;
+        if (!t.textured()) {
+            if (!t.coords.empty() || t.width != 0 || t.height != 0 || t.skirt != 0.0)
+                fail("texture.image", "is empty, but the texture has coordinates, a size or a skirt");
+            return;
+        }
+        check_text(t.image, "texture.image");
+        check_texture_path(t.image);
+        if (t.width == 0 || t.height == 0 || t.width > max_texture_side || t.height > max_texture_side)
+            fail("texture.size", "must be in [1, " + std::to_string(max_texture_side) + "] pixels, got " +
+                                     std::to_string(t.width) + " x " + std::to_string(t.height));
+        check_finite(t.skirt, "texture.skirt");
+        if (t.skirt < 0.0) fail("texture.skirt", "must be >= 0, got " + number_text(t.skirt));
+        if (t.coords.size() != a.positions.size())
+            fail("texture.coords", std::to_string(t.coords.size()) + " coordinates for " +
+                                       std::to_string(a.positions.size()) + " particles");
+        for (std::size_t k = 0; k < t.coords.size(); ++k) {
+            check_finite(t.coords[k].x, detail::index_path("texture.coords", k) + "[0]");
+            check_finite(t.coords[k].y, detail::index_path("texture.coords", k) + "[1]");
+        }
+    }
+
+    void check_texture_path(const std::string& image) const
+    {
+        const bool absolute = image.front() == '/' || (image.size() > 1 && image[1] == ':');
+        if (absolute)
+            fail("texture.image",
+                 "\"" + image + "\" is absolute: give a path relative to the asset's folder");
+        for (char c : image)
+            if (c == '\\' || static_cast<unsigned char>(c) < 0x20)
+                fail("texture.image", "\"" + image + "\" has a backslash or a control character (use '/')");
+    }
 
     // Throws naming what is wrong with hull entry k: out of range, or (else) a repeat.
     [[noreturn]] void name_bad_hull_entry(std::size_t k) const

@@ -42,6 +42,14 @@ Json record_json(const Table& table, const Record& record)
     return out;
 }
 
+// Written only for a textured asset (an untextured one reads as before 1.3).
+Json texture_json(const AssetTexture& t)
+{
+    Json coords = Json::array();
+    for (Vec2 uv : t.coords) coords.push_back(Json::array({uv.x, uv.y}));
+    return Json{{"image", t.image}, {"size", {t.width, t.height}}, {"skirt", t.skirt}, {"coords", coords}};
+}
+
 Json asset_json(const Asset& a)
 {
     Json features = Json::array();
@@ -62,20 +70,22 @@ Json asset_json(const Asset& a)
                                {"stretch_damping", s.stretch_damping}});
     Json triangles = Json::array();
     for (const AssetTriangle& t : a.triangles) triangles.push_back(Json::array({t.a, t.b, t.c}));
-    return Json{{"format", format_name},
-                {"version", asset_major_version},
-                {"minor_version", asset_minor_version},
-                {"name", a.name},
-                {"generator", a.generator},
-                {"parameters", Json::parse(a.parameters)},
-                {"source_hash", hash_text(a.source_hash)},
-                {"features", features},
-                {"metrics", record_json(fields::quality_metrics_fields, a.metrics)},
-                {"model", record_json(fields::body_model_fields, a.model)},
-                {"particles", particles},
-                {"springs", springs},
-                {"hull", a.hull},
-                {"triangles", triangles}};
+    Json doc{{"format", format_name},
+             {"version", asset_major_version},
+             {"minor_version", asset_minor_version},
+             {"name", a.name},
+             {"generator", a.generator},
+             {"parameters", Json::parse(a.parameters)},
+             {"source_hash", hash_text(a.source_hash)},
+             {"features", features},
+             {"metrics", record_json(fields::quality_metrics_fields, a.metrics)},
+             {"model", record_json(fields::body_model_fields, a.model)},
+             {"particles", particles},
+             {"springs", springs},
+             {"hull", a.hull},
+             {"triangles", triangles}};
+    if (a.texture.textured()) doc["texture"] = texture_json(a.texture);
+    return doc;
 }
 
 // Reads the fields of a parsed .meko.json document into an asset.
@@ -89,7 +99,7 @@ public:
         check_format(doc);
         known_keys(doc,
                    {"format", "version", "minor_version", "name", "generator", "parameters", "source_hash",
-                    "features", "metrics", "model", "particles", "springs", "hull", "triangles"},
+                    "features", "metrics", "model", "particles", "springs", "hull", "triangles", "texture"},
                    "");
         Asset a;
         if (const Json* v = f.find(doc, "name")) a.name = f.string(*v, "name");
@@ -108,6 +118,7 @@ public:
         read_springs(f.require(doc, "springs", ""), a);
         read_hull(f.require(doc, "hull", ""), a);
         if (const Json* v = f.find(doc, "triangles")) read_triangles(*v, a);
+        if (const Json* v = f.find(doc, "texture")) read_texture(*v, a.texture);
         return a;
     }
 
@@ -269,6 +280,24 @@ private:
             a.triangles.push_back({f.u32(v[k][0], index_path(at, 0)), f.u32(v[k][1], index_path(at, 1)),
                                    f.u32(v[k][2], index_path(at, 2))});
         }
+    }
+
+    void read_texture(const Json& v, AssetTexture& t)
+    {
+        f.expect_object(v, "texture");
+        known_keys(v, {"image", "size", "skirt", "coords"}, "texture");
+        t.image = f.string(f.require(v, "image", "texture"), "texture.image");
+        const Json& size = f.require(v, "size", "texture");
+        if (!size.is_array() || size.size() != 2)
+            f.fail("texture.size", "expected [width, height] in pixels");
+        t.width = f.u32(size[0], "texture.size[0]");
+        t.height = f.u32(size[1], "texture.size[1]");
+        t.skirt = optional_number(v, "skirt", "texture");
+        const Json& coords = f.require(v, "coords", "texture");
+        check_count(coords, "texture.coords", max_asset_particles);
+        t.coords.reserve(coords.size());
+        for (std::size_t k = 0; k < coords.size(); ++k)
+            t.coords.push_back(f.vec2(coords[k], index_path("texture.coords", k)));
     }
 
     detail::JsonFields f;

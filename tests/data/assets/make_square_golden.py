@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Writes square.meko from the byte layout in docs/formats.md, independently of the C++ encoder.
+"""Writes square.meko and square-textured.meko from the byte layout in docs/formats.md,
+independently of the C++ encoder.
 
 The golden test checks that meko's encoder produces these exact bytes, so this script is the
 second implementation that keeps the documented layout and the code in agreement.
 Run: python3 tests/data/assets/make_square_golden.py (writes next to this script).
+square-1.2.meko is the square as version 1.2 wrote it, kept to show that older files still load.
 """
 import pathlib
 import struct
@@ -46,6 +48,11 @@ hull_records = b"".join(struct.pack("<I", k) for k in hull)
 triangle_records = b"".join(struct.pack("<3I", *t) for t in triangles)
 model = struct.pack("<4d", 150.0, 0.5, 0.25, 0.0)  # pressure, shape_stiffness, shape_linear, reserved
 
+# The textured square: its picture, 64 x 32 pixels, each corner at the matching corner of it.
+texture_image = b"square.png"
+texture = struct.pack("<IIdI", 64, 32, 0.015625, len(texture_image)) + texture_image
+texture_coords = b"".join(struct.pack("<2d", u, v) for u, v in [(0, 1), (1, 1), (1, 0), (0, 0)])
+
 # (tag, record size, count, payload), in file order
 sections = [
     (b"TEXT", 1, len(text_section()), text_section()),
@@ -57,26 +64,33 @@ sections = [
     (b"TRIS", 12, len(triangles), triangle_records),
     (b"BODY", 32, 1, model),
 ]
+texture_sections = [(b"TXTR", 1, len(texture), texture), (b"TXUV", 16, 4, texture_coords)]
 
 
 def pad8(n):
     return (n + 7) // 8 * 8
 
 
-table_end = 32 + 24 * len(sections)
-offset = table_end
-table, data = b"", b""
-for tag, record_bytes, count, payload in sections:
-    offset = pad8(offset)
-    data += b"\0" * (offset - table_end - len(data))
-    table += tag + struct.pack("<IQQ", record_bytes, count, offset)
-    data += payload
-    offset += len(payload)
-data += b"\0" * (pad8(offset) - offset)
-file_size = table_end + len(data)
-after_crc = struct.pack("<QII", file_size, len(sections), 0) + table + data
-header = MAGIC + struct.pack("<HHI", 1, 2, zlib.crc32(after_crc))
-image = header + after_crc
-assert len(image) == file_size
-pathlib.Path(__file__).with_name("square.meko").write_bytes(image)
-print(f"square.meko: {file_size} bytes, crc32 {zlib.crc32(after_crc):08x}")
+def image_of(sections):
+    table_end = 32 + 24 * len(sections)
+    offset = table_end
+    table, data = b"", b""
+    for tag, record_bytes, count, payload in sections:
+        offset = pad8(offset)
+        data += b"\0" * (offset - table_end - len(data))
+        table += tag + struct.pack("<IQQ", record_bytes, count, offset)
+        data += payload
+        offset += len(payload)
+    data += b"\0" * (pad8(offset) - offset)
+    file_size = table_end + len(data)
+    after_crc = struct.pack("<QII", file_size, len(sections), 0) + table + data
+    header = MAGIC + struct.pack("<HHI", 1, 3, zlib.crc32(after_crc))
+    image = header + after_crc
+    assert len(image) == file_size
+    return image
+
+
+for name, parts in (("square.meko", sections), ("square-textured.meko", sections + texture_sections)):
+    image = image_of(parts)
+    pathlib.Path(__file__).with_name(name).write_bytes(image)
+    print(f"{name}: {len(image)} bytes, crc32 {zlib.crc32(image[16:]):08x}")

@@ -113,6 +113,24 @@ struct MeshOptions {
     bool operator==(const MeshOptions&) const = default;
 };
 
+// The picture a hull was traced from and where the hull lies on it (.hull.json "texture"): a hull
+// point (x, y) is at pixel ((x - origin.x) / metres_per_pixel, (origin.y - y) / metres_per_pixel)
+// from the picture's top-left corner. An empty image = no picture.
+struct HullTexture {
+    std::string image;       // path of the PNG, relative to the hull file's folder, '/' separators
+    std::uint32_t width = 0; // picture size in pixels
+    std::uint32_t height = 0;
+    double metres_per_pixel = 0.0; // hull units per pixel, > 0
+    Vec2 origin;                   // hull coordinates of the picture's top-left corner
+    double skirt = 0.0; // how far the picture's rim reaches outside the hull (m): the import tolerance
+    bool textured() const { return !image.empty(); }
+    bool operator==(const HullTexture&) const = default;
+};
+
+// The texture coordinate (u, v) of hull point `p` on `texture`'s picture (u right, v down, 1 = the
+// picture's width or height).
+Vec2 texture_coordinate(const HullTexture& texture, Vec2 p);
+
 // A hull source (.hull.json): the drawn polygon plus material and meshing options.
 struct HullSource {
     std::string name;
@@ -120,6 +138,7 @@ struct HullSource {
     Material material;
     MeshOptions options;
     std::uint64_t source_hash = 0; // FNV-1a 64 of the file bytes it was read from, 0 if none
+    HullTexture texture;           // the picture it was traced from, if any
 };
 
 // Parses and validates .hull.json text; throws meko::Error naming `source` and the field.
@@ -159,7 +178,19 @@ void validate_settings(const Material& material, const MeshOptions& options, std
 Asset build_mesh(const HullSource& source, Algorithm algorithm);
 
 // Builds, weights and measures a mesh of `source` with `algorithm`, centred on its centre of mass.
+// A textured hull gives a textured asset whose image reference is still the hull's (relative to
+// the hull file's folder): place_texture() moves it beside the asset file.
 Asset bake(const HullSource& source, Algorithm algorithm);
+
+// Where an asset's picture goes once the asset is written to `asset_file`: beside it, named after
+// the hull with the picture's extension ("blob.png"), so an asset and its picture travel together.
+std::filesystem::path placed_texture_path(const Asset& asset, const std::filesystem::path& asset_file);
+// Copies a baked asset's picture (its reference relative to `hull_folder`) to
+// placed_texture_path() and points the reference at the copy (its file name). Written atomically,
+// and not at all when the copy already holds the same bytes. Untextured assets are left alone.
+// Throws meko::Error naming the picture when it cannot be read.
+void place_texture(Asset& asset, const std::filesystem::path& hull_folder,
+                   const std::filesystem::path& asset_file);
 
 // Measures an asset's mesh quality (angles, rigidity, stable time step); build_ms is left as is.
 QualityMetrics measure_quality(const Asset& asset);
