@@ -156,6 +156,7 @@ AssetTexture baked_texture(const HullTexture& texture, std::span<const Vec2> mes
     baked.image = texture.image;
     baked.width = texture.width;
     baked.height = texture.height;
+    baked.metres_per_pixel = texture.metres_per_pixel;
     baked.skirt = texture.skirt;
     baked.coords.reserve(meshed.size());
     for (Vec2 p : meshed) baked.coords.push_back(texture_coordinate(texture, p + centre));

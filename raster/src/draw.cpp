@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "meko/raster/texture.hpp"
+
 namespace meko::raster {
 
 Painter::Painter(Image& image, const Camera& camera) : mCanvas(image), mCamera(camera) {}
@@ -25,10 +27,20 @@ void Painter::draw_obstacles(std::span<const std::vector<Vec2>> obstacles, const
                                 style.obstacle);
 }
 
-void Painter::draw_geometry(const RenderGeometry& geometry, const DrawStyle& style)
+void Painter::draw_geometry(const RenderGeometry& geometry, const DrawStyle& style,
+                            std::span<const Image* const> textures)
 {
     const std::span<const Vec2> particles = to_pixels(geometry.particles, mParticlePixels);
+    const std::span<const Vec2> sprites = to_pixels(geometry.sprite_points, mSpritePixels);
     for (const BodyRenderRange& body : geometry.bodies) {
+        const Image* picture =
+            style.draw_sprites && body.texture < textures.size() ? textures[body.texture] : nullptr;
+        if (picture != nullptr) {
+            const auto triangles =
+                std::span(geometry.sprite_indices).subspan(body.first_sprite_index, body.sprite_index_count);
+            fill_textured_triangles(mCanvas.image(), sprites, geometry.sprite_coords, triangles, *picture);
+            continue; // a sprite is the body as the game shows it: no springs or outline over it
+        }
         if (style.fill_triangles) {
             const auto triangles =
                 std::span(geometry.fill_indices).subspan(body.first_fill_index, body.fill_index_count);

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdlib>
@@ -133,6 +134,126 @@ std::vector<std::byte> encode_png(const Image& image)
     return bytes;
 }
 
+namespace {
+
+// What IHDR, PLTE and tRNS say about the pixels.
+struct PngHeader {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    int depth = 0;       // bits per sample: 1, 2, 4, 8 or 16
+    int color_type = -1; // 0 grey, 2 RGB, 3 palette, 4 grey + alpha, 6 RGBA
+    std::vector<Rgba> palette;
+    std::array<int, 3> key{-1, -1, -1}; // grey or RGB sample shown transparent (tRNS), -1 = none
+
+    int channels() const
+    {
+        switch (color_type) {
+        case 2: return 3;
+        case 4: return 2;
+        case 6: return 4;
+        default: return 1;
+        }
+    }
+    std::size_t stride() const { return (static_cast<std::size_t>(width) * channels() * depth + 7) / 8; }
+    std::size_t filter_bytes() const { return std::max<std::size_t>(1, channels() * depth / 8); }
+};
+
+void read_header(const std::string& name, const std::uint8_t* body, std::uint32_t length, PngHeader& h)
+{
+    if (length != 13) throw Error(name, "IHDR", "wrong length");
+    h.width = get_u32(body);
+    h.height = get_u32(body + 4);
+    h.depth = body[8];
+    h.color_type = body[9];
+    const bool palette = h.color_type == 3, grey = h.color_type == 0;
+    const bool known = grey || palette || h.color_type == 2 || h.color_type == 4 || h.color_type == 6;
+    if (!known) throw Error(name, "IHDR", "unknown colour type " + std::to_string(h.color_type));
+    const bool depth_ok = h.depth == 8 || (h.depth == 16 && !palette) ||
+                          ((h.depth == 1 || h.depth == 2 || h.depth == 4) && (grey || palette));
+    if (!depth_ok)
+        throw Error(name, "IHDR",
+                    "bit depth " + std::to_string(h.depth) + " is not valid for its colour type");
+    if (body[12] != 0) throw Error(name, "IHDR", "interlaced images are not supported");
+    if (h.width == 0 || h.height == 0 || h.width > max_side || h.height > max_side)
+        throw Error(name, "IHDR", "image size out of range");
+}
+
+void read_transparency(const std::uint8_t* body, std::uint32_t length, PngHeader& h)
+{
+    if (h.color_type == 3) {
+        for (std::uint32_t k = 0; k < length && k < h.palette.size(); ++k) h.palette[k].a = body[k];
+    } else if (h.color_type == 0 && length >= 2) {
+        h.key = {(body[0] << 8) | body[1], -1, -1};
+    } else if (h.color_type == 2 && length >= 6) {
+        h.key = {(body[0] << 8) | body[1], (body[2] << 8) | body[3], (body[4] << 8) | body[5]};
+    }
+}
+
+// Sample c of pixel x in an unfiltered row, at the header's depth (16-bit samples whole).
+int sample(const PngHeader& h, const std::uint8_t* row, std::size_t x, int c)
+{
+    const std::size_t index = x * h.channels() + c;
+    if (h.depth == 16) return (row[2 * index] << 8) | row[2 * index + 1];
+    if (h.depth == 8) return row[index];
+    const std::size_t bit = index * h.depth;
+    return (row[bit / 8] >> (8 - h.depth - bit % 8)) & ((1 << h.depth) - 1);
+}
+
+// A sample scaled to 8 bits.
+std::uint8_t to_8_bits(const PngHeader& h, int v)
+{
+    if (h.depth == 16) return static_cast<std::uint8_t>(v >> 8);
+    return static_cast<std::uint8_t>(v * 255 / ((1 << h.depth) - 1));
+}
+
+Rgba pixel_of(const PngHeader& h, const std::uint8_t* row, std::size_t x)
+{
+    if (h.color_type == 3) {
+        const auto k = static_cast<std::size_t>(sample(h, row, x, 0));
+        return k < h.palette.size() ? h.palette[k] : Rgba{0, 0, 0, 255};
+    }
+    const int a = sample(h, row, x, 0);
+    if (h.color_type == 0 || h.color_type == 4) {
+        const std::uint8_t grey = to_8_bits(h, a);
+        const std::uint8_t alpha = h.color_type == 4 ? to_8_bits(h, sample(h, row, x, 1))
+                                                     : (a == h.key[0] ? std::uint8_t{0} : std::uint8_t{255});
+        return {grey, grey, grey, alpha};
+    }
+    const int g = sample(h, row, x, 1), b = sample(h, row, x, 2);
+    const bool keyed = a == h.key[0] && g == h.key[1] && b == h.key[2];
+    const std::uint8_t alpha = h.color_type == 6 ? to_8_bits(h, sample(h, row, x, 3))
+                                                 : (keyed ? std::uint8_t{0} : std::uint8_t{255});
+    return {to_8_bits(h, a), to_8_bits(h, g), to_8_bits(h, b), alpha};
+}
+
+Image unfiltered_image(const std::string& name, const PngHeader& h, const std::vector<std::uint8_t>& packed)
+{
+    const std::size_t stride = h.stride(), bpp = h.filter_bytes();
+    std::vector<std::uint8_t> filtered((stride + 1) * h.height);
+    uLongf unpacked_size = static_cast<uLongf>(filtered.size());
+    if (uncompress(filtered.data(), &unpacked_size, packed.data(), static_cast<uLong>(packed.size())) !=
+            Z_OK ||
+        unpacked_size != filtered.size())
+        throw Error(name, "IDAT", "corrupt image data");
+    std::vector<std::uint8_t> raw(stride * h.height);
+    for (std::size_t y = 0; y < h.height; ++y) {
+        const int type = filtered[y * (stride + 1)];
+        if (type > 4) throw Error(name, "IDAT row " + std::to_string(y), "unknown filter type");
+        const std::uint8_t* in = filtered.data() + y * (stride + 1) + 1;
+        std::uint8_t* row = raw.data() + y * stride;
+        const std::uint8_t* up = y > 0 ? row - stride : nullptr;
+        for (std::size_t i = 0; i < stride; ++i)
+            row[i] = static_cast<std::uint8_t>(in[i] + predict(type, row, up, i, bpp));
+    }
+    Image image(static_cast<int>(h.width), static_cast<int>(h.height));
+    for (std::size_t y = 0; y < h.height; ++y)
+        for (std::size_t x = 0; x < h.width; ++x)
+            image.at(static_cast<int>(x), static_cast<int>(y)) = pixel_of(h, raw.data() + y * stride, x);
+    return image;
+}
+
+} // namespace
+
 Image decode_png(std::span<const std::byte> bytes, std::string_view source)
 {
     const std::string name(source);
@@ -140,8 +261,7 @@ Image decode_png(std::span<const std::byte> bytes, std::string_view source)
     const std::size_t size = bytes.size();
     if (size < signature.size() || !std::equal(signature.begin(), signature.end(), data))
         throw Error(name, "signature", "not a PNG file");
-    std::uint32_t width = 0, height = 0;
-    int color_type = -1;
+    PngHeader header;
     std::vector<std::uint8_t> packed;
     bool ended = false;
     for (std::size_t pos = signature.size(); pos < size && !ended;) {
@@ -154,16 +274,12 @@ Image decode_png(std::span<const std::byte> bytes, std::string_view source)
             throw Error(name, "chunk " + type_name, "CRC mismatch");
         const std::uint8_t* body = type + 4;
         if (type_name == "IHDR") {
-            if (length != 13) throw Error(name, "IHDR", "wrong length");
-            width = get_u32(body);
-            height = get_u32(body + 4);
-            color_type = body[9];
-            if (body[8] != 8) throw Error(name, "IHDR", "only 8-bit channels are supported");
-            if (color_type != 0 && color_type != 2 && color_type != 6)
-                throw Error(name, "IHDR", "only grey, RGB and RGBA images are supported");
-            if (body[12] != 0) throw Error(name, "IHDR", "interlaced images are not supported");
-            if (width == 0 || height == 0 || width > max_side || height > max_side)
-                throw Error(name, "IHDR", "image size out of range");
+            read_header(name, body, length, header);
+        } else if (type_name == "PLTE") {
+            for (std::uint32_t k = 0; k + 2 < length; k += 3)
+                header.palette.push_back({body[k], body[k + 1], body[k + 2], 255});
+        } else if (type_name == "tRNS") {
+            read_transparency(body, length, header);
         } else if (type_name == "IDAT") {
             packed.insert(packed.end(), body, body + length);
         } else if (type_name == "IEND") {
@@ -171,36 +287,11 @@ Image decode_png(std::span<const std::byte> bytes, std::string_view source)
         }
         pos += 12 + length;
     }
-    if (color_type < 0) throw Error(name, "IHDR", "missing");
+    if (header.color_type < 0) throw Error(name, "IHDR", "missing");
+    if (header.color_type == 3 && header.palette.empty())
+        throw Error(name, "PLTE", "missing (palette image)");
     if (!ended) throw Error(name, "IEND", "missing (truncated file)");
-    const std::size_t bpp = color_type == 0 ? 1 : (color_type == 2 ? 3 : 4);
-    const std::size_t stride = width * bpp;
-    std::vector<std::uint8_t> filtered((stride + 1) * height);
-    uLongf unpacked_size = static_cast<uLongf>(filtered.size());
-    if (uncompress(filtered.data(), &unpacked_size, packed.data(), static_cast<uLong>(packed.size())) !=
-            Z_OK ||
-        unpacked_size != filtered.size())
-        throw Error(name, "IDAT", "corrupt image data");
-    std::vector<std::uint8_t> raw(stride * height);
-    for (std::size_t y = 0; y < height; ++y) {
-        const int type = filtered[y * (stride + 1)];
-        if (type > 4) throw Error(name, "IDAT row " + std::to_string(y), "unknown filter type");
-        const std::uint8_t* in = filtered.data() + y * (stride + 1) + 1;
-        std::uint8_t* row = raw.data() + y * stride;
-        const std::uint8_t* up = y > 0 ? row - stride : nullptr;
-        for (std::size_t i = 0; i < stride; ++i)
-            row[i] = static_cast<std::uint8_t>(in[i] + predict(type, row, up, i, bpp));
-    }
-    Image image(static_cast<int>(width), static_cast<int>(height));
-    for (std::size_t y = 0; y < height; ++y) {
-        for (std::size_t x = 0; x < width; ++x) {
-            const std::uint8_t* p = raw.data() + y * stride + x * bpp;
-            Rgba& out = image.at(static_cast<int>(x), static_cast<int>(y));
-            out = bpp == 1 ? Rgba{p[0], p[0], p[0], 255}
-                           : Rgba{p[0], p[1], p[2], bpp == 4 ? p[3] : std::uint8_t{255}};
-        }
-    }
-    return image;
+    return unfiltered_image(name, header, packed);
 }
 
 } // namespace meko::raster

@@ -192,12 +192,14 @@ TEST(AssetBinary, CarriesATextureInTwoSectionsThatAnUntexturedAssetLacks)
     const Asset textured = textured_square_asset();
     const std::vector<std::byte> image = encode_asset_binary(textured);
     expect_same_asset(decode_asset_binary(image, "square"), textured);
-    // TXTR: width, height, skirt, the path's length and bytes; TXUV: (u, v) per particle as f64.
+    // TXTR: width, height, metres per pixel, skirt, the path's length and bytes; TXUV: (u, v) per particle as
+    // f64.
     const std::size_t txtr = section_offset(image, "TXTR");
     EXPECT_EQ(get_le(image, txtr, 4), 64u);
     EXPECT_EQ(get_le(image, txtr + 4, 4), 32u);
-    EXPECT_EQ(get_le(image, txtr + 8, 8), std::bit_cast<std::uint64_t>(0.015625));
-    EXPECT_EQ(get_le(image, txtr + 16, 4), 10u);
+    EXPECT_EQ(get_le(image, txtr + 8, 8), std::bit_cast<std::uint64_t>(1.0 / 64.0));
+    EXPECT_EQ(get_le(image, txtr + 16, 8), std::bit_cast<std::uint64_t>(0.015625));
+    EXPECT_EQ(get_le(image, txtr + 24, 4), 10u);
     EXPECT_EQ(get_le(image, section_offset(image, "TXUV") + 16, 8), std::bit_cast<std::uint64_t>(1.0));
     // An untextured asset writes neither: its file is what it was before textures existed, but for
     // the minor version in the header.
@@ -227,7 +229,7 @@ TEST(AssetBinary, RefusesHalfATexture)
     Asset stray = square_asset();
     stray.texture.width = 3;
     EXPECT_EQ(expect_error([&] { encode_asset_binary(stray); }).problem(),
-              "is empty, but the texture has coordinates, a size or a skirt");
+              "is empty, but the texture has coordinates, a size, a pixel size or a skirt");
 }
 
 TEST(AssetBinary, ReadsTheVersion1_2GoldenSquare)

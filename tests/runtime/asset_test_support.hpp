@@ -51,6 +51,7 @@ inline Asset textured_square_asset()
     a.texture.image = "square.png";
     a.texture.width = 64;
     a.texture.height = 32;
+    a.texture.metres_per_pixel = 1.0 / 64.0;
     a.texture.skirt = 0.015625;
     a.texture.coords = {{0.0, 1.0}, {1.0, 1.0}, {1.0, 0.0}, {0.0, 0.0}};
     return a;

@@ -7,9 +7,24 @@
 #include "meko/raster/camera.hpp"
 #include "meko/raster/draw.hpp"
 #include "meko/raster/png.hpp"
+#include "meko/raster/texture.hpp"
 #include "meko/render_geometry.hpp"
 
 namespace meko::cli {
+namespace {
+
+// Two pictures of one height, left and right.
+raster::Image side_by_side(const raster::Image& left, const raster::Image& right)
+{
+    raster::Image both(left.width() + right.width(), left.height());
+    for (int y = 0; y < left.height(); ++y) {
+        for (int x = 0; x < left.width(); ++x) both.at(x, y) = left.at(x, y);
+        for (int x = 0; x < right.width(); ++x) both.at(left.width() + x, y) = right.at(x, y);
+    }
+    return both;
+}
+
+} // namespace
 
 void write_mesh_preview(const Asset& asset, const std::filesystem::path& png)
 {
@@ -42,6 +57,19 @@ void write_mesh_preview(const Asset& asset, const std::filesystem::path& png)
     style.particle_radius = 2.5;
     painter.clear(style);
     painter.draw_geometry(geometry.geometry(), style);
+    if (asset.texture.textured()) {
+        // The sprite beside the mesh: the same picture again, drawn over a copy of the mesh.
+        style.draw_sprites = true;
+        const std::vector<std::filesystem::path> folder{png.parent_path()};
+        const std::vector<raster::Image> picture =
+            raster::read_textures(geometry.geometry().textures, folder);
+        const std::vector<const raster::Image*> pictures{&picture[0]};
+        raster::Image sprite(width, height);
+        raster::Painter sprite_painter(sprite, painter.camera());
+        sprite_painter.clear(style);
+        sprite_painter.draw_geometry(geometry.geometry(), style, pictures);
+        image = side_by_side(image, sprite);
+    }
     raster::write_png(png, image);
 }
 

@@ -6,6 +6,7 @@
 
 #include "meko/error.hpp"
 #include "meko/raster/png.hpp"
+#include "meko/raster/texture.hpp"
 
 namespace meko::cli {
 namespace {
@@ -30,6 +31,21 @@ std::array<Vec2, 2> run_bounds(const Scene& scene, const RenderGeometry& geometr
     return raster::bounds_of(points);
 }
 
+// The folder each picture of the geometry is relative to: the asset file's of the first body that
+// shows it (bodies are added in the scene's order).
+std::vector<std::filesystem::path> picture_folders(const Scene& scene, const World& world,
+                                                   const RenderGeometry& geometry)
+{
+    std::vector<std::filesystem::path> folders(geometry.textures.size());
+    const std::span<const Body> bodies = world.bodies();
+    for (std::size_t b = 0; b < bodies.size() && b < scene.bodies.size(); ++b) {
+        const std::uint32_t texture = geometry.bodies[b].texture;
+        if (texture != no_texture && folders[texture].empty())
+            folders[texture] = resolve_asset_path(scene, scene.bodies[b]).parent_path();
+    }
+    return folders;
+}
+
 } // namespace
 
 void add_frame_options(CLI::App& sub, FrameOptions& options)
@@ -37,6 +53,8 @@ void add_frame_options(CLI::App& sub, FrameOptions& options)
     sub.add_option("--frames", options.dir, "write PNG frames (frame_NNNNNN.png) into this folder");
     sub.add_option("--frame-every", options.every, "with --frames: write every N-th frame (default 1)");
     sub.add_option("--size", options.size, "with --frames: image size WxH in pixels (default 800x450)");
+    sub.add_flag("!--no-sprites", options.sprites,
+                 "with --frames: draw textured bodies as meshes, not with their pictures");
 }
 
 FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const World& world)
@@ -55,6 +73,10 @@ FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const 
     const auto bounds = run_bounds(scene, mGeometry.geometry());
     mCamera = raster::fit_camera(bounds[0], bounds[1], mWidth, mHeight, 12.0);
     mImage = raster::Image(mWidth, mHeight);
+    if (!mOptions.sprites) return;
+    const RenderGeometry& g = mGeometry.geometry();
+    mPictures = raster::read_textures(g.textures, picture_folders(scene, world, g));
+    for (const raster::Image& picture : mPictures) mPictureOf.push_back(&picture);
 }
 
 void FrameWriter::write(const World& world, long long frame)
@@ -64,7 +86,7 @@ void FrameWriter::write(const World& world, long long frame)
     raster::Painter painter(mImage, mCamera);
     painter.clear(mStyle);
     painter.draw_obstacles(mScene->obstacles, mStyle);
-    painter.draw_geometry(mGeometry.geometry(), mStyle);
+    painter.draw_geometry(mGeometry.geometry(), mStyle, mPictureOf);
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06lld.png", frame);
     raster::write_png(std::filesystem::path(*mOptions.dir) / name, mImage);

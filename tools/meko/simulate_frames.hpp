@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "meko/raster/camera.hpp"
 #include "meko/raster/draw.hpp"
@@ -25,6 +26,7 @@ struct FrameOptions {
     std::optional<std::string> dir; // folder for frame_NNNNNN.png; no frames when empty
     long long every = 1;            // write every N-th frame (frame 0, the start, is always written)
     std::string size = "800x450";   // image size in pixels, WxH
+    bool sprites = true;            // textured bodies drawn with their pictures (--no-sprites: meshes)
 };
 
 // Registers --frames, --frame-every and --size on `sub`.
@@ -48,6 +50,8 @@ private:
     RenderGeometryBuilder mGeometry;
     raster::Image mImage;
     raster::DrawStyle mStyle;
+    std::vector<raster::Image> mPictures;         // one per RenderGeometry::textures entry
+    std::vector<const raster::Image*> mPictureOf; // what draw_geometry is given
 };
 
 // The drawn outline (shape keeping applied) of every body, as [[x, y], ...] per body.

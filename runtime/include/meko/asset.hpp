@@ -99,6 +99,7 @@ struct AssetTexture {
     std::string image;
     std::uint32_t width = 0; // picture size in pixels, > 0 when textured
     std::uint32_t height = 0;
+    double metres_per_pixel = 0.0; // size of a picture pixel on the body at rest (m, at body scale 1), > 0
     // How far the picture reaches outside the hull (m, at body scale 1): the import tolerance.
     // Renderers draw a skirt this wide along the hull so the sprite's rim is not clipped.
     double skirt = 0.0;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "meko/asset.hpp"
@@ -61,6 +62,9 @@ private:
     std::vector<double> mHeights;
 };
 
+// BodyRenderRange::texture of an untextured body.
+inline constexpr std::uint32_t no_texture = 0xffffffffu;
+
 // Where one body's data lies inside RenderGeometry's shared buffers (element offsets and counts).
 struct BodyRenderRange {
     std::uint32_t first_particle = 0; // into RenderGeometry::particles
@@ -71,6 +75,13 @@ struct BodyRenderRange {
     std::uint32_t outline_point_count = 0; // a closed loop: the last point joins the first
     std::array<std::uint32_t, spring_kind_count> first_spring_index{}; // into spring_indices[kind]
     std::array<std::uint32_t, spring_kind_count> spring_index_count{}; // 2 per spring
+    // Textured bodies only (counts 0 otherwise): the sprite mesh, its particles then one skirt point
+    // per hull particle, and its triangles, the fill triangles then two per hull edge for the skirt.
+    std::uint32_t first_sprite_point = 0; // into RenderGeometry::sprite_points and sprite_coords
+    std::uint32_t sprite_point_count = 0;
+    std::uint32_t first_sprite_index = 0; // into RenderGeometry::sprite_indices
+    std::uint32_t sprite_index_count = 0; // 3 per triangle
+    std::uint32_t texture = no_texture;   // into RenderGeometry::textures
 };
 
 // Renderer-neutral geometry of all bodies: positions (scene units, m) plus indices. Indices are
@@ -81,6 +92,13 @@ struct RenderGeometry {
     std::vector<Vec2> outline;               // drawn outlines (closed loops), body after body
     std::array<std::vector<std::uint32_t>, spring_kind_count> spring_indices; // line pairs, by SpringKind
     std::vector<BodyRenderRange> bodies; // per body ranges, in the order bodies were added
+    // Textured bodies, drawn as sprites (docs/rendering.md, "Sprites"): each body's particles and a
+    // skirt along its hull, as wide as the picture's rim reaches outside the hull, extruded outward.
+    std::vector<Vec2> sprite_points;           // current positions, body after body (m)
+    std::vector<Vec2> sprite_coords;           // (u, v) of each sprite point, filled once per body
+    std::vector<std::uint32_t> sprite_indices; // triangles (3 indices each), absolute into sprite_points
+    std::vector<std::string>
+        textures; // the pictures of the bodies added since clear(), each once, as their assets name them
 };
 
 // Fills RenderGeometry frame after frame: topology once per body, positions and outlines per frame
@@ -111,14 +129,25 @@ public:
     const BodyOutline& outline(std::size_t body) const { return mOutlines[body]; }
 
 private:
+    // What a textured body's skirt is built from each frame (empty for an untextured body).
+    struct Skirt {
+        std::vector<std::uint32_t> hull; // hull loop, body-local particle indices
+        double width = 0.0;              // m, scaled to the body
+    };
     bool follows_bodies_of(const World& world) const;
     void remove_bodies_from(std::size_t first);
+    void add_sprite(BodyRenderRange& range, const AssetTexture& texture,
+                    std::span<const AssetTriangle> triangles, std::vector<std::uint32_t> hull,
+                    double skirt_width);
+    void add_world_sprite(const World& world, BodyId id, BodyRenderRange& range, const AssetTexture& texture);
+    void update_sprite(std::size_t body);
     int mSegments;
     std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
     std::vector<BodyId> mWorldIds;   // the world's bodies as laid out, in World::bodies() order
     bool mFollowsWorld = false;      // add_world was called since construction or clear()
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
+    std::vector<Skirt> mSkirts; // per body, like mOutlines
 };
 
 } // namespace meko

@@ -216,6 +216,9 @@ public:
     std::span<const double> hull_rest_lengths(BodyId body) const;
     // A body's fill triangles (world particle indices).
     std::span<const AssetTriangle> triangles(BodyId body) const;
+    // A body's picture and its particles' texture coordinates (metres_per_pixel and skirt scaled to the
+    // body); nullptr when its asset has none. Valid until the body is destroyed.
+    const AssetTexture* texture(BodyId body) const;
     // Marker in hull_springs() for a hull edge without a spring.
     static constexpr std::uint32_t no_spring = 0xffffffffu;
 

@@ -54,8 +54,8 @@ struct SectionKind {
     bool optional = false;         // present only when the asset has what it holds
 };
 constexpr std::uint64_t max_text_section_bytes = 3ull * (4 + max_asset_text_bytes);
-// TXTR: u32 width, u32 height, f64 skirt, u32 image path length, the path's bytes.
-constexpr std::uint64_t texture_header_bytes = 20;
+// TXTR: u32 width, u32 height, f64 metres_per_pixel, f64 skirt, u32 image path length, its bytes.
+constexpr std::uint64_t texture_header_bytes = 28;
 constexpr std::array<SectionKind, 10> section_kinds{{
     {SectionId::text, "TEXT", 1, max_text_section_bytes, "text"},
     {SectionId::info, "INFO", 16, 1, "info"},
@@ -197,6 +197,7 @@ void write_section(LittleEndianWriter& w, const SectionKind& kind, const Asset& 
     case SectionId::texture:
         w.u32(a.texture.width);
         w.u32(a.texture.height);
+        w.f64(a.texture.metres_per_pixel);
         w.f64(a.texture.skirt);
         w.u32(static_cast<std::uint32_t>(a.texture.image.size()));
         w.bytes(text_bytes(a.texture.image));
@@ -438,8 +439,9 @@ private:
         const std::byte* r = at(e.offset);
         t.width = detail::load_u32(r);
         t.height = detail::load_u32(r + 4);
-        t.skirt = detail::load_f64(r + 8);
-        const std::uint32_t length = detail::load_u32(r + 16);
+        t.metres_per_pixel = detail::load_f64(r + 8);
+        t.skirt = detail::load_f64(r + 16);
+        const std::uint32_t length = detail::load_u32(r + 24);
         if (length > e.count - texture_header_bytes)
             fail("texture.image", std::to_string(length) + " bytes extend past the end of section TXTR");
         if (length != e.count - texture_header_bytes && !newer_minor())

@@ -349,8 +349,10 @@ private:
     {
         const AssetTexture& t = a.texture;
         if (!t.textured()) {
-            if (!t.coords.empty() || t.width != 0 || t.height != 0 || t.skirt != 0.0)
-                fail("texture.image", "is empty, but the texture has coordinates, a size or a skirt");
+            if (!t.coords.empty() || t.width != 0 || t.height != 0 || t.skirt != 0.0 ||
+                t.metres_per_pixel != 0.0)
+                fail("texture.image",
+                     "is empty, but the texture has coordinates, a size, a pixel size or a skirt");
             return;
         }
         check_text(t.image, "texture.image");
@@ -358,6 +360,9 @@ private:
         if (t.width == 0 || t.height == 0 || t.width > max_texture_side || t.height > max_texture_side)
             fail("texture.size", "must be in [1, " + std::to_string(max_texture_side) + "] pixels, got " +
                                      std::to_string(t.width) + " x " + std::to_string(t.height));
+        check_finite(t.metres_per_pixel, "texture.metres_per_pixel");
+        if (!(t.metres_per_pixel > 0.0))
+            fail("texture.metres_per_pixel", "must be positive, got " + number_text(t.metres_per_pixel));
         check_finite(t.skirt, "texture.skirt");
         if (t.skirt < 0.0) fail("texture.skirt", "must be >= 0, got " + number_text(t.skirt));
         if (t.coords.size() != a.positions.size())

@@ -47,7 +47,11 @@ Json texture_json(const AssetTexture& t)
 {
     Json coords = Json::array();
     for (Vec2 uv : t.coords) coords.push_back(Json::array({uv.x, uv.y}));
-    return Json{{"image", t.image}, {"size", {t.width, t.height}}, {"skirt", t.skirt}, {"coords", coords}};
+    return Json{{"image", t.image},
+                {"size", {t.width, t.height}},
+                {"metres_per_pixel", t.metres_per_pixel},
+                {"skirt", t.skirt},
+                {"coords", coords}};
 }
 
 Json asset_json(const Asset& a)
@@ -285,13 +289,15 @@ private:
     void read_texture(const Json& v, AssetTexture& t)
     {
         f.expect_object(v, "texture");
-        known_keys(v, {"image", "size", "skirt", "coords"}, "texture");
+        known_keys(v, {"image", "size", "metres_per_pixel", "skirt", "coords"}, "texture");
         t.image = f.string(f.require(v, "image", "texture"), "texture.image");
         const Json& size = f.require(v, "size", "texture");
         if (!size.is_array() || size.size() != 2)
             f.fail("texture.size", "expected [width, height] in pixels");
         t.width = f.u32(size[0], "texture.size[0]");
         t.height = f.u32(size[1], "texture.size[1]");
+        t.metres_per_pixel =
+            f.number(f.require(v, "metres_per_pixel", "texture"), "texture.metres_per_pixel");
         t.skirt = optional_number(v, "skirt", "texture");
         const Json& coords = f.require(v, "coords", "texture");
         check_count(coords, "texture.coords", max_asset_particles);

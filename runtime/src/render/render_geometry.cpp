@@ -41,6 +41,11 @@ std::size_t RenderGeometryBuilder::add_body(const Asset& asset, double scale, Sh
     range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
     range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
     g.outline.resize(g.outline.size() + outline.point_count());
+    mSkirts.emplace_back();
+    range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
+    range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
+    if (asset.texture.textured())
+        add_sprite(range, asset.texture, asset.triangles, asset.hull, asset.texture.skirt * scale);
     g.bodies.push_back(range);
     return mOutlines.size() - 1;
 }
@@ -52,6 +57,7 @@ void RenderGeometryBuilder::update_body(std::size_t body, std::span<const Vec2> 
     mOutlines[body].build(
         particles,
         std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
+    if (range.sprite_point_count != 0) update_sprite(body);
 }
 
 void RenderGeometryBuilder::clear()
@@ -61,7 +67,12 @@ void RenderGeometryBuilder::clear()
     mGeometry.outline.clear();
     for (auto& lines : mGeometry.spring_indices) lines.clear();
     mGeometry.bodies.clear();
+    mGeometry.sprite_points.clear();
+    mGeometry.sprite_coords.clear();
+    mGeometry.sprite_indices.clear();
+    mGeometry.textures.clear();
     mOutlines.clear();
+    mSkirts.clear();
     mFirstWorldBody = 0;
     mWorldIds.clear();
     mFollowsWorld = false;

@@ -64,6 +64,10 @@ void RenderGeometryBuilder::add_world(const World& world)
         range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
         range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
         g.outline.resize(g.outline.size() + outline.point_count());
+        mSkirts.emplace_back();
+        range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
+        range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
+        if (const AssetTexture* texture = world.texture(id)) add_world_sprite(world, id, range, *texture);
         g.bodies.push_back(range);
     }
     update(world);
@@ -90,7 +94,21 @@ void RenderGeometryBuilder::update(const World& world)
         mOutlines[index].build(
             std::span<const Vec2>(out, range.particle_count),
             std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
+        if (range.sprite_point_count != 0) update_sprite(index);
     }
+}
+
+void RenderGeometryBuilder::add_world_sprite(const World& world, BodyId id, BodyRenderRange& range,
+                                             const AssetTexture& texture)
+{
+    const Body& body = world.body(id);
+    std::vector<AssetTriangle> triangles;
+    for (const AssetTriangle& t : world.triangles(id))
+        triangles.push_back(
+            {t.a - body.first_particle, t.b - body.first_particle, t.c - body.first_particle});
+    std::vector<std::uint32_t> hull;
+    for (const std::uint32_t p : world.hull(id)) hull.push_back(p - body.first_particle);
+    add_sprite(range, texture, triangles, std::move(hull), texture.skirt);
 }
 
 bool RenderGeometryBuilder::follows_bodies_of(const World& world) const
@@ -113,8 +131,12 @@ void RenderGeometryBuilder::remove_bodies_from(std::size_t first)
     g.outline.resize(range.first_outline_point);
     for (int kind = 0; kind < spring_kind_count; ++kind)
         g.spring_indices[kind].resize(range.first_spring_index[kind]);
+    g.sprite_points.resize(range.first_sprite_point);
+    g.sprite_coords.resize(range.first_sprite_point);
+    g.sprite_indices.resize(range.first_sprite_index);
     g.bodies.resize(first);
     mOutlines.erase(mOutlines.begin() + static_cast<std::ptrdiff_t>(first), mOutlines.end());
+    mSkirts.erase(mSkirts.begin() + static_cast<std::ptrdiff_t>(first), mSkirts.end());
 }
 
 } // namespace meko

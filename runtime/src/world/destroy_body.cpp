@@ -57,6 +57,7 @@ void WorldState::destroy_body(std::uint32_t index)
     mContacts.apart = false;
     mSleep.awake_ranges_stale = true;
     erase_at(mBodies, index);
+    erase_at(mTextures, index);
     for (std::uint32_t k = index; k < mBodies.size(); ++k) {
         Body& body = mBodies[k];
         body.first_particle -= particles.count;

@@ -97,6 +97,16 @@ Vec2 center_of_mass_of(const Asset& asset)
     return sum / mass;
 }
 
+// A body's picture with its sizes scaled to the body; null for an untextured asset.
+std::shared_ptr<const AssetTexture> scaled_texture(const AssetTexture& texture, double scale)
+{
+    if (!texture.textured()) return nullptr;
+    auto scaled = std::make_shared<AssetTexture>(texture);
+    scaled->metres_per_pixel *= scale;
+    scaled->skirt *= scale;
+    return scaled;
+}
+
 } // namespace
 
 WorldState::WorldState(const WorldDef& def, std::uint32_t world_number)
@@ -205,6 +215,7 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
             : mStability.stable_step.back());
     body.id = new_body_id(static_cast<std::uint32_t>(mBodies.size()));
     mBodies.push_back(body);
+    mTextures.push_back(scaled_texture(asset.texture, def.scale));
     add_body_models(rest);
     choose_substeps();
     mContacts.apart = false; // the new body has no room

@@ -239,6 +239,10 @@ std::span<const AssetTriangle> World::triangles(BodyId body) const
 {
     return mState->triangles(mState->index_of(body));
 }
+const AssetTexture* World::texture(BodyId body) const
+{
+    return mState->texture(mState->index_of(body));
+}
 
 Vec2 World::center_of_mass(BodyId body) const
 {

@@ -73,6 +73,7 @@ public:
     std::span<const std::uint32_t> hull_springs(std::uint32_t body) const;
     std::span<const double> hull_rest_lengths(std::uint32_t body) const;
     std::span<const AssetTriangle> triangles(std::uint32_t body) const;
+    const AssetTexture* texture(std::uint32_t body) const { return mTextures[body].get(); }
     Vec2 center_of_mass(std::uint32_t body) const;
     Vec2 centroid(std::uint32_t body) const;
     double hull_area(std::uint32_t body) const;
@@ -249,6 +250,8 @@ public:
     std::vector<std::uint32_t> mHull, mHullSprings;
     std::vector<double> mHullRest;
     std::vector<AssetTriangle> mTriangles;
+    // Per body: its picture, sizes scaled to the body (null when untextured; read by renderers only).
+    std::vector<std::shared_ptr<const AssetTexture>> mTextures;
 
     double mTime = 0.0;
     double mAccumulator = 0.0;

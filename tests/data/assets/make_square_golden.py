@@ -50,7 +50,7 @@ model = struct.pack("<4d", 150.0, 0.5, 0.25, 0.0)  # pressure, shape_stiffness, 
 
 # The textured square: its picture, 64 x 32 pixels, each corner at the matching corner of it.
 texture_image = b"square.png"
-texture = struct.pack("<IIdI", 64, 32, 0.015625, len(texture_image)) + texture_image
+texture = struct.pack("<IIddI", 64, 32, 1 / 64, 0.015625, len(texture_image)) + texture_image
 texture_coords = b"".join(struct.pack("<2d", u, v) for u, v in [(0, 1), (1, 1), (1, 0), (0, 0)])
 
 # (tag, record size, count, payload), in file order

@@ -18,6 +18,7 @@ struct DrawStyle {
     double obstacle_width = 3.0;
     bool fill_outline = true;    // fill the drawn outline (shows the bends of shape keeping)
     bool fill_triangles = false; // fill the fill triangles (following the particles)
+    bool draw_sprites = true;    // textured bodies whose picture is given: the sprite instead of the fills
     Rgba outline_fill{120, 180, 230, 255};
     Rgba triangle_fill{190, 215, 240, 255};
     Rgba outline{25, 60, 110, 255};
@@ -41,7 +42,10 @@ public:
     // Draws static obstacle polylines (scene coordinates, m).
     void draw_obstacles(std::span<const std::vector<Vec2>> obstacles, const DrawStyle& style);
     // Draws every body of `geometry`: fill, springs by kind, outline, particles, as the style says.
-    void draw_geometry(const RenderGeometry& geometry, const DrawStyle& style);
+    // `textures` holds the picture of each of geometry.textures (null when not loaded): a textured
+    // body whose picture is given is drawn as its sprite instead of its fills (style.draw_sprites).
+    void draw_geometry(const RenderGeometry& geometry, const DrawStyle& style,
+                       std::span<const Image* const> textures = {});
 
 private:
     std::span<const Vec2> to_pixels(std::span<const Vec2> world, std::vector<Vec2>& pixels) const;
@@ -50,6 +54,7 @@ private:
     Camera mCamera;
     std::vector<Vec2> mParticlePixels;
     std::vector<Vec2> mOutlinePixels;
+    std::vector<Vec2> mSpritePixels;
 };
 
 // The bounding box of points (m), as {min, max}; {0, 0} for none.
