@@ -26,3 +26,7 @@ meko_add_test_suite(meko_runtime_reliability_slow_tests LABEL slow SOURCES
 # Tracking every allocated byte replaces operator new too: the decoders' allocation bound.
 meko_add_test_suite(meko_runtime_decode_allocation_tests LABEL unit SOURCES
                     "${CMAKE_CURRENT_SOURCE_DIR}/allocation/decode_allocation_test.cpp" LIBS meko::runtime_internal meko::fixtures)
+# Render geometry tests that mirror runtime/src/render (drawn outlines over whole scenes).
+file(GLOB MEKO_RUNTIME_RENDER_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp")
+meko_add_test_suite(meko_runtime_render_tests LABEL unit SOURCES ${MEKO_RUNTIME_RENDER_TESTS}
+                    LIBS meko::runtime_internal meko::fixtures)

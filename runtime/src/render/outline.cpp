@@ -21,13 +21,19 @@ Vec2 outward_normal(std::span<const Vec2> points, std::size_t k)
 
 } // namespace
 
+double outline_height_scale(int segments, bool exact_area)
+{
+    const double s = segments;
+    // The inscribed polyline of a parabola with s equal steps in x encloses (1 - 1/s^2) of its area.
+    return exact_area ? s * s / (s * s - 1.0) : 1.0;
+}
+
 void tessellate_outline(std::span<const Vec2> hull_points, std::span<const double> heights, int segments,
                         bool exact_area, std::span<Vec2> out)
 {
     const std::size_t n = hull_points.size();
+    const double height_scale = outline_height_scale(segments, exact_area);
     const double s = segments;
-    // The inscribed polyline of a parabola with s equal steps in x encloses (1 - 1/s^2) of its area.
-    const double height_scale = exact_area ? s * s / (s * s - 1.0) : 1.0;
     std::size_t o = 0;
     for (std::size_t k = 0; k < n; ++k) {
         const Vec2 start = hull_points[k];
@@ -67,7 +73,9 @@ void BodyOutline::build(std::span<const Vec2> particles, std::span<Vec2> out)
     }
     for (std::size_t k = 0; k < mHull.size(); ++k) mHullPoints[k] = particles[mHull[k]];
     compute_bend_heights(mKeeping, mHullPoints, mShape, mHeights);
-    tessellate_outline(mHullPoints, mHeights, mSegments, mKeeping == ShapeKeeping::area, out);
+    const bool exact_area = mKeeping == ShapeKeeping::area;
+    keep_outline_simple(mHullPoints, mHeights, outline_height_scale(mSegments, exact_area));
+    tessellate_outline(mHullPoints, mHeights, mSegments, exact_area, out);
 }
 
 } // namespace meko

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 #include "meko/internal/collision.hpp"
@@ -253,7 +254,193 @@ double paper_area(const PaperSums& sums, double area_error, double chord, double
     return 0.0;
 }
 
+// ---- The drawn outline never crosses itself (docs/rendering.md, "The drawn outline is simple") ----
+
+// Two bends meeting at a hull point on the same side take together at most this much of the
+// angle on that side; a bend alone at most this much of the angle on its side.
+constexpr double corner_fill = 0.95;
+// Two bends of springs that are not next to each other, when their regions overlap, together take at
+// most this much of the distance between their chords.
+constexpr double gap_fill = 0.95;
+
+// The nearest spring of non-zero length after spring k (step 1) or before it (step n - 1); k when
+// there is none. Zero-length springs are points: the springs on either side of them meet there.
+std::size_t drawn_neighbour(std::span<const Vec2> points, std::size_t k, std::size_t step)
+{
+    const std::size_t n = points.size();
+    for (std::size_t i = (k + step) % n; i != k; i = (i + step) % n)
+        if (!(points[i] == next_point(points, i))) return i;
+    return k;
+}
+
+// The angle a bend of (drawn) height h leaves its chord c with.
+double end_angle(double chord, double height)
+{
+    return std::atan(4.0 * std::fabs(height) / chord);
+}
+
+// The height over chord c whose end angle is `angle`, with the sign of `height`.
+double height_at_angle(double chord, double height, double angle)
+{
+    return std::copysign(0.25 * chord * std::tan(angle), height);
+}
+
+// The convex quadrilateral a bend of drawn height h over spring k lies in: the chord, and at
+// height h the middle half of it (the parabola y = h (1 - x^2) lies under both y = h and the end
+// tangents y = 2 h (1 - |x|)). Flat (the chord) when h = 0.
+std::array<Vec2, 4> bend_region(Vec2 a, Vec2 b, double chord, double height)
+{
+    const Vec2 right = -perp(b - a) / chord;
+    const Vec2 up = right * height;
+    const Vec2 quarter = (b - a) * 0.25;
+    return {a, b, b - quarter + up, a + quarter + up};
+}
+
+// Whether two convex quadrilaterals come within `margin` of each other (separating axes along
+// their edges' normals; either may be flat).
+bool regions_meet(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q, double margin)
+{
+    const auto separated_along = [&](Vec2 edge) {
+        const double norm = length(edge);
+        if (norm == 0.0) return false;
+        const Vec2 axis = perp(edge) / norm;
+        double p_lo = dot(p[0], axis), p_hi = p_lo, q_lo = dot(q[0], axis), q_hi = q_lo;
+        for (int i = 1; i < 4; ++i) {
+            p_lo = std::min(p_lo, dot(p[i], axis));
+            p_hi = std::max(p_hi, dot(p[i], axis));
+            q_lo = std::min(q_lo, dot(q[i], axis));
+            q_hi = std::max(q_hi, dot(q[i], axis));
+        }
+        return p_hi + margin < q_lo || q_hi + margin < p_lo;
+    };
+    for (const auto* region : {&p, &q})
+        for (int i = 0; i < 4; ++i)
+            if (separated_along((*region)[(i + 1) % 4] - (*region)[i])) return false;
+    return true;
+}
+
+struct Box {
+    Vec2 lo;
+    Vec2 hi;
+};
+
+Box box_of(const std::array<Vec2, 4>& region)
+{
+    Box box{region[0], region[0]};
+    for (const Vec2 p : region) {
+        box.lo = {std::min(box.lo.x, p.x), std::min(box.lo.y, p.y)};
+        box.hi = {std::max(box.hi.x, p.x), std::max(box.hi.y, p.y)};
+    }
+    return box;
+}
+
+bool boxes_meet(const Box& p, const Box& q, double margin)
+{
+    return p.lo.x <= q.hi.x + margin && q.lo.x <= p.hi.x + margin && p.lo.y <= q.hi.y + margin &&
+           q.lo.y <= p.hi.y + margin;
+}
+
+// How near (m) two regions may come before they count as meeting: far above the rounding of the
+// drawn points, far below anything visible.
+double meeting_margin(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double chords)
+{
+    const double extent = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y),
+                                    std::fabs(c.x), std::fabs(c.y), std::fabs(d.x), std::fabs(d.y)});
+    return 1e-9 * chords + 64.0 * std::numeric_limits<double>::epsilon() * extent;
+}
+
 } // namespace
+
+void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale)
+{
+    const std::size_t n = hull_points.size();
+    const auto start = [&](std::size_t k) { return hull_points[k]; };
+    const auto end = [&](std::size_t k) { return next_point(hull_points, k); };
+    const auto chord_of = [&](std::size_t k) { return length(end(k) - start(k)); };
+    // Drawn heights (what tessellate_outline places the points at), finite and of a parabola no
+    // taller than its chord (area keeping's cap too): a spring of zero length is drawn as a point.
+    for (std::size_t k = 0; k < n; ++k) {
+        const double most = max_bend_per_chord * chord_of(k) * height_scale;
+        const double height = heights[k] * height_scale;
+        heights[k] = std::isfinite(height) && most > 0.0 ? std::clamp(height, -most, most) : 0.0;
+    }
+    // Corners: at the hull point where spring j ends and spring k starts, bends on the same side
+    // share that side's angle, a bend alone stays within its side's angle. A hull folding back
+    // onto itself there draws both springs straight.
+    for (std::size_t k = 0; k < n; ++k) {
+        const double chord_k = chord_of(k);
+        if (chord_k == 0.0) continue;
+        const std::size_t j = drawn_neighbour(hull_points, k, n - 1);
+        if (j == k) continue;
+        const Vec2 before = start(j), at = start(k), after = end(k);
+        if (orientation(before, at, after) == 0 && dot(at - before, after - at) < 0.0) {
+            heights[j] = heights[k] = 0.0;
+            continue;
+        }
+        const double left = inside_angle(before, at, after);
+        const double right = two_pi - left;
+        const double chord_j = chord_of(j);
+        const double height_k = heights[k], height_j = heights[j];
+        const double sector_k = height_k > 0.0 ? right : left;
+        const double sector_j = height_j > 0.0 ? right : left;
+        double angle_k = end_angle(chord_k, height_k);
+        double angle_j = end_angle(chord_j, height_j);
+        const double wanted_k = angle_k, wanted_j = angle_j;
+        if (height_k != 0.0 && height_j != 0.0 && (height_k > 0.0) == (height_j > 0.0)) {
+            const double most = corner_fill * sector_k;
+            if (angle_k + angle_j > most) {
+                const double share = most / (angle_k + angle_j);
+                angle_k *= share;
+                angle_j *= share;
+            }
+        } else {
+            angle_k = std::min(angle_k, corner_fill * sector_k);
+            angle_j = std::min(angle_j, corner_fill * sector_j);
+        }
+        if (angle_k < wanted_k) heights[k] = height_at_angle(chord_k, height_k, angle_k);
+        if (angle_j < wanted_j) heights[j] = height_at_angle(chord_j, height_j, angle_j);
+    }
+    // Springs that are not next to each other: chords that touch (a folded hull) are drawn straight;
+    // bends whose regions meet are lowered together, by the same factor, until they are apart.
+    // Heights only ever go down, and the regions shrink with them, so a pair found apart stays apart.
+    for (std::size_t k = 0; k < n; ++k) {
+        const double chord_k = chord_of(k);
+        if (chord_k == 0.0) continue;
+        const std::size_t next = drawn_neighbour(hull_points, k, 1);
+        const std::size_t previous = drawn_neighbour(hull_points, k, n - 1);
+        const Vec2 a = start(k), b = end(k);
+        for (std::size_t j = k + 1; j < n; ++j) {
+            const double chord_j = chord_of(j);
+            if (chord_j == 0.0 || j == next || j == previous) continue;
+            const Vec2 c = start(j), d = end(j);
+            const double margin = meeting_margin(a, b, c, d, chord_k + chord_j);
+            const auto region_k = [&](double factor) {
+                return bend_region(a, b, chord_k, factor * heights[k]);
+            };
+            const auto region_j = [&](double factor) {
+                return bend_region(c, d, chord_j, factor * heights[j]);
+            };
+            if (!boxes_meet(box_of(region_k(1.0)), box_of(region_j(1.0)), margin)) continue;
+            if (segments_touch(a, b, c, d)) {
+                heights[k] = heights[j] = 0.0;
+                continue;
+            }
+            const double total = std::fabs(heights[k]) + std::fabs(heights[j]);
+            if (total == 0.0 || !regions_meet(region_k(1.0), region_j(1.0), margin)) continue;
+            // Each region lies within its height of its chord: below gap_fill of the distance
+            // together they are apart. Between that and 1, the largest factor found apart.
+            double apart = std::min(1.0, gap_fill * chord_distance(hull_points, k, j) / total);
+            double meet = 1.0;
+            for (int i = 0; i < 10; ++i) {
+                const double factor = 0.5 * (apart + meet);
+                (regions_meet(region_k(factor), region_j(factor), margin) ? meet : apart) = factor;
+            }
+            heights[k] *= apart;
+            heights[j] *= apart;
+        }
+    }
+    for (double& height : heights) height /= height_scale;
+}
 
 HullShape make_hull_shape(const Asset& asset, double scale)
 {

@@ -40,6 +40,22 @@ void perimeter_bend_heights(std::span<const Vec2> hull_points, const HullShape& 
 // docs/shape-keeping.md.
 void area_bend_heights(std::span<const Vec2> hull_points, const HullShape& shape, std::span<double> heights);
 
+// How much farther from the chord than its height tessellate_outline places a bend's points:
+// s^2 / (s^2 - 1) with exact_area (s = segments), else 1.
+double outline_height_scale(int segments, bool exact_area);
+
+// Lowers the bends (signed heights as above, changed in place) so that the outline
+// tessellate_outline draws from them, with its points at `height_scale` times the heights (1, or
+// s^2 / (s^2 - 1) with exact_area), never crosses itself where the hull polygon does not: no bend
+// taller than its chord; two bends meeting at a hull point on the same side share 0.95 of the angle
+// there, a bend alone keeps within 0.95 of the angle on its side; bends of springs not next to
+// each other, when the quadrilaterals they lie in meet, are lowered by one factor until they are
+// apart. Where the hull polygon itself is not simple (two springs not next to each other touch,
+// or a spring folds back onto the next) the springs involved are drawn straight.
+// docs/rendering.md gives the reasons. No allocation; quadratic in the hull's length with a
+// bounding-box test first.
+void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale);
+
 // Writes a closed outline: for hull spring k, hull point k followed by segments - 1 points on the
 // spring's parabola of signed height heights[k] (> 0 to the right of the spring's direction, i.e.
 // outward for a counter-clockwise hull). With `exact_area` the points lie on a parabola scaled by
