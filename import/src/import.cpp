@@ -37,11 +37,30 @@ double chosen_scale(std::span<const Outline> outlines, double given)
     return across > 0.0 ? 1.0 / across : 1.0;
 }
 
+// Where hulls made at `scale` lie on the picture under their outlines; no size when there is none.
+meshgen::HullTexture texture_map(const Outlines& outlines, double scale)
+{
+    meshgen::HullTexture texture;
+    const PictureFrame& frame = outlines.frame;
+    if (frame.width <= 0 || frame.height <= 0) return texture;
+    texture.width = static_cast<std::uint32_t>(frame.width);
+    texture.height = static_cast<std::uint32_t>(frame.height);
+    texture.metres_per_pixel = frame.pixel * scale;
+    texture.origin = frame.top_left * scale;
+    texture.skirt = outlines.tolerance * scale;
+    return texture;
+}
+
 std::string hull_name(std::string_view base, std::size_t index, std::size_t count)
 {
     std::string name(base);
     if (count > 1) name += "-" + std::to_string(index + 1);
     return name;
+}
+
+std::string_view text_of(const std::vector<std::byte>& bytes)
+{
+    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }
 
 } // namespace
@@ -50,9 +69,7 @@ Outlines read_outlines(const std::filesystem::path& path, const TraceOptions& op
 {
     const std::vector<std::byte> bytes = read_bytes(path);
     const std::string source = path.string();
-    if (looks_like_svg(bytes))
-        return parse_svg(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), options,
-                         source);
+    if (looks_like_svg(bytes)) return parse_svg(text_of(bytes), options, source);
     return trace_coverage(decode_image(bytes, source), options, source);
 }
 
@@ -69,6 +86,7 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
     imported.tolerance = outlines.tolerance;
     imported.grid = outlines.grid;
     imported.warnings = outlines.warnings;
+    if (options.texture) imported.texture = texture_map(outlines, imported.scale);
     const std::string base = options.name.empty() ? std::string(default_name) : options.name;
     for (std::size_t i = 0; i < count; ++i) {
         const std::string label =
@@ -100,10 +118,23 @@ Imported make_hulls(const Outlines& outlines, const ImportOptions& options, std:
 Imported import_file(const std::filesystem::path& path, const ImportOptions& options)
 {
     validate_options(options);
-    const Outlines outlines = read_outlines(path, options.trace);
+    const std::vector<std::byte> bytes = read_bytes(path);
+    const std::string source = path.string();
+    const bool svg = looks_like_svg(bytes);
+    Outlines outlines = svg ? parse_svg(text_of(bytes), options.trace, source)
+                            : trace_coverage(decode_image(bytes, source), options.trace, source);
+    Picture picture;
+    if (svg && options.texture) {
+        PlacedPicture placed =
+            render_svg_picture(text_of(bytes), outlines.grid, options.texture_size, source);
+        picture = std::move(placed.picture);
+        outlines.frame = placed.frame;
+    }
     std::string stem = path.filename().string();
     stem = stem.substr(0, stem.find('.'));
-    return make_hulls(outlines, options, path.string(), stem.empty() ? "imported" : stem);
+    Imported imported = make_hulls(outlines, options, source, stem.empty() ? "imported" : stem);
+    imported.picture = std::move(picture);
+    return imported;
 }
 
 void validate_options(const ImportOptions& options)
@@ -118,6 +149,10 @@ void validate_options(const ImportOptions& options)
         throw Error("--smoothness", "", "must be in [0, 1.3334], got " + number(t.smoothness));
     if (!(options.scale >= 0.0 && std::isfinite(options.scale)))
         throw Error("--scale", "", "must be positive (or 0 for 1 m across), got " + number(options.scale));
+    if (options.texture_size < min_texture_size || options.texture_size > max_texture_size)
+        throw Error("--texture-size", "",
+                    "must be a whole number of pixels in [" + std::to_string(min_texture_size) + ", " +
+                        std::to_string(max_texture_size) + "], got " + std::to_string(options.texture_size));
 }
 
 } // namespace meko::import

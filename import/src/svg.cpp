@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -138,6 +139,34 @@ Coverage alpha_of(cairo_surface_t* surface)
     return coverage;
 }
 
+// Cairo's premultiplied native-endian ARGB as straight RGBA bytes.
+Picture straight_rgba(cairo_surface_t* surface)
+{
+    cairo_surface_flush(surface);
+    Picture picture;
+    picture.width = cairo_image_surface_get_width(surface);
+    picture.height = cairo_image_surface_get_height(surface);
+    const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(surface));
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    picture.rgba.resize(4 * static_cast<std::size_t>(picture.width) *
+                        static_cast<std::size_t>(picture.height));
+    std::uint8_t* out = picture.rgba.data();
+    for (int y = 0; y < picture.height; ++y)
+        for (int x = 0; x < picture.width; ++x, out += 4) {
+            std::uint32_t argb = 0;
+            std::memcpy(&argb, data + static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x),
+                        4);
+            const std::uint32_t a = argb >> 24;
+            for (int c = 0; c < 3; ++c) {
+                const std::uint32_t premultiplied = (argb >> (16 - 8 * c)) & 0xFFu;
+                out[c] = static_cast<std::uint8_t>(
+                    a == 0 ? 0 : std::min(255u, (premultiplied * 255u + a / 2) / a));
+            }
+            out[3] = static_cast<std::uint8_t>(a);
+        }
+    return picture;
+}
+
 // The finest pixel a drawing is rendered at (CSS pixels).
 double finest_pixel(const Drawing& drawing)
 {
@@ -232,7 +261,37 @@ Outlines parse_svg(std::string_view text, const TraceOptions& options, std::stri
     outlines.tolerance = tolerance;
     outlines.grid = {rendering.coverage.width, rendering.coverage.height, p,
                      rendering.drawn.x - margin_pixels * p, rendering.drawn.y - margin_pixels * p};
+    outlines.frame = {outlines.grid.columns, outlines.grid.rows, p, {outlines.grid.x, -outlines.grid.y}};
     return outlines;
+}
+
+PlacedPicture render_svg_picture(std::string_view text, const Grid& grid, int longer_side,
+                                 std::string_view source)
+{
+    const std::string name(source);
+    const Handle handle = parsed(text, name);
+    const Drawing drawing = drawing_of(handle.get(), name);
+    const double across = grid.pixel * std::max(grid.columns, grid.rows);
+    const double p = across / longer_side;
+    PlacedPicture placed;
+    placed.frame = {std::max(1, static_cast<int>(std::lround(grid.columns * grid.pixel / p))),
+                    std::max(1, static_cast<int>(std::lround(grid.rows * grid.pixel / p))),
+                    p,
+                    {grid.x, -grid.y}};
+    std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, placed.frame.width, placed.frame.height));
+    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
+        throw Error(name, "",
+                    "out of memory for a " + std::to_string(placed.frame.width) + " x " +
+                        std::to_string(placed.frame.height) + " picture");
+    std::unique_ptr<cairo_t, ContextDestroy> context(cairo_create(surface.get()));
+    cairo_scale(context.get(), 1.0 / p, 1.0 / p);
+    cairo_translate(context.get(), -grid.x, -grid.y);
+    GError* error = nullptr;
+    if (!rsvg_handle_render_document(handle.get(), context.get(), &drawing.viewport, &error))
+        throw Error(name, "", "SVG: " + message_of(error));
+    placed.picture = straight_rgba(surface.get());
+    return placed;
 }
 
 } // namespace meko::import

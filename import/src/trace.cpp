@@ -132,6 +132,8 @@ Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, s
     outlines.tolerance =
         resolved_tolerance(options.tolerance, std::max(coverage.width, coverage.height), true);
     outlines.grid = {coverage.width, coverage.height, 1.0, 0.0, 0.0};
+    // Outlines have y up from the image's bottom-left corner, so its top-left corner is at y = height.
+    outlines.frame = {coverage.width, coverage.height, 1.0, {0.0, static_cast<double>(coverage.height)}};
     if (std::string warning = unclear_shape(coverage, bits->inside); !warning.empty())
         outlines.warnings.push_back(std::move(warning));
     // Curves are flattened to a tenth of the tolerance, leaving the rest to the simplification.

@@ -37,7 +37,8 @@ TEST(ImportCli, HelpNamesTheOptions)
     const auto dir = scratch_dir("import_help");
     const CliRun run = run_meko("import --help", dir);
     EXPECT_EQ(run.exit_code, 0);
-    for (const char* option : {"--threshold", "--tolerance", "--scale", "--name", "--all", "--output"})
+    for (const char* option : {"--threshold", "--tolerance", "--scale", "--name", "--all", "--output",
+                               "--no-texture", "--texture-size"})
         EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -144,6 +145,72 @@ TEST(ImportCli, BadOptionIsRefused)
     EXPECT_NE(run.exit_code, 0);
     EXPECT_NE(run.err.find("--threshold"), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir / "o.hull.json"));
+}
+
+TEST(ImportCli, SpriteIsTheHullsPicture)
+{
+    const auto dir = scratch_dir("import_sprite_texture");
+    const fs::path png = write_sprite(dir);
+    const CliRun run = run_meko("import '" + png.string() + "' --scale 0.01 -o '" +
+                                    (dir / "hulls" / "leaf.hull.json").string() + "'",
+                                dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const meshgen::HullTexture texture = meshgen::read_hull_file(dir / "hulls" / "leaf.hull.json").texture;
+    EXPECT_EQ(texture.image, "../leaf.png");
+    EXPECT_EQ(texture.width, 128u);
+    EXPECT_EQ(texture.height, 128u);
+    EXPECT_DOUBLE_EQ(texture.metres_per_pixel, 0.01);
+    EXPECT_DOUBLE_EQ(texture.origin.y, 1.28); // the image's top-left corner, y up from its bottom
+}
+
+TEST(ImportCli, SvgPictureIsWrittenBesideTheHull)
+{
+    const auto dir = scratch_dir("import_svg_texture");
+    write_text(dir / "tile.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"40\" height=\"20\" "
+                                 "fill=\"#3080c0\"/></svg>");
+    const CliRun run = run_meko("import '" + (dir / "tile.svg").string() + "' --texture-size 64 -o '" +
+                                    (dir / "out" / "tile.hull.json").string() + "'",
+                                dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const meshgen::HullTexture texture = meshgen::read_hull_file(dir / "out" / "tile.hull.json").texture;
+    EXPECT_EQ(texture.image, "tile.png");
+    EXPECT_EQ(texture.width, 64u);
+    const raster::Image picture = raster::read_png(dir / "out" / "tile.png");
+    EXPECT_EQ(picture.width(), 64);
+    EXPECT_EQ(static_cast<std::uint32_t>(picture.height()), texture.height);
+}
+
+TEST(ImportCli, NoTextureWritesTheOutlineOnly)
+{
+    const auto dir = scratch_dir("import_no_texture");
+    write_text(dir / "tile.svg",
+               "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"40\" height=\"20\"/></svg>");
+    const CliRun run = run_meko("import '" + (dir / "tile.svg").string() + "' --no-texture -o '" +
+                                    (dir / "tile.hull.json").string() + "'",
+                                dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_FALSE(meshgen::read_hull_file(dir / "tile.hull.json").texture.textured());
+    EXPECT_EQ(slurp(dir / "tile.hull.json").find("texture"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "tile.png"));
+}
+
+TEST(ImportCli, BadTextureSizeIsRefused)
+{
+    const auto dir = scratch_dir("import_bad_texture_size");
+    write_text(dir / "tile.svg",
+               "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"40\" height=\"20\"/></svg>");
+    for (const char* size : {"8", "9000"}) {
+        const CliRun run = run_meko("import '" + (dir / "tile.svg").string() + "' --texture-size " + size +
+                                        " -o '" + (dir / "tile.hull.json").string() + "'",
+                                    dir);
+        EXPECT_NE(run.exit_code, 0);
+        EXPECT_EQ(line_count(run.err), 1u) << run.err;
+        EXPECT_NE(run.err.find("--texture-size"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find(std::string("got ") + size), std::string::npos) << run.err;
+        std::size_t files = 0;
+        for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().filename() != "tile.svg";
+        EXPECT_EQ(files, 0u); // no hull, no picture, no temporary
+    }
 }
 
 TEST(ImportCli, FailedImportKeepsAnExistingOutput)

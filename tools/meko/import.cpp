@@ -24,6 +24,7 @@ struct ImportSettings {
     std::string output; // empty: <name>.hull.json in the current folder
     import::ImportOptions options;
     bool verbose = false;
+    bool no_texture = false;
 };
 
 constexpr std::string_view hull_suffix = ".hull.json";
@@ -64,7 +65,7 @@ void print_grid(const ImportSettings& settings, const import::Imported& imported
 
 void run_import(const ImportSettings& settings)
 {
-    const import::Imported imported = import::import_file(settings.input, settings.options);
+    import::Imported imported = import::import_file(settings.input, settings.options);
     if (settings.verbose) print_grid(settings, imported);
     if (imported.holes_dropped > 0)
         std::cerr << "meko import: warning: " << settings.input << ": " << imported.holes_dropped
@@ -75,10 +76,12 @@ void run_import(const ImportSettings& settings)
     std::vector<fs::path> paths;
     for (std::size_t i = 0; i < imported.hulls.size(); ++i)
         paths.push_back(output_path(settings.output, imported.hulls[i].name, i, imported.hulls.size()));
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-        if (paths[i].has_parent_path()) fs::create_directories(paths[i].parent_path());
+    for (const fs::path& path : paths)
+        if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    // The pictures first: a hull file never points at a picture that is not there.
+    import::attach_pictures(imported, settings.input, paths);
+    for (std::size_t i = 0; i < paths.size(); ++i)
         write_file_atomically(paths[i], meshgen::encode_hull_json(imported.hulls[i]));
-    }
     print_summary(settings, imported, paths);
 }
 
@@ -113,10 +116,19 @@ void add_import_command(CLI::App& app, int& exit_code)
                     "hull name (default: the input's file name up to its first dot)");
     sub->add_flag("--all", settings->options.all,
                   "one hull per shape (largest first) instead of the largest only");
+    sub->add_flag("--no-texture", settings->no_texture,
+                  "the outline only: record no picture (by default each hull's \"texture\" is the sprite "
+                  "itself, or an SVG's rendering written beside the hull file as <hull name>.png)");
+    sub->add_option("--texture-size", settings->options.texture_size,
+                    "an SVG's picture: pixels along its longer side, " +
+                        std::to_string(import::min_texture_size) + " to " +
+                        std::to_string(import::max_texture_size))
+        ->capture_default_str();
     sub->add_flag("--verbose", settings->verbose,
                   "also print the pixels traced (an SVG's rendering: size, pixel, top-left corner) and the "
                   "tolerance used, on stderr");
     sub->callback([settings, &exit_code] {
+        settings->options.texture = !settings->no_texture;
         run_import(*settings);
         exit_code = 0;
     });

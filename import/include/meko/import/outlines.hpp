@@ -4,6 +4,7 @@
 // Raster images are decoded and traced, SVG files parsed; nothing here needs meshgen.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -60,6 +61,30 @@ struct Grid {
 // one. Regions are 4-connected: pixels touching only at a corner are separate shapes.
 inline constexpr double equal_area_share = 0.01;
 
+// Where a picture lies under the outlines traced from it: its size in pixels, the input units of one
+// pixel and its top-left corner in outline coordinates (input units, y up). An outline point (x, y)
+// is at pixel ((x - top_left.x) / pixel, (top_left.y - y) / pixel), y down.
+struct PictureFrame {
+    int width = 0;
+    int height = 0;
+    double pixel = 1.0;
+    Vec2 top_left;
+};
+
+// A picture in 8-bit straight (not premultiplied) RGBA, rows top to bottom: an SVG's rendering.
+struct Picture {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba; // 4 bytes per pixel
+    bool empty() const { return rgba.empty(); }
+};
+
+// A picture and where it lies under the outlines.
+struct PlacedPicture {
+    Picture picture;
+    PictureFrame frame;
+};
+
 struct Outlines {
     std::vector<Outline> outer;
     std::size_t holes = 0;
@@ -68,6 +93,7 @@ struct Outlines {
     double height = 0.0;
     double tolerance = 0.0;            // the tolerance used (input units): given or relative
     Grid grid;                         // the pixels traced
+    PictureFrame frame;                // the picture the outlines lie on (raster: the image itself)
     std::vector<std::string> warnings; // one line each, without the file's name
 };
 
@@ -90,6 +116,11 @@ Outlines trace_coverage(const Coverage& coverage, const TraceOptions& options, s
 // pixels of the document's viewport, y flipped to point up. Throws meko::Error when the text is not
 // SVG or draws nothing visible.
 Outlines parse_svg(std::string_view text, const TraceOptions& options, std::string_view source);
+// Renders SVG text as parse_svg() does, in colour, over the region a trace of it covers (`grid`,
+// the drawing's ink box and its margin), `longer_side` pixels across its longer side. Gives the
+// picture and where it lies under the traced outlines. Throws meko::Error naming `source`.
+PlacedPicture render_svg_picture(std::string_view text, const Grid& grid, int longer_side,
+                                 std::string_view source);
 // Whether file bytes look like SVG (XML text) rather than a raster image.
 bool looks_like_svg(std::span<const std::byte> bytes);
 // Reads a file and finds its outlines (SVG or raster, told apart by content).
