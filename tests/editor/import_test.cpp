@@ -2,11 +2,14 @@
 // SVG file; the sprite shows faded behind the traced hull, which stays editable with undo; the
 // Import dock's tolerance retraces at once, typing merging into one undo step.
 #include <QAction>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMimeData>
 #include <QPainter>
 #include <QPainterPath>
@@ -23,6 +26,7 @@
 #include "import_panel.hpp"
 #include "main_window.hpp"
 #include "movevertex.hpp"
+#include "project_file.hpp"
 
 using namespace meko;
 using namespace meko::editor;
@@ -202,6 +206,64 @@ private slots:
                  qPrintable(mMessages.front()));
         QVERIFY(mWindow->document()->points().empty());
         QVERIFY(!mWindow->canvas()->hasUnderlay());
+    }
+
+    void importedSpriteKeepsItsPictureAcrossUndoSaveAndReload()
+    {
+        QVERIFY(mWindow->importFile(file("letter.png")));
+        Document* doc = mWindow->document();
+        const TextureLink imported = doc->textureLink();
+        QVERIFY(imported.linked());
+        QCOMPARE(imported.texture.width, std::uint32_t(spriteWidth));
+        QCOMPARE(imported.texture.height, std::uint32_t(spriteHeight));
+        QCOMPARE(QFileInfo(imported.picturePath()), QFileInfo(file("letter.png"))); // not saved: absolute
+        QVERIFY(!doc->texturePicture().isNull());
+        QCOMPARE(mWindow->canvas()->underlayRect(), imported.sceneRect());
+        auto* label = mWindow->findChild<QLabel*>("textureLabel");
+        QVERIFY(label && label->text().contains("letter.png") && label->text().contains("200 x 160"));
+
+        // An edit, its undo and redo leave the link alone.
+        doc->undoStack()->push(
+            new MoveVertex(doc, 0, doc->points()[0], doc->points()[0] + Vec2{0.01, 0.0}, 1));
+        doc->undoStack()->undo();
+        doc->undoStack()->redo();
+        QCOMPARE(doc->textureLink().texture, imported.texture);
+
+        // Saved one folder down, the project points back up at the sprite.
+        QVERIFY(QDir(mDir.path()).mkpath("projects"));
+        const QString project = file("projects/letter.hull.json");
+        QVERIFY(mWindow->saveTo(project));
+        const meshgen::HullSource saved = readProject(project);
+        QCOMPARE(QString::fromStdString(saved.texture.image), QString("../letter.png"));
+        QCOMPARE(saved.texture.width, std::uint32_t(spriteWidth));
+        QCOMPARE(saved.texture.origin.y, imported.texture.origin.y);
+
+        QVERIFY(mWindow->openFile(project));
+        QCOMPARE(QString::fromStdString(mWindow->document()->textureLink().texture.image),
+                 QString("../letter.png"));
+        QCOMPARE(QFileInfo(mWindow->document()->textureLink().picturePath()), QFileInfo(file("letter.png")));
+        QVERIFY(!mWindow->document()->texturePicture().isNull());
+        QVERIFY(mWindow->canvas()->underlayShown());
+        QCOMPARE(mWindow->canvas()->underlayRect(), imported.sceneRect());
+    }
+
+    void importedSvgPictureIsCopiedBesideTheSavedProject()
+    {
+        QFile svg(file("tile.svg"));
+        QVERIFY(svg.open(QIODevice::WriteOnly));
+        svg.write("<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"40\" height=\"20\" "
+                  "fill=\"#2080c0\"/></svg>");
+        svg.close();
+        QVERIFY(mWindow->importFile(file("tile.svg")));
+        QVERIFY(mWindow->document()->textureLink().rendered);
+        QCOMPARE(std::max(mWindow->document()->textureLink().texture.width,
+                          mWindow->document()->textureLink().texture.height),
+                 std::uint32_t(1024));
+        QVERIFY(mWindow->saveTo(file("tile.hull.json")));
+        QCOMPARE(QString::fromStdString(readProject(file("tile.hull.json")).texture.image),
+                 QString("tile.png"));
+        QVERIFY(QImage(file("tile.png")).width() > 0);
+        QVERIFY(!mWindow->document()->textureLink().rendered);
     }
 
     void openingAProjectEndsTheImport()

@@ -25,6 +25,7 @@ void Document::reset(const meshgen::HullSource& source, bool closed, const QStri
     mMaterial = source.material;
     mOptions = source.options;
     mName = QString::fromStdString(source.name);
+    setTextureLink(projectLink(source.texture, filePath));
     mRecovered = false;
     mUndoStack.setClean();
     revalidate();
@@ -46,6 +47,7 @@ meshgen::HullSource Document::toSource() const
     source.hull = mPoints;
     source.material = mMaterial;
     source.options = mOptions;
+    source.texture = mLink.texture;
     return source;
 }
 
@@ -100,6 +102,13 @@ void Document::setMaterial(const meshgen::Material& material)
 {
     mMaterial = material;
     emit materialChanged();
+}
+
+void Document::setTextureLink(const TextureLink& link)
+{
+    mLink = link;
+    mPicture = mLink.linked() ? QImage(mLink.picturePath()) : QImage();
+    emit textureChanged();
 }
 
 void Document::markSaved(const QString& path)

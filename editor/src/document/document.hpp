@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QImage>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -9,6 +10,7 @@
 #include "hull_validation.hpp"
 #include "meko/meshgen/meshgen.hpp"
 #include "meko/vec2.hpp"
+#include "texture_link.hpp"
 
 namespace meko::editor {
 
@@ -39,6 +41,10 @@ public:
     const QString& filePath() const { return mFilePath; }
     // True when there are changes not saved to filePath().
     bool isDirty() const;
+    // The picture the hull was imported from (none for a drawn hull), and that picture decoded (null
+    // when there is none or it cannot be read).
+    const TextureLink& textureLink() const { return mLink; }
+    const QImage& texturePicture() const { return mPicture; }
     // Live validation of the current hull.
     const HullCheck& validation() const { return mValidation; }
     // True when the hull is closed and passes validation, so it can be meshed and saved.
@@ -56,6 +62,9 @@ public:
     void setOptions(const meshgen::MeshOptions& options);
     void setMaterial(const meshgen::Material& material);
 
+    // Links the hull to its picture (an import, or a save that moved the picture's reference). Not
+    // an undoable edit: undo and redo keep it.
+    void setTextureLink(const TextureLink& link);
     // Records that the content now matches `path` on disk.
     void markSaved(const QString& path);
     // Marks recovered content as unsaved although the undo history is empty.
@@ -70,6 +79,7 @@ signals:
     void documentReset();
     void filePathChanged(const QString& path);
     void dirtyChanged(bool dirty);
+    void textureChanged();
 
 private:
     void revalidate();
@@ -81,6 +91,8 @@ private:
     meshgen::MeshOptions mOptions;
     QString mName;
     QString mFilePath;
+    TextureLink mLink;
+    QImage mPicture;
     bool mRecovered = false;
     bool mLastDirty = false;
     HullCheck mValidation;

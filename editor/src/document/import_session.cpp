@@ -1,5 +1,6 @@
 #include "import_session.hpp"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QPainter>
@@ -9,6 +10,7 @@
 #include <algorithm>
 
 #include "meko/error.hpp"
+#include "meko/internal/file_io.hpp"
 
 namespace meko::editor {
 namespace {
@@ -89,6 +91,7 @@ std::unique_ptr<ImportSession> ImportSession::open(const QString& path, const im
     import::ImportOptions chosen;
     chosen.trace = options;
     session->mScale = import::make_hulls(first, chosen, source, session->mName).scale;
+    session->mLink = session->linkTo(first);
     return session;
 }
 
@@ -97,6 +100,30 @@ import::Outlines ImportSession::outlines(const import::TraceOptions& options) co
 if (mSvgText) return import::parse_svg(*mSvgText, options, source);
 return import::trace_coverage(mCoverage, options, source);
 } // namespace meko::editor
+
+TextureLink ImportSession::linkTo(const import::Outlines& first) const
+{
+    const std::string source = mPath.toStdString();
+    import::Outlines framed = first;
+    TextureLink link{{}, QFileInfo(mPath).absolutePath(), false};
+    std::string image = QFileInfo(mPath).fileName().toStdString();
+    if (isSvg()) {
+        const import::PlacedPicture placed =
+            import::render_svg_picture(*mSvgText, first.grid, import::default_texture_size, source);
+        framed.frame = placed.frame;
+        link.folder = renderingFolder();
+        link.rendered = true;
+        image = mName + ".png";
+        write_file_atomically(
+            std::filesystem::path(QDir(link.folder).filePath(QString::fromStdString(image)).toStdString()),
+            import::encode_png(placed.picture));
+    }
+    import::ImportOptions chosen;
+    chosen.scale = mScale;
+    link.texture = import::make_hulls(framed, chosen, source, mName).texture;
+    link.texture.image = image;
+    return link;
+}
 
 meshgen::HullSource ImportSession::trace(const import::TraceOptions& options)
 {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "meko/import/import.hpp"
+#include "texture_link.hpp"
 
 namespace meko::editor {
 
@@ -31,6 +32,10 @@ public:
     // Holes the last trace dropped.
     std::size_t holesDropped() const { return mHolesDropped; }
 
+    // The picture the hull lies on, to record in the document: the image itself, or an SVG's
+    // rendering (written to renderingFolder()).
+    const TextureLink& textureLink() const { return mLink; }
+
     // The picture behind the hull, and the scene rectangle it covers: x from left() to right(), y
     // (up) from top() to bottom() in QRectF's terms, i.e. top() is the lowest y.
     const QImage& underlay() const { return mUnderlay; }
@@ -40,6 +45,7 @@ private:
     ImportSession() = default;
     import::Outlines outlines(const import::TraceOptions& options) const;
     void makeUnderlay(const import::Outlines& first);
+    TextureLink linkTo(const import::Outlines& first) const;
 
     QString mPath;
     std::string mName;
@@ -49,6 +55,7 @@ private:
     double mScale = 0.0;
     std::size_t mHolesDropped = 0;
     QImage mUnderlay;
+    TextureLink mLink;
     QRectF mUnderlayRect; // in input units
 };
 

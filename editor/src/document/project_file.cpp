@@ -41,10 +41,15 @@ AssetFormat assetFormatForPath(const QString& path)
                                                                        : AssetFormat::binary;
 }
 
-void exportAsset(const Asset& asset, const QString& path)
+void exportAsset(const Asset& asset, const QString& path, const TextureLink& link)
 {
     Asset written = asset;
     written.metrics.build_ms = 0.0; // as meko bake writes it: the bytes depend only on the hull
+    if (written.texture.textured() && link.linked()) {
+        // The mesh may have been baked before a save moved the picture's reference.
+        written.texture.image = link.texture.image;
+        meshgen::place_texture(written, toPath(link.folder), toPath(path));
+    }
     write_asset(written, toPath(path), assetFormatForPath(path));
 }
 

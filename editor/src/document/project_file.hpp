@@ -4,6 +4,7 @@
 
 #include "meko/asset.hpp"
 #include "meko/meshgen/meshgen.hpp"
+#include "texture_link.hpp"
 
 namespace meko::editor {
 
@@ -17,8 +18,9 @@ void writeProject(const meshgen::HullSource& source, const QString& path);
 
 // The asset format a file name asks for: ".meko.json" is JSON, anything else binary.
 AssetFormat assetFormatForPath(const QString& path);
-// Writes a baked asset atomically in the format its name asks for.
-void exportAsset(const Asset& asset, const QString& path);
+// Writes a baked asset atomically in the format its name asks for. A textured asset's picture (the
+// document's, `link`) is copied beside it first (meshgen::place_texture), named after the hull.
+void exportAsset(const Asset& asset, const QString& path, const TextureLink& link = {});
 
 // True for file names the editor opens as projects (".hull.json").
 bool isProjectFile(const QString& path);

@@ -117,11 +117,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     mValidationLabel = new QLabel;
     mCursorLabel = new QLabel;
     statusBar()->addWidget(mValidationLabel, 1);
+    mTextureLabel = new QLabel;
+    mTextureLabel->setObjectName("textureLabel");
+    statusBar()->addPermanentWidget(mTextureLabel);
     statusBar()->addPermanentWidget(mCursorLabel);
     connect(mCanvas, &Canvas::cursorMoved, this, [this](double x, double y) {
         mCursorLabel->setText(QStringLiteral("x %1  y %2").arg(x, 0, 'f', 3).arg(y, 0, 'f', 3));
     });
     connect(mDocument, &Document::hullChanged, this, &MainWindow::updateStatus);
+    connect(mDocument, &Document::textureChanged, this, &MainWindow::showTexture);
     connect(mDocument, &Document::dirtyChanged, this, &MainWindow::updateTitle);
     connect(mDocument, &Document::filePathChanged, this, &MainWindow::updateTitle);
 
@@ -271,12 +275,36 @@ void MainWindow::refreshPreview()
 {
     std::vector<Asset> assets;
     std::vector<ShapeKeeping> keeping;
+    std::vector<QImage> pictures;
     for (const MeshPane* pane : mPanes)
         if (pane->result().asset) {
             assets.push_back(*pane->result().asset);
             keeping.push_back(pane->keeping());
+            pictures.push_back(mDocument->texturePicture());
         }
-    mPreview->setBodies(std::move(assets), std::move(keeping));
+    mPreview->setBodies(std::move(assets), std::move(keeping), std::move(pictures));
+}
+
+void MainWindow::showTexture()
+{
+    const TextureLink& link = mDocument->textureLink();
+    const QImage& picture = mDocument->texturePicture();
+    if (!picture.isNull())
+        mCanvas->setUnderlay(picture, link.sceneRect());
+    else if (mImport)
+        mCanvas->setUnderlay(mImport->underlay(), mImport->underlayRect());
+    else
+        mCanvas->setUnderlay(QImage(), QRectF());
+    QString text;
+    if (link.linked())
+        text = tr("picture: %1, %2 x %3 px%4")
+                   .arg(QFileInfo(QString::fromStdString(link.texture.image)).fileName())
+                   .arg(link.texture.width)
+                   .arg(link.texture.height)
+                   .arg(picture.isNull() ? tr(" (missing)") : QString());
+    mTextureLabel->setText(text);
+    mTextureLabel->setToolTip(link.picturePath());
+    refreshPreview();
 }
 
 void MainWindow::updateTitle()
@@ -350,10 +378,11 @@ bool MainWindow::importFile(const QString& path)
         error(QString::fromStdString(e.what()));
         return false;
     }
-    mDocument->reset(source, true, QString());
-    mDocument->markRecovered(); // unsaved: a new project made from the file
     mImport = std::move(session);
-    mCanvas->setUnderlay(mImport->underlay(), mImport->underlayRect());
+    source.texture = mImport->textureLink().texture; // baked into the meshes the reset starts
+    mDocument->reset(source, true, QString());
+    mDocument->setTextureLink(mImport->textureLink());
+    mDocument->markRecovered(); // unsaved: a new project made from the file
     mImportPanel->showImport(path, mImport->unit(), options);
     mImportDock->show();
     mImportDock->raise();
@@ -393,7 +422,7 @@ void MainWindow::retrace(const import::TraceOptions& options, const QString& set
 void MainWindow::endImport()
 {
     mImport.reset();
-    mCanvas->setUnderlay(QImage(), QRectF());
+    showTexture(); // the document's picture, if it has one
     mImportPanel->clear();
 }
 
@@ -412,12 +441,17 @@ bool MainWindow::saveTo(const QString& path)
     }
     meshgen::HullSource source = mDocument->toSource();
     if (source.name.empty()) source.name = projectNameFromPath(path).toStdString();
+    TextureLink link;
     try {
+        // The picture's reference becomes relative to the saved file (a rendering is copied there).
+        link = savedLink(mDocument->textureLink(), path, QString::fromStdString(source.name));
+        source.texture = link.texture;
         writeProject(source, path);
     } catch (const std::exception& e) {
         error(QString::fromStdString(e.what()));
         return false;
     }
+    mDocument->setTextureLink(link);
     mDocument->markSaved(path);
     mAutosave->removeAutosave();
     addRecentFile(path);
@@ -446,7 +480,7 @@ bool MainWindow::exportPane(int index, const QString& path)
         return false;
     }
     try {
-        exportAsset(*mPanes[index]->result().asset, path);
+        exportAsset(*mPanes[index]->result().asset, path, mDocument->textureLink());
     } catch (const std::exception& e) {
         error(QString::fromStdString(e.what()));
         return false;
@@ -588,6 +622,7 @@ void MainWindow::restoreWindowState()
         snap->setChecked(settings.value("view/snap", true).toBool());
     if (auto* grid = findChild<QAction*>("gridAction"))
         grid->setChecked(settings.value("view/grid", true).toBool());
+    mPreview->setSpritesShown(settings.value("view/sprites", true).toBool());
 }
 
 void MainWindow::saveWindowState()
@@ -601,6 +636,7 @@ void MainWindow::saveWindowState()
     settings.setValue("window/paneCount", static_cast<int>(mPanes.size()));
     settings.setValue("view/snap", mCanvas->snapToGrid());
     settings.setValue("view/grid", mCanvas->showGrid());
+    settings.setValue("view/sprites", mPreview->spritesShown());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

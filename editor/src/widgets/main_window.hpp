@@ -103,6 +103,8 @@ private:
     void createDocks();
     void updateTitle();
     void updateStatus();
+    // Shows the document's picture under the hull and its name and size in the status bar.
+    void showTexture();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void refreshPreview();
@@ -125,6 +127,7 @@ private:
     QMenu* mRecentMenu = nullptr;
     QMenu* mViewMenu = nullptr;
     QLabel* mValidationLabel = nullptr;
+    QLabel* mTextureLabel = nullptr;
     QLabel* mCursorLabel = nullptr;
     QTimer mAutosaveTimer;
     std::unique_ptr<AutosaveSession> mAutosave;

@@ -82,6 +82,10 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     mBodyContactBox->setObjectName("bodyContactBox");
     mBodyContactBox->setChecked(mBodyContact);
     mBodyContactBox->setToolTip(tr("Bodies collide with each other"));
+    mSpritesBox = new QCheckBox(tr("sprites"));
+    mSpritesBox->setObjectName("spritesBox");
+    mSpritesBox->setChecked(true);
+    mSpritesBox->setToolTip(tr("Draw textured bodies with their picture (off: their mesh)"));
     mIntegratorBox = new QComboBox;
     for (Integrator i : all_integrators())
         mIntegratorBox->addItem(QString::fromUtf8(to_string(i)), static_cast<int>(i));
@@ -103,6 +107,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     controls->addWidget(FlowLayout::group({new QLabel(tr("damping")), mDampingBox}));
     controls->addWidget(FlowLayout::group({new QLabel(tr("copies")), mCopiesBox}));
     controls->addWidget(mBodyContactBox);
+    controls->addWidget(mSpritesBox);
     mStatus = new QLabel;
     controls->addWidget(mStatus);
     layout->addLayout(controls);
@@ -118,6 +123,7 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     connect(takeButton, &QToolButton::clicked, this, &Preview::takeOneOut);
     connect(mCopiesBox, &QSpinBox::valueChanged, this, &Preview::readControls);
     connect(mBodyContactBox, &QCheckBox::toggled, this, &Preview::readControls);
+    connect(mSpritesBox, &QCheckBox::toggled, mScene, &PreviewScene::setSpritesShown);
     connect(mIntegratorBox, &QComboBox::currentIndexChanged, this, &Preview::readControls);
     for (QDoubleSpinBox* box : {mDtBox, mStiffnessBox, mDampingBox})
         connect(box, &QDoubleSpinBox::valueChanged, this, &Preview::readControls);
@@ -126,12 +132,25 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
 
 Preview::~Preview() = default;
 
-void Preview::setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping)
+void Preview::setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping,
+                        std::vector<QImage> pictures)
 {
     mAssets = std::move(assets);
     mKeeping = std::move(keeping);
     mKeeping.resize(mAssets.size(), ShapeKeeping::none);
+    mPictures = std::move(pictures);
+    mPictures.resize(mAssets.size());
     reset();
+}
+
+void Preview::setSpritesShown(bool shown)
+{
+    mSpritesBox->setChecked(shown);
+}
+
+bool Preview::spritesShown() const
+{
+    return mSpritesBox->isChecked();
 }
 
 void Preview::setIntegrator(Integrator integrator)
@@ -270,11 +289,14 @@ void Preview::reset()
     mColumnOfBody.clear();
     mFrame = QRectF();
     mMinFrame = QRectF();
+    std::vector<Sprite> sprites;
     for (std::size_t k = 0; k < mAssets.size(); ++k)
         if (!mAssets[k].positions.empty()) {
             mColumns.push_back(&mAssets[k]);
             mColumnKeeping.push_back(mKeeping[k]);
+            sprites.push_back(spriteOf(mAssets[k], mPictures[k]));
         }
+    mScene->setSprites(std::move(sprites), &mColumnOfBody);
     if (mColumns.empty()) {
         mScene->setWorld(nullptr, {}, tr("Generate a mesh to preview it."));
         mStatus->clear();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QRectF>
 #include <QTimer>
 #include <QWidget>
@@ -38,8 +39,10 @@ public:
     ~Preview() override;
 
     // The bodies to drop, left to right; rebuilds the world (a reset) with them.
-    // `keeping[k]` is how body k's outline is drawn (none when missing).
-    void setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping = {});
+    // `keeping[k]` is how body k's outline is drawn (none when missing), `pictures[k]` the picture
+    // of a textured body (none when missing or null).
+    void setBodies(std::vector<Asset> assets, std::vector<ShapeKeeping> keeping = {},
+                   std::vector<QImage> pictures = {});
     // The world being simulated; null when there are no bodies or the settings were rejected.
     const World* world() const { return mWorld.get(); }
     bool isPlaying() const { return mTimer.isActive(); }
@@ -55,6 +58,9 @@ public:
     // Bodies collide with each other (WorldDef contact.bodies); rebuilds the world.
     void setBodyContact(bool on);
     bool bodyContact() const { return mBodyContact; }
+    // Textured bodies are drawn with their sprite (else every body as its mesh).
+    void setSpritesShown(bool shown);
+    bool spritesShown() const;
     // The scene rectangle the view frames (m): the ground, the drop positions and every body.
     QRectF frame() const { return mFrame; }
 
@@ -96,6 +102,7 @@ private:
 
     std::vector<Asset> mAssets;
     std::vector<ShapeKeeping> mKeeping; // per asset
+    std::vector<QImage> mPictures;      // per asset
     std::unique_ptr<World> mWorld;
     Integrator mIntegrator = Integrator::symplectic_euler;
     double mDt = 1.0 / 240.0;
@@ -120,6 +127,7 @@ private:
     QDoubleSpinBox* mDampingBox = nullptr;
     QSpinBox* mCopiesBox = nullptr;
     QCheckBox* mBodyContactBox = nullptr;
+    QCheckBox* mSpritesBox = nullptr;
     QToolButton* mPlayButton = nullptr;
     QLabel* mStatus = nullptr;
     PreviewScene* mScene = nullptr;

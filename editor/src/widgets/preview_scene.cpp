@@ -25,6 +25,49 @@ void PreviewScene::setWorld(const World* world, QRectF frame, const QString& mes
     update();
 }
 
+void PreviewScene::setSprites(std::vector<Sprite> columnSprites, const std::vector<std::size_t>* columnOfBody)
+{
+    mColumnSprites = std::move(columnSprites);
+    mColumnOfBody = columnOfBody;
+    update();
+}
+
+void PreviewScene::setSpritesShown(bool shown)
+{
+    mSpritesShown = shown;
+    update();
+}
+
+const Sprite* PreviewScene::spriteOfBody(std::size_t body) const
+{
+    if (!mSpritesShown || !mColumnOfBody || body >= mColumnOfBody->size()) return nullptr;
+    const std::size_t column = (*mColumnOfBody)[body];
+    if (column >= mColumnSprites.size() || mColumnSprites[column].picture.isNull()) return nullptr;
+    return &mColumnSprites[column];
+}
+
+void PreviewScene::drawSprite(QPainter& painter, const std::function<QPointF(Vec2)>& map,
+                              const BodyRenderRange& body, const Sprite& sprite)
+{
+    const RenderGeometry& g = mGeometry.geometry();
+    if (sprite.pixels.size() != body.particle_count) return;
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    painter.setRenderHint(QPainter::SmoothPixmapTransform);
+    for (std::uint32_t k = 0; k + 2 < body.fill_index_count; k += 3) {
+        QPointF pixels[3];
+        QPointF corners[3];
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t particle = g.fill_indices[body.first_fill_index + k + i];
+            const Vec2 p = g.particles[particle];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+            pixels[i] = sprite.pixels[particle - body.first_particle];
+            corners[i] = map(p);
+        }
+        drawSpriteTriangle(painter, sprite.picture, pixels, corners);
+    }
+    painter.setRenderHint(QPainter::Antialiasing);
+}
+
 void PreviewScene::paintEvent(QPaintEvent*)
 {
     QPainter painter(this);
@@ -66,25 +109,42 @@ void PreviewScene::drawBodies(QPainter& painter, const std::function<QPointF(Vec
 
     painter.setPen(Qt::NoPen);
     painter.setBrush(triangleFill);
-    for (std::size_t k = 0; k + 2 < g.fill_indices.size(); k += 3) {
-        const Vec2 a = g.particles[g.fill_indices[k]], b = g.particles[g.fill_indices[k + 1]],
-                   c = g.particles[g.fill_indices[k + 2]];
-        if (!finite(a) || !finite(b) || !finite(c)) continue;
-        const QPointF corners[3] = {map(a), map(b), map(c)};
-        painter.drawPolygon(corners, 3);
+    for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+        const BodyRenderRange& body = g.bodies[b];
+        if (const Sprite* sprite = spriteOfBody(b)) {
+            drawSprite(painter, map, body, *sprite);
+            continue;
+        }
+        for (std::uint32_t k = body.first_fill_index; k + 2 < body.first_fill_index + body.fill_index_count;
+             k += 3) {
+            const Vec2 p0 = g.particles[g.fill_indices[k]], p1 = g.particles[g.fill_indices[k + 1]],
+                       p2 = g.particles[g.fill_indices[k + 2]];
+            if (!finite(p0) || !finite(p1) || !finite(p2)) continue;
+            const QPointF corners[3] = {map(p0), map(p1), map(p2)};
+            painter.drawPolygon(corners, 3);
+        }
     }
-    // Hull springs are drawn as the outline, which bends when the body keeps its shape.
+    // Hull springs are drawn as the outline, which bends when the body keeps its shape. A body drawn
+    // with its sprite shows neither.
     for (SpringKind kind : {SpringKind::internal, SpringKind::external}) {
         painter.setPen(springPen(kind));
         const auto& pairs = g.spring_indices[static_cast<std::size_t>(kind)];
-        for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-            const Vec2 a = g.particles[pairs[k]], c = g.particles[pairs[k + 1]];
-            if (finite(a) && finite(c)) painter.drawLine(map(a), map(c));
+        for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+            if (spriteOfBody(b)) continue;
+            const BodyRenderRange& body = g.bodies[b];
+            const std::size_t first = body.first_spring_index[static_cast<std::size_t>(kind)];
+            const std::size_t count = body.spring_index_count[static_cast<std::size_t>(kind)];
+            for (std::size_t k = first; k + 1 < first + count; k += 2) {
+                const Vec2 a = g.particles[pairs[k]], c = g.particles[pairs[k + 1]];
+                if (finite(a) && finite(c)) painter.drawLine(map(a), map(c));
+            }
         }
     }
     painter.setPen(springPen(SpringKind::hull));
     painter.setBrush(Qt::NoBrush);
-    for (const BodyRenderRange& body : g.bodies) {
+    for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+        if (spriteOfBody(b)) continue;
+        const BodyRenderRange& body = g.bodies[b];
         QPolygonF outline;
         for (std::uint32_t k = 0; k < body.outline_point_count; ++k) {
             const Vec2 p = g.outline[body.first_outline_point + k];
