@@ -208,7 +208,10 @@ TEST(ImportCli, BadTextureSizeIsRefused)
         EXPECT_NE(run.err.find("--texture-size"), std::string::npos) << run.err;
         EXPECT_NE(run.err.find(std::string("got ") + size), std::string::npos) << run.err;
         std::size_t files = 0;
-        for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().filename() != "tile.svg";
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            const std::string name = entry.path().filename().string();
+            files += name != "tile.svg" && name != "stdout.txt" && name != "stderr.txt";
+        }
         EXPECT_EQ(files, 0u); // no hull, no picture, no temporary
     }
 }
