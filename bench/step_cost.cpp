@@ -8,7 +8,9 @@
 // A second argument, pressure, shape or both, gives every body that body model (runtimes that have
 // them): the instructions over the plain world's are the model's cost. `pile` is another world: 60
 // of the grids dropped into a box under gravity, body contact and sleeping on (the pile benchmark's
-// features), so that contact, islands and sleep are counted too.
+// features), so that contact, islands and sleep are counted too. `render` and `render-kept` count
+// RenderGeometryBuilder::update instead of a step: the plain world's 64 untextured bodies, drawn
+// with no shape keeping and with perimeter keeping, one update per "step".
 //
 // The world is BM_UnusedFeature's baseline (runtime_bench.cpp): 64 grids of 8 x 8 particles, 0.1 m
 // apart, springs 2000 N/m, weightless, symplectic Euler at 1/240 s, sleeping off, body contact off.
@@ -21,6 +23,7 @@
 
 #include "meko/asset.hpp"
 #include "meko/fixtures/grid_body.hpp"
+#include "meko/render_geometry.hpp"
 #include "meko/world.hpp"
 
 namespace {
@@ -63,15 +66,32 @@ void add_pile(meko::World& world, const meko::Asset& asset)
     }
 }
 
+// `steps` updates of a render geometry of the world (its bodies bent a little, so that perimeter
+// keeping has bends to draw), and a sum of what was drawn.
+int render(meko::World& world, long steps)
+{
+    world.advance(0.05);
+    meko::RenderGeometryBuilder builder;
+    builder.add_world(world);
+    for (long s = 0; s < steps; ++s) builder.update(world);
+    double sum = 0.0;
+    for (const meko::Vec2 p : builder.geometry().outline) sum += p.x + p.y;
+    std::printf("%ld updates, %zu particles, sum of the outlines %.17g\n", steps, world.particle_count(),
+                sum);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     const long steps = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 2000;
     const std::string model = argc > 2 ? argv[2] : "plain";
-    if (steps < 0 ||
-        (model != "plain" && model != "pressure" && model != "shape" && model != "both" && model != "pile")) {
-        std::fprintf(stderr, "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile]\n");
+    if (steps < 0 || (model != "plain" && model != "pressure" && model != "shape" && model != "both" &&
+                      model != "pile" && model != "render" && model != "render-kept")) {
+        std::fprintf(
+            stderr,
+            "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile|render|render-kept]\n");
         return 2;
     }
     const bool pressure = model == "pressure" || model == "both", shape = model == "shape" || model == "both";
@@ -102,8 +122,10 @@ int main(int argc, char** argv)
             std::fprintf(stderr, "meko_step_cost: this runtime has no body models\n");
             return 2;
         }
+        if (model == "render-kept") body.shape_keeping = meko::ShapeKeeping::perimeter;
         world.add_body(asset, body);
     }
+    if (model == "render" || model == "render-kept") return render(world, steps);
     for (long s = 0; s < steps; ++s) world.advance(1.0 / 240.0);
     // The final state, so that the steps cannot be optimised away and two builds can be compared.
     double sum = 0.0;

@@ -53,7 +53,7 @@ void add_frame_options(CLI::App& sub, FrameOptions& options)
     sub.add_option("--frames", options.dir, "write PNG frames (frame_NNNNNN.png) into this folder");
     sub.add_option("--frame-every", options.every, "with --frames: write every N-th frame (default 1)");
     sub.add_option("--size", options.size, "with --frames: image size WxH in pixels (default 800x450)");
-    sub.add_flag("!--no-sprites", options.sprites,
+    sub.add_flag("--no-sprites", options.no_sprites,
                  "with --frames: draw textured bodies as meshes, not with their pictures");
 }
 
@@ -73,7 +73,7 @@ FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const 
     const auto bounds = run_bounds(scene, mGeometry.geometry());
     mCamera = raster::fit_camera(bounds[0], bounds[1], mWidth, mHeight, 12.0);
     mImage = raster::Image(mWidth, mHeight);
-    if (!mOptions.sprites) return;
+    if (mOptions.no_sprites) return;
     const RenderGeometry& g = mGeometry.geometry();
     mPictures = raster::read_textures(g.textures, picture_folders(scene, world, g));
     for (const raster::Image& picture : mPictures) mPictureOf.push_back(&picture);

@@ -26,7 +26,7 @@ struct FrameOptions {
     std::optional<std::string> dir; // folder for frame_NNNNNN.png; no frames when empty
     long long every = 1;            // write every N-th frame (frame 0, the start, is always written)
     std::string size = "800x450";   // image size in pixels, WxH
-    bool sprites = true;            // textured bodies drawn with their pictures (--no-sprites: meshes)
+    bool no_sprites = false;        // textured bodies drawn as meshes instead of with their pictures
 };
 
 // Registers --frames, --frame-every and --size on `sub`.

@@ -47,6 +47,7 @@ std::size_t RenderGeometryBuilder::add_body(const Asset& asset, double scale, Sh
     if (asset.texture.textured())
         add_sprite(range, asset.texture, asset.triangles, asset.hull, asset.texture.skirt * scale);
     g.bodies.push_back(range);
+    if (range.sprite_point_count != 0) update_sprite(g.bodies.size() - 1); // drawn at rest until updated
     return mOutlines.size() - 1;
 }
 
