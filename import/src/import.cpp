@@ -47,7 +47,10 @@ meshgen::HullTexture texture_map(const Outlines& outlines, double scale)
     texture.height = static_cast<std::uint32_t>(frame.height);
     texture.metres_per_pixel = frame.pixel * scale;
     texture.origin = frame.top_left * scale;
-    texture.skirt = outlines.tolerance * scale;
+    // The picture's rim reaches past the hull by the simplification's tolerance plus what tracing at
+    // the alpha threshold leaves outside: the anti-aliased pixels and the corners the tracer rounds,
+    // up to a traced pixel.
+    texture.skirt = (outlines.tolerance + outlines.grid.pixel) * scale;
     return texture;
 }
 

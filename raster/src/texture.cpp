@@ -59,10 +59,15 @@ void blend_over(Rgba& target, const Premultiplied& source)
               to_byte(channel(source.b, below.b)), to_byte(a)};
 }
 
-// Twice the signed area of (a, b, p): positive when p is left of a -> b in pixel coordinates (y down).
+// Twice the signed area of (a, b, p), computed from the edge's ends in one order whichever way it is
+// given, so that a shared edge gives its two triangles exactly opposite values (the top-left rule
+// then gives each pixel centre on it to exactly one of them).
 double edge(Vec2 a, Vec2 b, Vec2 p)
 {
-    return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    const bool ordered = a.x < b.x || (a.x == b.x && a.y < b.y);
+    const Vec2 from = ordered ? a : b, to = ordered ? b : a;
+    const double twice = (to.x - from.x) * (p.y - from.y) - (to.y - from.y) * (p.x - from.x);
+    return ordered ? twice : -twice;
 }
 
 // Whether an edge's pixel centres belong to the triangle on its side (top-left rule: a top edge, or

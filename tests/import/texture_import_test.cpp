@@ -87,7 +87,7 @@ TEST(TextureImport, SpriteRectangleMapsOntoItsPixels)
     EXPECT_EQ(texture.width, 80u);
     EXPECT_EQ(texture.height, 60u);
     EXPECT_DOUBLE_EQ(texture.metres_per_pixel, 0.01);
-    EXPECT_NEAR(texture.skirt, imported.tolerance * 0.01, 1e-15);
+    EXPECT_NEAR(texture.skirt, (imported.tolerance + imported.grid.pixel) * 0.01, 1e-15);
     expect_baked_onto(imported.hulls[0], {10, 20, 50, 40});
 }
 

@@ -129,11 +129,6 @@ public:
     const BodyOutline& outline(std::size_t body) const { return mOutlines[body]; }
 
 private:
-    // What a textured body's skirt is built from each frame (empty for an untextured body).
-    struct Skirt {
-        std::vector<std::uint32_t> hull; // hull loop, body-local particle indices
-        double width = 0.0;              // m, scaled to the body
-    };
     bool follows_bodies_of(const World& world) const;
     void remove_bodies_from(std::size_t first);
     void add_sprite(BodyRenderRange& range, const AssetTexture& texture,
@@ -147,7 +142,10 @@ private:
     bool mFollowsWorld = false;      // add_world was called since construction or clear()
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
-    std::vector<Skirt> mSkirts; // per body, like mOutlines
+    // Per body, like mOutlines: what a textured body's skirt is extruded from each frame, its hull loop
+    // (body-local particle indices; empty when untextured) and its width (m, scaled to the body).
+    std::vector<std::vector<std::uint32_t>> mSkirtHulls;
+    std::vector<double> mSkirtWidths;
 };
 
 } // namespace meko

@@ -41,7 +41,8 @@ std::size_t RenderGeometryBuilder::add_body(const Asset& asset, double scale, Sh
     range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
     range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
     g.outline.resize(g.outline.size() + outline.point_count());
-    mSkirts.emplace_back();
+    mSkirtHulls.emplace_back();
+    mSkirtWidths.push_back(0.0);
     range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
     range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
     if (asset.texture.textured())
@@ -73,7 +74,8 @@ void RenderGeometryBuilder::clear()
     mGeometry.sprite_indices.clear();
     mGeometry.textures.clear();
     mOutlines.clear();
-    mSkirts.clear();
+    mSkirtHulls.clear();
+    mSkirtWidths.clear();
     mFirstWorldBody = 0;
     mWorldIds.clear();
     mFollowsWorld = false;

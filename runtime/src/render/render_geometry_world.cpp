@@ -64,7 +64,8 @@ void RenderGeometryBuilder::add_world(const World& world)
         range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
         range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
         g.outline.resize(g.outline.size() + outline.point_count());
-        mSkirts.emplace_back();
+        mSkirtHulls.emplace_back();
+        mSkirtWidths.push_back(0.0);
         range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
         range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
         if (const AssetTexture* texture = world.texture(id)) add_world_sprite(world, id, range, *texture);
@@ -136,7 +137,8 @@ void RenderGeometryBuilder::remove_bodies_from(std::size_t first)
     g.sprite_indices.resize(range.first_sprite_index);
     g.bodies.resize(first);
     mOutlines.erase(mOutlines.begin() + static_cast<std::ptrdiff_t>(first), mOutlines.end());
-    mSkirts.erase(mSkirts.begin() + static_cast<std::ptrdiff_t>(first), mSkirts.end());
+    mSkirtHulls.erase(mSkirtHulls.begin() + static_cast<std::ptrdiff_t>(first), mSkirtHulls.end());
+    mSkirtWidths.erase(mSkirtWidths.begin() + static_cast<std::ptrdiff_t>(first), mSkirtWidths.end());
 }
 
 } // namespace meko

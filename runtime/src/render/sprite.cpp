@@ -89,18 +89,18 @@ void RenderGeometryBuilder::add_sprite(BodyRenderRange& range, const AssetTextur
         g.sprite_indices.insert(g.sprite_indices.end(), {a, outer_a, outer_b, a, outer_b, b});
     }
     range.sprite_index_count = static_cast<std::uint32_t>(g.sprite_indices.size()) - range.first_sprite_index;
-    mSkirts.back() = {std::move(hull), skirt_width};
+    mSkirtHulls.back() = std::move(hull);
+    mSkirtWidths.back() = skirt_width;
 }
 
 void RenderGeometryBuilder::update_sprite(std::size_t body)
 {
     const BodyRenderRange& range = mGeometry.bodies[body];
-    const Skirt& skirt = mSkirts[body];
     const std::span<const Vec2> particles(mGeometry.particles.data() + range.first_particle,
                                           range.particle_count);
     Vec2* out = mGeometry.sprite_points.data() + range.first_sprite_point;
     std::copy(particles.begin(), particles.end(), out);
-    extrude(particles, skirt.hull, skirt.width, true, out + range.particle_count);
+    extrude(particles, mSkirtHulls[body], mSkirtWidths[body], true, out + range.particle_count);
 }
 
 } // namespace meko
