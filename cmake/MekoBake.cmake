@@ -10,7 +10,9 @@
 #             [OUTPUTS var])                                            receives the asset paths
 #
 # Each hull gets a build rule that runs `meko bake` for it; the rule reruns only when that hull
-# file or the meko executable changes. TARGET depends on every asset. An asset is named after the
+# file, its picture (a textured hull's "texture.image") or the meko executable changes. A textured
+# hull's picture is copied beside its assets as <name>.<extension>, the name the assets refer to:
+# package the assets and their pictures together. TARGET depends on every asset. An asset is named after the
 # hull's "name" field (<name>.<algorithm>.meko / .meko.json), read when CMake configures; editing a
 # hull file re-runs the configure step so that a renamed hull is followed.
 function(meko_bake)
@@ -57,7 +59,15 @@ function(meko_bake)
   foreach(hull IN LISTS ARG_HULLS)
     cmake_path(ABSOLUTE_PATH hull BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
     _meko_hull_name("${hull}" name)
+    _meko_hull_picture("${hull}" picture)
     set(outputs "")
+    set(depends "${hull}")
+    set(byproducts "")
+    if(picture)
+      list(APPEND depends "${picture}")
+      cmake_path(GET picture EXTENSION LAST_ONLY extension)
+      list(APPEND byproducts "${ARG_OUTPUT_DIR}/${name}${extension}")
+    endif()
     foreach(algorithm IN LISTS ARG_ALGORITHM)
       foreach(suffix IN LISTS suffixes)
         list(APPEND outputs "${ARG_OUTPUT_DIR}/${name}.${algorithm}${suffix}")
@@ -66,7 +76,8 @@ function(meko_bake)
     add_custom_command(
       OUTPUT ${outputs}
       COMMAND meko::meko bake "${hull}" ${algorithm_flags} --format ${ARG_FORMAT} -o "${ARG_OUTPUT_DIR}" ${ARG_OPTIONS}
-      DEPENDS "${hull}" "$<TARGET_FILE:meko::meko>"
+      DEPENDS ${depends} "$<TARGET_FILE:meko::meko>"
+      BYPRODUCTS ${byproducts}
       COMMENT "meko bake ${name} (${ARG_ALGORITHM})"
       VERBATIM)
     list(APPEND all_outputs ${outputs})
@@ -77,6 +88,20 @@ function(meko_bake)
   if(ARG_OUTPUTS)
     set(${ARG_OUTPUTS} ${all_outputs} PARENT_SCOPE)
   endif()
+endfunction()
+
+# The absolute path of a hull's picture (its "texture.image", relative to the hull file), or empty.
+function(_meko_hull_picture hull out)
+  file(READ "${hull}" text)
+  string(JSON image ERROR_VARIABLE error GET "${text}" texture image)
+  if(error OR image STREQUAL "")
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  cmake_path(GET hull PARENT_PATH folder)
+  cmake_path(APPEND folder "${image}" OUTPUT_VARIABLE picture)
+  cmake_path(NORMAL_PATH picture)
+  set(${out} "${picture}" PARENT_SCOPE)
 endfunction()
 
 # Reads the "name" field of a .hull.json file into `out`; the file becomes a configure dependency.

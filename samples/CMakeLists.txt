@@ -23,4 +23,11 @@ if(MEKO_BUILD_TESTS)
   # Leak checking is off for this test only: Mesa's GLX driver keeps small allocations until exit.
   set_tests_properties(viewer.screenshot PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
                                                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The textured sample: the jellies are drawn with their picture.
+  add_test(NAME viewer.sprites
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/viewer/gui_test.sh" $<TARGET_FILE:meko-viewer>
+                   $<TARGET_FILE:meko-viewer-check> "${CMAKE_CURRENT_SOURCE_DIR}/scenes/sprites.scene.json"
+                   "${CMAKE_CURRENT_BINARY_DIR}/viewer-sprites.png" --jelly)
+  set_tests_properties(viewer.sprites PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
+                                                 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

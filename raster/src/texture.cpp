@@ -117,6 +117,19 @@ Rgba sample_bilinear(const Image& texture, Vec2 uv)
     return {to_byte(c.r / c.a), to_byte(c.g / c.a), to_byte(c.b / c.a), to_byte(c.a)};
 }
 
+std::vector<std::filesystem::path> texture_folders(const Scene& scene, const World& world,
+                                                   const RenderGeometry& geometry)
+{
+    std::vector<std::filesystem::path> folders(geometry.textures.size());
+    const std::size_t bodies = std::min({world.bodies().size(), scene.bodies.size(), geometry.bodies.size()});
+    for (std::size_t b = 0; b < bodies; ++b) {
+        const std::uint32_t texture = geometry.bodies[b].texture;
+        if (texture != no_texture && folders[texture].empty())
+            folders[texture] = resolve_asset_path(scene, scene.bodies[b]).parent_path();
+    }
+    return folders;
+}
+
 std::vector<Image> read_textures(std::span<const std::string> references,
                                  std::span<const std::filesystem::path> folders)
 {

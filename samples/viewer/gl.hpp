@@ -37,6 +37,12 @@ struct Gl {
     PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer;
     PFNGLDRAWARRAYSPROC DrawArrays;
     PFNGLDRAWELEMENTSPROC DrawElements;
+    PFNGLGENTEXTURESPROC GenTextures;
+    PFNGLBINDTEXTUREPROC BindTexture;
+    PFNGLTEXIMAGE2DPROC TexImage2D;
+    PFNGLTEXPARAMETERIPROC TexParameteri;
+    PFNGLACTIVETEXTUREPROC ActiveTexture;
+    PFNGLUNIFORM1IPROC Uniform1i;
 };
 
 // Loads every function with `get` (glfwGetProcAddress); false when one is missing.
@@ -77,6 +83,12 @@ bool load_gl(Gl& gl, GetProc get)
     load(gl.VertexAttribPointer, "glVertexAttribPointer");
     load(gl.DrawArrays, "glDrawArrays");
     load(gl.DrawElements, "glDrawElements");
+    load(gl.GenTextures, "glGenTextures");
+    load(gl.BindTexture, "glBindTexture");
+    load(gl.TexImage2D, "glTexImage2D");
+    load(gl.TexParameteri, "glTexParameteri");
+    load(gl.ActiveTexture, "glActiveTexture");
+    load(gl.Uniform1i, "glUniform1i");
     return ok;
 }
 

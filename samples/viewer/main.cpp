@@ -1,16 +1,19 @@
 // meko-viewer: the minimal OpenGL 3.3 program that runs a meko scene and draws it from the runtime's
-// render geometry (fill triangles, springs by kind, drawn outline). Copy it into your game.
+// render geometry (textured bodies as their sprites; the others as fill triangles, springs by kind
+// and drawn outline). Copy it into your game.
 //
-//   meko-viewer SCENE.scene.json [--size WxH] [--frames N --screenshot OUT.png]
-//   keys: space = pause / resume, S = one step while paused, R = reset, Esc = quit
+//   meko-viewer SCENE.scene.json [--size WxH] [--no-sprites] [--frames N --screenshot OUT.png]
+//   keys: space = pause / resume, S = one step while paused, R = reset, T = sprites / meshes, Esc = quit
 // GLFW must not include the legacy <GL/gl.h>: gl.hpp brings the core profile header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -20,6 +23,7 @@
 #include "meko/palette/spring_palette.hpp"
 #include "meko/raster/camera.hpp"
 #include "meko/raster/png.hpp"
+#include "meko/raster/texture.hpp"
 #include "meko/render_geometry.hpp"
 #include "meko/scene.hpp"
 #include "meko/world.hpp"
@@ -40,12 +44,33 @@ out vec4 fragment;
 void main() { fragment = color; }
 )";
 
+// Sprites: the picture at each point's texture coordinate (premultiplied by its alpha on upload).
+const char* sprite_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec2 position; // scene metres
+layout(location = 1) in vec2 uv;       // texture coordinate, v down from the picture's top row
+uniform vec4 transform;
+out vec2 texture_coordinate;
+void main()
+{
+    texture_coordinate = uv;
+    gl_Position = vec4(position * transform.xy + transform.zw, 0.0, 1.0);
+}
+)";
+
+const char* sprite_fragment_shader = R"(#version 330 core
+in vec2 texture_coordinate;
+uniform sampler2D picture;
+out vec4 fragment;
+void main() { fragment = texture(picture, texture_coordinate); }
+)";
+
 struct Options {
     std::string scene;
     int width = 960;
     int height = 600;
     int frames = 0; // 0: run until the window closes
     std::string screenshot;
+    bool sprites = true; // textured bodies drawn with their pictures
 };
 
 Options parse_options(int argc, char** argv)
@@ -56,6 +81,8 @@ Options parse_options(int argc, char** argv)
         const bool has_value = i + 1 < argc;
         if (arg == "--frames" && has_value) {
             o.frames = std::atoi(argv[++i]);
+        } else if (arg == "--no-sprites") {
+            o.sprites = false;
         } else if (arg == "--screenshot" && has_value) {
             o.screenshot = argv[++i];
         } else if (arg == "--size" && has_value) {
@@ -68,14 +95,14 @@ Options parse_options(int argc, char** argv)
         }
     }
     if (o.scene.empty())
-        throw std::runtime_error(
-            "usage: meko-viewer SCENE.scene.json [--size WxH] [--frames N --screenshot OUT.png]");
+        throw std::runtime_error("usage: meko-viewer SCENE.scene.json [--size WxH] [--no-sprites] [--frames "
+                                 "N --screenshot OUT.png]");
     if (!o.screenshot.empty() && o.frames <= 0)
         throw std::runtime_error("--screenshot needs --frames N (N > 0)");
     return o;
 }
 
-GLuint compile_program(const viewer::Gl& gl)
+GLuint compile_program(const viewer::Gl& gl, const char* vertex_source, const char* fragment_source)
 {
     const auto compile = [&gl](GLenum type, const char* source) {
         const GLuint shader = gl.CreateShader(type);
@@ -91,8 +118,8 @@ GLuint compile_program(const viewer::Gl& gl)
         return shader;
     };
     const GLuint program = gl.CreateProgram();
-    gl.AttachShader(program, compile(GL_VERTEX_SHADER, vertex_shader));
-    gl.AttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_shader));
+    gl.AttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
+    gl.AttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
     gl.LinkProgram(program);
     GLint ok = 0;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
@@ -130,18 +157,52 @@ GLuint make_indices(const viewer::Gl& gl, const std::vector<std::uint32_t>& indi
     return ebo;
 }
 
+// One picture as a texture, premultiplied by its alpha (so that filtering does not darken its rim).
+GLuint upload_picture(const viewer::Gl& gl, const meko::raster::Image& picture)
+{
+    std::vector<std::uint8_t> rgba;
+    rgba.reserve(picture.pixels().size() * 4);
+    for (const meko::raster::Rgba p : picture.pixels()) {
+        for (const int c : {p.r, p.g, p.b}) rgba.push_back(static_cast<std::uint8_t>((c * p.a + 127) / 255));
+        rgba.push_back(p.a);
+    }
+    GLuint texture = 0;
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_2D, texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width(), picture.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  rgba.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
 // Everything on the GPU for one loaded world: the topology is uploaded once, positions every frame.
 struct GpuScene {
-    VertexStream particles, outline, obstacles;
+    VertexStream particles, outline, obstacles, sprites;
+    GLuint sprite_coords = 0, sprite_triangles = 0;
+    std::vector<GLuint> pictures; // one per RenderGeometry::textures entry
     GLuint fill = 0;
     GLuint springs[meko::spring_kind_count] = {};
     std::vector<GLint> obstacle_first;
     std::vector<GLsizei> obstacle_count;
 };
 
-GpuScene upload(const viewer::Gl& gl, const meko::RenderGeometry& g, const meko::Scene& scene)
+GpuScene upload(const viewer::Gl& gl, const meko::RenderGeometry& g, const meko::Scene& scene,
+                std::span<const meko::raster::Image> pictures)
 {
     GpuScene s;
+    // Sprites: positions every frame (attribute 0), texture coordinates once (attribute 1).
+    s.sprites = make_stream(gl, g.sprite_points, GL_DYNAMIC_DRAW);
+    gl.GenBuffers(1, &s.sprite_coords);
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.sprite_coords);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.sprite_coords.size() * sizeof(meko::Vec2)),
+                  g.sprite_coords.data(), GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 2, GL_DOUBLE, GL_FALSE, sizeof(meko::Vec2), nullptr);
+    s.sprite_triangles = make_indices(gl, g.sprite_indices);
+    for (const meko::raster::Image& picture : pictures) s.pictures.push_back(upload_picture(gl, picture));
     s.particles = make_stream(gl, g.particles, GL_DYNAMIC_DRAW);
     s.fill = make_indices(gl, g.fill_indices);
     for (int kind = 0; kind < meko::spring_kind_count; ++kind)
@@ -165,39 +226,86 @@ void update_positions(const viewer::Gl& gl, const GpuScene& s, const meko::Rende
     gl.BindBuffer(GL_ARRAY_BUFFER, s.outline.vbo);
     gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(g.outline.size() * sizeof(meko::Vec2)),
                      g.outline.data());
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.sprites.vbo);
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(g.sprite_points.size() * sizeof(meko::Vec2)),
+                     g.sprite_points.data());
 }
 
-void draw(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g, GLint color)
+// The two shader programs and their uniforms.
+struct Programs {
+    GLuint flat = 0, sprite = 0;
+    GLint color = -1, flat_transform = -1, sprite_transform = -1, picture = -1;
+};
+
+// Whether a body is drawn as its sprite: it has a picture, and sprites are on.
+bool as_sprite(const GpuScene& s, const meko::BodyRenderRange& body, bool sprites)
 {
+    return sprites && body.texture < s.pictures.size();
+}
+
+const void* index_offset(std::uint32_t first)
+{
+    return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t));
+}
+
+// Every textured body: its triangles (fill and skirt) with its picture, premultiplied "over".
+void draw_sprites(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g, const Programs& p)
+{
+    gl.UseProgram(p.sprite);
+    gl.Uniform1i(p.picture, 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl.BindVertexArray(s.sprites.vao);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.sprite_triangles);
+    for (const meko::BodyRenderRange& body : g.bodies) {
+        if (!as_sprite(s, body, true)) continue;
+        gl.BindTexture(GL_TEXTURE_2D, s.pictures[body.texture]);
+        gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(body.sprite_index_count), GL_UNSIGNED_INT,
+                        index_offset(body.first_sprite_index));
+    }
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.UseProgram(p.flat);
+}
+
+void draw(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g, const Programs& p,
+          bool sprites)
+{
+    const GLint color = p.color;
     gl.ClearColor(0.96f, 0.955f, 0.93f, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT);
     gl.Uniform4f(color, 0.27f, 0.27f, 0.3f, 1.0f);
     gl.BindVertexArray(s.obstacles.vao);
     for (std::size_t k = 0; k < s.obstacle_first.size(); ++k)
         gl.DrawArrays(GL_LINE_STRIP, s.obstacle_first[k], s.obstacle_count[k]);
+    if (sprites) draw_sprites(gl, s, g, p);
 
-    // Fill triangles and springs index the particle buffer; one draw call each for all bodies.
+    // Fill triangles and springs index the particle buffer: each body's range of each.
     gl.BindVertexArray(s.particles.vao);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.fill);
     // Colours from meko::palette, the table the editor and `meko bake --preview` draw with.
     const auto set_colour = [&](meko::palette::Colour c) {
         gl.Uniform4f(color, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
     };
-    set_colour(meko::palette::triangle_fill);
-    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.fill_indices.size()), GL_UNSIGNED_INT, nullptr);
-    for (int kind = meko::spring_kind_count - 1; kind >= 0; --kind) {
-        gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.springs[kind]);
-        set_colour(meko::palette::spring_colour(static_cast<meko::SpringKind>(kind)));
-        gl.DrawElements(GL_LINES, static_cast<GLsizei>(g.spring_indices[kind].size()), GL_UNSIGNED_INT,
-                        nullptr);
+    for (const meko::BodyRenderRange& body : g.bodies) {
+        if (as_sprite(s, body, sprites)) continue;
+        gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.fill);
+        set_colour(meko::palette::triangle_fill);
+        gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(body.fill_index_count), GL_UNSIGNED_INT,
+                        index_offset(body.first_fill_index));
+        for (int kind = meko::spring_kind_count - 1; kind >= 0; --kind) {
+            gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.springs[kind]);
+            set_colour(meko::palette::spring_colour(static_cast<meko::SpringKind>(kind)));
+            gl.DrawElements(GL_LINES, static_cast<GLsizei>(body.spring_index_count[kind]), GL_UNSIGNED_INT,
+                            index_offset(body.first_spring_index[kind]));
+        }
     }
 
     // The drawn outline (bent springs when a body keeps its perimeter or area): one loop per body.
     gl.BindVertexArray(s.outline.vao);
     gl.Uniform4f(color, 0.1f, 0.24f, 0.43f, 1.0f);
     for (const meko::BodyRenderRange& body : g.bodies)
-        gl.DrawArrays(GL_LINE_LOOP, static_cast<GLint>(body.first_outline_point),
-                      static_cast<GLsizei>(body.outline_point_count));
+        if (!as_sprite(s, body, sprites))
+            gl.DrawArrays(GL_LINE_LOOP, static_cast<GLint>(body.first_outline_point),
+                          static_cast<GLsizei>(body.outline_point_count));
 }
 
 void write_screenshot(const viewer::Gl& gl, int width, int height, const std::string& path)
@@ -234,6 +342,7 @@ std::pair<meko::Vec2, meko::Vec2> scene_bounds(const meko::Scene& scene, const m
 void set_camera(const viewer::Gl& gl, GLint transform, std::pair<meko::Vec2, meko::Vec2> bounds, int width,
                 int height)
 {
+    if (transform < 0) return;
     const meko::raster::Camera c = meko::raster::fit_camera(bounds.first, bounds.second, width, height, 20.0);
     const double sx = 2.0 * c.pixels_per_metre / width;
     const double sy = 2.0 * c.pixels_per_metre / height;
@@ -245,6 +354,7 @@ struct Controls {
     bool paused = false;
     bool step = false;
     bool reset = false;
+    bool sprites = true;
 };
 
 void on_key(GLFWwindow* window, int key, int, int action, int)
@@ -254,6 +364,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int)
     if (key == GLFW_KEY_SPACE) controls->paused = !controls->paused;
     if (key == GLFW_KEY_S) controls->step = true;
     if (key == GLFW_KEY_R) controls->reset = true;
+    if (key == GLFW_KEY_T) controls->sprites = !controls->sprites;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
 }
 
@@ -263,6 +374,12 @@ int run(const Options& options)
     meko::World world = meko::load_world(scene);
     meko::RenderGeometryBuilder geometry;
     geometry.add_world(world);
+    // The pictures of the textured bodies, each from its asset's folder.
+    const std::vector<meko::raster::Image> pictures =
+        options.sprites
+            ? meko::raster::read_textures(geometry.geometry().textures,
+                                          meko::raster::texture_folders(scene, world, geometry.geometry()))
+            : std::vector<meko::raster::Image>{};
 
     if (!glfwInit()) throw std::runtime_error("GLFW cannot initialise (no display?)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -280,16 +397,21 @@ int run(const Options& options)
     viewer::Gl gl{};
     if (!viewer::load_gl(gl, glfwGetProcAddress)) throw std::runtime_error("OpenGL 3.3 functions missing");
     Controls controls;
+    controls.sprites = options.sprites;
     glfwSetWindowUserPointer(window, &controls);
     glfwSetKeyCallback(window, on_key);
 
-    const GLuint program = compile_program(gl);
-    gl.UseProgram(program);
-    const GLint color = gl.GetUniformLocation(program, "color");
-    const GLint transform = gl.GetUniformLocation(program, "transform");
+    Programs programs;
+    programs.flat = compile_program(gl, vertex_shader, fragment_shader);
+    programs.sprite = compile_program(gl, sprite_vertex_shader, sprite_fragment_shader);
+    programs.color = gl.GetUniformLocation(programs.flat, "color");
+    programs.flat_transform = gl.GetUniformLocation(programs.flat, "transform");
+    programs.sprite_transform = gl.GetUniformLocation(programs.sprite, "transform");
+    programs.picture = gl.GetUniformLocation(programs.sprite, "picture");
+    gl.UseProgram(programs.flat);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    GpuScene gpu = upload(gl, geometry.geometry(), scene);
+    GpuScene gpu = upload(gl, geometry.geometry(), scene, pictures);
     const auto bounds = scene_bounds(scene, geometry.geometry());
 
     double last_time = glfwGetTime();
@@ -311,9 +433,12 @@ int run(const Options& options)
         int width = 0, height = 0;
         glfwGetFramebufferSize(window, &width, &height);
         gl.Viewport(0, 0, width, height);
-        set_camera(gl, transform, bounds, width, height);
+        gl.UseProgram(programs.sprite);
+        set_camera(gl, programs.sprite_transform, bounds, width, height);
+        gl.UseProgram(programs.flat);
+        set_camera(gl, programs.flat_transform, bounds, width, height);
         update_positions(gl, gpu, geometry.geometry());
-        draw(gl, gpu, geometry.geometry(), color);
+        draw(gl, gpu, geometry.geometry(), programs, controls.sprites);
         if (options.frames > 0 && frame >= options.frames) {
             if (!options.screenshot.empty()) write_screenshot(gl, width, height, options.screenshot);
             break;

@@ -1,6 +1,7 @@
 # meko_bake() re-bakes only what changed: configures a copy of bake_consumer/ against the installed
 # package (PREFIX) in WORK, builds it, then checks that a second build bakes nothing, that touching
-# one hull re-bakes that hull only, and that touching the meko executable re-bakes both.
+# one hull re-bakes that hull only, that touching the textured hull's picture re-bakes that hull and
+# copies the picture beside its asset, and that touching the meko executable re-bakes both.
 # Also given: SOURCE (bake_consumer/), BUILD_TYPE, CXX_FLAGS, LINKER_FLAGS.
 file(REMOVE_RECURSE "${WORK}")
 file(COPY "${SOURCE}/" DESTINATION "${WORK}/src")
@@ -30,7 +31,7 @@ endfunction()
 run("configure" ${CMAKE_COMMAND} -S "${WORK}/src" -B "${WORK}/build" -G Ninja "-DCMAKE_PREFIX_PATH=${PREFIX}"
     "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
 build("jelly;wedge")
-foreach(asset jelly.cdt.meko wedge.cdt.meko)
+foreach(asset jelly.cdt.meko wedge.cdt.meko jelly.png)
   if(NOT EXISTS "${WORK}/build/assets/${asset}")
     message(FATAL_ERROR "the build did not write assets/${asset}")
   endif()
@@ -41,6 +42,10 @@ build("")
 execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1)
 file(TOUCH "${WORK}/src/hulls/wedge.hull.json")
 build("wedge")
+build("")
+execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1)
+file(TOUCH "${WORK}/src/hulls/jelly.png")
+build("jelly")
 build("")
 execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1)
 file(TOUCH "${PREFIX}/bin/meko")

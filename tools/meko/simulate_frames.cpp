@@ -31,21 +31,6 @@ std::array<Vec2, 2> run_bounds(const Scene& scene, const RenderGeometry& geometr
     return raster::bounds_of(points);
 }
 
-// The folder each picture of the geometry is relative to: the asset file's of the first body that
-// shows it (bodies are added in the scene's order).
-std::vector<std::filesystem::path> picture_folders(const Scene& scene, const World& world,
-                                                   const RenderGeometry& geometry)
-{
-    std::vector<std::filesystem::path> folders(geometry.textures.size());
-    const std::span<const Body> bodies = world.bodies();
-    for (std::size_t b = 0; b < bodies.size() && b < scene.bodies.size(); ++b) {
-        const std::uint32_t texture = geometry.bodies[b].texture;
-        if (texture != no_texture && folders[texture].empty())
-            folders[texture] = resolve_asset_path(scene, scene.bodies[b]).parent_path();
-    }
-    return folders;
-}
-
 } // namespace
 
 void add_frame_options(CLI::App& sub, FrameOptions& options)
@@ -75,7 +60,7 @@ FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const 
     mImage = raster::Image(mWidth, mHeight);
     if (mOptions.no_sprites) return;
     const RenderGeometry& g = mGeometry.geometry();
-    mPictures = raster::read_textures(g.textures, picture_folders(scene, world, g));
+    mPictures = raster::read_textures(g.textures, raster::texture_folders(scene, world, g));
     for (const raster::Image& picture : mPictures) mPictureOf.push_back(&picture);
 }
 

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "meko/raster/image.hpp"
+#include "meko/render_geometry.hpp"
+#include "meko/scene.hpp"
 #include "meko/vec2.hpp"
 
 namespace meko::raster {
@@ -23,6 +25,12 @@ Rgba sample_bilinear(const Image& texture, Vec2 uv);
 // cover the pixels of its area once, without gaps or double blending. Deterministic.
 void fill_textured_triangles(Image& target, std::span<const Vec2> points, std::span<const Vec2> coords,
                              std::span<const std::uint32_t> indices, const Image& texture);
+
+// The folder each picture of a world's render geometry (RenderGeometryBuilder::add_world) is
+// relative to: the asset file's folder of the first body that shows it. The world's bodies must be
+// the scene's, in its order (as load_world makes them).
+std::vector<std::filesystem::path> texture_folders(const Scene& scene, const World& world,
+                                                   const RenderGeometry& geometry);
 
 // The pictures of a render geometry's textures (RenderGeometry::textures), read as PNG files:
 // picture k from folders[k] / references[k]. Throws meko::Error naming the file when one cannot be
