@@ -35,12 +35,13 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", action="append", required=True, help="LABEL=PATH of a meko_step_cost")
     parser.add_argument("--steps", type=int, default=1000)
+    parser.add_argument("--models", default=",".join(MODELS), help="comma-separated worlds to count (default: all)")
     parser.add_argument("--out", help="result file (JSON); printed when omitted")
     args = parser.parse_args()
     records = []
     for item in args.binary:
         label, _, path = item.partition("=")
-        for model in MODELS:
+        for model in args.models.split(","):
             base = instructions(path, 0, model)
             if base is None:
                 continue

@@ -54,12 +54,15 @@ public:
     std::span<const Vec2> hull_points() const { return mHullPoints; }
 
 private:
+    [[gnu::noinline]] void build_kept(std::span<const Vec2> particles, std::span<Vec2> out);
     std::vector<std::uint32_t> mHull;
     ShapeKeeping mKeeping = ShapeKeeping::none;
     int mSegments = default_segments_per_spring;
     HullShape mShape;
     std::vector<Vec2> mHullPoints;
     std::vector<double> mHeights;
+    std::vector<double> mBoxes;        // scratch of keep_outline_simple: 4 per hull spring
+    std::vector<std::uint32_t> mOrder; // its sweep order, kept between frames
 };
 
 // BodyRenderRange::texture of an untextured body.
@@ -135,15 +138,17 @@ private:
                     std::span<const AssetTriangle> triangles, std::vector<std::uint32_t> hull,
                     double skirt_width);
     void add_world_sprite(const World& world, BodyId id, BodyRenderRange& range, const AssetTexture& texture);
-    void update_sprite(std::size_t body);
+    void update_sprite(std::size_t sprite);
     int mSegments;
     std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
     std::vector<BodyId> mWorldIds;   // the world's bodies as laid out, in World::bodies() order
     bool mFollowsWorld = false;      // add_world was called since construction or clear()
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
-    // Per body, like mOutlines: what a textured body's skirt is extruded from each frame, its hull loop
-    // (body-local particle indices; empty when untextured) and its width (m, scaled to the body).
+    // The textured bodies only (an untextured body costs nothing here): each one's builder body index,
+    // and what its skirt is extruded from each frame, its hull loop (body-local particle indices) and
+    // width (m, scaled to the body).
+    std::vector<std::uint32_t> mSpriteBodies;
     std::vector<std::vector<std::uint32_t>> mSkirtHulls;
     std::vector<double> mSkirtWidths;
 };

@@ -63,6 +63,9 @@ BodyOutline::BodyOutline(std::vector<std::uint32_t> hull, HullShape shape, Shape
     mShape = std::move(shape);
     mHullPoints.resize(mHull.size());
     mHeights.resize(mHull.size());
+    mBoxes.resize(4 * mHull.size());
+    mOrder.resize(mHull.size());
+    for (std::size_t k = 0; k < mOrder.size(); ++k) mOrder[k] = static_cast<std::uint32_t>(k);
 }
 
 void BodyOutline::build(std::span<const Vec2> particles, std::span<Vec2> out)
@@ -71,10 +74,16 @@ void BodyOutline::build(std::span<const Vec2> particles, std::span<Vec2> out)
         for (std::size_t k = 0; k < mHull.size(); ++k) out[k] = particles[mHull[k]];
         return;
     }
+    build_kept(particles, out);
+}
+
+// Out of line, so that the plain copy above pays nothing for the kept outline's frame set-up.
+void BodyOutline::build_kept(std::span<const Vec2> particles, std::span<Vec2> out)
+{
     for (std::size_t k = 0; k < mHull.size(); ++k) mHullPoints[k] = particles[mHull[k]];
     compute_bend_heights(mKeeping, mHullPoints, mShape, mHeights);
     const bool exact_area = mKeeping == ShapeKeeping::area;
-    keep_outline_simple(mHullPoints, mHeights, outline_height_scale(mSegments, exact_area));
+    keep_outline_simple(mHullPoints, mHeights, outline_height_scale(mSegments, exact_area), mBoxes, mOrder);
     tessellate_outline(mHullPoints, mHeights, mSegments, exact_area, out);
 }
 

@@ -41,14 +41,12 @@ std::size_t RenderGeometryBuilder::add_body(const Asset& asset, double scale, Sh
     range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
     range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
     g.outline.resize(g.outline.size() + outline.point_count());
-    mSkirtHulls.emplace_back();
-    mSkirtWidths.push_back(0.0);
     range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
     range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
     if (asset.texture.textured())
         add_sprite(range, asset.texture, asset.triangles, asset.hull, asset.texture.skirt * scale);
     g.bodies.push_back(range);
-    if (range.sprite_point_count != 0) update_sprite(g.bodies.size() - 1); // drawn at rest until updated
+    if (range.sprite_point_count != 0) update_sprite(mSpriteBodies.size() - 1); // at rest until updated
     return mOutlines.size() - 1;
 }
 
@@ -59,7 +57,10 @@ void RenderGeometryBuilder::update_body(std::size_t body, std::span<const Vec2> 
     mOutlines[body].build(
         particles,
         std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
-    if (range.sprite_point_count != 0) update_sprite(body);
+    if (range.sprite_point_count == 0) return;
+    const auto sprite =
+        std::find(mSpriteBodies.begin(), mSpriteBodies.end(), static_cast<std::uint32_t>(body));
+    update_sprite(static_cast<std::size_t>(sprite - mSpriteBodies.begin()));
 }
 
 void RenderGeometryBuilder::clear()
@@ -74,6 +75,7 @@ void RenderGeometryBuilder::clear()
     mGeometry.sprite_indices.clear();
     mGeometry.textures.clear();
     mOutlines.clear();
+    mSpriteBodies.clear();
     mSkirtHulls.clear();
     mSkirtWidths.clear();
     mFirstWorldBody = 0;

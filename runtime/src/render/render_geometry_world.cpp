@@ -64,8 +64,6 @@ void RenderGeometryBuilder::add_world(const World& world)
         range.first_outline_point = static_cast<std::uint32_t>(g.outline.size());
         range.outline_point_count = static_cast<std::uint32_t>(outline.point_count());
         g.outline.resize(g.outline.size() + outline.point_count());
-        mSkirtHulls.emplace_back();
-        mSkirtWidths.push_back(0.0);
         range.first_sprite_point = static_cast<std::uint32_t>(g.sprite_points.size());
         range.first_sprite_index = static_cast<std::uint32_t>(g.sprite_indices.size());
         if (const AssetTexture* texture = world.texture(id)) add_world_sprite(world, id, range, *texture);
@@ -95,8 +93,9 @@ void RenderGeometryBuilder::update(const World& world)
         mOutlines[index].build(
             std::span<const Vec2>(out, range.particle_count),
             std::span(mGeometry.outline).subspan(range.first_outline_point, range.outline_point_count));
-        if (range.sprite_point_count != 0) update_sprite(index);
     }
+    for (std::size_t sprite = 0; sprite < mSpriteBodies.size(); ++sprite)
+        if (mSpriteBodies[sprite] >= mFirstWorldBody) update_sprite(sprite);
 }
 
 void RenderGeometryBuilder::add_world_sprite(const World& world, BodyId id, BodyRenderRange& range,
@@ -137,8 +136,12 @@ void RenderGeometryBuilder::remove_bodies_from(std::size_t first)
     g.sprite_indices.resize(range.first_sprite_index);
     g.bodies.resize(first);
     mOutlines.erase(mOutlines.begin() + static_cast<std::ptrdiff_t>(first), mOutlines.end());
-    mSkirtHulls.erase(mSkirtHulls.begin() + static_cast<std::ptrdiff_t>(first), mSkirtHulls.end());
-    mSkirtWidths.erase(mSkirtWidths.begin() + static_cast<std::ptrdiff_t>(first), mSkirtWidths.end());
+    // Sprites are added in body order: the ones of bodies first.. are the last ones.
+    std::size_t kept = 0;
+    while (kept < mSpriteBodies.size() && mSpriteBodies[kept] < first) ++kept;
+    mSpriteBodies.resize(kept);
+    mSkirtHulls.resize(kept);
+    mSkirtWidths.resize(kept);
 }
 
 } // namespace meko

@@ -349,9 +349,43 @@ double meeting_margin(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double chords)
     return 1e-9 * chords + 64.0 * std::numeric_limits<double>::epsilon() * extent;
 }
 
+// Springs k < j, not next to each other, whose bends' boxes overlap: drawn straight when their
+// chords touch (a folded hull), else both bends lowered by one factor until their regions are apart.
+void separate_bends(std::span<const Vec2> hull_points, std::span<double> heights, std::size_t k,
+                    std::size_t j)
+{
+    const std::size_t n = hull_points.size();
+    const Vec2 a = hull_points[k], b = next_point(hull_points, k);
+    const Vec2 c = hull_points[j], d = next_point(hull_points, j);
+    const double chord_k = length(b - a), chord_j = length(d - c);
+    if (chord_k == 0.0 || chord_j == 0.0) return;
+    if (j == drawn_neighbour(hull_points, k, 1) || j == drawn_neighbour(hull_points, k, n - 1)) return;
+    const double margin = meeting_margin(a, b, c, d, chord_k + chord_j);
+    const auto region_k = [&](double factor) { return bend_region(a, b, chord_k, factor * heights[k]); };
+    const auto region_j = [&](double factor) { return bend_region(c, d, chord_j, factor * heights[j]); };
+    if (!boxes_meet(box_of(region_k(1.0)), box_of(region_j(1.0)), margin)) return;
+    if (segments_touch(a, b, c, d)) {
+        heights[k] = heights[j] = 0.0;
+        return;
+    }
+    const double total = std::fabs(heights[k]) + std::fabs(heights[j]);
+    if (total == 0.0 || !regions_meet(region_k(1.0), region_j(1.0), margin)) return;
+    // Each region lies within its height of its chord: below gap_fill of the distance together
+    // they are apart. Between that and 1, the largest factor found apart.
+    double apart = std::min(1.0, gap_fill * chord_distance(hull_points, k, j) / total);
+    double meet = 1.0;
+    for (int i = 0; i < 10; ++i) {
+        const double factor = 0.5 * (apart + meet);
+        (regions_meet(region_k(factor), region_j(factor), margin) ? meet : apart) = factor;
+    }
+    heights[k] *= apart;
+    heights[j] *= apart;
+}
+
 } // namespace
 
-void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale)
+void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale,
+                         std::span<double> boxes, std::span<std::uint32_t> order)
 {
     const std::size_t n = hull_points.size();
     const auto start = [&](std::size_t k) { return hull_points[k]; };
@@ -373,10 +407,12 @@ void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> he
         const std::size_t j = drawn_neighbour(hull_points, k, n - 1);
         if (j == k) continue;
         const Vec2 before = start(j), at = start(k), after = end(k);
-        if (orientation(before, at, after) == 0 && dot(at - before, after - at) < 0.0) {
+        // (The cheap test first: only a spring turning back can fold onto the one before it.)
+        if (dot(at - before, after - at) < 0.0 && orientation(before, at, after) == 0) {
             heights[j] = heights[k] = 0.0;
             continue;
         }
+        if (heights[k] == 0.0 && heights[j] == 0.0) continue; // two straight springs fit any corner
         const double left = inside_angle(before, at, after);
         const double right = two_pi - left;
         const double chord_j = chord_of(j);
@@ -402,41 +438,32 @@ void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> he
     }
     // Springs that are not next to each other: chords that touch (a folded hull) are drawn straight;
     // bends whose regions meet are lowered together, by the same factor, until they are apart.
-    // Heights only ever go down, and the regions shrink with them, so a pair found apart stays apart.
+    // Heights only ever go down, and the regions shrink with them, so a pair found apart stays apart
+    // (and boxes taken before any lowering stay around the regions: the sweep may use them).
     for (std::size_t k = 0; k < n; ++k) {
         const double chord_k = chord_of(k);
-        if (chord_k == 0.0) continue;
-        const std::size_t next = drawn_neighbour(hull_points, k, 1);
-        const std::size_t previous = drawn_neighbour(hull_points, k, n - 1);
+        // Grown by the spring's share of any pair's meeting margin (meeting_margin is below the sum).
         const Vec2 a = start(k), b = end(k);
-        for (std::size_t j = k + 1; j < n; ++j) {
-            const double chord_j = chord_of(j);
-            if (chord_j == 0.0 || j == next || j == previous) continue;
-            const Vec2 c = start(j), d = end(j);
-            const double margin = meeting_margin(a, b, c, d, chord_k + chord_j);
-            const auto region_k = [&](double factor) {
-                return bend_region(a, b, chord_k, factor * heights[k]);
-            };
-            const auto region_j = [&](double factor) {
-                return bend_region(c, d, chord_j, factor * heights[j]);
-            };
-            if (!boxes_meet(box_of(region_k(1.0)), box_of(region_j(1.0)), margin)) continue;
-            if (segments_touch(a, b, c, d)) {
-                heights[k] = heights[j] = 0.0;
-                continue;
-            }
-            const double total = std::fabs(heights[k]) + std::fabs(heights[j]);
-            if (total == 0.0 || !regions_meet(region_k(1.0), region_j(1.0), margin)) continue;
-            // Each region lies within its height of its chord: below gap_fill of the distance
-            // together they are apart. Between that and 1, the largest factor found apart.
-            double apart = std::min(1.0, gap_fill * chord_distance(hull_points, k, j) / total);
-            double meet = 1.0;
-            for (int i = 0; i < 10; ++i) {
-                const double factor = 0.5 * (apart + meet);
-                (regions_meet(region_k(factor), region_j(factor), margin) ? meet : apart) = factor;
-            }
-            heights[k] *= apart;
-            heights[j] *= apart;
+        const double grow = meeting_margin(a, b, a, b, 2.0 * chord_k);
+        const auto b_k =
+            box_of(bend_region(a, b, chord_k == 0.0 ? 1.0 : chord_k, chord_k == 0.0 ? 0.0 : heights[k]));
+        boxes[4 * k] = b_k.lo.x - grow;
+        boxes[4 * k + 1] = b_k.lo.y - grow;
+        boxes[4 * k + 2] = b_k.hi.x + grow;
+        boxes[4 * k + 3] = b_k.hi.y + grow;
+    }
+    // Insertion sort by the boxes' left edges: last frame's order is nearly right.
+    for (std::size_t i = 1; i < n; ++i) {
+        const std::uint32_t moving = order[i];
+        std::size_t at = i;
+        for (; at > 0 && boxes[4 * order[at - 1]] > boxes[4 * moving]; --at) order[at] = order[at - 1];
+        order[at] = moving;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t m = i + 1; m < n && boxes[4 * order[m]] <= boxes[4 * order[i] + 2]; ++m) {
+            const std::size_t k = std::min(order[i], order[m]), j = std::max(order[i], order[m]);
+            if (boxes[4 * j + 1] > boxes[4 * k + 3] || boxes[4 * k + 1] > boxes[4 * j + 3]) continue;
+            separate_bends(hull_points, heights, k, j);
         }
     }
     for (double& height : heights) height /= height_scale;

@@ -89,18 +89,19 @@ void RenderGeometryBuilder::add_sprite(BodyRenderRange& range, const AssetTextur
         g.sprite_indices.insert(g.sprite_indices.end(), {a, outer_a, outer_b, a, outer_b, b});
     }
     range.sprite_index_count = static_cast<std::uint32_t>(g.sprite_indices.size()) - range.first_sprite_index;
-    mSkirtHulls.back() = std::move(hull);
-    mSkirtWidths.back() = skirt_width;
+    mSpriteBodies.push_back(static_cast<std::uint32_t>(g.bodies.size())); // the body being added
+    mSkirtHulls.push_back(std::move(hull));
+    mSkirtWidths.push_back(skirt_width);
 }
 
-void RenderGeometryBuilder::update_sprite(std::size_t body)
+void RenderGeometryBuilder::update_sprite(std::size_t sprite)
 {
-    const BodyRenderRange& range = mGeometry.bodies[body];
+    const BodyRenderRange& range = mGeometry.bodies[mSpriteBodies[sprite]];
     const std::span<const Vec2> particles(mGeometry.particles.data() + range.first_particle,
                                           range.particle_count);
     Vec2* out = mGeometry.sprite_points.data() + range.first_sprite_point;
     std::copy(particles.begin(), particles.end(), out);
-    extrude(particles, mSkirtHulls[body], mSkirtWidths[body], true, out + range.particle_count);
+    extrude(particles, mSkirtHulls[sprite], mSkirtWidths[sprite], true, out + range.particle_count);
 }
 
 } // namespace meko

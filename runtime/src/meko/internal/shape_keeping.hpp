@@ -3,6 +3,7 @@
 // Perimeter and area keeping's geometry (the source paper's sections 6 and 7, docs/paper.md), behind
 // BodyOutline. Internal: not installed; tests reach it through meko::runtime_internal.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -52,9 +53,12 @@ double outline_height_scale(int segments, bool exact_area);
 // each other, when the quadrilaterals they lie in meet, are lowered by one factor until they are
 // apart. Where the hull polygon itself is not simple (two springs not next to each other touch,
 // or a spring folds back onto the next) the springs involved are drawn straight.
-// docs/rendering.md gives the reasons. No allocation; quadratic in the hull's length with a
-// bounding-box test first.
-void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale);
+// docs/rendering.md gives the reasons. No allocation: `boxes` (4 per spring) and `order` (one per
+// spring, kept between calls: last frame's order makes this one's sort nearly free) are the
+// caller's scratch. Springs not next to each other are paired by a sweep over their bends'
+// bounding boxes, so only springs whose boxes overlap are compared.
+void keep_outline_simple(std::span<const Vec2> hull_points, std::span<double> heights, double height_scale,
+                         std::span<double> boxes, std::span<std::uint32_t> order);
 
 // Writes a closed outline: for hull spring k, hull point k followed by segments - 1 points on the
 // spring's parabola of signed height heights[k] (> 0 to the right of the spring's direction, i.e.
