@@ -286,6 +286,23 @@ void BM_AssetLoadBinary(benchmark::State& state)
 }
 BENCHMARK(BM_AssetLoadBinary)->Arg(8)->Arg(64)->Arg(256);
 
+// The same with a picture: a texture coordinate per particle (TXTR and TXUV). Target: 1 GB/s too.
+void BM_AssetLoadBinaryTextured(benchmark::State& state)
+{
+    meko::Asset asset = grid_asset(static_cast<std::uint32_t>(state.range(0)), true);
+    asset.texture.image = "grid.png";
+    asset.texture.width = asset.texture.height = 512;
+    asset.texture.metres_per_pixel = 0.01;
+    asset.texture.skirt = 0.02;
+    for (const meko::Vec2 p : asset.positions)
+        asset.texture.coords.push_back({0.5 + p.x / 5.12, 0.5 - p.y / 5.12});
+    const auto bytes = meko::encode_asset_binary(asset);
+    for (auto _ : state) benchmark::DoNotOptimize(meko::decode_asset_binary(bytes, "bench"));
+    state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
+    state.counters["file_bytes"] = static_cast<double>(bytes.size());
+}
+BENCHMARK(BM_AssetLoadBinaryTextured)->Arg(8)->Arg(64)->Arg(256);
+
 // Decoding the same body as .meko.json text, in MB/s.
 void BM_AssetLoadJson(benchmark::State& state)
 {

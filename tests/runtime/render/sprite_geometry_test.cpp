@@ -27,7 +27,8 @@ meko::Asset textured_square()
     asset.texture.width = asset.texture.height = 40;
     asset.texture.metres_per_pixel = 0.05;
     asset.texture.skirt = 0.1;
-    for (const Vec2 p : asset.positions) asset.texture.coords.push_back({(p.x + 1.0) / 2.0, (1.0 - p.y) / 2.0});
+    for (const Vec2 p : asset.positions)
+        asset.texture.coords.push_back({(p.x + 1.0) / 2.0, (1.0 - p.y) / 2.0});
     return asset;
 }
 
