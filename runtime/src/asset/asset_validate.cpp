@@ -370,7 +370,7 @@ private:
                                        std::to_string(a.positions.size()) + " particles");
         // A fast pass; the field names are only built once it has found a problem.
         bool finite = true;
-        for (const Vec2 uv : t.coords) finite &= is_finite(uv.x) & is_finite(uv.y);
+        for (const Vec2 uv : t.coords) finite = finite && is_finite(uv.x) && is_finite(uv.y);
         if (finite) return;
         for (std::size_t k = 0; k < t.coords.size(); ++k) {
             check_finite(t.coords[k].x, detail::index_path("texture.coords", k) + "[0]");
