@@ -146,23 +146,27 @@ std::array<Vec2, 4> bend_box(std::span<const Vec2> points, std::size_t k, double
     return {a, b, b + up, a + up};
 }
 
+// Whether two quadrilaterals' projections onto `axis` are more than `margin` apart (in units of the
+// axis's length); a zero axis separates nothing.
+bool apart_along(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q, Vec2 axis, double margin)
+{
+    if (length_squared(axis) == 0.0) return false;
+    double p_lo = dot(p[0], axis), p_hi = p_lo, q_lo = dot(q[0], axis), q_hi = q_lo;
+    for (int i = 1; i < 4; ++i) {
+        p_lo = std::min(p_lo, dot(p[i], axis));
+        p_hi = std::max(p_hi, dot(p[i], axis));
+        q_lo = std::min(q_lo, dot(q[i], axis));
+        q_hi = std::max(q_hi, dot(q[i], axis));
+    }
+    return p_hi + margin < q_lo || q_hi + margin < p_lo;
+}
+
 // Separating-axis test of two rectangles (either may be flat).
 bool boxes_overlap(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q)
 {
-    const auto separated_along = [&](Vec2 axis) {
-        if (length_squared(axis) == 0.0) return false;
-        double p_lo = dot(p[0], axis), p_hi = p_lo, q_lo = dot(q[0], axis), q_hi = q_lo;
-        for (int i = 1; i < 4; ++i) {
-            p_lo = std::min(p_lo, dot(p[i], axis));
-            p_hi = std::max(p_hi, dot(p[i], axis));
-            q_lo = std::min(q_lo, dot(q[i], axis));
-            q_hi = std::max(q_hi, dot(q[i], axis));
-        }
-        return p_hi < q_lo || q_hi < p_lo;
-    };
     for (const auto* box : {&p, &q}) {
         const Vec2 along = (*box)[1] - (*box)[0];
-        if (separated_along(along) || separated_along(perp(along))) return false;
+        if (apart_along(p, q, along, 0.0) || apart_along(p, q, perp(along), 0.0)) return false;
     }
     return true;
 }
@@ -300,22 +304,12 @@ std::array<Vec2, 4> bend_region(Vec2 a, Vec2 b, double chord, double height)
 // their edges' normals; either may be flat).
 bool regions_meet(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q, double margin)
 {
-    const auto separated_along = [&](Vec2 edge) {
-        const double norm = length(edge);
-        if (norm == 0.0) return false;
-        const Vec2 axis = perp(edge) / norm;
-        double p_lo = dot(p[0], axis), p_hi = p_lo, q_lo = dot(q[0], axis), q_hi = q_lo;
-        for (int i = 1; i < 4; ++i) {
-            p_lo = std::min(p_lo, dot(p[i], axis));
-            p_hi = std::max(p_hi, dot(p[i], axis));
-            q_lo = std::min(q_lo, dot(q[i], axis));
-            q_hi = std::max(q_hi, dot(q[i], axis));
-        }
-        return p_hi + margin < q_lo || q_hi + margin < p_lo;
-    };
     for (const auto* region : {&p, &q})
-        for (int i = 0; i < 4; ++i)
-            if (separated_along((*region)[(i + 1) % 4] - (*region)[i])) return false;
+        for (int i = 0; i < 4; ++i) {
+            const Vec2 edge = (*region)[(i + 1) % 4] - (*region)[i];
+            const double norm = length(edge);
+            if (norm > 0.0 && apart_along(p, q, perp(edge) / norm, margin)) return false;
+        }
     return true;
 }
 
