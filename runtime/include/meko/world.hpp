@@ -7,22 +7,13 @@
 #include <span>
 
 #include "meko/asset.hpp"
+#include "meko/body_id.hpp"
+#include "meko/joint.hpp"
 #include "meko/obstacle.hpp"
 #include "meko/vec2.hpp"
 #include "meko/world_def.hpp"
 
 namespace meko {
-
-// Handle of a body: a slot in its world's table, the slot's generation when the body was added, and
-// the world's own number (Box2D v3's model). destroy_body() ends the generation, so an id kept after
-// it is recognised as stale, and an id from another world as foreign; both make the world throw
-// meko::Error. BodyId{} is no body's id.
-struct BodyId {
-    std::uint32_t slot = 0;
-    std::uint32_t generation = 0; // 0: no body (generations start at 1)
-    std::uint32_t world = 0;      // 0: no world (worlds are numbered from 1)
-    friend constexpr bool operator==(BodyId, BodyId) = default;
-};
 
 // How to place a baked asset in a world (Box2D-style definition with defaults).
 struct BodyDef {
@@ -41,6 +32,10 @@ struct BodyDef {
     std::optional<double> pressure;
     std::optional<double> shape_stiffness;
     std::optional<double> shape_linear;
+    // Tearing: an internal (non-hull) spring whose strain (length - rest) / rest exceeds this is
+    // removed, with the fill triangles on it, and listed in World::torn_springs(); 0: never tears.
+    double tear_strain = 0.0;
+    Plasticity plasticity; // dents that stay (joint.hpp); off by default
 };
 
 // A body's definition with every field at its default.
@@ -71,6 +66,8 @@ struct Body {
     std::uint32_t category = default_category;       // collision filter bits (see BodyDef)
     std::uint32_t mask = default_mask;
     BodyModel model; // pressure and shape matching in use (the asset's, overridden by the BodyDef)
+    double tear_strain = 0.0; // see BodyDef
+    Plasticity plasticity;
 };
 
 // Axis-aligned bounding box (m).
@@ -129,12 +126,52 @@ public:
     BodyId add_body(const Asset& asset, const BodyDef& def = default_body_def());
     // Removes a body: its particles, springs, hull and triangles leave the arrays, the bodies after it
     // move down (Body ranges, particle and spring indices, positions in bodies()), the bodies it
-    // touched wake, and its slot is kept for the next add_body() with a new generation.
+    // touched wake, and its slot is kept for the next add_body() with a new generation. Its
+    // attachments, drags and pins go with it (their ids become stale; they are not listed as broken).
     void destroy_body(BodyId body);
     // Whether `body` names a body of this world now (not destroyed, not another world's, not null).
     bool is_valid(BodyId body) const;
     // Adds a static obstacle polyline (>= 2 points, m); returns the index of its first segment.
     std::size_t add_obstacle(std::span<const Vec2> polyline);
+
+    // Attachments (joint.hpp): adds one between two ends and returns its id. Throws meko::Error on a
+    // bad definition (a stale body, a particle or triangle out of range, weights not summing to 1,
+    // negative coefficients, two world points). The bodies it joins wake; the substeps are chosen
+    // again, counting its stiffness.
+    AttachmentId add_attachment(const AttachmentDef& def);
+    void destroy_attachment(AttachmentId attachment);
+    bool is_valid(AttachmentId attachment) const;
+    // Its rest length (m), current length (m) and the magnitude of its force at the last evaluation (N).
+    double attachment_rest_length(AttachmentId attachment) const;
+    double attachment_length(AttachmentId attachment) const;
+    double attachment_force(AttachmentId attachment) const;
+    // Where an end is now (m).
+    Vec2 attachment_point(AttachmentId attachment, int end) const; // end 0: a, 1: b
+    std::size_t attachment_count() const;
+
+    // Dragging: grabs the body at `point` (the fill triangle under it, else its nearest particle) with
+    // a capped soft spring toward a target that starts at `point`; returns the drag's attachment id.
+    AttachmentId add_drag(BodyId body, Vec2 point, const DragDef& def = default_drag_def());
+    void move_drag(AttachmentId drag, Vec2 target);
+    void end_drag(AttachmentId drag); // destroy_attachment
+
+    // Pins: a particle (the body's own index) moved kinematically to a target. move_pin() sets the
+    // target for the end of the next step (step(), advance(), or the first step update() takes); the
+    // particle moves there in a straight line over its substeps, with that velocity, every
+    // integrator treating it as infinitely heavy. Throws meko::Error on a particle already pinned.
+    PinId add_pin(BodyId body, std::uint32_t particle);
+    PinId add_pin(BodyId body, std::uint32_t particle, Vec2 target);
+    void move_pin(PinId pin, Vec2 target);
+    Vec2 pin_target(PinId pin) const;
+    void destroy_pin(PinId pin);
+    bool is_valid(PinId pin) const;
+    std::size_t pin_count() const;
+
+    // What the last step()/advance()/update() call broke or tore (cleared when the next one starts).
+    std::span<const AttachmentBreak> broken_attachments() const;
+    std::span<const TornSpring> torn_springs() const;
+    // Counts changes of the bodies' springs and triangles (tearing): renderers rebuild what they keep.
+    std::uint64_t topology_version() const;
 
     // Advances by one fixed step: substeps() integrator steps of dt / substeps().
     void step();
