@@ -10,6 +10,46 @@
 namespace meko::format_test {
 namespace {
 
+void expect_same_end(const AttachmentPoint& a, const AttachmentPoint& b)
+{
+    EXPECT_EQ(a.particle, b.particle);
+    EXPECT_EQ(a.triangle, b.triangle);
+    EXPECT_EQ(a.weights, b.weights);
+    EXPECT_EQ(a.point, b.point);
+}
+
+void expect_same_attachments(const Scene& a, const Scene& b)
+{
+    ASSERT_EQ(a.attachments.size(), b.attachments.size());
+    for (std::size_t k = 0; k < a.attachments.size(); ++k) {
+        const SceneAttachment &x = a.attachments[k], &y = b.attachments[k];
+        EXPECT_EQ(x.bodies, y.bodies);
+        expect_same_end(x.def.a, y.def.a);
+        expect_same_end(x.def.b, y.def.b);
+        EXPECT_EQ(x.def.kind, y.def.kind);
+        EXPECT_EQ(x.def.rest_length, y.def.rest_length);
+        EXPECT_EQ(x.def.stiffness, y.def.stiffness);
+        EXPECT_EQ(x.def.damping, y.def.damping);
+        EXPECT_EQ(x.def.frequency, y.def.frequency);
+        EXPECT_EQ(x.def.damping_ratio, y.def.damping_ratio);
+        EXPECT_EQ(x.def.max_force, y.def.max_force);
+    }
+}
+
+void expect_same_holding(const SceneBody& x, const SceneBody& y)
+{
+    EXPECT_EQ(x.def.tear_strain, y.def.tear_strain);
+    EXPECT_EQ(x.def.plasticity.yield_strain, y.def.plasticity.yield_strain);
+    EXPECT_EQ(x.def.plasticity.creep, y.def.plasticity.creep);
+    EXPECT_EQ(x.def.plasticity.limit, y.def.plasticity.limit);
+    ASSERT_EQ(x.pins.size(), y.pins.size());
+    for (std::size_t p = 0; p < x.pins.size(); ++p) {
+        EXPECT_EQ(x.pins[p].particle, y.pins[p].particle);
+        EXPECT_EQ(x.pins[p].target, y.pins[p].target);
+    }
+    EXPECT_EQ(x.torque, y.torque);
+}
+
 void expect_same_scene(const Scene& a, const Scene& b)
 {
     EXPECT_EQ(a.world.gravity, b.world.gravity);
@@ -41,7 +81,9 @@ void expect_same_scene(const Scene& a, const Scene& b)
         EXPECT_EQ(x.def.pressure, y.def.pressure);
         EXPECT_EQ(x.def.shape_stiffness, y.def.shape_stiffness);
         EXPECT_EQ(x.def.shape_linear, y.def.shape_linear);
+        expect_same_holding(x, y);
     }
+    expect_same_attachments(a, b);
 }
 
 TEST(SceneFile, LoadsTheDocumentedExample)
@@ -140,9 +182,75 @@ TEST(SceneFile, RoundTripsEveryField)
         if (k > 0) b.def.pressure = 100.0 * k;
         if (k != 1) b.def.shape_stiffness = 0.25 * k;
         if (k == 2) b.def.shape_linear = 0.75;
+        if (k > 0) b.def.tear_strain = 0.125 * k;
+        if (k == 1) b.def.plasticity = {0.05, 3.0, 0.25};
+        if (k == 2) b.pins = {{7, std::nullopt}, {2, Vec2{-1.5, 1.0 / 3.0}}};
+        if (k != 1) b.torque = k == 0 ? 2.5 : -0.75;
         s.bodies.push_back(b);
     }
+    AttachmentDef spring;
+    spring.a = particle_point({}, 3);
+    spring.b = triangle_point({}, 5, {0.2, 0.3, 0.5});
+    spring.rest_length = 0.0;
+    spring.stiffness = 800.0;
+    spring.damping = 4.0;
+    spring.max_force = 250.0;
+    AttachmentDef rope;
+    rope.a = world_point({-2.0, 7.25});
+    rope.b = particle_point({}, 0);
+    rope.kind = AttachmentKind::rope;
+    rope.frequency = 3.0;
+    rope.damping_ratio = 0.5;
+    s.attachments = {{spring, {0u, 2u}}, {rope, {std::nullopt, 1u}}};
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
+}
+
+TEST(SceneFile, LoadsTheDocumentedJointsExample)
+{
+    const Scene s = read_scene(data_path("scenes/joints.scene.json"));
+    ASSERT_EQ(s.bodies.size(), 2u);
+    EXPECT_EQ(s.bodies[0].def.tear_strain, 0.5);
+    ASSERT_EQ(s.bodies[0].pins.size(), 2u);
+    EXPECT_EQ(s.bodies[0].pins[0].particle, 3u);
+    EXPECT_EQ(s.bodies[0].pins[0].target, std::nullopt);
+    EXPECT_EQ(s.bodies[0].pins[1].target, (Vec2{0.5, 3.5}));
+    EXPECT_EQ(s.bodies[1].def.plasticity.yield_strain, 0.05);
+    EXPECT_EQ(s.bodies[1].def.plasticity.creep, 2.0);
+    EXPECT_EQ(s.bodies[1].def.plasticity.limit, 0.3);
+    EXPECT_EQ(s.bodies[1].torque, -1.5);
+    EXPECT_EQ(s.bodies[1].def.tear_strain, 0.0);
+    ASSERT_EQ(s.attachments.size(), 2u);
+    const SceneAttachment& spring = s.attachments[0];
+    EXPECT_EQ(spring.bodies[0], 0u);
+    EXPECT_EQ(spring.bodies[1], 1u);
+    EXPECT_EQ(spring.def.a.particle, 0u);
+    EXPECT_EQ(spring.def.a.triangle, no_triangle);
+    EXPECT_EQ(spring.def.b.triangle, 1u);
+    EXPECT_EQ(spring.def.b.weights, (std::array<double, 3>{0.25, 0.25, 0.5}));
+    EXPECT_EQ(spring.def.kind, AttachmentKind::spring);
+    EXPECT_EQ(spring.def.rest_length, 0.5);
+    EXPECT_EQ(spring.def.stiffness, 400.0);
+    EXPECT_EQ(spring.def.damping, 2.0);
+    EXPECT_EQ(spring.def.max_force, 150.0);
+    const SceneAttachment& rope = s.attachments[1];
+    EXPECT_EQ(rope.bodies[0], 1u);
+    EXPECT_EQ(rope.bodies[1], std::nullopt);
+    EXPECT_EQ(rope.def.b.point, (Vec2{3.0, 1.0}));
+    EXPECT_EQ(rope.def.kind, AttachmentKind::rope);
+    EXPECT_EQ(rope.def.rest_length, std::nullopt); // the ends' distance when added
+    EXPECT_EQ(rope.def.frequency, 4.0);
+    EXPECT_EQ(rope.def.damping_ratio, 0.7);
+    EXPECT_EQ(rope.def.stiffness, 0.0);
+    EXPECT_EQ(rope.def.max_force, std::numeric_limits<double>::infinity()); // unbreakable
+    EXPECT_EQ(encode_scene_json(s), read_text(data_path("scenes/joints.scene.json")));
+}
+
+TEST(SceneFile, ScenesWithoutJointsEncodeNoJointKeys)
+{
+    // Defaults are left out, so a scene written before attachments existed reads and writes as before.
+    const std::string text = encode_scene_json(read_scene(data_path("scenes/minimal.scene.json")));
+    for (const char* key : {"attachments", "pins", "tear_strain", "plasticity", "torque"})
+        EXPECT_EQ(text.find(key), std::string::npos) << key;
 }
 
 TEST(SceneFile, ContactSwitchesAndFilterBitsAreRead)
@@ -274,6 +382,126 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
         {scene_text("", R"({"asset": "a.meko", "mask": "0xff"})"),
          "bodies[0].mask: expected an integer, got a string"},
         {scene_text(R"("gravity": [0, 1e400])"), "invalid JSON: number overflow parsing '1e400'"},
+        {scene_text("", R"({"asset": "a.meko", "tear_strain": -0.1})"),
+         "bodies[0].tear_strain: must be >= 0, got -0.1"},
+        {scene_text("", R"({"asset": "a.meko", "plasticity": 0.1})"),
+         "bodies[0].plasticity: expected an object, got a number"},
+        {scene_text("", R"({"asset": "a.meko", "plasticity": {"yield": 0.1}})"),
+         "bodies[0].plasticity.yield: unknown key (misspelt?)"},
+        {scene_text("", R"({"asset": "a.meko", "plasticity": {"creep": 1, "limit": 0.2}})"),
+         "bodies[0].plasticity.yield_strain: missing"},
+        {scene_text("",
+                    R"({"asset": "a.meko", "plasticity": {"yield_strain": 0.1, "creep": -1, "limit": 0}})"),
+         "bodies[0].plasticity.creep: must be >= 0, got -1"},
+        {scene_text("",
+                    R"({"asset": "a.meko", "plasticity": {"yield_strain": 0.1, "creep": 1, "limit": -2}})"),
+         "bodies[0].plasticity.limit: must be >= 0, got -2"},
+        {scene_text("", R"({"asset": "a.meko", "pins": {"particle": 0}})"),
+         "bodies[0].pins: expected an array, got an object"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [3]})"),
+         "bodies[0].pins[0]: expected an object, got a number"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [{"target": [0, 0]}]})"),
+         "bodies[0].pins[0].particle: missing"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [{"particle": -1}]})"),
+         "bodies[0].pins[0].particle: must be in [0, 4294967295], got -1"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [{"particle": 0}, {"particle": 0}]})"),
+         "bodies[0].pins[1].particle: particle 0 is pinned twice"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [{"particle": 0, "target": [1]}]})"),
+         "bodies[0].pins[0].target: expected [x, y]"},
+        {scene_text("", R"({"asset": "a.meko", "pins": [{"particle": 0, "speed": 1}]})"),
+         "bodies[0].pins[0].speed: unknown key (misspelt?)"},
+        {scene_text("", R"({"asset": "a.meko", "torque": "left"})"),
+         "bodies[0].torque: expected a number, got a string"},
+        {scene_text(R"("attachments": {})"), "attachments: expected an array, got an object"},
+        {scene_text(R"("attachments": [[]])"), "attachments[0]: expected an object, got an array"},
+        {scene_text(R"("attachments": [{"b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a: missing"},
+        {scene_text(R"("attachments": [{"a": {"body": 0, "particle": 0}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].b: missing"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "stiffness": 1}])"),
+         "attachments[0].kind: missing"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "chain", "stiffness": 1}])"),
+         "attachments[0].kind: unknown kind \"chain\" (expected spring or rope)"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffnes": 1}])"),
+         "attachments[0].stiffnes: unknown key (misspelt?)"},
+        {scene_text(
+             R"("attachments": [{"a": {"point": [1, 0]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0]: both ends are world points (at least one end must be on a body)"},
+        {scene_text(R"("attachments": [{"a": 0, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a: expected an object, got a number"},
+        {scene_text(
+             R"("attachments": [{"a": {"particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         R"(attachments[0].a: expected {"body", "particle"}, {"body", "triangle", "weights"} or {"point"})"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "point": [0, 0]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         R"(attachments[0].a: has both "point" and "body" (a world point or a body's point, not both))"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0], "weights": [1, 0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].b.weights: unknown key (misspelt?)"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].b.point: expected [x, y]"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 1, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.body: 1 is out of range (the scene has 1 body)"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0.5, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.body: expected an integer, got 0.5"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.particle: missing"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": "first"}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.particle: expected an integer, got a string"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0, "triangle": 1, "weights": [1, 0, 0]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         R"(attachments[0].a: has both "particle" and "triangle" (one particle, or a point in one triangle))"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "triangle": 1}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.weights: missing"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "triangle": 1, "weights": [0.5, 0.5]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.weights: expected [a, b, c]"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "triangle": 1, "weights": [1.5, -0.5, 0]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.weights[0]: must be in [0, 1], got 1.5"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "triangle": 1, "weights": [0.5, 0.25, 0.125]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.weights: must sum to 1, got 0.875"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "triangle": -1, "weights": [1, 0, 0]}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),
+         "attachments[0].a.triangle: must be in [0, 4294967295], got -1"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope"}])"),
+         R"(attachments[0]: needs "stiffness" (N/m) or "frequency" (Hz))"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": -5}])"),
+         "attachments[0].stiffness: must be >= 0, got -5"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 5, "damping": -1}])"),
+         "attachments[0].damping: must be >= 0, got -1"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "frequency": 0}])"),
+         "attachments[0].frequency: must be > 0, got 0"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "frequency": 2, "damping_ratio": -1}])"),
+         "attachments[0].damping_ratio: must be >= 0, got -1"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "frequency": 2, "stiffness": 100}])"),
+         "attachments[0].stiffness: not used with a frequency (give stiffness and damping, or frequency and "
+         "damping_ratio)"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 100, "damping_ratio": 0.5}])"),
+         "attachments[0].damping_ratio: used only with a frequency"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1, "rest_length": -1}])"),
+         "attachments[0].rest_length: must be >= 0, got -1"},
+        {scene_text(
+             R"("attachments": [{"a": {"body": 0, "particle": 0}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1, "max_force": 0}])"),
+         "attachments[0].max_force: must be > 0, got 0"},
     };
     std::map<std::string, std::string> seen;
     for (const auto& [text, message] : cases) {

@@ -140,6 +140,158 @@ TEST_F(SceneLoading, LoadsTheDocumentedExampleScene)
     for (std::size_t p = 0; p < world.particle_count(); ++p) EXPECT_GT(world.positions_y()[p], 0.0);
 }
 
+// The test data's square (4 particles, 2 triangles) at (0, 3) and at (3, 3), with `members` added to
+// the scene and `second_body` to the second body; no obstacles.
+Scene two_squares(const std::string& members, const std::string& second_body = "")
+{
+    const std::string asset = R"({"asset": "../assets/square.meko", )";
+    Scene scene = decode_scene_json(R"({"format": "meko-scene", "version": 1, "bodies": [)" + asset +
+                                        R"("position": [0, 3]}, )" + asset + R"("position": [3, 3])" +
+                                        second_body + "}]" + (members.empty() ? "" : ", ") + members + "}",
+                                    "s.scene.json");
+    scene.directory = fs::path(MEKO_TEST_DATA_DIR) / "scenes";
+    return scene;
+}
+
+std::string load_error(const Scene& scene)
+{
+    try {
+        load_world(scene);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST_F(SceneLoading, CreatesPinsAndAttachmentsAfterTheBodies)
+{
+    const Scene scene = read_scene(fs::path(MEKO_TEST_DATA_DIR) / "scenes" / "joints.scene.json");
+    World world = load_world(scene);
+    ASSERT_EQ(world.bodies().size(), 2u);
+    EXPECT_EQ(world.pin_count(), 2u);
+    EXPECT_EQ(world.attachment_count(), 2u);
+    const Body& hanging = world.bodies()[0];
+    EXPECT_EQ(hanging.tear_strain, 0.5);
+    EXPECT_EQ(world.bodies()[1].plasticity.yield_strain, 0.05);
+    EXPECT_EQ(world.bodies()[1].plasticity.creep, 2.0);
+    EXPECT_EQ(world.bodies()[1].plasticity.limit, 0.3);
+    // Both top corners are pinned where they were placed: after a second under gravity they are there.
+    const Vec2 left = world.position(hanging.first_particle + 3);
+    const Vec2 right = world.position(hanging.first_particle + 2);
+    EXPECT_EQ(left, (Vec2{-0.5, 3.5}));
+    for (int s = 0; s < 120; ++s) world.step();
+    EXPECT_NEAR(world.position(hanging.first_particle + 3).x, left.x, 1e-9);
+    EXPECT_NEAR(world.position(hanging.first_particle + 3).y, left.y, 1e-9);
+    EXPECT_NEAR(world.position(hanging.first_particle + 2).x, right.x, 1e-9);
+    EXPECT_NEAR(world.position(hanging.first_particle + 2).y, right.y, 1e-9);
+    // The second square hangs from the first (and a rope), off the floor.
+    EXPECT_GT(world.center_of_mass(world.bodies()[1].id).y, 0.9);
+}
+
+TEST_F(SceneLoading, AWorldPointAttachmentHoldsABodyUp)
+{
+    // The square hangs from a stiff spring to a world point above it; without it the square falls.
+    const std::string rope =
+        R"("attachments": [{"a": {"body": 0, "particle": 3}, "b": {"point": [-0.5, 3.5]}, "kind": "spring",)"
+        R"( "rest_length": 0, "frequency": 8, "damping_ratio": 1}])";
+    World held = load_world(two_squares(rope));
+    World free = load_world(two_squares(""));
+    EXPECT_EQ(held.attachment_count(), 1u);
+    EXPECT_EQ(free.attachment_count(), 0u);
+    for (int s = 0; s < 120; ++s) {
+        held.step();
+        free.step();
+    }
+    const std::uint32_t corner = held.bodies()[0].first_particle + 3;
+    EXPECT_NEAR(held.position(corner).y, 3.5, 0.2);
+    EXPECT_LT(free.position(corner).y, 0.0); // no floor in this scene: it fell
+}
+
+TEST_F(SceneLoading, ParticlesAndTrianglesOutOfRangeAreNamed)
+{
+    const std::string a_particle =
+        R"("attachments": [{"a": {"body": 1, "particle": 40}, "b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])";
+    EXPECT_EQ(load_error(two_squares(a_particle)),
+              "s.scene.json: attachments[0].a.particle: 40 is out of range (body 1 has 4 particles)");
+    const std::string b_triangle =
+        R"("attachments": [{"a": {"point": [0, 0]}, "b": {"body": 0, "triangle": 2,)"
+        R"( "weights": [1, 0, 0]}, "kind": "rope", "stiffness": 1}])";
+    EXPECT_EQ(load_error(two_squares(b_triangle)),
+              "s.scene.json: attachments[0].b.triangle: 2 is out of range (body 0 has 2 triangles)");
+    EXPECT_EQ(load_error(two_squares("", R"(, "pins": [{"particle": 1}, {"particle": 4}])")),
+              "s.scene.json: bodies[1].pins[1].particle: 4 is out of range (body 1 has 4 particles)");
+}
+
+TEST_F(SceneLoading, WhatTheWorldRefusesIsNamedByTheSceneField)
+{
+    // A scene built in code skips the decoder's checks: the world's refusal names the attachment.
+    Scene scene = two_squares("");
+    SceneAttachment points;
+    points.def.a = world_point({0.0, 0.0});
+    points.def.b = world_point({1.0, 0.0});
+    points.def.stiffness = 10.0;
+    scene.attachments = {points};
+    EXPECT_EQ(load_error(scene),
+              "s.scene.json: attachments[0]: joins two world points: one end must be on a body");
+    scene.attachments[0].bodies[0] = 2;
+    EXPECT_EQ(load_error(scene),
+              "s.scene.json: attachments[0].a.body: 2 is out of range (the scene has 2 bodies)");
+    scene.attachments[0].bodies[0] = 1;
+    scene.attachments[0].def.a = triangle_point({}, 0, {0.25, 0.25, 0.0});
+    EXPECT_EQ(load_error(scene), "s.scene.json: attachments[0].a.weights: must sum to 1");
+    // What only the world can tell from a file: a particle joined to itself.
+    const std::string itself =
+        R"("attachments": [{"a": {"body": 1, "particle": 2}, "b": {"body": 1, "particle": 2},)"
+        R"( "kind": "spring", "stiffness": 1}])";
+    EXPECT_EQ(load_error(two_squares(itself)), "s.scene.json: attachments[0]: joins a particle to itself");
+}
+
+// The angular momentum sum(m r x v) about the centre of mass, and the linear momentum, of a body.
+struct Momenta {
+    double angular = 0.0;
+    Vec2 linear;
+};
+
+Momenta momenta(const World& world, BodyId id)
+{
+    const Body& body = world.body(id);
+    const Vec2 centre = world.center_of_mass(id);
+    Momenta m;
+    for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
+        m.angular += world.masses()[p] * cross(world.position(p) - centre, world.velocity(p));
+        m.linear += world.masses()[p] * world.velocity(p);
+    }
+    return m;
+}
+
+TEST_F(SceneLoading, ATorqueTurnsABodyWithoutPushingIt)
+{
+    // Weightless, alone: springs keep angular momentum, so it grows as torque * time, and the couple
+    // adds no linear momentum.
+    Scene scene = two_squares("");
+    scene.bodies.resize(1);
+    scene.world.gravity = {0.0, 0.0};
+    scene.world.sleeping = false;
+    scene.bodies[0].torque = 0.3;
+    scene.bodies[0].def.pressure = 0.0; // springs alone: central forces
+    scene.bodies[0].def.shape_stiffness = 0.0;
+    World world = load_world(scene);
+    const std::vector<BodyId> ids{world.bodies()[0].id};
+    const Vec2 start = world.center_of_mass(ids[0]);
+    for (int s = 0; s < 60; ++s) {
+        apply_scene_torques(world, scene, ids);
+        world.step();
+    }
+    const Momenta m = momenta(world, ids[0]);
+    EXPECT_NEAR(m.angular, 0.3 * world.time(), 0.01 * 0.3 * world.time());
+    EXPECT_NEAR(m.linear.x, 0.0, 1e-12);
+    EXPECT_NEAR(m.linear.y, 0.0, 1e-12);
+    EXPECT_NEAR(length(world.center_of_mass(ids[0]) - start), 0.0, 1e-12);
+    // A destroyed body is skipped; a body without torque gets no force.
+    world.destroy_body(ids[0]);
+    EXPECT_NO_THROW(apply_scene_torques(world, scene, ids));
+}
+
 TEST_F(SceneLoading, EverySampleSceneLoads)
 {
     int scenes = 0;

@@ -1,6 +1,11 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,21 +15,40 @@
 
 namespace meko {
 
+// A particle of a scene body held by a pin (World::add_pin).
+struct ScenePin {
+    std::uint32_t particle = 0; // the body's own particle index
+    std::optional<Vec2> target; // where it is held (m); empty: where the particle is placed
+};
+
 // One body placed in a scene: which asset, and how (the same BodyDef World::add_body takes).
 struct SceneBody {
     std::filesystem::path asset; // asset path as written (relative to the scene file)
-    BodyDef def;                 // placement, scales, collision filter and body-model overrides
+    BodyDef def;                 // placement, scales, collision filter, body models, tearing, plasticity
+    std::vector<ScenePin> pins;  // its pinned particles, each pinned once
+    // A constant torque (N*m, counter-clockwise) applied every step as a couple: apply_scene_torques.
+    double torque = 0.0;
 };
 
-// A scene: the world's settings, its static obstacles and its bodies (a .scene.json file,
-// docs/formats.md). The file carries gravity, integrator, stepping, dt, substeps, workers,
+// An attachment of a scene (World::add_attachment): its definition, with each end's body named by
+// its index in Scene::bodies instead of a BodyId (load_world sets the ids).
+struct SceneAttachment {
+    AttachmentDef def;
+    // Scene::bodies index of the body of end a and of end b; empty: that end is the world point.
+    std::array<std::optional<std::size_t>, 2> bodies;
+};
+
+// A scene: the world's settings, its static obstacles, its bodies and what joins them (a .scene.json
+// file, docs/formats.md). The file carries gravity, integrator, stepping, dt, substeps, workers,
 // sleeping and contact restitution, friction, bodies and self; the other WorldDef fields keep
 // their defaults.
 struct Scene {
     WorldDef world;                           // what load_world creates the world with
     std::vector<std::vector<Vec2>> obstacles; // each a polyline of static segments (>= 2 points)
     std::vector<SceneBody> bodies;
-    std::filesystem::path directory; // folder asset paths are relative to (set on load)
+    std::vector<SceneAttachment> attachments; // added after the bodies and their pins
+    std::filesystem::path directory;          // folder asset paths are relative to (set on load)
+    std::string source; // the file or buffer it was decoded from, named by load_world's errors
 };
 
 // Parses and validates .scene.json text; throws meko::Error naming `source` and the field.
@@ -37,8 +61,17 @@ std::string encode_scene_json(const Scene& scene);
 std::filesystem::path resolve_asset_path(const Scene& scene, const SceneBody& body);
 
 // Builds a world from a scene: creates it with scene.world, adds the obstacles, reads each body's
-// asset (read_asset on resolve_asset_path, once per file) and adds it with its BodyDef. Bodies get
-// ids in scene order. Throws meko::Error naming the asset file or field.
+// asset (read_asset on resolve_asset_path, once per file) and adds it with its BodyDef, then its
+// pins, then the attachments. Bodies get ids in scene order. Throws meko::Error naming the asset
+// file, or the scene's source and field (a pinned or attached particle or triangle the body does not
+// have: "attachments[2].a.particle: 40 is out of range (body 1 has 25 particles)").
 World load_world(const Scene& scene);
+
+// Applies the scene bodies' torques (SceneBody::torque) for the next step, as World::apply_force
+// does: each particle i of a body gets m_i * torque / I * perp(x_i - c), about its centre of mass c
+// (I = sum m_i |x_i - c|^2), forces that sum to zero and turn it with that moment. `bodies[k]` is the
+// id scene body k got (load_world's bodies() in scene order); destroyed bodies are skipped. A runner
+// calls it before every step()/update() that takes a step.
+void apply_scene_torques(World& world, const Scene& scene, std::span<const BodyId> bodies);
 
 } // namespace meko

@@ -1,5 +1,7 @@
 // The .scene.json format: gravity, static obstacles, bodies and time-stepping settings.
 #include <cmath>
+#include <limits>
+#include <set>
 #include <string>
 
 #include "meko/asset.hpp"
@@ -21,6 +23,23 @@ constexpr int scene_version = 1;
 constexpr int max_substeps = 1000;
 // Threads per step, as WorldDef::workers allows (0 = one per core).
 constexpr int max_workers = 256;
+// How far a triangle end's weights may sum from 1 (rounding of weights written by hand, as 1/3).
+constexpr double weight_sum_tolerance = 1e-9;
+
+// The attachment kinds by their scene-file names.
+struct AttachmentKindName {
+    AttachmentKind kind;
+    const char* name;
+};
+constexpr AttachmentKindName attachment_kind_names[] = {{AttachmentKind::spring, "spring"},
+                                                        {AttachmentKind::rope, "rope"}};
+
+const char* kind_name(AttachmentKind kind)
+{
+    for (const auto& entry : attachment_kind_names)
+        if (entry.kind == kind) return entry.name;
+    return "spring";
+}
 
 // Reads the fields of a parsed .scene.json document.
 class SceneReader {
@@ -32,13 +51,15 @@ public:
         f.expect_object(doc, "");
         check_format(doc);
         f.reject_unknown_keys(doc,
-                              {"format", "version", "gravity", "obstacles", "bodies", "integrator",
-                               "stepping", "dt", "substeps", "workers", "sleeping", "contact"},
+                              {"format", "version", "gravity", "obstacles", "bodies", "attachments",
+                               "integrator", "stepping", "dt", "substeps", "workers", "sleeping", "contact"},
                               "");
         Scene scene;
         if (const Json* v = f.find(doc, "gravity")) scene.world.gravity = f.vec2(*v, "gravity");
         if (const Json* v = f.find(doc, "obstacles")) scene.obstacles = read_obstacles(*v);
         scene.bodies = read_bodies(f.require(doc, "bodies", ""));
+        if (const Json* v = f.find(doc, "attachments"))
+            scene.attachments = read_attachments(*v, scene.bodies.size());
         if (const Json* v = f.find(doc, "integrator")) scene.world.integrator = read_integrator(*v);
         if (const Json* v = f.find(doc, "stepping")) scene.world.stepping = read_stepping(*v);
         if (const Json* v = f.find(doc, "dt")) scene.world.dt = positive(*v, "dt");
@@ -127,7 +148,8 @@ private:
         f.reject_unknown_keys(v,
                               {"asset", "position", "velocity", "rotation", "scale", "shape_keeping",
                                "stretch_limit", "stiffness_scale", "damping_scale", "category", "mask",
-                               "pressure", "shape_stiffness", "shape_linear"},
+                               "pressure", "shape_stiffness", "shape_linear", "tear_strain", "plasticity",
+                               "pins", "torque"},
                               at);
         SceneBody body;
         const std::string asset = f.string(f.require(v, "asset", at), member_path(at, "asset"));
@@ -162,7 +184,165 @@ private:
             body.def.shape_stiffness = unit_interval(*m, member_path(at, "shape_stiffness"));
         if (const Json* m = f.find(v, "shape_linear"))
             body.def.shape_linear = unit_interval(*m, member_path(at, "shape_linear"));
+        read_holding(v, at, body);
         return body;
+    }
+
+    // What tears, dents, pins and turns a body.
+    void read_holding(const Json& v, const std::string& at, SceneBody& body) const
+    {
+        if (const Json* m = f.find(v, "tear_strain"))
+            body.def.tear_strain = non_negative(*m, member_path(at, "tear_strain"));
+        if (const Json* m = f.find(v, "plasticity"))
+            body.def.plasticity = read_plasticity(*m, member_path(at, "plasticity"));
+        if (const Json* m = f.find(v, "pins")) body.pins = read_pins(*m, member_path(at, "pins"));
+        if (const Json* m = f.find(v, "torque")) body.torque = f.number(*m, member_path(at, "torque"));
+    }
+
+    Plasticity read_plasticity(const Json& v, const std::string& at) const
+    {
+        f.expect_object(v, at);
+        f.reject_unknown_keys(v, {"yield_strain", "creep", "limit"}, at);
+        Plasticity plasticity;
+        plasticity.yield_strain =
+            non_negative(f.require(v, "yield_strain", at), member_path(at, "yield_strain"));
+        plasticity.creep = non_negative(f.require(v, "creep", at), member_path(at, "creep"));
+        plasticity.limit = non_negative(f.require(v, "limit", at), member_path(at, "limit"));
+        return plasticity;
+    }
+
+    std::vector<ScenePin> read_pins(const Json& v, const std::string& at) const
+    {
+        f.expect_array(v, at);
+        std::vector<ScenePin> pins;
+        std::set<std::uint32_t> pinned;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const std::string pin_at = index_path(at, k);
+            f.expect_object(v[k], pin_at);
+            f.reject_unknown_keys(v[k], {"particle", "target"}, pin_at);
+            ScenePin pin;
+            const std::string particle_at = member_path(pin_at, "particle");
+            pin.particle = f.u32(f.require(v[k], "particle", pin_at), particle_at);
+            if (!pinned.insert(pin.particle).second)
+                f.fail(particle_at, "particle " + std::to_string(pin.particle) + " is pinned twice");
+            if (const Json* m = f.find(v[k], "target"))
+                pin.target = f.vec2(*m, member_path(pin_at, "target"));
+            pins.push_back(pin);
+        }
+        return pins;
+    }
+
+    std::vector<SceneAttachment> read_attachments(const Json& v, std::size_t bodies) const
+    {
+        f.expect_array(v, "attachments");
+        std::vector<SceneAttachment> attachments;
+        for (std::size_t k = 0; k < v.size(); ++k)
+            attachments.push_back(read_attachment(v[k], index_path("attachments", k), bodies));
+        return attachments;
+    }
+
+    SceneAttachment read_attachment(const Json& v, const std::string& at, std::size_t bodies) const
+    {
+        f.expect_object(v, at);
+        f.reject_unknown_keys(v,
+                              {"a", "b", "kind", "rest_length", "stiffness", "damping", "frequency",
+                               "damping_ratio", "max_force"},
+                              at);
+        SceneAttachment attachment;
+        attachment.def.a =
+            read_end(f.require(v, "a", at), member_path(at, "a"), bodies, attachment.bodies[0]);
+        attachment.def.b =
+            read_end(f.require(v, "b", at), member_path(at, "b"), bodies, attachment.bodies[1]);
+        if (!attachment.bodies[0] && !attachment.bodies[1])
+            f.fail(at, "both ends are world points (at least one end must be on a body)");
+        attachment.def.kind = read_kind(f.require(v, "kind", at), member_path(at, "kind"));
+        read_coefficients(v, at, attachment.def);
+        return attachment;
+    }
+
+    // END: {"body": I, "particle": N}, {"body": I, "triangle": T, "weights": [a, b, c]} or
+    // {"point": [x, y]}; `body` receives I (empty for a world point).
+    AttachmentPoint read_end(const Json& v, const std::string& at, std::size_t bodies,
+                             std::optional<std::size_t>& body) const
+    {
+        f.expect_object(v, at);
+        const bool on_body = f.find(v, "body") != nullptr;
+        if (!on_body && f.find(v, "point") == nullptr)
+            f.fail(at, R"(expected {"body", "particle"}, {"body", "triangle", "weights"} or {"point"})");
+        if (on_body && f.find(v, "point") != nullptr)
+            f.fail(at, R"(has both "point" and "body" (a world point or a body's point, not both))");
+        if (!on_body) {
+            f.reject_unknown_keys(v, {"point"}, at);
+            return world_point(f.vec2(*f.find(v, "point"), member_path(at, "point")));
+        }
+        body = read_body_index(*f.find(v, "body"), member_path(at, "body"), bodies);
+        const bool on_triangle = f.find(v, "triangle") != nullptr;
+        if (on_triangle && f.find(v, "particle") != nullptr)
+            f.fail(at, R"(has both "particle" and "triangle" (one particle, or a point in one triangle))");
+        if (!on_triangle) {
+            f.reject_unknown_keys(v, {"body", "particle"}, at);
+            return particle_point({}, f.u32(f.require(v, "particle", at), member_path(at, "particle")));
+        }
+        f.reject_unknown_keys(v, {"body", "triangle", "weights"}, at);
+        const std::uint32_t triangle = f.u32(*f.find(v, "triangle"), member_path(at, "triangle"));
+        return triangle_point({}, triangle,
+                              read_weights(f.require(v, "weights", at), member_path(at, "weights")));
+    }
+
+    std::size_t read_body_index(const Json& v, const std::string& at, std::size_t bodies) const
+    {
+        const std::uint32_t index = f.u32(v, at);
+        if (index >= bodies)
+            f.fail(at, std::to_string(index) + " is out of range (the scene has " + std::to_string(bodies) +
+                           (bodies == 1 ? " body)" : " bodies)"));
+        return index;
+    }
+
+    std::array<double, 3> read_weights(const Json& v, const std::string& at) const
+    {
+        if (!v.is_array() || v.size() != 3) f.fail(at, "expected [a, b, c]");
+        std::array<double, 3> weights{};
+        double sum = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) {
+            weights[k] = unit_interval(v[k], index_path(at, k));
+            sum += weights[k];
+        }
+        if (!(std::abs(sum - 1.0) <= weight_sum_tolerance))
+            f.fail(at, "must sum to 1, got " + Json(sum).dump());
+        return weights;
+    }
+
+    AttachmentKind read_kind(const Json& v, const std::string& at) const
+    {
+        const std::string name = f.string(v, at);
+        for (const auto& entry : attachment_kind_names)
+            if (name == entry.name) return entry.kind;
+        f.fail(at, "unknown kind \"" + name + "\" (expected spring or rope)");
+    }
+
+    // Either stiffness and damping, or frequency and damping_ratio (joint.hpp), and when it breaks.
+    void read_coefficients(const Json& v, const std::string& at, AttachmentDef& def) const
+    {
+        if (const Json* m = f.find(v, "rest_length"))
+            def.rest_length = non_negative(*m, member_path(at, "rest_length"));
+        if (const Json* m = f.find(v, "max_force"))
+            def.max_force = positive(*m, member_path(at, "max_force"));
+        if (const Json* m = f.find(v, "frequency")) {
+            def.frequency = positive(*m, member_path(at, "frequency"));
+            for (const char* unused : {"stiffness", "damping"})
+                if (f.find(v, unused) != nullptr)
+                    f.fail(member_path(at, unused),
+                           "not used with a frequency (give stiffness and damping, or "
+                           "frequency and damping_ratio)");
+            if (const Json* r = f.find(v, "damping_ratio"))
+                def.damping_ratio = non_negative(*r, member_path(at, "damping_ratio"));
+            return;
+        }
+        if (f.find(v, "damping_ratio") != nullptr)
+            f.fail(member_path(at, "damping_ratio"), "used only with a frequency");
+        if (f.find(v, "stiffness") == nullptr) f.fail(at, R"(needs "stiffness" (N/m) or "frequency" (Hz))");
+        def.stiffness = non_negative(*f.find(v, "stiffness"), member_path(at, "stiffness"));
+        if (const Json* m = f.find(v, "damping")) def.damping = non_negative(*m, member_path(at, "damping"));
     }
 
     Integrator read_integrator(const Json& v) const
@@ -203,6 +383,27 @@ Json vec2_json(Vec2 v)
     return Json::array({v.x, v.y});
 }
 
+// The keys of tearing, plasticity, pins and torque, each only when it is not the default (so a scene
+// without them reads as it always did).
+void add_holding_json(Json& body, const SceneBody& b)
+{
+    if (b.def.tear_strain != 0.0) body["tear_strain"] = b.def.tear_strain;
+    const Plasticity& plastic = b.def.plasticity;
+    if (plastic.yield_strain != 0.0 || plastic.creep != 0.0 || plastic.limit != 0.0)
+        body["plasticity"] =
+            Json{{"yield_strain", plastic.yield_strain}, {"creep", plastic.creep}, {"limit", plastic.limit}};
+    if (!b.pins.empty()) {
+        Json pins = Json::array();
+        for (const ScenePin& pin : b.pins) {
+            Json p{{"particle", pin.particle}};
+            if (pin.target) p["target"] = vec2_json(*pin.target);
+            pins.push_back(p);
+        }
+        body["pins"] = pins;
+    }
+    if (b.torque != 0.0) body["torque"] = b.torque;
+}
+
 Json body_json(const SceneBody& b)
 {
     Json body{{"asset", b.asset.generic_string()},
@@ -219,7 +420,37 @@ Json body_json(const SceneBody& b)
     if (b.def.pressure) body["pressure"] = *b.def.pressure;
     if (b.def.shape_stiffness) body["shape_stiffness"] = *b.def.shape_stiffness;
     if (b.def.shape_linear) body["shape_linear"] = *b.def.shape_linear;
+    add_holding_json(body, b);
     return body;
+}
+
+Json end_json(const AttachmentPoint& end, const std::optional<std::size_t>& body)
+{
+    if (!body) return Json{{"point", vec2_json(end.point)}};
+    if (end.triangle == no_triangle) return Json{{"body", *body}, {"particle", end.particle}};
+    return Json{{"body", *body},
+                {"triangle", end.triangle},
+                {"weights", Json::array({end.weights[0], end.weights[1], end.weights[2]})}};
+}
+
+// The coefficients of the form in use: a frequency replaces stiffness and damping (joint.hpp).
+Json attachment_json(const SceneAttachment& a)
+{
+    const AttachmentDef& def = a.def;
+    Json attachment{{"a", end_json(def.a, a.bodies[0])},
+                    {"b", end_json(def.b, a.bodies[1])},
+                    {"kind", kind_name(def.kind)}};
+    if (def.rest_length) attachment["rest_length"] = *def.rest_length;
+    if (def.frequency > 0.0) {
+        attachment["frequency"] = def.frequency;
+        attachment["damping_ratio"] = def.damping_ratio;
+    } else {
+        attachment["stiffness"] = def.stiffness;
+        attachment["damping"] = def.damping;
+    }
+    // Unbreakable (infinite) is the default, which JSON cannot write: the key is left out.
+    if (def.max_force != std::numeric_limits<double>::infinity()) attachment["max_force"] = def.max_force;
+    return attachment;
 }
 
 Json scene_json(const Scene& scene)
@@ -236,19 +467,24 @@ Json scene_json(const Scene& scene)
                        {"friction", scene.world.contact.friction},
                        {"bodies", scene.world.contact.bodies},
                        {"self", scene.world.contact.self}};
-    return Json{
-        {"format", format_name},
-        {"version", scene_version},
-        {"gravity", vec2_json(scene.world.gravity)},
-        {"integrator", to_string(scene.world.integrator)},
-        {"stepping", to_string(scene.world.stepping)},
-        {"dt", scene.world.dt},
-        {"substeps", scene.world.substeps == auto_substeps ? Json("auto") : Json(scene.world.substeps)},
-        {"workers", scene.world.workers},
-        {"sleeping", scene.world.sleeping},
-        {"contact", contact},
-        {"obstacles", obstacles},
-        {"bodies", bodies}};
+    Json doc{{"format", format_name},
+             {"version", scene_version},
+             {"gravity", vec2_json(scene.world.gravity)},
+             {"integrator", to_string(scene.world.integrator)},
+             {"stepping", to_string(scene.world.stepping)},
+             {"dt", scene.world.dt},
+             {"substeps", scene.world.substeps == auto_substeps ? Json("auto") : Json(scene.world.substeps)},
+             {"workers", scene.world.workers},
+             {"sleeping", scene.world.sleeping},
+             {"contact", contact},
+             {"obstacles", obstacles},
+             {"bodies", bodies}};
+    if (!scene.attachments.empty()) {
+        Json attachments = Json::array();
+        for (const SceneAttachment& a : scene.attachments) attachments.push_back(attachment_json(a));
+        doc["attachments"] = attachments;
+    }
+    return doc;
 }
 
 } // namespace
@@ -256,7 +492,9 @@ Json scene_json(const Scene& scene)
 Scene decode_scene_json(std::string_view text, std::string_view source)
 {
     detail::check_json_shape(text, source, ".scene.json");
-    return SceneReader(source).read(detail::parse_json(text, source));
+    Scene scene = SceneReader(source).read(detail::parse_json(text, source));
+    scene.source = std::string(source);
+    return scene;
 }
 
 Scene read_scene(const std::filesystem::path& path)
