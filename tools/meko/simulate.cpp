@@ -206,8 +206,15 @@ nlohmann::ordered_json body_state(const World& world, BodyId id, const SceneBody
     return body;
 }
 
+// What attachments broke and springs tore over the whole run (World::broken_attachments and
+// torn_springs list one step call's).
+struct Breakage {
+    std::size_t broken_attachments = 0;
+    std::size_t torn_springs = 0;
+};
+
 nlohmann::ordered_json final_state(const World& world, const Scene& scene, const std::vector<BodyId>& ids,
-                                   const std::vector<Removal>& removals, long long frames)
+                                   const std::vector<Removal>& removals, long long frames, Breakage breakage)
 {
     nlohmann::ordered_json state = nlohmann::ordered_json::object();
     state["time"] = world.time();
@@ -217,6 +224,10 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, const
     state["body_contact"] = scene.world.contact.bodies;
     state["kinetic_energy"] = world.kinetic_energy();
     state["potential_energy"] = world.potential_energy();
+    state["attachments"] = world.attachment_count();
+    state["pins"] = world.pin_count();
+    state["broken_attachments"] = breakage.broken_attachments;
+    state["torn_springs"] = breakage.torn_springs;
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for_each_scene_body(world, ids, [&](std::size_t k, BodyId id) {
         bodies.push_back(body_state(world, id, scene.bodies[k]));
@@ -246,6 +257,8 @@ std::string trace_line(const World& world, const std::vector<BodyId>& ids, long 
     line["total_energy"] = kinetic + potential;
     line["contacts"] = world.last_contacts();
     line["body_contacts"] = world.last_body_contacts();
+    line["broken_attachments"] = world.broken_attachments().size();
+    line["torn_springs"] = world.torn_springs().size();
     nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
     for_each_scene_body(world, ids, [&](std::size_t k, BodyId id) {
         const Box box = world.bounding_box(id);
@@ -300,18 +313,22 @@ void run_simulate(const SimulateSettings& s)
     FrameWriter frame_writer(s.frames, scene, world);
     frame_writer.write(world, 0);
     std::string trace;
+    Breakage breakage;
     for (long long frame = 1; frame <= frames; ++frame) {
+        apply_scene_torques(world, scene, ids);
         // Headless there is no wall clock: in variable mode every frame lasts dt.
         if (scene.world.stepping == TimeStepping::variable) {
             world.update(scene.world.dt);
         } else {
             world.step();
         }
+        breakage.broken_attachments += world.broken_attachments().size();
+        breakage.torn_springs += world.torn_springs().size();
         remove_due(world, ids, removals);
         if (s.trace) trace += trace_line(world, ids, frame);
         frame_writer.write(world, frame);
     }
-    write_file_atomically(s.out, final_state(world, scene, ids, removals, frames).dump(2) + '\n');
+    write_file_atomically(s.out, final_state(world, scene, ids, removals, frames, breakage).dump(2) + '\n');
     if (s.trace) write_file_atomically(*s.trace, trace);
 }
 
