@@ -368,10 +368,51 @@ void on_key(GLFWwindow* window, int key, int, int action, int)
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
 }
 
+// The ids of a freshly loaded scene's bodies, in scene order.
+std::vector<meko::BodyId> body_ids(const meko::World& world)
+{
+    std::vector<meko::BodyId> ids;
+    for (const meko::Body& body : world.bodies()) ids.push_back(body.id);
+    return ids;
+}
+
+// Steps the world by a frame with the scene bodies' torques applied. Forces stay until a call takes a
+// step, so they are applied again only once one has.
+class Driver {
+public:
+    void update(const meko::Scene& scene, meko::World& world, double elapsed)
+    {
+        push(scene, world);
+        if (world.update(elapsed) > 0) mPending = false;
+    }
+    void step(const meko::Scene& scene, meko::World& world)
+    {
+        push(scene, world);
+        world.step();
+        mPending = false;
+    }
+    void reset(const meko::World& world)
+    {
+        mIds = body_ids(world);
+        mPending = false;
+    }
+
+private:
+    void push(const meko::Scene& scene, meko::World& world)
+    {
+        if (!mPending) meko::apply_scene_torques(world, scene, mIds);
+        mPending = true;
+    }
+    std::vector<meko::BodyId> mIds;
+    bool mPending = false;
+};
+
 int run(const Options& options)
 {
     const meko::Scene scene = meko::read_scene(options.scene);
     meko::World world = meko::load_world(scene);
+    Driver driver;
+    driver.reset(world);
     meko::RenderGeometryBuilder geometry;
     geometry.add_world(world);
     // The pictures of the textured bodies, each from its asset's folder.
@@ -419,14 +460,15 @@ int run(const Options& options)
         if (controls.reset) {
             // A reset reloads the scene; the topology is the same, only positions change.
             world = meko::load_world(scene);
+            driver.reset(world);
             controls.reset = false;
         }
         const double now = glfwGetTime();
         // Headless runs use a fixed frame time so that screenshots do not depend on machine speed.
         const double elapsed = options.frames > 0 ? frame_seconds : now - last_time;
         last_time = now;
-        if (!controls.paused) world.update(elapsed);
-        if (controls.paused && controls.step) world.step();
+        if (!controls.paused) driver.update(scene, world, elapsed);
+        if (controls.paused && controls.step) driver.step(scene, world);
         controls.step = false;
         geometry.update(world);
 
