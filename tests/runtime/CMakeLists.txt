@@ -30,3 +30,7 @@ meko_add_test_suite(meko_runtime_decode_allocation_tests LABEL unit SOURCES
 file(GLOB MEKO_RUNTIME_RENDER_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp")
 meko_add_test_suite(meko_runtime_render_tests LABEL unit SOURCES ${MEKO_RUNTIME_RENDER_TESTS}
                     LIBS meko::runtime_internal meko::fixtures)
+# Attachments, pins, drags, tearing and plasticity (runtime/src/joints), a suite of their own.
+file(GLOB MEKO_RUNTIME_JOINT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/joints/*_test.cpp")
+meko_add_test_suite(meko_runtime_joint_tests LABEL unit SOURCES ${MEKO_RUNTIME_JOINT_TESTS}
+                    LIBS meko::runtime_internal meko::fixtures)

@@ -124,16 +124,16 @@ struct TornSpring {
     double strain = 0.0; // (length - rest) / rest when it tore
 };
 
-// Plastic deformation of a body (BodyDef::plasticity), off while yield_strain is 0. A spring
+// Plastic deformation of a body (BodyDef::plasticity), off while creep or limit is 0. A spring
 // strained beyond yield_strain moves its rest length toward the length at which its strain would
 // be yield_strain, at `creep` per second (creep * h of the way in a step of h, all of it at
 // creep * h >= 1), never further than `limit` (a fraction) from its original rest length. What
 // remembers the rest shape follows: shape matching's rest positions, the gas's rest area and the
 // drawn outline's rest lengths, so a dent stays.
 struct Plasticity {
-    double yield_strain = 0.0; // >= 0; 0: not plastic
-    double creep = 0.0;        // 1/s, >= 0
-    double limit = 0.0;        // >= 0, fraction of the original rest length
+    double yield_strain = 0.0; // >= 0
+    double creep = 0.0;        // 1/s, >= 0; 0: not plastic
+    double limit = 0.0;        // >= 0, fraction of the original rest length; 0: not plastic
 };
 
 } // namespace meko

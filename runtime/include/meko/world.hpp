@@ -172,6 +172,8 @@ public:
     std::span<const TornSpring> torn_springs() const;
     // Counts changes of the bodies' springs and triangles (tearing): renderers rebuild what they keep.
     std::uint64_t topology_version() const;
+    // Counts changes of rest lengths and rest areas (plasticity): renderers copy them again.
+    std::uint64_t rest_version() const;
 
     // Advances by one fixed step: substeps() integrator steps of dt / substeps().
     void step();

@@ -20,6 +20,7 @@
 // copy of the rest shape, so the method is stable at any step (Mueller's result), and the momentum
 // of the body is kept (sum m (g - x) = 0: the goal's centre is the particles' centre).
 
+#include <algorithm>
 #include <cmath>
 
 #include "body_models/body_models.hpp"
@@ -128,6 +129,79 @@ void WorldState::match_shape(const ShapeMatch& match, double h)
         vx[k] += dx * per_h;
         vy[k] += dy * per_h;
     }
+}
+
+// Plasticity (joints/plasticity.cpp) on a matched body: each rest offset q_i moves toward where its
+// particle is in the body's frame, p_i = R^T (x_i - c), by the part of |p_i - q_i| beyond the yield
+// (measured against the body's size, sqrt of its rest area), at most `limit` times that size from
+// where it started; then the offsets are centred again and A_qq^-1 follows.
+void WorldState::yield_shape(const PlasticBody& plastic, double h)
+{
+    const auto match = std::find_if(mModels.shape_matches.begin(), mModels.shape_matches.end(),
+                                    [&](const ShapeMatch& m) { return m.body == plastic.body; });
+    if (match == mModels.shape_matches.end()) return;
+    const Body& body = mBodies[plastic.body];
+    const Plasticity& rule = body.plasticity;
+    const std::uint32_t n = body.particle_count, first = body.first_particle;
+    double* qx = mModels.shape_rest_x.data() + match->first_rest;
+    double* qy = mModels.shape_rest_y.data() + match->first_rest;
+    const double* q0x = mJoints.shape_rest0_x.data() + plastic.first_shape;
+    const double* q0y = mJoints.shape_rest0_y.data() + plastic.first_shape;
+    const Vec2 c = center_of_mass(plastic.body);
+    Matrix2 apq;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const double rx = mX[first + k] - c.x, ry = mY[first + k] - c.y, m = mMass[first + k];
+        apq.xx += m * rx * qx[k];
+        apq.xy += m * rx * qy[k];
+        apq.yx += m * ry * qx[k];
+        apq.yy += m * ry * qy[k];
+    }
+    const Matrix2 r = rotation_of(apq);
+    const double size = std::sqrt(std::abs(body.rest_area)), rate = std::min(1.0, rule.creep * h);
+    bool moved = false;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const double rx = mX[first + k] - c.x, ry = mY[first + k] - c.y;
+        const Vec2 d{r.xx * rx + r.yx * ry - qx[k], r.xy * rx + r.yy * ry - qy[k]}; // R^T (x - c) - q
+        const double strain = length(d) / size;
+        if (!(strain > rule.yield_strain)) continue;
+        Vec2 q = Vec2{qx[k], qy[k]} + d * (rate * (1.0 - rule.yield_strain / strain));
+        const Vec2 from{q0x[k], q0y[k]};
+        const double travelled = length(q - from), most = rule.limit * size;
+        if (travelled > most) q = from + (q - from) * (most / travelled);
+        qx[k] = q.x;
+        qy[k] = q.y;
+        moved = true;
+    }
+    if (moved) set_shape_moments(*match);
+}
+
+// Centres a matched body's rest offsets on its centre of mass and sets A_qq^-1 from them.
+void WorldState::set_shape_moments(ShapeMatch& match)
+{
+    const Body& body = mBodies[match.body];
+    double* qx = mModels.shape_rest_x.data() + match.first_rest;
+    double* qy = mModels.shape_rest_y.data() + match.first_rest;
+    const double* mass = mMass.data() + body.first_particle;
+    double cx = 0.0, cy = 0.0;
+    for (std::uint32_t k = 0; k < body.particle_count; ++k) {
+        cx += mass[k] * qx[k];
+        cy += mass[k] * qy[k];
+    }
+    cx /= body.mass;
+    cy /= body.mass;
+    double xx = 0.0, xy = 0.0, yy = 0.0;
+    for (std::uint32_t k = 0; k < body.particle_count; ++k) {
+        qx[k] -= cx;
+        qy[k] -= cy;
+        xx += mass[k] * qx[k] * qx[k];
+        xy += mass[k] * qx[k] * qy[k];
+        yy += mass[k] * qy[k] * qy[k];
+    }
+    const double det = xx * yy - xy * xy;
+    if (!(det > 0.0)) return; // a rest shape without area keeps its last moments
+    match.aqq_xx = yy / det;
+    match.aqq_xy = -xy / det;
+    match.aqq_yy = xx / det;
 }
 
 void WorldState::match_shapes(double h)

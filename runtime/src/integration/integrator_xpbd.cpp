@@ -45,33 +45,70 @@ void WorldState::project_xpbd_springs(const Body& body, double h)
     }
 }
 
-void WorldState::integrate_xpbd(double h)
+// The predicted displacement of a body's particles: h (v + h a), a = gravity + external / m.
+void WorldState::predict_xpbd(const Body& body, double h)
 {
     const double gx = mDef.gravity.x, gy = mDef.gravity.y;
     const bool external = !mForcedParticles.empty();
+    const std::uint32_t first = body.first_particle, last = first + body.particle_count;
+    for (std::uint32_t p = first; p < last; ++p) {
+        const double ax = gx + (external ? mExtFX[p] * mInvMass[p] : 0.0);
+        const double ay = gy + (external ? mExtFY[p] * mInvMass[p] : 0.0);
+        mScratch.sx[p] = h * (mVX[p] + h * ax);
+        mScratch.sy[p] = h * (mVY[p] + h * ay);
+    }
+}
+
+void WorldState::project_xpbd_body(const Body& body, double h)
+{
+    project_xpbd_springs(body, h);
+    if (body.model.pressure > 0.0) project_xpbd_pressure(body, h);
+}
+
+// x += dp, v = dp / h.
+void WorldState::finish_xpbd(const Body& body, double h)
+{
+    const std::uint32_t first = body.first_particle, last = first + body.particle_count;
+    for (std::uint32_t p = first; p < last; ++p) {
+        mScratch.x0[p] = mX[p];
+        mScratch.y0[p] = mY[p];
+        mX[p] += mScratch.sx[p];
+        mY[p] += mScratch.sy[p];
+        mVX[p] = mScratch.sx[p] / h;
+        mVY[p] = mScratch.sy[p] / h;
+    }
+}
+
+template <class Pass>
+void WorldState::for_awake_bodies(Pass&& pass)
+{
     mPool->parallel_for(mBodies.size(), 1, [&](std::size_t begin, std::size_t end, unsigned) {
         for (std::size_t b = begin; b < end; ++b) {
-            if (mSleep.asleep[b]) continue;
-            const Body& body = mBodies[b];
-            const std::uint32_t first = body.first_particle, last = first + body.particle_count;
-            for (std::uint32_t p = first; p < last; ++p) {
-                const double ax = gx + (external ? mExtFX[p] * mInvMass[p] : 0.0);
-                const double ay = gy + (external ? mExtFY[p] * mInvMass[p] : 0.0);
-                mScratch.sx[p] = h * (mVX[p] + h * ax);
-                mScratch.sy[p] = h * (mVY[p] + h * ay);
-            }
-            project_xpbd_springs(body, h);
-            if (body.model.pressure > 0.0) project_xpbd_pressure(body, h);
-            for (std::uint32_t p = first; p < last; ++p) {
-                mScratch.x0[p] = mX[p];
-                mScratch.y0[p] = mY[p];
-                mX[p] += mScratch.sx[p];
-                mY[p] += mScratch.sy[p];
-                mVX[p] = mScratch.sx[p] / h;
-                mVY[p] = mScratch.sy[p] / h;
-            }
+            if (!mSleep.asleep[b]) pass(mBodies[b]);
         }
     });
+}
+
+// Each body by one thread. With attachments or pins, in three passes: predict and project each body,
+// then (serially) pinned particles to their targets and the attachments as constraints, then finish.
+void WorldState::integrate_xpbd(double h)
+{
+    if (!mJoints.any()) {
+        for_awake_bodies([&](const Body& body) {
+            predict_xpbd(body, h);
+            project_xpbd_body(body, h);
+            finish_xpbd(body, h);
+        });
+        return;
+    }
+    for_awake_bodies([&](const Body& body) { predict_xpbd(body, h); });
+    for (const Pin& pin : mJoints.pins) { // moved by its velocity alone, which reaches the target
+        mScratch.sx[pin.particle] = h * mVX[pin.particle];
+        mScratch.sy[pin.particle] = h * mVY[pin.particle];
+    }
+    for_awake_bodies([&](const Body& body) { project_xpbd_body(body, h); });
+    project_xpbd_attachments(h);
+    for_awake_bodies([&](const Body& body) { finish_xpbd(body, h); });
 }
 
 } // namespace meko

@@ -212,6 +212,7 @@ void WorldState::evaluate(const double* x, const double* y, const double* vx, co
         for (const std::uint32_t p : mForcedParticles) gather_forces(p, p + 1, true);
     }
     if (!mModels.pressure_bodies.empty()) add_pressure_forces(x, y);
+    if (mJoints.any()) add_attachment_forces(x, y, vx, vy);
 }
 
 // Appends the spring lists of a body just added (its particles and springs are the last ones).

@@ -92,6 +92,7 @@ void WorldState::update_sleep(double h)
         const std::uint32_t b = island_root(c.edge_body);
         if (a != b) mSleep.island[std::max(a, b)] = std::min(a, b);
     }
+    if (!mJoints.attachments.empty()) wake_attached_bodies();
     // An island's timer is its least settled body's; roots are the islands' lowest body index.
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
         const std::uint32_t root = island_root(k);

@@ -36,6 +36,7 @@ void WorldState::destroy_body(std::uint32_t index)
     const Removed hull{gone.first_hull, gone.hull_count};
     const Removed triangles{gone.first_triangle, gone.triangle_count};
     const Removed in_bodies{index, 1};
+    erase_body_joints(index, particles, springs);
     drop_external_forces(particles);
     erase_particles(particles, springs);
     erase_springs(springs, stretch, particles);

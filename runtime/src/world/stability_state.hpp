@@ -9,6 +9,8 @@ namespace meko {
 struct StabilityState {
     std::vector<double> stable_step;   // per body (s), with the world's integrator
     std::vector<double> auto_step;     // per body: the step auto keeps below (s), see choose_substeps
+    std::vector<double> omega2, damping; // per body: its limiting mode alone (1/s^2, 1/s)
+    std::vector<double> joint_omega2, joint_damping; // per body: what its attachments add
     double shortest_stable_step = 0.0; // over bodies (s), +infinity when none limits
     double shortest_auto_step = 0.0;
 
@@ -18,6 +20,10 @@ struct StabilityState {
     {
         visit(stable_step, 0.0);
         visit(auto_step, 0.0);
+        visit(omega2, 0.0);
+        visit(damping, 0.0);
+        visit(joint_omega2, 0.0);
+        visit(joint_damping, 0.0);
     }
 };
 

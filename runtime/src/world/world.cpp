@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "asset/asset_validate.hpp"
 #include "meko/asset.hpp"
@@ -68,6 +69,15 @@ void check_body_def(const BodyDef& def, std::string_view source)
         throw Error(std::string(source), "shape_stiffness", "must be in [0, 1]");
     if (def.shape_linear && !(*def.shape_linear >= 0.0 && *def.shape_linear <= 1.0))
         throw Error(std::string(source), "shape_linear", "must be in [0, 1]");
+    if (!(def.tear_strain >= 0.0) || !std::isfinite(def.tear_strain))
+        throw Error(std::string(source), "tear_strain", "must be a finite number >= 0");
+    const Plasticity& plastic = def.plasticity;
+    for (const auto& [name, value] : {std::pair{"plasticity.yield_strain", plastic.yield_strain},
+                                      std::pair{"plasticity.creep", plastic.creep},
+                                      std::pair{"plasticity.limit", plastic.limit}}) {
+        if (!(value >= 0.0) || !std::isfinite(value))
+            throw Error(std::string(source), name, "must be a finite number >= 0");
+    }
 }
 
 // The asset's body model with the definition's overrides.
@@ -148,6 +158,8 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     body.model = body_model(asset, def);
     body.category = def.category;
     body.mask = def.mask;
+    body.tear_strain = def.tear_strain;
+    body.plasticity = def.plasticity;
 
     // Rest positions relative to the centre of mass, scaled, rotated, then placed.
     const Vec2 com = center_of_mass_of(asset);
@@ -208,19 +220,19 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     }
 
     add_spring_incidence(body, static_cast<std::uint32_t>(mBodies.size()));
-    mStability.stable_step.push_back(body_stable_step(asset, def, body.stretch_limit, mDef.integrator));
-    mStability.auto_step.push_back(
-        mDef.integrator == Integrator::xpbd
-            ? body_stable_step(asset, def, body.stretch_limit, Integrator::symplectic_euler)
-            : mStability.stable_step.back());
     body.id = new_body_id(static_cast<std::uint32_t>(mBodies.size()));
     mBodies.push_back(body);
     mTextures.push_back(scaled_texture(asset.texture, def.scale));
     add_body_models(rest);
+    size_stage_arrays();
+    const LimitingMode mode = body_mode(asset, def, body.stretch_limit);
+    mStability.omega2.back() = mode.omega2;
+    mStability.damping.back() = mode.damping;
+    set_stable_steps(static_cast<std::uint32_t>(mBodies.size() - 1));
+    add_body_joints();
     choose_substeps();
     mContacts.apart = false; // the new body has no room
     mContacts.order.push_back(static_cast<std::uint32_t>(mBodies.size() - 1));
-    size_stage_arrays();
     const ContactModel& contact = mDef.contact;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();

@@ -12,9 +12,7 @@ namespace {
 
 constexpr double unbounded = std::numeric_limits<double>::infinity();
 
-struct LimitingMode {
-    double omega2 = 0.0, damping = 0.0;
-};
+using LimitingMode = WorldState::LimitingMode;
 
 // An upper bound on the largest eigenvalues of M^-1 K and M^-1 C (Gershgorin's row sums of
 // M^-1 K: each spring adds k |u_r| (|u_x| + |u_y|) / m to its two rows at each end), for assets
@@ -59,10 +57,10 @@ LimitingMode stretch_factors(const Asset& asset)
 
 } // namespace
 
-double WorldState::body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
-                                    Integrator integrator) const
+// A body's limiting mode after its scales and gas: {0, 0} when nothing limits its step.
+LimitingMode WorldState::body_mode(const Asset& asset, const BodyDef& def, bool stretch_limit) const
 {
-    if (asset.springs.empty() && !(def.pressure.value_or(asset.model.pressure) > 0.0)) return unbounded;
+    if (asset.springs.empty() && !(def.pressure.value_or(asset.model.pressure) > 0.0)) return {};
     const QualityMetrics& m = asset.metrics;
     const bool recorded = m.critical_omega2 > 0.0 || m.critical_damping > 0.0;
     LimitingMode mode =
@@ -75,8 +73,24 @@ double WorldState::body_stable_step(const Asset& asset, const BodyDef& def, bool
     // Scale changes lengths, not masses or coefficients: M^-1 K depends on directions only. The gas
     // adds its own stiffness (bounded by the sum: lambda_max(A + B) <= lambda_max(A) + lambda_max(B)).
     const double gas = pressure_omega2(asset, def.scale, def.pressure.value_or(asset.model.pressure));
-    return meko::stable_step(integrator, mode.omega2 * def.stiffness_scale + gas,
-                             mode.damping * def.damping_scale);
+    return {mode.omega2 * def.stiffness_scale + gas, mode.damping * def.damping_scale};
+}
+
+// A body's stable steps from its mode and what its attachments add (attachment_forces.cpp).
+void WorldState::set_stable_steps(std::uint32_t body)
+{
+    StabilityState& s = mStability;
+    // With attachments the limiting mode's damping lies between theirs alone and the sum: damping
+    // shortens the stable step of some integrators and lengthens forward Euler's, so take the worse.
+    const double omega2 = s.omega2[body] + s.joint_omega2[body];
+    const double damping = s.damping[body] + s.joint_damping[body];
+    const bool joined = s.joint_omega2[body] > 0.0 || s.joint_damping[body] > 0.0;
+    const auto step = [&](Integrator integrator) {
+        const double summed = meko::stable_step(integrator, omega2, damping);
+        return joined ? std::min(summed, meko::stable_step(integrator, omega2, s.joint_damping[body])) : summed;
+    };
+    s.stable_step[body] = step(mDef.integrator);
+    s.auto_step[body] = mDef.integrator == Integrator::xpbd ? step(Integrator::symplectic_euler) : s.stable_step[body];
 }
 
 int WorldState::stable_substeps(double step) const

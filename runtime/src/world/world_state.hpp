@@ -19,6 +19,7 @@
 #include "contact/body_contact_state.hpp"
 #include "contact/obstacle_contact_state.hpp"
 #include "integration/integrator_scratch.hpp"
+#include "joints/joint_state.hpp"
 #include "meko/asset.hpp"
 #include "meko/obstacle.hpp"
 #include "meko/vec2.hpp"
@@ -135,15 +136,53 @@ public:
         std::uint32_t first_body = 0, end_body = 0;
     };
 
+    // Attachments, drags and pins (joints/world_attachments.cpp, joints/world_pins.cpp), applied in
+    // evaluate() and held after each integrator step (joints/attachment_forces.cpp); tearing and
+    // plasticity after each step (joints/tearing.cpp, joints/plasticity.cpp).
+    AttachmentId add_attachment(const AttachmentDef& def);
+    void destroy_attachment(std::uint32_t index);
+    std::uint32_t attachment_index(AttachmentId id) const; // throws meko::Error on a bad id
+    bool is_valid(AttachmentId id) const;
+    AttachmentId add_drag(std::uint32_t body, Vec2 point, const DragDef& def);
+    void move_drag(std::uint32_t attachment, Vec2 target);
+    PinId add_pin(std::uint32_t body, std::uint32_t particle, std::optional<Vec2> target);
+    void move_pin(std::uint32_t pin, Vec2 target);
+    void destroy_pin(std::uint32_t index);
+    std::uint32_t pin_index(PinId id) const; // throws meko::Error on a bad id
+    bool is_valid(PinId id) const;
+    JointEnd joint_end(const AttachmentPoint& point, const char* name) const;
+    Vec2 end_position(const JointEnd& end) const;
+    double attachment_force_now(const Attachment& attachment) const;
+    void add_body_joints();
+    void add_attachment_forces(const double* x, const double* y, const double* vx, const double* vy);
+    void begin_pin_substep(double travel, double h);
+    void hold_pins();
+    void after_joint_step(double h);
+    void break_attachments();
+    void wake_attached_bodies();
+    void tear_body(std::uint32_t body);
+    void remove_springs(std::uint32_t body, std::span<const std::uint32_t> springs);
+    void yield_body(const PlasticBody& plastic, double h);
+    void yield_shape(const PlasticBody& plastic, double h);
+    void erase_body_joints(std::uint32_t index, Removed particles, Removed springs);
+    void project_xpbd_attachments(double h);
+    void group_joined_bodies();
+    JointState mJoints;
+
     // Stepping (world_step.cpp).
-    void integrate_step(double h);
+    void integrate_step(double h, double pin_travel = 1.0);
     int variable_steps(double frame_seconds);
     int fixed_steps(double frame_seconds);
     void clear_external_forces();
+    void begin_step_call(); // forgets the last call's breaks and tears
 
     // Stability (world_stability.cpp).
-    double body_stable_step(const Asset& asset, const BodyDef& def, bool stretch_limit,
-                            Integrator integrator) const;
+    struct LimitingMode {
+        double omega2 = 0.0, damping = 0.0;
+    };
+    LimitingMode body_mode(const Asset& asset, const BodyDef& def, bool stretch_limit) const;
+    void set_stable_steps(std::uint32_t body);
+    void count_attachment_stiffness();
     void choose_substeps();
     int stable_substeps(double step) const; // steps of at most `step` / n that keep every body stable
     StabilityState mStability;
@@ -167,11 +206,25 @@ public:
     double integrate(double h);
     void integrate_rk4(double h);
     void integrate_implicit_euler(double h);
+    // A group of bodies solved together: bodies joined by attachments (just one body without them).
+    struct ImplicitGroup {
+        std::span<const std::uint32_t> bodies;
+        std::span<const std::uint32_t> attachments;
+    };
     void assemble_implicit(const Body& body, double h);
-    void apply_implicit_matrix(const Body& body, std::size_t d, std::size_t out);
-    void invert_implicit_diagonal(const Body& body);
-    void solve_implicit_body(const Body& body);
+    void assemble_implicit_attachments(ImplicitGroup group, double h);
+    void apply_implicit_matrix(ImplicitGroup group, std::size_t d, std::size_t out);
+    void invert_implicit_diagonal(ImplicitGroup group);
+    void solve_implicit_group(ImplicitGroup group);
+    void keep_momentum(ImplicitGroup group);
+    void integrate_implicit_group(ImplicitGroup group, double h);
+    void apply_implicit_body(const Body& body, std::size_t d, std::size_t out);
     void integrate_xpbd(double h);
+    void predict_xpbd(const Body& body, double h);
+    void project_xpbd_body(const Body& body, double h);
+    void finish_xpbd(const Body& body, double h);
+    template <class Pass>
+    void for_awake_bodies(Pass&& pass);
     void project_xpbd_springs(const Body& body, double h);
     void resize_scratch();
     IntegratorScratch mScratch;
@@ -188,6 +241,7 @@ public:
     void add_body_models(std::span<const Vec2> rest);
     void match_shapes(double h);
     void match_shape(const ShapeMatch& match, double h);
+    void set_shape_moments(ShapeMatch& match);
     BodyModelState mModels;
 
     // Obstacle contact (world_obstacle_contacts.cpp): returns the bodies it skipped as clear.

@@ -6,8 +6,10 @@
 
 namespace meko {
 
-void WorldState::integrate_step(double h)
+// pin_travel: how far through this step's pin motion the integrator step ends, in (0, 1].
+void WorldState::integrate_step(double h, double pin_travel)
 {
+    if (!mJoints.pins.empty()) begin_pin_substep(pin_travel, h);
     StepContext step{h};
     step.drift = integrate(h); // keeps the start positions in mScratch.x0, mScratch.y0
     if (!mModels.shape_matches.empty()) {
@@ -24,6 +26,7 @@ void WorldState::integrate_step(double h)
         mContacts.contacts.clear();
         mLastBodyContacts = 0;
     }
+    if (mJoints.active()) after_joint_step(h);
     update_sleep(h);
     mTime += h;
     ++mStepCount;
@@ -39,16 +42,24 @@ void WorldState::clear_external_forces()
     mForcedParticles.clear();
 }
 
+void WorldState::begin_step_call()
+{
+    mJoints.broken.clear();
+    mJoints.torn.clear();
+}
+
 void WorldState::advance(double h)
 {
+    begin_step_call();
     integrate_step(h);
     clear_external_forces();
 }
 
 void WorldState::step()
 {
+    begin_step_call();
     const double h = mDef.dt / mSubsteps;
-    for (int k = 0; k < mSubsteps; ++k) integrate_step(h);
+    for (int k = 0; k < mSubsteps; ++k) integrate_step(h, static_cast<double>(k + 1) / mSubsteps);
     clear_external_forces();
 }
 
@@ -60,7 +71,7 @@ int WorldState::variable_steps(double frame_seconds)
     const int steps =
         mDef.substeps == auto_substeps ? std::min(stable_substeps(frame), max_auto_substeps) : mDef.substeps;
     const double h = frame / steps;
-    for (int k = 0; k < steps; ++k) integrate_step(h);
+    for (int k = 0; k < steps; ++k) integrate_step(h, static_cast<double>(k + 1) / steps);
     return steps;
 }
 
@@ -70,7 +81,8 @@ int WorldState::fixed_steps(double frame_seconds)
     const double h = mDef.dt / mSubsteps;
     int fixed_steps = 0;
     while (mAccumulator >= mDef.dt && fixed_steps < mDef.max_steps_per_update) {
-        for (int k = 0; k < mSubsteps; ++k) integrate_step(h);
+        // Pins travel over the first step; the later ones start where it ended.
+        for (int k = 0; k < mSubsteps; ++k) integrate_step(h, static_cast<double>(k + 1) / mSubsteps);
         mAccumulator -= mDef.dt;
         ++fixed_steps;
     }
@@ -81,6 +93,7 @@ int WorldState::fixed_steps(double frame_seconds)
 
 int WorldState::update(double frame_seconds)
 {
+    begin_step_call();
     if (!(frame_seconds > 0.0)) return 0;
     const int steps =
         mDef.stepping == TimeStepping::variable ? variable_steps(frame_seconds) : fixed_steps(frame_seconds);
