@@ -48,6 +48,8 @@ public:
     int segments_per_spring() const { return mSegments; }
     // The hull's rest shape (empty when keeping is none: nothing is computed then).
     const HullShape& shape() const { return mShape; }
+    // A new rest shape of the same hull (plasticity moved it): copied into place, no allocation.
+    void set_rest_shape(std::span<const double> rest_lengths, double rest_area);
     // Signed parabola height of each hull spring from the last build (m; empty when none).
     std::span<const double> heights() const { return mHeights; }
     // Current hull point positions from the last build.
@@ -121,7 +123,8 @@ public:
     // frame (shape keeping is cosmetic, so it is computed here, not inside World::step). Bodies
     // added to or destroyed in the world since the last call are followed: the world's part of the
     // buffers is laid out again (that frame allocates; body indices after add_world's first one follow
-    // World::bodies()). Throws meko::Error when add_world was not called.
+    // World::bodies()), as are torn springs (World::topology_version) and rest lengths moved by
+    // plasticity (World::rest_version). Throws meko::Error when add_world was not called.
     void update(const World& world);
     // Removes every body (keeps the buffers' capacity); add_world may follow again.
     void clear();
@@ -143,6 +146,9 @@ private:
     std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
     std::vector<BodyId> mWorldIds;   // the world's bodies as laid out, in World::bodies() order
     bool mFollowsWorld = false;      // add_world was called since construction or clear()
+    std::uint64_t mTopologyVersion = 0; // the world's springs and triangles as laid out (tearing)
+    std::uint64_t mRestVersion = 0;     // the world's rest lengths as copied (plasticity)
+    void follow_rest_shapes(const World& world);
     RenderGeometry mGeometry;
     std::vector<BodyOutline> mOutlines;
     // The textured bodies only (an untextured body costs nothing here): each one's builder body index,

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "meko/error.hpp"
 #include "meko/internal/shape_keeping.hpp"
 #include "meko/render_geometry.hpp"
 
@@ -66,6 +68,15 @@ BodyOutline::BodyOutline(std::vector<std::uint32_t> hull, HullShape shape, Shape
     mBoxes.resize(4 * mHull.size());
     mOrder.resize(mHull.size());
     for (std::size_t k = 0; k < mOrder.size(); ++k) mOrder[k] = static_cast<std::uint32_t>(k);
+}
+
+void BodyOutline::set_rest_shape(std::span<const double> rest_lengths, double rest_area)
+{
+    if (mKeeping == ShapeKeeping::none) return;
+    if (rest_lengths.size() != mShape.rest_lengths.size())
+        throw Error("BodyOutline", "set_rest_shape", "the rest lengths are not one per hull spring");
+    std::copy(rest_lengths.begin(), rest_lengths.end(), mShape.rest_lengths.begin());
+    mShape.rest_area = rest_area;
 }
 
 void BodyOutline::build(std::span<const Vec2> particles, std::span<Vec2> out)

@@ -17,6 +17,8 @@ void RenderGeometryBuilder::add_world(const World& world)
     mWorldIds.clear();
     for (const Body& body : world.bodies()) mWorldIds.push_back(body.id);
     mFollowsWorld = true;
+    mTopologyVersion = world.topology_version();
+    mRestVersion = world.rest_version();
     const std::span<const std::uint32_t> spring_i = world.spring_i();
     const std::span<const std::uint32_t> spring_j = world.spring_j();
     const std::span<const SpringKind> kinds = world.spring_kinds();
@@ -75,12 +77,13 @@ void RenderGeometryBuilder::add_world(const World& world)
 void RenderGeometryBuilder::update(const World& world)
 {
     if (!mFollowsWorld) throw Error("RenderGeometryBuilder", "update", "add_world was not called");
-    if (!follows_bodies_of(world)) {
+    if (!follows_bodies_of(world) || world.topology_version() != mTopologyVersion) {
         remove_bodies_from(mFirstWorldBody);
         mFollowsWorld = false;
         add_world(world); // lays the world's bodies out again, then comes back here
         return;
     }
+    if (world.rest_version() != mRestVersion) follow_rest_shapes(world);
     const std::span<const double> x = world.positions_x();
     const std::span<const double> y = world.positions_y();
     for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
@@ -96,6 +99,18 @@ void RenderGeometryBuilder::update(const World& world)
     }
     for (std::size_t sprite = 0; sprite < mSpriteBodies.size(); ++sprite)
         if (mSpriteBodies[sprite] >= mFirstWorldBody) update_sprite(sprite);
+}
+
+// The kept outlines' rest lengths and areas, copied again from the world.
+void RenderGeometryBuilder::follow_rest_shapes(const World& world)
+{
+    for (std::uint32_t b = 0; b < world.bodies().size(); ++b) {
+        const Body& body = world.bodies()[b];
+        BodyOutline& outline = mOutlines[mFirstWorldBody + b];
+        if (outline.keeping() != ShapeKeeping::none)
+            outline.set_rest_shape(world.hull_rest_lengths(body.id), body.rest_area);
+    }
+    mRestVersion = world.rest_version();
 }
 
 void RenderGeometryBuilder::add_world_sprite(const World& world, BodyId id, BodyRenderRange& range,
