@@ -77,6 +77,8 @@ TEST_F(Simulate, WritesTheDocumentedState)
     for (const auto& p : body["particles"]) EXPECT_GT(p[1].get<double>(), 0.0); // above the floor
     for (const char* key : {"area", "rest_area", "perimeter", "rest_perimeter"})
         EXPECT_GT(body[key].get<double>(), 0.0);
+    for (const char* key : {"attachments", "pins", "broken_attachments", "torn_springs"})
+        EXPECT_EQ(state[key], 0);
 
     std::ifstream trace(dir / "trace.jsonl");
     std::string line;
@@ -87,6 +89,8 @@ TEST_F(Simulate, WritesTheDocumentedState)
         EXPECT_TRUE(metrics.contains("kinetic_energy"));
         EXPECT_TRUE(metrics["contacts"].is_number_unsigned());
         EXPECT_EQ(metrics["body_contacts"], 0); // one body: nothing to touch
+        EXPECT_EQ(metrics["broken_attachments"], 0);
+        EXPECT_EQ(metrics["torn_springs"], 0);
         EXPECT_EQ(metrics["bodies"].size(), 1u);
     }
     EXPECT_EQ(lines, 240);
@@ -245,6 +249,42 @@ TEST_F(Simulate, BodyModelsApplyToEveryBody)
     };
     EXPECT_LT(area_loss(gas), area_loss(plain));
     EXPECT_NE(gas["bodies"][0]["particles"], plain["bodies"][0]["particles"]);
+}
+
+// The tearing sample: the trace counts per frame what broke and tore, the state sums them up.
+TEST_F(Simulate, TraceAndStateCountBrokenAttachmentsAndTornSprings)
+{
+    ASSERT_EQ(simulate(sample("tear.scene.json") + " --seconds 3 --out " + out("state.json") + " --trace " +
+                       out("trace.jsonl")),
+              0)
+        << err;
+    const auto state = nlohmann::json::parse(read_text(dir / "state.json"));
+    std::ifstream trace(dir / "trace.jsonl");
+    std::string line;
+    std::size_t broken = 0, torn = 0, frames_tearing = 0;
+    while (std::getline(trace, line)) {
+        const auto frame = nlohmann::json::parse(line);
+        broken += frame["broken_attachments"].get<std::size_t>();
+        torn += frame["torn_springs"].get<std::size_t>();
+        frames_tearing += frame["torn_springs"].get<std::size_t>() > 0;
+    }
+    EXPECT_EQ(broken, 1u); // the rope with a max_force
+    EXPECT_GT(torn, 5u);
+    EXPECT_GT(frames_tearing, 1u) << "it tears over several frames, not at once";
+    EXPECT_EQ(state["broken_attachments"], broken);
+    EXPECT_EQ(state["torn_springs"], torn);
+    EXPECT_EQ(state["attachments"], 1);
+    EXPECT_EQ(state["pins"], 0);
+}
+
+// The car sample's wheels carry a torque: simulate applies it, so the car drives off to the right.
+TEST_F(Simulate, SceneTorquesDriveTheCar)
+{
+    ASSERT_EQ(simulate(sample("car.scene.json") + " --seconds 3 --out " + out("state.json")), 0) << err;
+    const auto state = nlohmann::json::parse(read_text(dir / "state.json"));
+    ASSERT_EQ(state["bodies"].size(), 3u);
+    EXPECT_EQ(state["attachments"], 4);
+    EXPECT_GT(state["bodies"][0]["center_of_mass"][0].get<double>(), 0.0); // it started at x = -5.5
 }
 
 TEST_F(Simulate, ErrorsAreOneLineNamingTheProblemAndWriteNothing)
