@@ -10,7 +10,8 @@
 // of the grids dropped into a box under gravity, body contact and sleeping on (the pile benchmark's
 // features), so that contact, islands and sleep are counted too. `render` and `render-kept` count
 // RenderGeometryBuilder::update instead of a step: the plain world's 64 untextured bodies, drawn
-// with no shape keeping and with perimeter keeping, one update per "step".
+// with no shape keeping and with perimeter keeping, one update per "step". `implicit` and `xpbd`
+// step the plain world with implicit-euler and xpbd instead of symplectic Euler.
 //
 // The world is BM_UnusedFeature's baseline (runtime_bench.cpp): 64 grids of 8 x 8 particles, 0.1 m
 // apart, springs 2000 N/m, weightless, symplectic Euler at 1/240 s, sleeping off, body contact off.
@@ -88,10 +89,11 @@ int main(int argc, char** argv)
     const long steps = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 2000;
     const std::string model = argc > 2 ? argv[2] : "plain";
     if (steps < 0 || (model != "plain" && model != "pressure" && model != "shape" && model != "both" &&
-                      model != "pile" && model != "render" && model != "render-kept")) {
+                      model != "pile" && model != "render" && model != "render-kept" && model != "implicit" &&
+                      model != "xpbd")) {
         std::fprintf(
             stderr,
-            "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile|render|render-kept]\n");
+            "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile|render|render-kept|implicit|xpbd]\n");
         return 2;
     }
     const bool pressure = model == "pressure" || model == "both", shape = model == "shape" || model == "both";
@@ -112,6 +114,8 @@ int main(int argc, char** argv)
     def.sleeping = false;
     def.gravity = {0.0, 0.0};
     def.dt = 1.0 / 240.0;
+    if (model == "implicit") def.integrator = meko::Integrator::implicit_euler;
+    if (model == "xpbd") def.integrator = meko::Integrator::xpbd;
     turn_body_contact_off(def.contact);
     meko::World world(def);
     for (int b = 0; b < 64; ++b) {

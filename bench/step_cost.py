@@ -16,7 +16,7 @@ import re
 import subprocess
 import sys
 
-MODELS = ("plain", "pressure", "shape", "both", "pile", "render", "render-kept")
+MODELS = ("plain", "pressure", "shape", "both", "pile", "render", "render-kept", "implicit", "xpbd")
 PARTICLES = {"pile": 60 * 64}  # 60 grids of 8 x 8 in the pile, 64 in the other worlds
 
 
@@ -51,7 +51,7 @@ def main():
                             "instructions_per_particle_step": per_step / PARTICLES.get(model, 64 * 64)})
     plain = {r["build"]: r["instructions_per_step"] for r in records if r["model"] == "plain"}
     for r in records:
-        if r["model"] not in ("pile", "render", "render-kept"):  # not steps of the plain world
+        if r["model"] not in ("pile", "render", "render-kept", "implicit", "xpbd"):  # other worlds than plain
             r["over_plain"] = r["instructions_per_step"] / plain[r["build"]] - 1.0
     # Every build against the first one named, world by world: what a change costs.
     first = records[0]["build"] if records else None

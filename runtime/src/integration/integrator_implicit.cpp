@@ -185,11 +185,6 @@ void WorldState::invert_implicit_diagonal(ImplicitGroup group)
 {
     const auto* blocks = reinterpret_cast<const SpringBlock*>(mScratch.spring_blocks.data());
     double* inv = mScratch.cg_diagonal.data();
-    const auto add = [inv](std::uint32_t p, const SpringBlock& b, double w2) {
-        inv[3 * p] += w2 * (b.beta + (b.alpha - b.beta) * b.ux * b.ux);
-        inv[3 * p + 1] += w2 * (b.alpha - b.beta) * b.ux * b.uy;
-        inv[3 * p + 2] += w2 * (b.beta + (b.alpha - b.beta) * b.uy * b.uy);
-    };
     for_group_particles(mBodies, group, [&](std::uint32_t p) {
         inv[3 * p] = mMass[p];
         inv[3 * p + 1] = 0.0;
@@ -198,16 +193,29 @@ void WorldState::invert_implicit_diagonal(ImplicitGroup group)
     for (const std::uint32_t index : group.bodies) {
         const Body& body = mBodies[index];
         for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
-            add(mSpringI[s], blocks[s], 1.0);
-            add(mSpringJ[s], blocks[s], 1.0);
+            const SpringBlock& b = blocks[s];
+            const double xx = b.beta + (b.alpha - b.beta) * b.ux * b.ux;
+            const double xy = (b.alpha - b.beta) * b.ux * b.uy;
+            const double yy = b.beta + (b.alpha - b.beta) * b.uy * b.uy;
+            for (const std::uint32_t p : {mSpringI[s], mSpringJ[s]}) {
+                inv[3 * p] += xx;
+                inv[3 * p + 1] += xy;
+                inv[3 * p + 2] += yy;
+            }
         }
     }
     const auto* joint_blocks = reinterpret_cast<const SpringBlock*>(mJoints.implicit_blocks.data());
     for (const std::uint32_t k : group.attachments) {
         const Attachment& a = mJoints.attachments[k];
+        const SpringBlock& b = joint_blocks[k];
         for (const JointEnd* end : {&a.a, &a.b}) {
-            for (std::uint32_t e = 0; e < end->count; ++e)
-                add(end->particle[e], joint_blocks[k], end->weight[e] * end->weight[e]);
+            for (std::uint32_t e = 0; e < end->count; ++e) {
+                const std::uint32_t p = end->particle[e];
+                const double w2 = end->weight[e] * end->weight[e];
+                inv[3 * p] += w2 * (b.beta + (b.alpha - b.beta) * b.ux * b.ux);
+                inv[3 * p + 1] += w2 * (b.alpha - b.beta) * b.ux * b.uy;
+                inv[3 * p + 2] += w2 * (b.beta + (b.alpha - b.beta) * b.uy * b.uy);
+            }
         }
     }
     for_group_particles(mBodies, group, [&](std::uint32_t p) {
@@ -232,18 +240,18 @@ void WorldState::solve_implicit_group(ImplicitGroup group)
         zx = inv[3 * p] * cg[6 * p] + inv[3 * p + 1] * cg[6 * p + 1];
         zy = inv[3 * p + 1] * cg[6 * p] + inv[3 * p + 2] * cg[6 * p + 1];
     };
-    // r = b - A dv, with dv in the direction slots for one product (a pinned particle's dv is 0).
+    // r = b - A dv, with dv in the direction slots for one product (a pinned particle's dv is 0:
+    // begin_pin_substep sets it, and the solve never moves it).
     double rhs_norm = 0.0;
-    std::uint32_t particles = 0;
     each([&](std::uint32_t p) {
         double zx = 0.0, zy = 0.0;
         precondition(p, zx, zy);
         rhs_norm += zx * cg[6 * p] + zy * cg[6 * p + 1];
-        if (!(mInvMass[p] > 0.0)) mScratch.dvx[p] = mScratch.dvy[p] = 0.0;
         cg[6 * p + 2] = mScratch.dvx[p];
         cg[6 * p + 3] = mScratch.dvy[p];
-        ++particles;
     });
+    std::uint32_t particles = 0;
+    for (const std::uint32_t b : group.bodies) particles += mBodies[b].particle_count;
     if (!(rhs_norm > 0.0)) {
         each([&](std::uint32_t p) { mScratch.dvx[p] = mScratch.dvy[p] = 0.0; });
         return;
@@ -289,14 +297,15 @@ void WorldState::solve_implicit_group(ImplicitGroup group)
             cg[6 * p + 3] = cg[6 * p + 5] + beta * cg[6 * p + 3];
         });
     }
-    keep_momentum(group);
+    if (!group.attachments.empty()) keep_momentum(group);
 }
 
 // The solve stops at a tolerance, and its residual r = b - A dv need not sum to zero: the momentum
 // change would then differ from h sum f. A uniform dv change c has A c = M c (springs, gas and
 // attachments only resist relative motion), so adding c = sum r / sum m makes the residual sum
 // vanish, and momentum change is h times the net force to rounding. Not with a pinned particle,
-// whose dv is given.
+// whose dv is given. Done for joined bodies, whose attachments' momentum exchange it keeps exact (a
+// lone body's solve is what it was before attachments: its cost unchanged).
 void WorldState::keep_momentum(ImplicitGroup group)
 {
     const double* cg = mScratch.cg.data();

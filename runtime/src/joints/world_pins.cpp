@@ -92,6 +92,7 @@ void WorldState::begin_pin_substep(double travel, double h)
         pin.velocity = (pin.target - position(pin.particle)) * (1.0 / h);
         mVX[pin.particle] = pin.velocity.x;
         mVY[pin.particle] = pin.velocity.y;
+        if (!mScratch.dvx.empty()) mScratch.dvx[pin.particle] = mScratch.dvy[pin.particle] = 0.0; // implicit-euler
         if (travel >= 1.0) pin.from = pin.to;
     }
 }
