@@ -7,6 +7,7 @@
 #include <string>
 
 #include "meko/error.hpp"
+#include "world/capacity.hpp"
 #include "world/world_state.hpp"
 
 namespace meko {
@@ -136,6 +137,7 @@ AttachmentId WorldState::add_attachment(const AttachmentDef& def)
     a.id = AttachmentId{slot, generation, mWorldNumber};
     mJoints.attachments.push_back(a);
     mJoints.implicit_blocks.resize(4 * mJoints.attachments.size());
+    reserve_room(mJoints.broken, mJoints.attachments.size()); // breaking in a step never allocates
     for (const JointEnd* end : {&a.a, &a.b}) {
         if (end->count > 0) wake_island(end->body);
     }

@@ -58,8 +58,9 @@ void WorldState::advance(double h)
 void WorldState::step()
 {
     begin_step_call();
-    const double h = mDef.dt / mSubsteps;
-    for (int k = 0; k < mSubsteps; ++k) integrate_step(h, static_cast<double>(k + 1) / mSubsteps);
+    const int n = mSubsteps; // an attachment breaking in a substep changes mSubsteps for the next step
+    const double h = mDef.dt / n;
+    for (int k = 0; k < n; ++k) integrate_step(h, static_cast<double>(k + 1) / n);
     clear_external_forces();
 }
 
@@ -78,17 +79,19 @@ int WorldState::variable_steps(double frame_seconds)
 int WorldState::fixed_steps(double frame_seconds)
 {
     mAccumulator += frame_seconds;
-    const double h = mDef.dt / mSubsteps;
-    int fixed_steps = 0;
+    int fixed_steps = 0, steps = 0;
     while (mAccumulator >= mDef.dt && fixed_steps < mDef.max_steps_per_update) {
         // Pins travel over the first step; the later ones start where it ended.
-        for (int k = 0; k < mSubsteps; ++k) integrate_step(h, static_cast<double>(k + 1) / mSubsteps);
+        const int n = mSubsteps;
+        const double h = mDef.dt / n;
+        for (int k = 0; k < n; ++k) integrate_step(h, static_cast<double>(k + 1) / n);
         mAccumulator -= mDef.dt;
         ++fixed_steps;
+        steps += n;
     }
     // Falling behind: drop whole steps rather than spiral into ever longer updates.
     if (mAccumulator >= mDef.dt) mAccumulator = std::fmod(mAccumulator, mDef.dt);
-    return fixed_steps * mSubsteps;
+    return steps;
 }
 
 int WorldState::update(double frame_seconds)

@@ -78,6 +78,43 @@ TEST(StepAllocation, SteppingNeverAllocatesWithAnyIntegrator)
     }
 }
 
+// Attachments, pins, a drag, tearing and plasticity: stepping with them (and breaking and tearing
+// during it) never allocates either.
+TEST(StepAllocation, JointsNeverAllocateWithAnyIntegrator)
+{
+    for (Integrator integrator : all_integrators()) {
+        World world(test::world_def({0.0, -9.81}, integrator, 1.0 / 120.0, auto_substeps));
+        const Vec2 floor[] = {{-10.0, 0.0}, {10.0, 0.0}};
+        world.add_obstacle(floor);
+        const BodyId a = world.add_body(test::grid_square(0.5, 4, 0.1, {2000.0, 5.0, 0.0, 0.0}),
+                                        test::body_with([](BodyDef& d) {
+                                            d.position = {0.0, 1.0};
+                                            d.tear_strain = 0.3;
+                                        }));
+        const BodyId b = world.add_body(test::grid_square(0.5, 4, 0.1, {2000.0, 5.0, 0.0, 0.0}),
+                                        test::body_with([](BodyDef& d) {
+                                            d.position = {1.0, 1.0};
+                                            d.plasticity = {0.01, 10.0, 0.3};
+                                        }));
+        AttachmentDef join;
+        join.a = particle_point(a, 7);
+        join.b = triangle_point(b, 0, {0.2, 0.3, 0.5});
+        join.frequency = 2.0;
+        join.damping_ratio = 0.3;
+        join.max_force = 3.0; // breaks once the bodies land
+        world.add_attachment(join);
+        const PinId pin = world.add_pin(a, 12);
+        const AttachmentId drag = world.add_drag(b, world.center_of_mass(b));
+        const long before = allocations.load();
+        for (int s = 0; s < 240; ++s) {
+            world.move_pin(pin, world.pin_target(pin) + Vec2{-0.003, 0.0}); // pulls a apart: it tears
+            world.move_drag(drag, Vec2{2.0, 1.0});
+            world.step();
+        }
+        EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
+    }
+}
+
 TEST(StepAllocation, BodiesLandingOnEachOtherNeverAllocate)
 {
     World world(test::world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 120.0, 4));
