@@ -26,8 +26,8 @@ set(allowed_types
   Asset AssetFormat AssetSpring AssetTexture AssetTriangle AttachmentBreak AttachmentDef AttachmentId AttachmentKind
   AttachmentPoint Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange DragDef PinId Plasticity TornSpring
   Box ContactModel Error HullShape Integrator Obstacles QualityMetrics RenderGeometry
-  RenderGeometryBuilder Scene SceneBody Segment ShapeKeeping SpringKind StabilityWarning TimeStepping
-  Vec2 World WorldDef WorldState)
+  RenderGeometryBuilder Scene SceneAttachment SceneBody ScenePin Segment ShapeKeeping SpringKind StabilityWarning
+  TimeStepping Vec2 World WorldDef WorldState)
 foreach(header IN LISTS installed)
   file(READ "${PREFIX}/include/meko/${header}" text)
   string(REGEX MATCHALL "(^|\n)[ \t]*(struct|class|enum class|enum|union)[ \t]+[A-Za-z_0-9]+" declarations "${text}")
