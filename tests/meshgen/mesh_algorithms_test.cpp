@@ -112,7 +112,8 @@ TEST(CdtHull, AddsExternalSpringsOnlyAcrossConcavities)
         const Asset outside = bake(hull, Algorithm::cdt_hull);
         EXPECT_EQ(outside.metrics.internal_springs, inside.metrics.internal_springs);
         EXPECT_EQ(outside.triangles.size(), inside.triangles.size());
-        const bool convex = hull.name == "triangle" || hull.name == "square" || hull.name == "circle200";
+        const bool convex = hull.name == "triangle" || hull.name == "square" || hull.name == "circle200" ||
+                            hull.name == "plank";
         if (convex)
             EXPECT_EQ(outside.metrics.external_springs, 0u);
         else
