@@ -88,12 +88,11 @@ int main(int argc, char** argv)
 {
     const long steps = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 2000;
     const std::string model = argc > 2 ? argv[2] : "plain";
-    if (steps < 0 || (model != "plain" && model != "pressure" && model != "shape" && model != "both" &&
-                      model != "pile" && model != "render" && model != "render-kept" && model != "implicit" &&
-                      model != "xpbd")) {
-        std::fprintf(
-            stderr,
-            "usage: meko_step_cost [STEPS >= 0] [plain|pressure|shape|both|pile|render|render-kept|implicit|xpbd]\n");
+    if (steps < 0 ||
+        (model != "plain" && model != "pressure" && model != "shape" && model != "both" && model != "pile" &&
+         model != "render" && model != "render-kept" && model != "implicit" && model != "xpbd")) {
+        std::fprintf(stderr, "usage: meko_step_cost [STEPS >= 0] "
+                             "[plain|pressure|shape|both|pile|render|render-kept|implicit|xpbd]\n");
         return 2;
     }
     const bool pressure = model == "pressure" || model == "both", shape = model == "shape" || model == "both";

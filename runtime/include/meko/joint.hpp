@@ -101,8 +101,8 @@ constexpr AttachmentDef default_attachment_def()
 // target through a soft spring of this frequency and damping ratio on the body's mass, whose force
 // is capped (not broken) at max_acceleration times the body's mass.
 struct DragDef {
-    double frequency = 5.0;        // Hz, > 0
-    double damping_ratio = 0.7;    // >= 0
+    double frequency = 5.0;                  // Hz, > 0
+    double damping_ratio = 0.7;              // >= 0
     double max_acceleration = 1000.0 * 9.81; // m/s^2, > 0 (Box2D: 1000 g)
 };
 

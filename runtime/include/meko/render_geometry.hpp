@@ -143,9 +143,9 @@ private:
     void add_world_sprite(const World& world, BodyId id, BodyRenderRange& range, const AssetTexture& texture);
     void update_sprite(std::size_t sprite);
     int mSegments;
-    std::size_t mFirstWorldBody = 0; // builder body index of the world's first body
-    std::vector<BodyId> mWorldIds;   // the world's bodies as laid out, in World::bodies() order
-    bool mFollowsWorld = false;      // add_world was called since construction or clear()
+    std::size_t mFirstWorldBody = 0;    // builder body index of the world's first body
+    std::vector<BodyId> mWorldIds;      // the world's bodies as laid out, in World::bodies() order
+    bool mFollowsWorld = false;         // add_world was called since construction or clear()
     std::uint64_t mTopologyVersion = 0; // the world's springs and triangles as laid out (tearing)
     std::uint64_t mRestVersion = 0;     // the world's rest lengths as copied (plasticity)
     void follow_rest_shapes(const World& world);

@@ -65,7 +65,7 @@ struct Body {
     double rest_perimeter = 0.0;                     // hull polygon perimeter at rest, after scaling (m)
     std::uint32_t category = default_category;       // collision filter bits (see BodyDef)
     std::uint32_t mask = default_mask;
-    BodyModel model; // pressure and shape matching in use (the asset's, overridden by the BodyDef)
+    BodyModel model;          // pressure and shape matching in use (the asset's, overridden by the BodyDef)
     double tear_strain = 0.0; // see BodyDef
     Plasticity plasticity;
 };

@@ -220,7 +220,7 @@ void WorldState::invert_implicit_diagonal(ImplicitGroup group)
     }
     for_group_particles(mBodies, group, [&](std::uint32_t p) {
         const double a = inv[3 * p], b = inv[3 * p + 1], c = inv[3 * p + 2];
-        const double det = a * c - b * b; // > 0: the block is positive definite
+        const double det = a * c - b * b;                  // > 0: the block is positive definite
         const double free = mInvMass[p] > 0.0 ? 1.0 : 0.0; // 0: pinned
         inv[3 * p] = free * c / det;
         inv[3 * p + 1] = -free * b / det;
@@ -366,8 +366,9 @@ void WorldState::integrate_implicit_euler(double h)
             const std::span<const std::uint32_t> bodies(j.group_bodies.data() + j.group_start[g],
                                                         j.group_start[g + 1] - j.group_start[g]);
             if (mSleep.asleep[bodies.front()]) continue; // joined bodies sleep together
-            const std::span<const std::uint32_t> attachments(j.group_attachments.data() + j.attachment_start[g],
-                                                             j.attachment_start[g + 1] - j.attachment_start[g]);
+            const std::span<const std::uint32_t> attachments(
+                j.group_attachments.data() + j.attachment_start[g],
+                j.attachment_start[g + 1] - j.attachment_start[g]);
             integrate_implicit_group({bodies, attachments}, h);
         }
     });

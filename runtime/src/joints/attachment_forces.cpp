@@ -19,7 +19,8 @@ struct EndMotion {
     Vec2 p, v;
 };
 
-EndMotion end_motion(const JointEnd& end, const double* x, const double* y, const double* vx, const double* vy)
+EndMotion end_motion(const JointEnd& end, const double* x, const double* y, const double* vx,
+                     const double* vy)
 {
     if (end.count == 0) return {end.point, {}};
     EndMotion m;

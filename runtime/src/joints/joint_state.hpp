@@ -34,9 +34,9 @@ struct IdSlots {
 struct JointEnd {
     std::array<std::uint32_t, 3> particle{};
     std::array<double, 3> weight{};
-    std::uint32_t count = 0;           // 0: world point
-    std::uint32_t body = 0xffffffffu;  // position in mBodies, when count > 0
-    Vec2 point;                        // world point (m), when count == 0
+    std::uint32_t count = 0;          // 0: world point
+    std::uint32_t body = 0xffffffffu; // position in mBodies, when count > 0
+    Vec2 point;                       // world point (m), when count == 0
 };
 
 struct Attachment {
@@ -51,18 +51,18 @@ struct Attachment {
 
 struct Pin {
     PinId id;
-    std::uint32_t particle = 0;    // world index
-    std::uint32_t body = 0;        // position in mBodies
-    Vec2 from, to;                 // target at the start of the next step and at its end
-    Vec2 target, velocity;         // this substep's target and the velocity that reaches it
+    std::uint32_t particle = 0; // world index
+    std::uint32_t body = 0;     // position in mBodies
+    Vec2 from, to;              // target at the start of the next step and at its end
+    Vec2 target, velocity;      // this substep's target and the velocity that reaches it
 };
 
 // A body that tears or yields, and (plastic) where its springs' original rest lengths are kept.
 struct PlasticBody {
     std::uint32_t body = 0;
-    std::uint32_t first_rest = 0;   // its springs' original rest lengths in JointState::original_rest
-    std::uint32_t first_shape = 0;  // its shape matching rest offsets at add time (shape_rest0), if matched
-    double original_area = 0.0;     // rest area when added (m^2)
+    std::uint32_t first_rest = 0;  // its springs' original rest lengths in JointState::original_rest
+    std::uint32_t first_shape = 0; // its shape matching rest offsets at add time (shape_rest0), if matched
+    double original_area = 0.0;    // rest area when added (m^2)
 };
 
 struct JointState {
@@ -76,14 +76,14 @@ struct JointState {
     std::vector<double> shape_rest0_x, shape_rest0_y;
     std::vector<AttachmentBreak> broken;
     std::vector<TornSpring> torn;
-    std::vector<std::uint32_t> torn_scratch;   // springs of one body torn in a step
+    std::vector<std::uint32_t> torn_scratch; // springs of one body torn in a step
     std::vector<std::uint8_t> hull_spring_scratch;
     std::uint64_t topology_version = 0;
     std::uint64_t rest_version = 0;
     // implicit-euler: bodies joined by attachments, solved together (groups of positions in mBodies).
-    std::vector<std::uint32_t> group_bodies;  // bodies, group after group
-    std::vector<std::uint32_t> group_start;   // group g: group_bodies[group_start[g], group_start[g + 1])
-    std::vector<std::uint32_t> group_of;      // per body: its group
+    std::vector<std::uint32_t> group_bodies;      // bodies, group after group
+    std::vector<std::uint32_t> group_start;       // group g: group_bodies[group_start[g], group_start[g + 1])
+    std::vector<std::uint32_t> group_of;          // per body: its group
     std::vector<std::uint32_t> group_attachments; // attachments by group, starts in attachment_start
     std::vector<std::uint32_t> attachment_start;
     bool groups_stale = true;

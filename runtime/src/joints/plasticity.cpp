@@ -33,12 +33,14 @@ void WorldState::yield_body(const PlasticBody& plastic, double h)
     for (std::uint32_t k = 0; k < body.spring_count; ++k) {
         const std::uint32_t s = body.first_spring + k;
         if (!(mRest[s] > 0.0)) continue;
-        const double rest = yielded(mRest[s], spring_length(s), mJoints.original_rest[plastic.first_rest + k], rule, rate);
+        const double rest =
+            yielded(mRest[s], spring_length(s), mJoints.original_rest[plastic.first_rest + k], rule, rate);
         changed |= rest != mRest[s];
         mRest[s] = rest;
     }
     if (body.model.pressure > 0.0 && body.rest_area > 0.0) {
-        const double area = yielded(body.rest_area, hull_area(plastic.body), plastic.original_area, rule, rate);
+        const double area =
+            yielded(body.rest_area, hull_area(plastic.body), plastic.original_area, rule, rate);
         changed |= area != body.rest_area;
         body.rest_area = area;
     }

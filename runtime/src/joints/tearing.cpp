@@ -39,7 +39,9 @@ void WorldState::remove_springs(std::uint32_t index, std::span<const std::uint32
     const auto on_torn_edge = [&](const AssetTriangle& t) {
         for (const std::uint32_t s : springs) {
             const std::uint32_t i = mSpringI[s], j = mSpringJ[s];
-            const auto edge = [&](std::uint32_t p, std::uint32_t q) { return (p == i && q == j) || (p == j && q == i); };
+            const auto edge = [&](std::uint32_t p, std::uint32_t q) {
+                return (p == i && q == j) || (p == j && q == i);
+            };
             if (edge(t.a, t.b) || edge(t.b, t.c) || edge(t.c, t.a)) return true;
         }
         return false;

@@ -133,7 +133,8 @@ AttachmentId WorldState::add_attachment(const AttachmentDef& def)
         a.damping = 2.0 * mass * def.damping_ratio * omega;
     }
     a.max_force = def.max_force;
-    const auto [slot, generation] = mJoints.attachment_slots.take(static_cast<std::uint32_t>(mJoints.attachments.size()));
+    const auto [slot, generation] =
+        mJoints.attachment_slots.take(static_cast<std::uint32_t>(mJoints.attachments.size()));
     a.id = AttachmentId{slot, generation, mWorldNumber};
     mJoints.attachments.push_back(a);
     mJoints.implicit_blocks.resize(4 * mJoints.attachments.size());
@@ -170,7 +171,7 @@ bool WorldState::is_valid(AttachmentId id) const
 std::uint32_t WorldState::attachment_index(AttachmentId id) const
 {
     if (is_valid(id)) return mJoints.attachment_slots.index[id.slot];
-    const char* problem = id.generation == 0          ? "is null (no attachment)"
+    const char* problem = id.generation == 0         ? "is null (no attachment)"
                           : id.world != mWorldNumber ? "belongs to another world"
                                                      : "names a destroyed or broken attachment";
     throw Error("world",
@@ -182,7 +183,8 @@ std::uint32_t WorldState::attachment_index(AttachmentId id) const
 // The body's fill triangle under `point` (barycentric weights), else its particle nearest to it.
 AttachmentId WorldState::add_drag(std::uint32_t index, Vec2 point, const DragDef& def)
 {
-    if (!std::isfinite(point.x) || !std::isfinite(point.y)) throw Error("world", "drag.point", "must be finite");
+    if (!std::isfinite(point.x) || !std::isfinite(point.y))
+        throw Error("world", "drag.point", "must be finite");
     if (!(def.frequency > 0.0) || !std::isfinite(def.frequency))
         throw Error("world", "drag.frequency", "must be a finite number > 0");
     if (!(def.damping_ratio >= 0.0) || !std::isfinite(def.damping_ratio))
@@ -226,7 +228,8 @@ void WorldState::move_drag(std::uint32_t index, Vec2 target)
 {
     Attachment& drag = mJoints.attachments[index];
     if (!drag.capped) throw Error("world", "drag", "is an attachment, not a drag");
-    if (!std::isfinite(target.x) || !std::isfinite(target.y)) throw Error("world", "drag.target", "must be finite");
+    if (!std::isfinite(target.x) || !std::isfinite(target.y))
+        throw Error("world", "drag.target", "must be finite");
     drag.b.point = target;
     wake_island(drag.a.body);
     mSleep.timer[drag.a.body] = 0.0;

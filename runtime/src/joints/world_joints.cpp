@@ -122,7 +122,8 @@ void WorldState::group_joined_bodies()
         std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
         for (std::uint32_t k = 0; k < count; ++k) items[next[group_of_item(k)]++] = k;
     };
-    sort_by_group(n, [&](std::uint32_t b) { return parent[b]; }, j.group_bodies, j.group_start);
+    sort_by_group(
+        n, [&](std::uint32_t b) { return parent[b]; }, j.group_bodies, j.group_start);
     const auto attachment_group = [&](std::uint32_t k) {
         const Attachment& a = j.attachments[k];
         return parent[a.a.count > 0 ? a.a.body : a.b.body];

@@ -13,7 +13,8 @@ namespace {
 
 void check_target(Vec2 target)
 {
-    if (!std::isfinite(target.x) || !std::isfinite(target.y)) throw Error("world", "pin.target", "must be finite");
+    if (!std::isfinite(target.x) || !std::isfinite(target.y))
+        throw Error("world", "pin.target", "must be finite");
 }
 
 } // namespace
@@ -74,11 +75,12 @@ bool WorldState::is_valid(PinId id) const
 std::uint32_t WorldState::pin_index(PinId id) const
 {
     if (is_valid(id)) return mJoints.pin_slots.index[id.slot];
-    const char* problem = id.generation == 0          ? "is null (no pin)"
+    const char* problem = id.generation == 0         ? "is null (no pin)"
                           : id.world != mWorldNumber ? "belongs to another world"
                                                      : "names a destroyed pin";
     throw Error("world",
-                "pin id (slot " + std::to_string(id.slot) + ", generation " + std::to_string(id.generation) + ")",
+                "pin id (slot " + std::to_string(id.slot) + ", generation " + std::to_string(id.generation) +
+                    ")",
                 problem);
 }
 
@@ -92,7 +94,8 @@ void WorldState::begin_pin_substep(double travel, double h)
         pin.velocity = (pin.target - position(pin.particle)) * (1.0 / h);
         mVX[pin.particle] = pin.velocity.x;
         mVY[pin.particle] = pin.velocity.y;
-        if (!mScratch.dvx.empty()) mScratch.dvx[pin.particle] = mScratch.dvy[pin.particle] = 0.0; // implicit-euler
+        if (!mScratch.dvx.empty())
+            mScratch.dvx[pin.particle] = mScratch.dvy[pin.particle] = 0.0; // implicit-euler
         if (travel >= 1.0) pin.from = pin.to;
     }
 }

@@ -72,9 +72,9 @@ void check_body_def(const BodyDef& def, std::string_view source)
     if (!(def.tear_strain >= 0.0) || !std::isfinite(def.tear_strain))
         throw Error(std::string(source), "tear_strain", "must be a finite number >= 0");
     const Plasticity& plastic = def.plasticity;
-    for (const auto& [name, value] : {std::pair{"plasticity.yield_strain", plastic.yield_strain},
-                                      std::pair{"plasticity.creep", plastic.creep},
-                                      std::pair{"plasticity.limit", plastic.limit}}) {
+    for (const auto& [name, value] :
+         {std::pair{"plasticity.yield_strain", plastic.yield_strain},
+          std::pair{"plasticity.creep", plastic.creep}, std::pair{"plasticity.limit", plastic.limit}}) {
         if (!(value >= 0.0) || !std::isfinite(value))
             throw Error(std::string(source), name, "must be a finite number >= 0");
     }

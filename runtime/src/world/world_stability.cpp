@@ -87,10 +87,12 @@ void WorldState::set_stable_steps(std::uint32_t body)
     const bool joined = s.joint_omega2[body] > 0.0 || s.joint_damping[body] > 0.0;
     const auto step = [&](Integrator integrator) {
         const double summed = meko::stable_step(integrator, omega2, damping);
-        return joined ? std::min(summed, meko::stable_step(integrator, omega2, s.joint_damping[body])) : summed;
+        return joined ? std::min(summed, meko::stable_step(integrator, omega2, s.joint_damping[body]))
+                      : summed;
     };
     s.stable_step[body] = step(mDef.integrator);
-    s.auto_step[body] = mDef.integrator == Integrator::xpbd ? step(Integrator::symplectic_euler) : s.stable_step[body];
+    s.auto_step[body] =
+        mDef.integrator == Integrator::xpbd ? step(Integrator::symplectic_euler) : s.stable_step[body];
 }
 
 int WorldState::stable_substeps(double step) const

@@ -38,7 +38,8 @@ Vec2 momentum(const World& world)
 double sum_mv(const World& world)
 {
     double s = 0.0;
-    for (std::uint32_t k = 0; k < world.particle_count(); ++k) s += world.masses()[k] * length(world.velocity(k));
+    for (std::uint32_t k = 0; k < world.particle_count(); ++k)
+        s += world.masses()[k] * length(world.velocity(k));
     return s;
 }
 
@@ -68,7 +69,8 @@ TEST_P(JoinedPair, KeepsLinearMomentum)
     EXPECT_LT(world.attachment_length(spring), 10.0); // still together
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, JoinedPair, ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
+INSTANTIATE_TEST_SUITE_P(Integrators, JoinedPair,
+                         ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 class Rope : public ::testing::TestWithParam<Integrator> {};
@@ -103,7 +105,8 @@ TEST_P(Rope, NeverPushesWhileSlack)
     EXPECT_LT(length(free_b - rope_b), 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, Rope, ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
+INSTANTIATE_TEST_SUITE_P(Integrators, Rope,
+                         ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 TEST(Rope, HoldsAHangingBodyAtItsLength)
@@ -256,7 +259,8 @@ TEST(Drag, PullsTheGrabbedPointToTheTarget)
     const Vec2 target{1.0, 0.5};
     world.move_drag(drag, target);
     for (int k = 0; k < 240; ++k) world.step();
-    EXPECT_LT(length(world.attachment_point(drag, 0) - target), 0.05) << "the drag holds the body up, near the cursor";
+    EXPECT_LT(length(world.attachment_point(drag, 0) - target), 0.05)
+        << "the drag holds the body up, near the cursor";
     world.end_drag(drag);
     EXPECT_FALSE(world.is_valid(drag));
     EXPECT_THROW(world.move_drag(drag, target), Error);

@@ -65,8 +65,9 @@ TEST_P(StiffPair, PredictionCountsTheAttachment)
 }
 
 INSTANTIATE_TEST_SUITE_P(Explicit, StiffPair,
-                         ::testing::Values(Integrator::paper_euler, Integrator::euler, Integrator::symplectic_euler,
-                                           Integrator::verlet, Integrator::rk2, Integrator::rk4),
+                         ::testing::Values(Integrator::paper_euler, Integrator::euler,
+                                           Integrator::symplectic_euler, Integrator::verlet, Integrator::rk2,
+                                           Integrator::rk4),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 TEST(StiffPair, AutoSubstepsGrowWithTheAttachment)

@@ -60,7 +60,8 @@ TEST_P(JointWorkers, SameBitsForAnyWorkerCount)
     EXPECT_EQ(one, run(GetParam(), 4));
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, JointWorkers, ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
+INSTANTIATE_TEST_SUITE_P(Integrators, JointWorkers,
+                         ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 } // namespace

@@ -46,7 +46,8 @@ double physical_pendulum_period(const World& world, BodyId id, std::uint32_t piv
     const Vec2 p = world.position(body.first_particle + pivot);
     double inertia = 0.0;
     for (std::uint32_t k = 0; k < body.particle_count; ++k)
-        inertia += world.masses()[body.first_particle + k] * length_squared(world.position(body.first_particle + k) - p);
+        inertia += world.masses()[body.first_particle + k] *
+                   length_squared(world.position(body.first_particle + k) - p);
     const double d = length(world.center_of_mass(id) - p);
     return 2.0 * std::numbers::pi * std::sqrt(inertia / (body.mass * g * d));
 }
@@ -66,7 +67,8 @@ Swing swing(Integrator integrator, double angle, double seconds)
     const Asset square = stiff_square();
     // Corner 0 sits at (-0.1, -0.1) from the centre: straight down from it is 135 degrees away.
     const double rest_angle = std::atan2(0.1, -0.1);
-    const BodyId body = world.add_body(square, body_with([&](BodyDef& d) { d.rotation = angle - rest_angle; }));
+    const BodyId body =
+        world.add_body(square, body_with([&](BodyDef& d) { d.rotation = angle - rest_angle; }));
     const Vec2 pivot = world.position(world.body(body).first_particle);
     Swing result;
     result.analytic = physical_pendulum_period(world, body, 0);
@@ -84,7 +86,8 @@ Swing swing(Integrator integrator, double angle, double seconds)
         result.finite = result.finite && std::isfinite(now);
     }
     if (crossings.size() >= 3)
-        result.measured = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+        result.measured =
+            2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
     return result;
 }
 
@@ -92,7 +95,8 @@ TEST(Pin, StiffBodySwingsWithThePhysicalPendulumPeriodUnderRk4)
 {
     const Swing s = swing(Integrator::rk4, 0.05, 4.0);
     ASSERT_GT(s.measured, 0.0) << "the body did not swing";
-    EXPECT_NEAR(s.measured / s.analytic, 1.0, 0.02) << "measured " << s.measured << " s, analytic " << s.analytic;
+    EXPECT_NEAR(s.measured / s.analytic, 1.0, 0.02)
+        << "measured " << s.measured << " s, analytic " << s.analytic;
     EXPECT_TRUE(s.pin_exact);
 }
 
@@ -105,10 +109,12 @@ TEST_P(PinEveryIntegrator, PendulumSwingsAndThePinHolds)
     EXPECT_TRUE(s.pin_exact);
     ASSERT_GT(s.measured, 0.0) << "the body did not swing";
     // Every integrator keeps the period; the dissipative ones may lose amplitude, not timing.
-    EXPECT_NEAR(s.measured / s.analytic, 1.0, 0.05) << "measured " << s.measured << " s, analytic " << s.analytic;
+    EXPECT_NEAR(s.measured / s.analytic, 1.0, 0.05)
+        << "measured " << s.measured << " s, analytic " << s.analytic;
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, PinEveryIntegrator, ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
+INSTANTIATE_TEST_SUITE_P(Integrators, PinEveryIntegrator,
+                         ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 class TwoPins : public ::testing::TestWithParam<Integrator> {};
@@ -142,9 +148,9 @@ TEST_P(TwoPins, HangingBodyComesToRest)
 // Not forward Euler: near its stable step its own growth cancels most of the springs' damping
 // (a mode decays at (c / k - h) instead of c / k per unit of omega^2), so the body still rings.
 INSTANTIATE_TEST_SUITE_P(Integrators, TwoPins,
-                         ::testing::Values(Integrator::paper_euler, Integrator::symplectic_euler, Integrator::verlet,
-                                           Integrator::rk2, Integrator::rk4, Integrator::implicit_euler,
-                                           Integrator::xpbd),
+                         ::testing::Values(Integrator::paper_euler, Integrator::symplectic_euler,
+                                           Integrator::verlet, Integrator::rk2, Integrator::rk4,
+                                           Integrator::implicit_euler, Integrator::xpbd),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 class MovingPin : public ::testing::TestWithParam<Integrator> {};
@@ -163,10 +169,12 @@ TEST_P(MovingPin, FollowsACircleExactly)
         ASSERT_EQ(world.position(world.body(body).first_particle + 4), target) << "step " << k;
         ASSERT_EQ(world.pin_target(pin), target);
     }
-    for (std::uint32_t p = 0; p < world.particle_count(); ++p) ASSERT_TRUE(std::isfinite(world.position(p).x));
+    for (std::uint32_t p = 0; p < world.particle_count(); ++p)
+        ASSERT_TRUE(std::isfinite(world.position(p).x));
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, MovingPin, ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
+INSTANTIATE_TEST_SUITE_P(Integrators, MovingPin,
+                         ::testing::ValuesIn(every_integrator.begin(), every_integrator.end()),
                          [](const auto& param) { return integrator_test_name(param.param); });
 
 TEST(Pin, IdsAndErrors)

@@ -17,10 +17,10 @@ namespace {
 constexpr double yield = 0.01;
 
 struct Drop {
-    double max_rest_change = 0.0;   // largest |rest - original rest| / original rest at rest
+    double max_rest_change = 0.0;    // largest |rest - original rest| / original rest at rest
     double max_strain_at_rest = 0.0; // largest |length - rest| / rest at rest
-    double dent_at_rest = 0.0;      // mean |length - original rest| / original rest, on the corner
-    double dent_flying_1s = 0.0;    // the same one and five seconds into free fall
+    double dent_at_rest = 0.0;       // mean |length - original rest| / original rest, on the corner
+    double dent_flying_1s = 0.0;     // the same one and five seconds into free fall
     double dent_flying_5s = 0.0;
     bool hull_rest_follows = true;
 };
@@ -48,20 +48,21 @@ Drop drop_on_corner(bool plastic, bool shape_matching)
                                            if (plastic) d.plasticity = {yield, 20.0, 0.4};
                                            if (shape_matching) d.shape_stiffness = 0.2;
                                        }));
-    const std::vector<double> original(world.spring_rest_lengths().begin(), world.spring_rest_lengths().end());
+    const std::vector<double> original(world.spring_rest_lengths().begin(),
+                                       world.spring_rest_lengths().end());
     while (world.time() < 3.0) world.step();
     Drop d;
     for (std::size_t s = 0; s < original.size(); ++s) {
         const double rest = world.spring_rest_lengths()[s];
         d.max_rest_change = std::max(d.max_rest_change, std::abs(rest - original[s]) / original[s]);
-        d.max_strain_at_rest =
-            std::max(d.max_strain_at_rest, std::abs(world.spring_length(static_cast<std::uint32_t>(s)) - rest) / rest);
+        d.max_strain_at_rest = std::max(
+            d.max_strain_at_rest, std::abs(world.spring_length(static_cast<std::uint32_t>(s)) - rest) / rest);
     }
     const std::span<const std::uint32_t> hull_springs = world.hull_springs(body);
     for (std::size_t h = 0; h < hull_springs.size(); ++h) {
         if (hull_springs[h] == World::no_spring) continue;
-        d.hull_rest_follows = d.hull_rest_follows &&
-                              world.hull_rest_lengths(body)[h] == world.spring_rest_lengths()[hull_springs[h]];
+        d.hull_rest_follows = d.hull_rest_follows && world.hull_rest_lengths(body)[h] ==
+                                                         world.spring_rest_lengths()[hull_springs[h]];
     }
     d.dent_at_rest = mean_change(world, original);
     world.set_body_velocity(body, {4.0, 3.0}); // off the wedge, into a fall with nothing below

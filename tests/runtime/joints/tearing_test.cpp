@@ -36,8 +36,9 @@ std::vector<Spring> springs_of(const World& world, BodyId id)
     std::set<std::uint32_t> hull(world.hull_springs(id).begin(), world.hull_springs(id).end());
     std::vector<Spring> out;
     for (std::uint32_t s = body.first_spring; s < body.first_spring + body.spring_count; ++s) {
-        out.push_back({edge(world.spring_i()[s] - body.first_particle, world.spring_j()[s] - body.first_particle),
-                       world.spring_rest_lengths()[s], hull.count(s) > 0});
+        out.push_back(
+            {edge(world.spring_i()[s] - body.first_particle, world.spring_j()[s] - body.first_particle),
+             world.spring_rest_lengths()[s], hull.count(s) > 0});
     }
     return out;
 }
@@ -66,7 +67,8 @@ TEST(Tearing, LosesExactlyTheInternalSpringsStrainedPastTheLimit)
     std::size_t torn_total = 0;
     for (int k = 1; k <= 2000; ++k) {
         const std::vector<Spring> before = springs_of(world, body);
-        const std::vector<AssetTriangle> triangles_before(world.triangles(body).begin(), world.triangles(body).end());
+        const std::vector<AssetTriangle> triangles_before(world.triangles(body).begin(),
+                                                          world.triangles(body).end());
         for (std::size_t n = 0; n < pins.size(); ++n) {
             const double side = n % 2 == 0 ? -1.0 : 1.0;
             world.move_pin(pins[n].first, pins[n].second + Vec2{side * 0.5 * k * def.dt, 0.0});
