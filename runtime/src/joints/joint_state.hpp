@@ -86,6 +86,7 @@ struct JointState {
     std::vector<std::uint32_t> group_of;          // per body: its group
     std::vector<std::uint32_t> group_attachments; // attachments by group, starts in attachment_start
     std::vector<std::uint32_t> attachment_start;
+    std::vector<std::uint32_t> group_number, group_next; // scratch of the grouping
     bool groups_stale = true;
     std::vector<double> implicit_blocks; // implicit-euler: 4 per attachment
 

@@ -139,6 +139,7 @@ AttachmentId WorldState::add_attachment(const AttachmentDef& def)
     mJoints.attachments.push_back(a);
     mJoints.implicit_blocks.resize(4 * mJoints.attachments.size());
     reserve_room(mJoints.broken, mJoints.attachments.size()); // breaking in a step never allocates
+    reserve_room(mJoints.group_attachments, mJoints.attachments.size());
     for (const JointEnd* end : {&a.a, &a.b}) {
         if (end->count > 0) wake_island(end->body);
     }

@@ -35,7 +35,13 @@ void WorldState::add_body_joints()
         }
         mJoints.plastic_bodies.push_back(plastic);
     }
-    reserve_room(mJoints.torn, mSpringI.size()); // tearing in a step never allocates
+    // Tearing, breaking and regrouping in a step never allocate.
+    reserve_room(mJoints.torn, mSpringI.size());
+    reserve_room(mJoints.torn_scratch, body.spring_count);
+    reserve_room(mJoints.hull_spring_scratch, body.spring_count);
+    for (auto* v : {&mJoints.group_of, &mJoints.group_bodies, &mJoints.group_number, &mJoints.group_next})
+        reserve_room(*v, mBodies.size() + 1);
+    for (auto* v : {&mJoints.group_start, &mJoints.attachment_start}) reserve_room(*v, mBodies.size() + 1);
     mJoints.groups_stale = true;
     count_attachment_stiffness();
 }
@@ -106,7 +112,8 @@ void WorldState::group_joined_bodies()
         if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
     }
     // Group numbers in the order of each group's lowest body; then a counting sort by group.
-    std::vector<std::uint32_t> number(n, 0xffffffffu);
+    std::vector<std::uint32_t>& number = j.group_number;
+    number.assign(n, 0xffffffffu);
     std::uint32_t groups = 0;
     for (std::uint32_t b = 0; b < n; ++b) {
         const std::uint32_t r = root(b);
@@ -119,7 +126,8 @@ void WorldState::group_joined_bodies()
         for (std::uint32_t k = 0; k < count; ++k) ++start[group_of_item(k) + 1];
         std::partial_sum(start.begin(), start.end(), start.begin());
         items.resize(count);
-        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        std::vector<std::uint32_t>& next = j.group_next;
+        next.assign(start.begin(), start.end() - 1);
         for (std::uint32_t k = 0; k < count; ++k) items[next[group_of_item(k)]++] = k;
     };
     sort_by_group(

@@ -104,14 +104,20 @@ TEST(StepAllocation, JointsNeverAllocateWithAnyIntegrator)
         join.max_force = 3.0; // breaks once the bodies land
         world.add_attachment(join);
         const PinId pin = world.add_pin(a, 12);
+        world.add_pin(a, 15); // held while 12 moves away
         const AttachmentId drag = world.add_drag(b, world.center_of_mass(b));
         const long before = allocations.load();
+        std::size_t broken = 0, torn = 0;
         for (int s = 0; s < 240; ++s) {
             world.move_pin(pin, world.pin_target(pin) + Vec2{-0.003, 0.0}); // pulls a apart: it tears
             world.move_drag(drag, Vec2{2.0, 1.0});
             world.step();
+            broken += world.broken_attachments().size();
+            torn += world.torn_springs().size();
         }
         EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
+        EXPECT_EQ(broken, 1u) << to_string(integrator);
+        EXPECT_GT(torn, 0u) << to_string(integrator);
     }
 }
 
