@@ -124,6 +124,11 @@ Preview::Preview(QWidget* parent) : QWidget(parent)
     connect(mCopiesBox, &QSpinBox::valueChanged, this, &Preview::readControls);
     connect(mBodyContactBox, &QCheckBox::toggled, this, &Preview::readControls);
     connect(mSpritesBox, &QCheckBox::toggled, mScene, &PreviewScene::setSpritesShown);
+    connect(mScene, &PreviewScene::dragStarted, this, &Preview::startDrag);
+    connect(mScene, &PreviewScene::dragMoved, this, &Preview::moveDrag);
+    connect(mScene, &PreviewScene::dragEnded, this, &Preview::endDrag);
+    connect(mScene, &PreviewScene::pinClicked, this, &Preview::togglePin);
+    mScene->setHolds(&mHolds);
     connect(mIntegratorBox, &QComboBox::currentIndexChanged, this, &Preview::readControls);
     for (QDoubleSpinBox* box : {mDtBox, mStiffnessBox, mDampingBox})
         connect(box, &QDoubleSpinBox::valueChanged, this, &Preview::readControls);
@@ -282,6 +287,7 @@ void Preview::reset()
 {
     const bool playing = isPlaying();
     mTimer.stop();
+    mHolds.clear(); // the drag and the pins go with the world
     mWorld.reset();
     mColumns.clear();
     mColumnKeeping.clear();
@@ -419,6 +425,34 @@ void Preview::takeOneOut()
     const QSignalBlocker blocker(mCopiesBox);
     mCopiesBox->setValue(mCopies);
     emit worldChanged();
+}
+
+void Preview::startDrag(Vec2 point)
+{
+    if (!mWorld) return;
+    if (mHolds.startDrag(*mWorld, point)) mScene->update();
+}
+
+void Preview::moveDrag(Vec2 target)
+{
+    if (!mWorld) return;
+    mHolds.moveDrag(*mWorld, target);
+    mScene->update();
+}
+
+void Preview::endDrag()
+{
+    if (!mWorld) return;
+    mHolds.endDrag(*mWorld);
+    mScene->update();
+}
+
+void Preview::togglePin(Vec2 point)
+{
+    if (!mWorld) return;
+    const double scale = mScene->pixelsPerMetre();
+    mHolds.togglePin(*mWorld, point, scale > 0.0 ? pinPickPixels / scale : 0.0);
+    mScene->update();
 }
 
 } // namespace meko::editor

@@ -11,6 +11,7 @@
 
 #include "meko/asset.hpp"
 #include "meko/scene.hpp"
+#include "preview_holds.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -19,10 +20,6 @@ class QLabel;
 class QSpinBox;
 class QToolButton;
 
-namespace meko {
-class World;
-}
-
 namespace meko::editor {
 
 class PreviewScene;
@@ -30,7 +27,8 @@ class PreviewScene;
 // Live preview: drops each pane's body onto a ground line in the runtime World, side by side, one
 // column per pane with `copies` bodies stacked in it that land on each other (body contact on),
 // with integrator, time step, stiffness, damping, copies and body-contact controls and
-// play / pause / step / drop another / reset.
+// play / pause / step / drop another / reset. In the scene the mouse drags bodies and Ctrl+click
+// pins particles; a reset lets go of everything.
 class Preview : public QWidget {
     Q_OBJECT
 
@@ -63,6 +61,8 @@ public:
     bool spritesShown() const;
     // The scene rectangle the view frames (m): the ground, the drop positions and every body.
     QRectF frame() const { return mFrame; }
+    // The drag and the pins the mouse holds in the world.
+    const PreviewHolds& holds() const { return mHolds; }
 
     // Height of the bodies' lowest rest point above the ground when dropped (m per body size).
     static constexpr double dropHeightFactor = 0.6;
@@ -71,6 +71,8 @@ public:
     static constexpr int maxCopies = 50;
     // Time constant (simulated s) of the view shrinking onto the bodies as they settle.
     static constexpr double followSeconds = 0.5;
+    // How near a Ctrl+click must be to a pinned particle to remove its pin (pixels).
+    static constexpr double pinPickPixels = 8.0;
 
 public slots:
     void play();
@@ -85,6 +87,13 @@ public slots:
     // Takes the lowest copy of each pane's body out of the running world (World::destroy_body), so
     // that the ones stacked on it fall; keeps at least one copy.
     void takeOneOut();
+    // The mouse, in world coordinates (m): grabs the body under `point` (World::add_drag), pulls it
+    // toward `target`, lets go.
+    void startDrag(Vec2 point);
+    void moveDrag(Vec2 target);
+    void endDrag();
+    // Pins the particle under `point` at its position, or removes its pin (PreviewHolds::togglePin).
+    void togglePin(Vec2 point);
 
 signals:
     // The world advanced or was rebuilt.
@@ -104,6 +113,7 @@ private:
     std::vector<ShapeKeeping> mKeeping; // per asset
     std::vector<QImage> mPictures;      // per asset
     std::unique_ptr<World> mWorld;
+    PreviewHolds mHolds;
     Integrator mIntegrator = Integrator::symplectic_euler;
     double mDt = 1.0 / 240.0;
     double mStiffnessScale = 1.0;

@@ -1,5 +1,6 @@
 #include "preview_scene.hpp"
 
+#include <QMouseEvent>
 #include <QPainter>
 #include <QPolygonF>
 
@@ -7,9 +8,17 @@
 #include <cmath>
 
 #include "meko/world.hpp"
+#include "preview_holds.hpp"
 #include "spring_colours.hpp"
 
 namespace meko::editor {
+namespace {
+
+const QColor pinColour(200, 40, 90);
+const QColor dragColour(40, 40, 40);
+constexpr double pinMarkerPixels = 7.0;
+
+} // namespace
 
 PreviewScene::PreviewScene(QWidget* parent) : QWidget(parent)
 {
@@ -36,6 +45,63 @@ void PreviewScene::setSpritesShown(bool shown)
 {
     mSpritesShown = shown;
     update();
+}
+
+void PreviewScene::setHolds(const PreviewHolds* holds)
+{
+    mHolds = holds;
+    update();
+}
+
+double PreviewScene::pixelsPerMetre() const
+{
+    return std::min(width() / mFrame.width(), height() / mFrame.height());
+}
+
+QPointF PreviewScene::viewOffset() const
+{
+    const double scale = pixelsPerMetre();
+    return {(width() - mFrame.width() * scale) / 2.0, (height() - mFrame.height() * scale) / 2.0};
+}
+
+QPointF PreviewScene::toPixel(Vec2 point) const
+{
+    // Scene y points up: the frame's bottom() is its highest y, drawn at the top.
+    const double scale = pixelsPerMetre();
+    const QPointF offset = viewOffset();
+    return {offset.x() + (point.x - mFrame.left()) * scale, offset.y() + (mFrame.bottom() - point.y) * scale};
+}
+
+Vec2 PreviewScene::toWorld(QPointF pixel) const
+{
+    const double scale = pixelsPerMetre();
+    const QPointF offset = viewOffset();
+    return {mFrame.left() + (pixel.x() - offset.x()) / scale,
+            mFrame.bottom() - (pixel.y() - offset.y()) / scale};
+}
+
+void PreviewScene::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton || !mWorld || mFrame.isEmpty())
+        return QWidget::mousePressEvent(event);
+    const Vec2 point = toWorld(event->position());
+    if (event->modifiers() & Qt::ControlModifier)
+        emit pinClicked(point);
+    else
+        emit dragStarted(point);
+}
+
+void PreviewScene::mouseMoveEvent(QMouseEvent* event)
+{
+    // Without mouse tracking moves come only while a button is down; without a drag they do nothing.
+    if (!mWorld || mFrame.isEmpty()) return QWidget::mouseMoveEvent(event);
+    emit dragMoved(toWorld(event->position()));
+}
+
+void PreviewScene::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton) return QWidget::mouseReleaseEvent(event);
+    emit dragEnded();
 }
 
 const Sprite* PreviewScene::spriteOfBody(std::size_t body) const
@@ -78,19 +144,14 @@ void PreviewScene::paintEvent(QPaintEvent*)
         painter.drawText(rect(), Qt::AlignCenter, mMessage);
         return;
     }
-    const double scale = std::min(width() / mFrame.width(), height() / mFrame.height());
-    const QPointF offset((width() - mFrame.width() * scale) / 2.0,
-                         (height() - mFrame.height() * scale) / 2.0);
-    auto map = [&](Vec2 p) {
-        return QPointF(offset.x() + (p.x - mFrame.left()) * scale,
-                       offset.y() + (mFrame.bottom() - p.y) * scale);
-    };
+    auto map = [this](Vec2 p) { return toPixel(p); };
     const World& world = *mWorld;
 
     painter.setPen(QPen(QColor(90, 80, 70), 2.0));
     for (const Segment& segment : world.obstacles().segments())
         painter.drawLine(map(segment.a), map(segment.b));
     drawBodies(painter, map);
+    drawHolds(painter);
     painter.setPen(QColor(80, 80, 80));
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignTop | Qt::AlignLeft, mMessage);
 }
@@ -152,6 +213,27 @@ void PreviewScene::drawBodies(QPainter& painter, const std::function<QPointF(Vec
         }
         painter.drawPolygon(outline);
     }
+}
+
+void PreviewScene::drawHolds(QPainter& painter)
+{
+    if (!mHolds) return;
+    const World& world = *mWorld;
+    painter.setPen(QPen(Qt::white, 1.0));
+    painter.setBrush(pinColour);
+    const QPointF half(pinMarkerPixels / 2.0, pinMarkerPixels / 2.0);
+    for (const PreviewHolds::Pin& pin : mHolds->pins()) {
+        if (!world.is_valid(pin.id)) continue; // its body was taken out
+        const QPointF at = toPixel(world.pin_target(pin.id));
+        painter.drawRect(QRectF(at - half, at + half));
+    }
+    const std::optional<AttachmentId> drag = mHolds->drag(world);
+    if (!drag) return;
+    const QPointF grabbed = toPixel(world.attachment_point(*drag, 0));
+    painter.setPen(QPen(dragColour, 1.0));
+    painter.setBrush(dragColour);
+    painter.drawLine(grabbed, toPixel(mHolds->target()));
+    painter.drawEllipse(grabbed, 2.5, 2.5);
 }
 
 } // namespace meko::editor
