@@ -3,6 +3,8 @@
 #include <QElapsedTimer>
 
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "import_session.hpp"
 #include "main_window.hpp"
@@ -44,7 +46,61 @@ bool setAlgorithms(meko::editor::MainWindow& window, const QString& list)
     return true;
 }
 
-int takeScreenshot(meko::editor::MainWindow& window, const QString& out, double simulateSeconds)
+// What a screenshot holds in the preview before it simulates, as the mouse would (m).
+struct ScreenshotHolds {
+    std::vector<meko::Vec2> pins; // Ctrl+clicks
+    std::optional<meko::Vec2> dragFrom, dragTo;
+};
+
+// `count` numbers separated by commas; empty when the text is not that.
+std::optional<std::vector<double>> numbersOf(const QString& text, int count)
+{
+    const QStringList parts = text.split(',');
+    if (parts.size() != count) return std::nullopt;
+    std::vector<double> numbers;
+    for (const QString& part : parts) {
+        bool ok = false;
+        numbers.push_back(part.trimmed().toDouble(&ok));
+        if (!ok) return std::nullopt;
+    }
+    return numbers;
+}
+
+std::optional<ScreenshotHolds> parseHolds(const QCommandLineParser& parser, const QCommandLineOption& pin,
+                                          const QCommandLineOption& drag)
+{
+    ScreenshotHolds holds;
+    for (const QString& value : parser.values(pin)) {
+        const auto xy = numbersOf(value, 2);
+        if (!xy) {
+            std::fprintf(stderr, "meko-editor: --pin: '%s' is not X,Y\n", qPrintable(value));
+            return std::nullopt;
+        }
+        holds.pins.push_back({(*xy)[0], (*xy)[1]});
+    }
+    if (parser.isSet(drag)) {
+        const auto xy = numbersOf(parser.value(drag), 4);
+        if (!xy) {
+            std::fprintf(stderr, "meko-editor: --drag: '%s' is not X,Y,TX,TY\n",
+                         qPrintable(parser.value(drag)));
+            return std::nullopt;
+        }
+        holds.dragFrom = meko::Vec2{(*xy)[0], (*xy)[1]};
+        holds.dragTo = meko::Vec2{(*xy)[2], (*xy)[3]};
+    }
+    return holds;
+}
+
+void hold(meko::editor::Preview& preview, const ScreenshotHolds& holds)
+{
+    for (meko::Vec2 pin : holds.pins) preview.togglePin(pin);
+    if (!holds.dragFrom) return;
+    preview.startDrag(*holds.dragFrom);
+    preview.moveDrag(*holds.dragTo);
+}
+
+int takeScreenshot(meko::editor::MainWindow& window, const QString& out, double simulateSeconds,
+                   const ScreenshotHolds& holds)
 {
     window.show();
     QElapsedTimer clock;
@@ -58,6 +114,7 @@ int takeScreenshot(meko::editor::MainWindow& window, const QString& out, double 
         }
         QApplication::processEvents(QEventLoop::AllEvents, 50);
     }
+    hold(*window.preview(), holds);
     if (simulateSeconds > 0.0 && window.preview()->world()) {
         const double dt = window.preview()->world()->def().dt;
         for (double t = 0.0; t < simulateSeconds; t += dt) window.preview()->stepOnce();
@@ -92,11 +149,16 @@ int main(int argc, char** argv)
     QCommandLineOption simulate("simulate", "With --screenshot: run the preview this long first.", "SECONDS");
     QCommandLineOption size("size", "With --screenshot: the window's size (default 1600x1000).", "WxH");
     QCommandLineOption copies("copies", "Copies of each body stacked in the preview (default 1).", "N");
+    QCommandLineOption pin("pin", "With --screenshot: Ctrl+click the preview at X,Y (m) first.", "X,Y");
+    QCommandLineOption drag("drag", "With --screenshot: drag the preview from X,Y to TX,TY (m) first.",
+                            "X,Y,TX,TY");
     parser.addOption(screenshot);
     parser.addOption(copies);
     parser.addOption(algorithms);
     parser.addOption(simulate);
     parser.addOption(size);
+    parser.addOption(pin);
+    parser.addOption(drag);
     parser.addPositionalArgument("file", "A .hull.json file to open, or an image or SVG file to import.",
                                  "[FILE]");
     parser.process(app);
@@ -146,7 +208,9 @@ int main(int argc, char** argv)
                          qPrintable(parser.value(simulate)));
             return 1;
         }
-        return takeScreenshot(window, parser.value(screenshot), seconds);
+        const std::optional<ScreenshotHolds> holds = parseHolds(parser, pin, drag);
+        if (!holds) return 1;
+        return takeScreenshot(window, parser.value(screenshot), seconds, *holds);
     }
     window.show();
     return QApplication::exec();
