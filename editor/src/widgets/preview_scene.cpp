@@ -14,8 +14,8 @@
 namespace meko::editor {
 namespace {
 
-const QColor pinColour(200, 40, 90);
-const QColor dragColour(40, 40, 40);
+// What the mouse holds is drawn in one colour that no spring kind has.
+const QColor holdColour(200, 40, 90);
 constexpr double pinMarkerPixels = 7.0;
 
 } // namespace
@@ -220,7 +220,7 @@ void PreviewScene::drawHolds(QPainter& painter)
     if (!mHolds) return;
     const World& world = *mWorld;
     painter.setPen(QPen(Qt::white, 1.0));
-    painter.setBrush(pinColour);
+    painter.setBrush(holdColour);
     const QPointF half(pinMarkerPixels / 2.0, pinMarkerPixels / 2.0);
     for (const PreviewHolds::Pin& pin : mHolds->pins()) {
         if (!world.is_valid(pin.id)) continue; // its body was taken out
@@ -230,8 +230,8 @@ void PreviewScene::drawHolds(QPainter& painter)
     const std::optional<AttachmentId> drag = mHolds->drag(world);
     if (!drag) return;
     const QPointF grabbed = toPixel(world.attachment_point(*drag, 0));
-    painter.setPen(QPen(dragColour, 1.0));
-    painter.setBrush(dragColour);
+    painter.setPen(QPen(holdColour, 1.5));
+    painter.setBrush(holdColour);
     painter.drawLine(grabbed, toPixel(mHolds->target()));
     painter.drawEllipse(grabbed, 2.5, 2.5);
 }
