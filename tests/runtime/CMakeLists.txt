@@ -11,7 +11,7 @@ meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
 # GCC 12 at -O1 (the ci preset) reports a -Wmaybe-uninitialized false positive inside CGAL's
 # Epic_converter (a default-constructed Segment_2 it returns with `false`), reached through the
 # exact tunneling oracle.
-set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling_slow_test.cpp
+set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling_slow_test.cpp car_sample_test.cpp
                             PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 
 # Reliability tests (exact predicates, precision far from the origin, render outlines), one
