@@ -20,8 +20,10 @@ namespace {
 
 bool boxes_overlap(Vec2 from, Vec2 to, const Segment& s)
 {
-    return std::max(from.x, to.x) >= std::min(s.a.x, s.b.x) && std::min(from.x, to.x) <= std::max(s.a.x, s.b.x) &&
-           std::max(from.y, to.y) >= std::min(s.a.y, s.b.y) && std::min(from.y, to.y) <= std::max(s.a.y, s.b.y);
+    return std::max(from.x, to.x) >= std::min(s.a.x, s.b.x) &&
+           std::min(from.x, to.x) <= std::max(s.a.x, s.b.x) &&
+           std::max(from.y, to.y) >= std::min(s.a.y, s.b.y) &&
+           std::min(from.y, to.y) <= std::max(s.a.y, s.b.y);
 }
 
 TEST(CarSample, DrivesTenSecondsAcrossTheTerrainWithoutTunneling)
@@ -43,12 +45,14 @@ TEST(CarSample, DrivesTenSecondsAcrossTheTerrainWithoutTunneling)
             world.advance(h);
             for (const Body& body : world.bodies()) {
                 const Vec2 reference = world.center_of_mass(body.id); // inside the body, above ground
-                for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count; ++p) {
+                for (std::uint32_t p = body.first_particle; p < body.first_particle + body.particle_count;
+                     ++p) {
                     const Vec2 to = world.position(p);
                     ASSERT_TRUE(std::isfinite(to.x) && std::isfinite(to.y)) << "blew up at frame " << frame;
                     ++moves;
                     for (const Segment& s : world.obstacles().segments()) {
-                        if (!boxes_overlap(before[p], to, s) || !path_violates(before[p], to, s, reference)) continue;
+                        if (!boxes_overlap(before[p], to, s) || !path_violates(before[p], to, s, reference))
+                            continue;
                         if (violations++ == 0)
                             first = "frame " + std::to_string(frame) + " particle " + std::to_string(p);
                     }
