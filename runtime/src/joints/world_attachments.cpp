@@ -13,8 +13,6 @@
 namespace meko {
 namespace {
 
-constexpr std::uint32_t no_body = 0xffffffffu;
-
 void check_coefficient(double value, const char* field)
 {
     if (!(value >= 0.0) || !std::isfinite(value))
