@@ -10,24 +10,9 @@
 
 #include "meko/joint.hpp"
 #include "meko/vec2.hpp"
+#include "world/id_slots.hpp"
 
 namespace meko {
-
-// A slot table from ids to positions in a list, with a generation per slot (as bodies have).
-struct IdSlots {
-    static constexpr std::uint32_t free_slot = 0xffffffffu;
-    std::vector<std::uint32_t> index;      // per slot: position in the list, or free_slot
-    std::vector<std::uint32_t> generation; // per slot: the generation in use, or the next one
-    std::vector<std::uint32_t> free;       // free slots, reused last in first out
-
-    // A slot for the entry at `position`; returns {slot, generation}.
-    std::array<std::uint32_t, 2> take(std::uint32_t position);
-    void release(std::uint32_t slot);
-    bool holds(std::uint32_t slot, std::uint32_t gen) const
-    {
-        return slot < index.size() && index[slot] != free_slot && generation[slot] == gen;
-    }
-};
 
 // One end: up to three particles with weights (a particle: one, weight 1; a triangle point: three),
 // or none: the fixed world point.

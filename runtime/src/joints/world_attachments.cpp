@@ -36,29 +36,6 @@ double end_mass(const WorldState& world, const JointEnd& end)
 
 } // namespace
 
-std::array<std::uint32_t, 2> IdSlots::take(std::uint32_t position)
-{
-    std::uint32_t slot = 0;
-    if (free.empty()) {
-        slot = static_cast<std::uint32_t>(index.size());
-        index.push_back(position);
-        generation.push_back(1);
-        if (free.capacity() < index.size()) free.reserve(2 * index.size()); // release never allocates
-    } else {
-        slot = free.back();
-        free.pop_back();
-        index[slot] = position;
-    }
-    return {slot, generation[slot]};
-}
-
-void IdSlots::release(std::uint32_t slot)
-{
-    index[slot] = free_slot;
-    if (++generation[slot] == 0) generation[slot] = 1; // 0 is the null id's
-    free.push_back(slot);
-}
-
 JointEnd WorldState::joint_end(const AttachmentPoint& point, const char* name) const
 {
     JointEnd end;
@@ -149,11 +126,8 @@ AttachmentId WorldState::add_attachment(const AttachmentDef& def)
 
 void WorldState::destroy_attachment(std::uint32_t index)
 {
-    std::vector<Attachment>& list = mJoints.attachments;
-    const Attachment gone = list[index];
-    mJoints.attachment_slots.release(gone.id.slot);
-    list.erase(list.begin() + index);
-    for (std::uint32_t k = index; k < list.size(); ++k) mJoints.attachment_slots.index[list[k].id.slot] = k;
+    const Attachment gone = mJoints.attachments[index];
+    mJoints.attachment_slots.remove(mJoints.attachments, index);
     for (const JointEnd* end : {&gone.a, &gone.b}) {
         if (end->count > 0) wake_island(end->body);
     }

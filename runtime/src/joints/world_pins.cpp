@@ -58,12 +58,9 @@ void WorldState::move_pin(std::uint32_t index, Vec2 target)
 
 void WorldState::destroy_pin(std::uint32_t index)
 {
-    std::vector<Pin>& list = mJoints.pins;
-    const Pin gone = list[index];
+    const Pin gone = mJoints.pins[index];
     mInvMass[gone.particle] = 1.0 / mMass[gone.particle];
-    mJoints.pin_slots.release(gone.id.slot);
-    list.erase(list.begin() + index);
-    for (std::uint32_t k = index; k < list.size(); ++k) mJoints.pin_slots.index[list[k].id.slot] = k;
+    mJoints.pin_slots.remove(mJoints.pins, index);
     wake_island(gone.body);
 }
 

@@ -66,9 +66,9 @@ void WorldState::destroy_body(std::uint32_t index)
         body.first_stretch -= stretch.count;
         body.first_hull -= hull.count;
         body.first_triangle -= triangles.count;
-        mSlotIndex[body.id.slot] = k;
+        mBodySlots.index[body.id.slot] = k;
     }
-    free_body_id(gone.id);
+    mBodySlots.release(gone.id.slot);
     rebuild_spring_incidence();
     choose_substeps();
     mBodyContact = mDef.contact.bodies && (mBodies.size() >= 2 || mDef.contact.self);

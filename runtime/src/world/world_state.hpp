@@ -25,6 +25,7 @@
 #include "meko/vec2.hpp"
 #include "meko/world.hpp"
 #include "sleep/sleep_state.hpp"
+#include "world/id_slots.hpp"
 #include "world/stability_state.hpp"
 
 namespace meko {
@@ -86,15 +87,12 @@ public:
     Vec2 position(std::uint32_t particle) const { return {mX[particle], mY[particle]}; }
     Vec2 velocity(std::uint32_t particle) const { return {mVX[particle], mVY[particle]}; }
 
-    // Body ids (body_ids.cpp): slot -> position in mBodies and the slot's generation.
+    // Body ids (body_ids.cpp): slot -> position in mBodies and the slot's generation (id_slots.hpp).
     std::uint32_t index_of(BodyId id) const; // throws meko::Error on a stale, foreign or null id
     bool is_valid(BodyId id) const;
     BodyId new_body_id(std::uint32_t index);
-    void free_body_id(BodyId id);
     std::uint32_t mWorldNumber = 0;
-    std::vector<std::uint32_t> mSlotIndex;      // per slot: the body's position in mBodies
-    std::vector<std::uint32_t> mSlotGeneration; // per slot: its body's generation, or the next one while free
-    std::vector<std::uint32_t> mFreeSlots;      // slots of destroyed bodies, reused last in first out
+    IdSlots mBodySlots; // per slot: the body's position in mBodies and its generation
 
     // Adding and removing (world.cpp, destroy_body.cpp). Removed: a range a body held in one kind
     // of array.
