@@ -17,7 +17,7 @@ add_test(NAME package.find_package
 set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED meko_installed
                                                      FIXTURES_SETUP meko_consumer LABELS unit)
 
-# Exactly the ten public headers and meko/meko.hpp are installed; nothing from runtime/src; World
+# Exactly the twelve public headers and meko/meko.hpp are installed; nothing from runtime/src; World
 # keeps only its state pointer, and the headers declare only the public API's types.
 add_test(NAME package.public_headers
          COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_headers.cmake)

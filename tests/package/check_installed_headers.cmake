@@ -1,8 +1,8 @@
 cmake_policy(VERSION 3.25)
 # Fails unless the installed runtime headers (PREFIX/include/meko, meshgen and raster are not
-# installed) are the ten public headers plus the umbrella meko.hpp, with no internal header.
-set(expected asset.hpp body_id.hpp error.hpp joint.hpp meko.hpp obstacle.hpp render_geometry.hpp scene.hpp vec2.hpp
-             world.hpp world_def.hpp)
+# installed) are the twelve public headers plus the umbrella meko.hpp, with no internal header.
+set(expected asset.hpp body_id.hpp error.hpp event.hpp joint.hpp meko.hpp obstacle.hpp query.hpp render_geometry.hpp
+             scene.hpp vec2.hpp world.hpp world_def.hpp)
 file(GLOB_RECURSE installed RELATIVE "${PREFIX}/include/meko" "${PREFIX}/include/meko/*")
 list(SORT installed)
 if(NOT installed STREQUAL expected)
@@ -18,15 +18,15 @@ foreach(header IN LISTS expected)
   endif()
 endforeach()
 list(LENGTH installed n)
-message(STATUS "${n} headers installed: the 10 public ones and meko.hpp")
+message(STATUS "${n} headers installed: the 12 public ones and meko.hpp")
 
 # Public header = public API. Every type the installed headers declare is on this list, each one a
 # type a game passes, gets back or derives from (WorldState: the one pointer World keeps, opaque).
 set(allowed_types
   Asset AssetFormat AssetSpring AssetTexture AssetTriangle AttachmentBreak AttachmentDef AttachmentId AttachmentKind
   AttachmentPoint Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange DragDef PinId Plasticity TornSpring
-  Box ContactModel Error HullShape Integrator Obstacles QualityMetrics RenderGeometry
-  RenderGeometryBuilder Scene SceneAttachment SceneBody ScenePin Segment ShapeKeeping SpringKind StabilityWarning
+  Box BodyHit ContactEvent ContactModel Error HullShape Integrator ObstacleDef ObstacleId Obstacles ParticleHit PointHit QualityMetrics QueryFilter RayHit RenderGeometry
+  RenderGeometryBuilder Scene SceneAttachment SceneBody ScenePin Segment SensorEvent ShapeKeeping SleepEvent SpringKind StabilityWarning
   TimeStepping Vec2 World WorldDef WorldState)
 foreach(header IN LISTS installed)
   file(READ "${PREFIX}/include/meko/${header}" text)

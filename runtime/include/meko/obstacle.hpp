@@ -7,8 +7,31 @@
 #include <vector>
 
 #include "meko/vec2.hpp"
+#include "meko/world_def.hpp"
 
 namespace meko {
+
+// Handle of an obstacle polyline (World::add_obstacle), with a generation like BodyId: an id kept
+// after destroy_obstacle() is stale. ObstacleId{} is no obstacle's id.
+struct ObstacleId {
+    std::uint32_t slot = 0;
+    std::uint32_t generation = 0; // 0: no obstacle
+    std::uint32_t world = 0;
+    friend constexpr bool operator==(ObstacleId, ObstacleId) = default;
+};
+
+// An obstacle polyline to add to a world (Box2D-style definition with defaults). A solid obstacle
+// stops particles; a sensor stops nothing and reports the bodies that enter and leave it
+// (World::sensor_enters): the inside of a closed polyline (last point equal to the first) and its
+// segments, or an open polyline's segments. Bodies collide with every solid obstacle; category and
+// mask filter what queries and sensors see (the bodies' rule, world_def.hpp).
+struct ObstacleDef {
+    std::span<const Vec2> points; // >= 2 finite points (m), read by add_obstacle only
+    bool sensor = false;
+    std::uint32_t category = default_category;
+    std::uint32_t mask = default_mask;
+    std::uint64_t user_data = 0; // returned by queries and events
+};
 
 // One static obstacle segment from a to b (m). Obstacles have no thickness and no inside.
 struct Segment {
@@ -16,15 +39,22 @@ struct Segment {
     Vec2 b; // second end point
 };
 
-// The static geometry of a world: polylines of segments, stored flat with their bounding boxes,
-// and a uniform grid over them (the broad phase), rebuilt whenever a polyline is added.
+// The solid geometry of a world: polylines of segments, stored flat with their bounding boxes,
+// and a uniform grid over them (the broad phase), rebuilt whenever a polyline is added or removed.
 class Obstacles {
 public:
     // Adds a polyline of >= 2 points as consecutive segments; returns the index of its first segment.
     // Zero-length segments are dropped. Throws meko::Error on fewer than 2 or non-finite points.
     std::size_t add_polyline(std::span<const Vec2> points);
+    // Removes polyline `polyline` (its position in add order among those left): its segments
+    // leave, the later ones move down.
+    void remove_polyline(std::size_t polyline);
     // Every segment, in the order added.
     std::span<const Segment> segments() const { return mSegments; }
+    // The polyline of each segment (its position among the polylines), parallel to segments().
+    std::span<const std::uint32_t> segment_polylines() const { return mSegmentPolylines; }
+    // Number of polylines (some may have no segment: every point the same).
+    std::size_t polyline_count() const { return mPolylineStarts.size(); }
     // Bounding box of each segment, parallel to segments(): {min x, min y, max x, max y}.
     std::span<const double> boxes() const { return mBoxes; }
     // Number of segments.
@@ -65,6 +95,8 @@ private:
 
     std::vector<Segment> mSegments;
     std::vector<double> mBoxes; // 4 per segment
+    std::vector<std::uint32_t> mSegmentPolylines;
+    std::vector<std::uint32_t> mPolylineStarts; // first segment of each polyline
 
     // Uniform grid over the box of all segments, compressed rows: the segments overlapping cell
     // c (index row * columns + column) are mCellSegments[mCellStart[c] .. mCellStart[c + 1]).

@@ -5,11 +5,14 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "meko/asset.hpp"
 #include "meko/body_id.hpp"
+#include "meko/event.hpp"
 #include "meko/joint.hpp"
 #include "meko/obstacle.hpp"
+#include "meko/query.hpp"
 #include "meko/vec2.hpp"
 #include "meko/world_def.hpp"
 
@@ -35,7 +38,10 @@ struct BodyDef {
     // Tearing: an internal (non-hull) spring whose strain (length - rest) / rest exceeds this is
     // removed, with the fill triangles on it, and listed in World::torn_springs(); 0: never tears.
     double tear_strain = 0.0;
-    Plasticity plasticity; // dents that stay (joint.hpp); off by default
+    Plasticity plasticity;       // dents that stay (joint.hpp); off by default
+    std::uint64_t user_data = 0; // the game's value, returned by queries and events
+    bool contact_events = false; // report its contacts' begin and end (World::contact_begins)
+    bool sensor = false;         // reports bodies entering its hull (World::sensor_enters), pushes no body
 };
 
 // A body's definition with every field at its default.
@@ -68,6 +74,9 @@ struct Body {
     BodyModel model;          // pressure and shape matching in use (the asset's, overridden by the BodyDef)
     double tear_strain = 0.0; // see BodyDef
     Plasticity plasticity;
+    std::uint64_t user_data = 0; // see BodyDef (World::set_user_data changes it)
+    bool contact_events = false;
+    bool sensor = false;
 };
 
 // Axis-aligned bounding box (m).
@@ -133,6 +142,28 @@ public:
     bool is_valid(BodyId body) const;
     // Adds a static obstacle polyline (>= 2 points, m); returns the index of its first segment.
     std::size_t add_obstacle(std::span<const Vec2> polyline);
+    // Adds a solid or sensor obstacle (obstacle.hpp); throws meko::Error on a bad definition.
+    ObstacleId add_obstacle(const ObstacleDef& def);
+    // Removes one: its segments leave obstacles() (the later ones move down); the bodies wake.
+    void destroy_obstacle(ObstacleId obstacle);
+    bool is_valid(ObstacleId obstacle) const;
+    std::uint64_t user_data(ObstacleId obstacle) const;
+    void set_user_data(BodyId body, std::uint64_t value);
+
+    // Queries (query.hpp), between steps: exact geometry, read only, safe from several threads at
+    // once. query_point and query_box write at most out.size() hits, in body order, and return how
+    // many there are; docs/runtime.md gives the rules for points on edges and rays through corners.
+    std::size_t query_point(Vec2 point, std::span<PointHit> out,
+                            const QueryFilter& filter = default_query_filter()) const;
+    std::size_t query_box(const Box& box, std::span<BodyHit> out,
+                          const QueryFilter& filter = default_query_filter()) const;
+    std::optional<RayHit> ray_cast(Vec2 from, Vec2 to,
+                                   const QueryFilter& filter = default_query_filter()) const;
+    // Every hit along the ray by fraction, into `out` (cleared first); returns their count.
+    std::size_t ray_cast_all(Vec2 from, Vec2 to, std::vector<RayHit>& out,
+                             const QueryFilter& filter = default_query_filter()) const;
+    std::optional<ParticleHit> closest_particle(Vec2 point, double max_distance,
+                                                const QueryFilter& filter = default_query_filter()) const;
 
     // Attachments (joint.hpp): adds one between two ends and returns its id. Throws meko::Error on a
     // bad definition (a stale body, a particle or triangle out of range, weights not summing to 1,
@@ -167,9 +198,15 @@ public:
     bool is_valid(PinId pin) const;
     std::size_t pin_count() const;
 
-    // What the last step()/advance()/update() call broke or tore (cleared when the next one starts).
+    // What the last step()/advance()/update() call broke or tore, and its events (event.hpp); each
+    // list is cleared when the next call starts.
     std::span<const AttachmentBreak> broken_attachments() const;
     std::span<const TornSpring> torn_springs() const;
+    std::span<const ContactEvent> contact_begins() const;
+    std::span<const ContactEvent> contact_ends() const;
+    std::span<const SensorEvent> sensor_enters() const;
+    std::span<const SensorEvent> sensor_exits() const;
+    std::span<const SleepEvent> sleep_events() const;
     // Counts changes of the bodies' springs and triangles (tearing): renderers rebuild what they keep.
     std::uint64_t topology_version() const;
     // Counts changes of rest lengths and rest areas (plasticity): renderers copy them again.

@@ -15,16 +15,34 @@ std::size_t Obstacles::add_polyline(std::span<const Vec2> points)
             throw Error("obstacle", "points[" + std::to_string(k) + "]", "coordinate is not finite");
     }
     const std::size_t first = mSegments.size();
+    const auto polyline = static_cast<std::uint32_t>(mPolylineStarts.size());
+    mPolylineStarts.push_back(static_cast<std::uint32_t>(first));
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
         const Vec2 a = points[k];
         const Vec2 b = points[k + 1];
         if (a == b) continue; // a zero-length segment cannot be hit before its neighbours
         mSegments.push_back({a, b});
+        mSegmentPolylines.push_back(polyline);
         mBoxes.insert(mBoxes.end(),
                       {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)});
     }
     build_grid();
     return first;
+}
+
+void Obstacles::remove_polyline(std::size_t polyline)
+{
+    const std::uint32_t first = mPolylineStarts[polyline];
+    const std::uint32_t end = polyline + 1 < mPolylineStarts.size() ? mPolylineStarts[polyline + 1]
+                                                                    : static_cast<std::uint32_t>(size());
+    const std::uint32_t count = end - first;
+    mSegments.erase(mSegments.begin() + first, mSegments.begin() + end);
+    mBoxes.erase(mBoxes.begin() + 4 * std::ptrdiff_t{first}, mBoxes.begin() + 4 * std::ptrdiff_t{end});
+    mSegmentPolylines.erase(mSegmentPolylines.begin() + first, mSegmentPolylines.begin() + end);
+    for (std::uint32_t& p : mSegmentPolylines) p -= p > polyline ? 1 : 0;
+    mPolylineStarts.erase(mPolylineStarts.begin() + static_cast<std::ptrdiff_t>(polyline));
+    for (std::size_t k = polyline; k < mPolylineStarts.size(); ++k) mPolylineStarts[k] -= count;
+    build_grid();
 }
 
 // Cells about as large as a typical segment (the median of the boxes' longer sides), so a short

@@ -29,6 +29,7 @@ void erase_at(std::vector<T>& v, std::uint32_t index)
 void WorldState::destroy_body(std::uint32_t index)
 {
     wake_island(index); // what rested on it falls
+    ++mLayoutVersion;
     const Body gone = mBodies[index];
     const Removed particles{gone.first_particle, gone.particle_count};
     const Removed springs{gone.first_spring, gone.spring_count};

@@ -160,6 +160,9 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     body.mask = def.mask;
     body.tear_strain = def.tear_strain;
     body.plasticity = def.plasticity;
+    body.user_data = def.user_data;
+    body.contact_events = def.contact_events;
+    body.sensor = def.sensor;
 
     // Rest positions relative to the centre of mass, scaled, rotated, then placed.
     const Vec2 com = center_of_mass_of(asset);
@@ -236,33 +239,8 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     const ContactModel& contact = mDef.contact;
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();
+    ++mLayoutVersion;
     return body.id;
-}
-
-std::size_t WorldState::add_obstacle(std::span<const Vec2> polyline)
-{
-    const std::size_t first = mObstacles.add_polyline(polyline);
-    std::fill(mObstacleContact.clearance.begin(), mObstacleContact.clearance.end(),
-              0.0); // the clearances were without it
-    // Corners that can poke into a body between its particles: every end point, except joints
-    // where the polyline goes straight on (within a nanometre: a straight floor cut into pieces at
-    // rounded coordinates has thousands of such joints, and none can poke into anything).
-    constexpr double straight_tolerance = 1e-9; // m
-    for (std::size_t k = 0; k < polyline.size(); ++k) {
-        if (k > 0 && k + 1 < polyline.size()) {
-            const Vec2 chord = polyline[k + 1] - polyline[k - 1];
-            const double off_chord = std::abs(cross(chord, polyline[k] - polyline[k - 1])) / length(chord);
-            if (dot(polyline[k] - polyline[k - 1], polyline[k + 1] - polyline[k]) > 0.0 &&
-                off_chord <= straight_tolerance)
-                continue;
-        }
-        mContacts.corners.push_back(polyline[k]);
-    }
-    std::sort(mContacts.corners.begin(), mContacts.corners.end(),
-              [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    mContacts.corners.erase(std::unique(mContacts.corners.begin(), mContacts.corners.end()),
-                            mContacts.corners.end());
-    return first;
 }
 
 void WorldState::resize_scratch()

@@ -68,6 +68,22 @@ std::size_t World::add_obstacle(std::span<const Vec2> polyline)
 {
     return mState->add_obstacle(polyline);
 }
+ObstacleId World::add_obstacle(const ObstacleDef& def)
+{
+    return mState->add_obstacle(def);
+}
+void World::destroy_obstacle(ObstacleId obstacle)
+{
+    mState->destroy_obstacle(mState->obstacle_entry(obstacle));
+}
+bool World::is_valid(ObstacleId obstacle) const
+{
+    return mState->is_valid(obstacle);
+}
+void World::set_user_data(BodyId body, std::uint64_t value)
+{
+    mState->mBodies[mState->index_of(body)].user_data = value;
+}
 
 void World::step()
 {

@@ -26,6 +26,7 @@
 #include "meko/world.hpp"
 #include "sleep/sleep_state.hpp"
 #include "world/id_slots.hpp"
+#include "world/obstacle_entries.hpp"
 #include "world/stability_state.hpp"
 
 namespace meko {
@@ -93,6 +94,20 @@ public:
     BodyId new_body_id(std::uint32_t index);
     std::uint32_t mWorldNumber = 0;
     IdSlots mBodySlots; // per slot: the body's position in mBodies and its generation
+
+    // Obstacles by id (world_obstacles.cpp): solid ones in mObstacles, sensors in mObstacleEntries.
+    ObstacleId add_obstacle(const ObstacleDef& def);
+    void destroy_obstacle(std::uint32_t entry);
+    std::uint32_t obstacle_entry(ObstacleId id) const; // throws meko::Error on a bad id
+    bool is_valid(ObstacleId id) const;
+    ObstacleId new_obstacle_id(std::uint32_t entry);
+    void add_corners(std::span<const Vec2> polyline);
+    void rebuild_corners();
+    IdSlots mObstacleSlots; // per slot: the obstacle's position in mObstacleEntries.entries
+    ObstacleEntries mObstacleEntries;
+    // Counts changes of the bodies and obstacles there are (not of their motion): what queries and
+    // events keep about them is rebuilt when it changes.
+    std::uint64_t mLayoutVersion = 0;
 
     // Adding and removing (world.cpp, destroy_body.cpp). Removed: a range a body held in one kind
     // of array.
