@@ -34,3 +34,9 @@ meko_add_test_suite(meko_runtime_render_tests LABEL unit SOURCES ${MEKO_RUNTIME_
 file(GLOB MEKO_RUNTIME_JOINT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/joints/*_test.cpp")
 meko_add_test_suite(meko_runtime_joint_tests LABEL unit SOURCES ${MEKO_RUNTIME_JOINT_TESTS}
                     LIBS meko::runtime_internal meko::fixtures)
+# Contact, sensor and sleep events (runtime/src/events), with a CGAL oracle of which pairs touch.
+file(GLOB MEKO_RUNTIME_EVENT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/events/*_test.cpp")
+meko_add_test_suite(meko_runtime_event_tests LABEL unit SOURCES ${MEKO_RUNTIME_EVENT_TESTS}
+                    LIBS meko::runtime_internal meko::fixtures CGAL::CGAL)
+set_source_files_properties(${MEKO_RUNTIME_EVENT_TESTS}
+                            PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")

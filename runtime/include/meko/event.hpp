@@ -12,11 +12,13 @@
 
 namespace meko {
 
-// Two bodies, or a body and a solid obstacle polyline, began or ended touching: their hull
-// polygons (the obstacle's segments) came within the contact distance of each other (ContactModel:
-// resting_distance for obstacles, body contact's reach between bodies), or left it. Reported for
-// bodies with BodyDef::contact_events (a pair when either has it). A contact held by bodies that
-// are all asleep stays begun.
+// Two bodies, or a body and a solid obstacle polyline, began or ended touching, judged at the end
+// of each frame (a fixed step): they begin when their hull polygons (the obstacle's segments) come
+// within the contact distance of each other (ContactModel::resting_distance, at least 1 um between
+// bodies) or share a point, and end when they are farther apart than 1% of the smaller one's size
+// (so that a body settling on the floor does not end and begin its contact at every hop). Reported
+// for bodies with BodyDef::contact_events (a pair when either has it), between bodies whose filters
+// let them collide. A contact held by bodies that are all asleep stays begun.
 struct ContactEvent {
     BodyId body;                       // the body with the lower position in World::bodies()
     BodyId other;                      // the second body, or null for an obstacle

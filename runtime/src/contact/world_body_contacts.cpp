@@ -239,13 +239,13 @@ double correction_budget(const EdgeChoice& choice, Vec2 p0, Vec2 a0, Vec2 b0, Ve
 } // namespace
 
 // The pairs of bodies the sweep looks at (when their boxes overlap): filters that let them touch,
-// and not both asleep (two still bodies: nothing new between them). The rooms of bodies apart are
-// kept apart for exactly these pairs.
+// neither a sensor (the event pass sees sensors), and not both asleep (two still bodies: nothing new between
+// them). The rooms of bodies apart are kept apart for exactly these pairs.
 bool WorldState::sweep_looks_at(std::uint32_t a, std::uint32_t b) const
 {
     const Body& p = mBodies[a];
     const Body& q = mBodies[b];
-    return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 &&
+    return (p.category & q.mask) != 0 && (q.category & p.mask) != 0 && !(p.sensor || q.sensor) &&
            !(mSleep.asleep[a] && mSleep.asleep[b]);
 }
 

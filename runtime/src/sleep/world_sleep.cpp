@@ -117,6 +117,7 @@ void WorldState::fall_asleep(std::uint32_t index, std::uint32_t island)
         mScratch.y0[p] = mY[p];
     }
     mSleep.asleep[index] = 1;
+    record_sleep(index, true);
     mSleep.island[index] = island;
     ++mSleep.sleeping;
     mSleep.awake_ranges_stale = true;
@@ -131,6 +132,7 @@ void WorldState::wake_island(std::uint32_t body)
     for (std::uint32_t k = 0; k < mBodies.size(); ++k) {
         if (!mSleep.asleep[k] || mSleep.island[k] != island) continue;
         mSleep.asleep[k] = 0;
+        record_sleep(k, false);
         mSleep.timer[k] = 0.0;
         --mSleep.sleeping;
     }

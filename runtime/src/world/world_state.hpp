@@ -18,6 +18,8 @@
 #include "body_models/body_model_state.hpp"
 #include "contact/body_contact_state.hpp"
 #include "contact/obstacle_contact_state.hpp"
+#include "events/event_state.hpp"
+#include "events/hull_proximity.hpp"
 #include "integration/integrator_scratch.hpp"
 #include "joints/joint_state.hpp"
 #include "meko/asset.hpp"
@@ -181,6 +183,24 @@ public:
     void project_xpbd_attachments(double h);
     void group_joined_bodies();
     JointState mJoints;
+
+    // Events (events/world_events.cpp): what touches and what is inside sensors at each frame's end.
+    void refresh_events();
+    void begin_frame();
+    void end_frame();
+    void finish_step_call();
+    void clear_events();
+    HullView hull_view(std::uint32_t body) const;
+    Vec2 start_velocity(std::uint32_t body, std::uint32_t edge, double s) const;
+    ContactEvent contact_begin(const EventPair& pair, const Proximity& near) const;
+    void touch(const EventPair& pair, const Proximity& near);
+    void find_body_touches(std::uint32_t a, std::uint32_t b);
+    void find_obstacle_touches(std::uint32_t body);
+    void find_touching();
+    void find_sensor_visits();
+    void sort_frame_events(std::size_t begins, std::size_t ends, std::size_t enters, std::size_t exits);
+    void record_sleep(std::uint32_t body, bool asleep);
+    EventState mEvents;
 
     // Stepping (world_step.cpp).
     void integrate_step(double h, double pin_travel = 1.0);

@@ -46,22 +46,29 @@ void WorldState::begin_step_call()
 {
     mJoints.broken.clear();
     mJoints.torn.clear();
+    clear_events();
 }
 
 void WorldState::advance(double h)
 {
     begin_step_call();
+    begin_frame();
     integrate_step(h);
+    end_frame();
     clear_external_forces();
+    finish_step_call();
 }
 
 void WorldState::step()
 {
     begin_step_call();
+    begin_frame();
     const int n = mSubsteps; // an attachment breaking in a substep changes mSubsteps for the next step
     const double h = mDef.dt / n;
     for (int k = 0; k < n; ++k) integrate_step(h, static_cast<double>(k + 1) / n);
+    end_frame();
     clear_external_forces();
+    finish_step_call();
 }
 
 // Variable stepping: the frame, clamped, in equal steps: the configured substeps, or with auto as
@@ -72,7 +79,9 @@ int WorldState::variable_steps(double frame_seconds)
     const int steps =
         mDef.substeps == auto_substeps ? std::min(stable_substeps(frame), max_auto_substeps) : mDef.substeps;
     const double h = frame / steps;
+    begin_frame();
     for (int k = 0; k < steps; ++k) integrate_step(h, static_cast<double>(k + 1) / steps);
+    end_frame();
     return steps;
 }
 
@@ -84,7 +93,9 @@ int WorldState::fixed_steps(double frame_seconds)
         // Pins travel over the first step; the later ones start where it ended.
         const int n = mSubsteps;
         const double h = mDef.dt / n;
+        begin_frame();
         for (int k = 0; k < n; ++k) integrate_step(h, static_cast<double>(k + 1) / n);
+        end_frame();
         mAccumulator -= mDef.dt;
         ++fixed_steps;
         steps += n;
@@ -97,11 +108,15 @@ int WorldState::fixed_steps(double frame_seconds)
 int WorldState::update(double frame_seconds)
 {
     begin_step_call();
-    if (!(frame_seconds > 0.0)) return 0;
+    if (!(frame_seconds > 0.0)) {
+        finish_step_call();
+        return 0;
+    }
     const int steps =
         mDef.stepping == TimeStepping::variable ? variable_steps(frame_seconds) : fixed_steps(frame_seconds);
     // Forces applied for a frame too short for a fixed step wait for the step that uses them.
     if (steps > 0) clear_external_forces();
+    finish_step_call();
     return steps;
 }
 
