@@ -53,6 +53,7 @@ bool filters_meet(std::uint32_t category_a, std::uint32_t mask_a, std::uint32_t 
 
 } // namespace
 
+// Called when bodies or obstacles come and go (where allocating is allowed).
 void WorldState::refresh_events()
 {
     mEvents.layout_version = mLayoutVersion;
@@ -70,6 +71,12 @@ void WorldState::refresh_events()
     reserve_room(mEvents.sleep, 2 * n);
     reserve_room(mEvents.sleep_next, 2 * n);
     if (!mEvents.active) return;
+    for (auto* pairs : {&mEvents.touching, &mEvents.touching_next, &mEvents.inside, &mEvents.inside_next})
+        reserve_room(*pairs, 4 * n);
+    reserve_room(mEvents.begins, 2 * n);
+    reserve_room(mEvents.ends, 2 * n);
+    reserve_room(mEvents.enters, n);
+    reserve_room(mEvents.exits, n);
     mEvents.boxes.resize(n);
     mEvents.sizes.resize(n);
     mEvents.order.resize(n);

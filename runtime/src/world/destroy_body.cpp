@@ -74,6 +74,7 @@ void WorldState::destroy_body(std::uint32_t index)
     choose_substeps();
     mBodyContact = mDef.contact.bodies && (mBodies.size() >= 2 || mDef.contact.self);
     resize_scratch();
+    refresh_events(); // its pairs end without an event
 }
 
 void WorldState::drop_external_forces(Removed particles)

@@ -240,6 +240,7 @@ BodyId WorldState::add_body(const Asset& asset, const BodyDef& def)
     mBodyContact = contact.bodies && (mBodies.size() >= 2 || contact.self);
     resize_scratch();
     ++mLayoutVersion;
+    refresh_events();
     return body.id;
 }
 

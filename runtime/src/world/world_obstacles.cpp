@@ -94,6 +94,7 @@ ObstacleId WorldState::add_obstacle(const ObstacleDef& def)
     else
         mObstacleEntries.solid.push_back(id);
     ++mLayoutVersion;
+    refresh_events();
     return id;
 }
 
@@ -115,6 +116,7 @@ void WorldState::destroy_obstacle(std::uint32_t entry)
     }
     mObstacleSlots.remove(mObstacleEntries.entries, entry);
     ++mLayoutVersion;
+    refresh_events();
 }
 
 // Corners that can poke into a body between its particles: every end point, except joints where the

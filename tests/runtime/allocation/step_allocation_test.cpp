@@ -176,5 +176,42 @@ TEST(StepAllocation, DestroyAndAddAgainAllocatesNothing)
     }
 }
 
+// Events: after the first steps (their lists and pair sets grown once), stepping a pile that reports
+// contacts, with a sensor zone and a sensor body, and reading every list allocates nothing.
+TEST(StepAllocation, EventsAllocateNothingOnceRunning)
+{
+    World world(test::world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 120.0, auto_substeps));
+    const Vec2 box[] = {{-3.0, 10.0}, {-3.0, 0.0}, {3.0, 0.0}, {3.0, 10.0}};
+    world.add_obstacle(box);
+    const Vec2 zone[] = {{-3.0, 0.0}, {3.0, 0.0}, {3.0, 0.6}, {-3.0, 0.6}, {-3.0, 0.0}};
+    ObstacleDef sensor;
+    sensor.points = zone;
+    sensor.sensor = true;
+    world.add_obstacle(sensor);
+    const Asset square = test::grid_square(0.5, 4, 0.05);
+    for (int k = 0; k < 12; ++k) {
+        BodyDef body = test::body_at({-2.2 + 0.8 * (k % 6), 0.8 + 0.8 * (k / 6)});
+        body.contact_events = true;
+        body.sensor = k == 11;
+        world.add_body(square, body);
+    }
+    std::size_t seen = 0;
+    const auto read = [&world, &seen] {
+        seen += world.contact_begins().size() + world.contact_ends().size() + world.sensor_enters().size() +
+                world.sensor_exits().size() + world.sleep_events().size();
+    };
+    for (int s = 0; s < 120; ++s) {
+        world.step();
+        read();
+    }
+    const long before = allocations.load();
+    for (int s = 0; s < 240; ++s) {
+        world.step();
+        read();
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_GT(seen, 12u);
+}
+
 } // namespace
 } // namespace meko
