@@ -48,6 +48,20 @@ void expect_same_holding(const SceneBody& x, const SceneBody& y)
         EXPECT_EQ(x.pins[p].target, y.pins[p].target);
     }
     EXPECT_EQ(x.torque, y.torque);
+    EXPECT_EQ(x.def.user_data, y.def.user_data);
+    EXPECT_EQ(x.def.contact_events, y.def.contact_events);
+    EXPECT_EQ(x.def.sensor, y.def.sensor);
+}
+
+void expect_same_sensors(const Scene& a, const Scene& b)
+{
+    ASSERT_EQ(a.sensors.size(), b.sensors.size());
+    for (std::size_t k = 0; k < a.sensors.size(); ++k) {
+        EXPECT_EQ(a.sensors[k].points, b.sensors[k].points);
+        EXPECT_EQ(a.sensors[k].category, b.sensors[k].category);
+        EXPECT_EQ(a.sensors[k].mask, b.sensors[k].mask);
+        EXPECT_EQ(a.sensors[k].user_data, b.sensors[k].user_data);
+    }
 }
 
 void expect_same_scene(const Scene& a, const Scene& b)
@@ -84,6 +98,7 @@ void expect_same_scene(const Scene& a, const Scene& b)
         expect_same_holding(x, y);
     }
     expect_same_attachments(a, b);
+    expect_same_sensors(a, b);
 }
 
 TEST(SceneFile, LoadsTheDocumentedExample)
@@ -186,6 +201,9 @@ TEST(SceneFile, RoundTripsEveryField)
         if (k == 1) b.def.plasticity = {0.05, 3.0, 0.25};
         if (k == 2) b.pins = {{7, std::nullopt}, {2, Vec2{-1.5, 1.0 / 3.0}}};
         if (k != 1) b.torque = k == 0 ? 2.5 : -0.75;
+        if (k > 0) b.def.user_data = k == 1 ? 7u : 0x7fffffffffffffffu;
+        b.def.contact_events = k != 1;
+        b.def.sensor = k == 2;
         s.bodies.push_back(b);
     }
     AttachmentDef spring;
@@ -202,6 +220,8 @@ TEST(SceneFile, RoundTripsEveryField)
     rope.frequency = 3.0;
     rope.damping_ratio = 0.5;
     s.attachments = {{spring, {0u, 2u}}, {rope, {std::nullopt, 1u}}};
+    s.sensors = {{{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}}, 2u, 5u, 99u},
+                 {{{-3.0, 1.0}, {3.0, 1.25}}, 1u, 0u, 0u}};
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
 }
 
@@ -412,6 +432,18 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
          "bodies[0].pins[0].speed: unknown key (misspelt?)"},
         {scene_text("", R"({"asset": "a.meko", "torque": "left"})"),
          "bodies[0].torque: expected a number, got a string"},
+        {scene_text("", R"({"asset": "a.meko", "user_data": -1})"),
+         "bodies[0].user_data: must be in [0, 9223372036854775807], got -1"},
+        {scene_text("", R"({"asset": "a.meko", "contact_events": 1})"),
+         "bodies[0].contact_events: expected true or false, got a number"},
+        {scene_text("", R"({"asset": "a.meko", "sensor": "yes"})"),
+         "bodies[0].sensor: expected true or false, got a string"},
+        {scene_text(R"("sensors": [[[0, 0], [1, 0]]])"), "sensors[0]: expected an object, got an array"},
+        {scene_text(R"("sensors": [{"mask": 1}])"), "sensors[0].points: missing"},
+        {scene_text(R"("sensors": [{"points": [[0, 0]]}])"),
+         "sensors[0].points: a polyline needs at least 2 points, got 1"},
+        {scene_text(R"("sensors": [{"points": [[0, 0], [1, 1]], "solid": true}])"),
+         "sensors[0].solid: unknown key (misspelt?)"},
         {scene_text(R"("attachments": {})"), "attachments: expected an array, got an object"},
         {scene_text(R"("attachments": [[]])"), "attachments[0]: expected an object, got an array"},
         {scene_text(R"("attachments": [{"b": {"point": [0, 0]}, "kind": "rope", "stiffness": 1}])"),

@@ -245,7 +245,71 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, const
     return state;
 }
 
-std::string trace_line(const World& world, const std::vector<BodyId>& ids, long long frame)
+// Names in the trace: a body by its scene index, an obstacle by its place in the scene's lists
+// (load_world adds scene.obstacles, then scene.sensors, so a fresh world's slots follow that order).
+struct TraceNames {
+    const std::vector<BodyId>& ids;
+    std::size_t obstacles = 0;
+
+    nlohmann::ordered_json body(BodyId id) const
+    {
+        for (std::size_t k = 0; k < ids.size(); ++k)
+            if (ids[k] == id) return k;
+        return nullptr;
+    }
+    void other(nlohmann::ordered_json& event, BodyId body_id, ObstacleId obstacle) const
+    {
+        if (obstacle.generation == 0) {
+            event["other"] = body(body_id);
+        } else if (obstacle.slot < obstacles) {
+            event["obstacle"] = obstacle.slot;
+        } else {
+            event["sensor"] = obstacle.slot - obstacles;
+        }
+    }
+};
+
+// A frame's events (World::contact_begins ... sleep_events), or null when there were none.
+nlohmann::ordered_json frame_events(const World& world, const TraceNames& names)
+{
+    nlohmann::ordered_json events = nlohmann::ordered_json::object();
+    const auto contacts = [&](std::span<const ContactEvent> list, bool begin) {
+        nlohmann::ordered_json out = nlohmann::ordered_json::array();
+        for (const ContactEvent& e : list) {
+            nlohmann::ordered_json event{{"body", names.body(e.body)}};
+            names.other(event, e.other, e.obstacle);
+            if (begin) {
+                event["point"] = point(e.point);
+                event["normal"] = point(e.normal);
+                event["approach_speed"] = e.approach_speed;
+            }
+            out.push_back(std::move(event));
+        }
+        return out;
+    };
+    const auto visits = [&](std::span<const SensorEvent> list) {
+        nlohmann::ordered_json out = nlohmann::ordered_json::array();
+        for (const SensorEvent& e : list) {
+            nlohmann::ordered_json event{{"visitor", names.body(e.visitor)}};
+            if (e.sensor_body.generation != 0)
+                event["sensor_body"] = names.body(e.sensor_body);
+            else
+                names.other(event, {}, e.sensor_obstacle);
+            out.push_back(std::move(event));
+        }
+        return out;
+    };
+    if (!world.contact_begins().empty()) events["contact_begins"] = contacts(world.contact_begins(), true);
+    if (!world.contact_ends().empty()) events["contact_ends"] = contacts(world.contact_ends(), false);
+    if (!world.sensor_enters().empty()) events["sensor_enters"] = visits(world.sensor_enters());
+    if (!world.sensor_exits().empty()) events["sensor_exits"] = visits(world.sensor_exits());
+    for (const SleepEvent& e : world.sleep_events())
+        events[e.asleep ? "fell_asleep" : "woke"].push_back(names.body(e.body));
+    return events;
+}
+
+std::string trace_line(const World& world, const std::vector<BodyId>& ids, long long frame,
+                       const TraceNames& names)
 {
     nlohmann::ordered_json line = nlohmann::ordered_json::object();
     line["step"] = frame;
@@ -270,6 +334,8 @@ std::string trace_line(const World& world, const std::vector<BodyId>& ids, long 
                           {"max", point(box.max)}});
     });
     line["bodies"] = std::move(bodies);
+    nlohmann::ordered_json events = frame_events(world, names);
+    if (!events.empty()) line["events"] = std::move(events);
     return line.dump() + '\n';
 }
 
@@ -313,6 +379,7 @@ void run_simulate(const SimulateSettings& s)
     FrameWriter frame_writer(s.frames, scene, world);
     frame_writer.write(world, 0);
     std::string trace;
+    const TraceNames names{ids, scene.obstacles.size()};
     Breakage breakage;
     for (long long frame = 1; frame <= frames; ++frame) {
         apply_scene_torques(world, scene, ids);
@@ -325,7 +392,7 @@ void run_simulate(const SimulateSettings& s)
         breakage.broken_attachments += world.broken_attachments().size();
         breakage.torn_springs += world.torn_springs().size();
         remove_due(world, ids, removals);
-        if (s.trace) trace += trace_line(world, ids, frame);
+        if (s.trace) trace += trace_line(world, ids, frame, names);
         frame_writer.write(world, frame);
     }
     write_file_atomically(s.out, final_state(world, scene, ids, removals, frames, breakage).dump(2) + '\n');

@@ -30,6 +30,14 @@ struct SceneBody {
     double torque = 0.0;
 };
 
+// A sensor obstacle of a scene (ObstacleDef with sensor true): a zone when the polyline closes.
+struct SceneSensor {
+    std::vector<Vec2> points; // >= 2 points (m); the last equal to the first closes it
+    std::uint32_t category = default_category;
+    std::uint32_t mask = default_mask;
+    std::uint64_t user_data = 0;
+};
+
 // An attachment of a scene (World::add_attachment): its definition, with each end's body named by
 // its index in Scene::bodies instead of a BodyId (load_world sets the ids).
 struct SceneAttachment {
@@ -45,6 +53,7 @@ struct SceneAttachment {
 struct Scene {
     WorldDef world;                           // what load_world creates the world with
     std::vector<std::vector<Vec2>> obstacles; // each a polyline of static segments (>= 2 points)
+    std::vector<SceneSensor> sensors;         // added after the obstacles
     std::vector<SceneBody> bodies;
     std::vector<SceneAttachment> attachments; // added after the bodies and their pins
     std::filesystem::path directory;          // folder asset paths are relative to (set on load)
@@ -60,7 +69,8 @@ std::string encode_scene_json(const Scene& scene);
 // The asset path of `body` resolved against the scene's directory.
 std::filesystem::path resolve_asset_path(const Scene& scene, const SceneBody& body);
 
-// Builds a world from a scene: creates it with scene.world, adds the obstacles, reads each body's
+// Builds a world from a scene: creates it with scene.world, adds the obstacles (ids in scene order:
+// scene.obstacles, then scene.sensors), reads each body's
 // asset (read_asset on resolve_asset_path, once per file) and adds it with its BodyDef, then its
 // pins, then the attachments. Bodies get ids in scene order. Throws meko::Error naming the asset
 // file, or the scene's source and field (a pinned or attached particle or triangle the body does not

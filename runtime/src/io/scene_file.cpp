@@ -51,12 +51,14 @@ public:
         f.expect_object(doc, "");
         check_format(doc);
         f.reject_unknown_keys(doc,
-                              {"format", "version", "gravity", "obstacles", "bodies", "attachments",
-                               "integrator", "stepping", "dt", "substeps", "workers", "sleeping", "contact"},
+                              {"format", "version", "gravity", "obstacles", "sensors", "bodies",
+                               "attachments", "integrator", "stepping", "dt", "substeps", "workers",
+                               "sleeping", "contact"},
                               "");
         Scene scene;
         if (const Json* v = f.find(doc, "gravity")) scene.world.gravity = f.vec2(*v, "gravity");
         if (const Json* v = f.find(doc, "obstacles")) scene.obstacles = read_obstacles(*v);
+        if (const Json* v = f.find(doc, "sensors")) scene.sensors = read_sensors(*v);
         scene.bodies = read_bodies(f.require(doc, "bodies", ""));
         if (const Json* v = f.find(doc, "attachments"))
             scene.attachments = read_attachments(*v, scene.bodies.size());
@@ -113,25 +115,52 @@ private:
         return x;
     }
 
+    std::vector<Vec2> read_polyline(const Json& v, const std::string& at) const
+    {
+        f.expect_array(v, at);
+        if (v.size() < 2) f.fail(at, "a polyline needs at least 2 points, got " + std::to_string(v.size()));
+        std::vector<Vec2> polyline;
+        for (std::size_t p = 0; p < v.size(); ++p) {
+            const Vec2 point = f.vec2(v[p], index_path(at, p));
+            if (!polyline.empty() && point == polyline.back())
+                f.fail(index_path(at, p), "repeats the previous point (a zero-length segment)");
+            polyline.push_back(point);
+        }
+        return polyline;
+    }
+
     std::vector<std::vector<Vec2>> read_obstacles(const Json& v) const
     {
         f.expect_array(v, "obstacles");
         std::vector<std::vector<Vec2>> obstacles;
-        for (std::size_t k = 0; k < v.size(); ++k) {
-            const std::string at = index_path("obstacles", k);
-            f.expect_array(v[k], at);
-            if (v[k].size() < 2)
-                f.fail(at, "a polyline needs at least 2 points, got " + std::to_string(v[k].size()));
-            std::vector<Vec2> polyline;
-            for (std::size_t p = 0; p < v[k].size(); ++p) {
-                const Vec2 point = f.vec2(v[k][p], index_path(at, p));
-                if (!polyline.empty() && point == polyline.back())
-                    f.fail(index_path(at, p), "repeats the previous point (a zero-length segment)");
-                polyline.push_back(point);
-            }
-            obstacles.push_back(std::move(polyline));
-        }
+        for (std::size_t k = 0; k < v.size(); ++k)
+            obstacles.push_back(read_polyline(v[k], index_path("obstacles", k)));
         return obstacles;
+    }
+
+    std::uint64_t user_data(const Json& v, const std::string& at) const
+    {
+        return static_cast<std::uint64_t>(f.integer(v, at, 0, std::numeric_limits<std::int64_t>::max()));
+    }
+
+    std::vector<SceneSensor> read_sensors(const Json& v) const
+    {
+        f.expect_array(v, "sensors");
+        std::vector<SceneSensor> sensors;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const std::string at = index_path("sensors", k);
+            f.expect_object(v[k], at);
+            f.reject_unknown_keys(v[k], {"points", "category", "mask", "user_data"}, at);
+            SceneSensor sensor;
+            sensor.points = read_polyline(f.require(v[k], "points", at), member_path(at, "points"));
+            if (const Json* m = f.find(v[k], "category"))
+                sensor.category = f.u32(*m, member_path(at, "category"));
+            if (const Json* m = f.find(v[k], "mask")) sensor.mask = f.u32(*m, member_path(at, "mask"));
+            if (const Json* m = f.find(v[k], "user_data"))
+                sensor.user_data = user_data(*m, member_path(at, "user_data"));
+            sensors.push_back(std::move(sensor));
+        }
+        return sensors;
     }
 
     std::vector<SceneBody> read_bodies(const Json& v) const
@@ -145,12 +174,12 @@ private:
     SceneBody read_body(const Json& v, const std::string& at) const
     {
         f.expect_object(v, at);
-        f.reject_unknown_keys(v,
-                              {"asset", "position", "velocity", "rotation", "scale", "shape_keeping",
-                               "stretch_limit", "stiffness_scale", "damping_scale", "category", "mask",
-                               "pressure", "shape_stiffness", "shape_linear", "tear_strain", "plasticity",
-                               "pins", "torque"},
-                              at);
+        f.reject_unknown_keys(
+            v, {"asset",           "position",        "velocity",      "rotation",   "scale", "shape_keeping",
+                "stretch_limit",   "stiffness_scale", "damping_scale", "category",   "mask",  "pressure",
+                "shape_stiffness", "shape_linear",    "tear_strain",   "plasticity", "pins",  "torque",
+                "user_data",       "contact_events",  "sensor"},
+            at);
         SceneBody body;
         const std::string asset = f.string(f.require(v, "asset", at), member_path(at, "asset"));
         if (asset.empty()) f.fail(member_path(at, "asset"), "must not be empty");
@@ -185,7 +214,18 @@ private:
         if (const Json* m = f.find(v, "shape_linear"))
             body.def.shape_linear = unit_interval(*m, member_path(at, "shape_linear"));
         read_holding(v, at, body);
+        read_listening(v, at, body.def);
         return body;
+    }
+
+    // What the game hears about a body: its user data, contact events, whether it is a sensor.
+    void read_listening(const Json& v, const std::string& at, BodyDef& def) const
+    {
+        if (const Json* m = f.find(v, "user_data"))
+            def.user_data = user_data(*m, member_path(at, "user_data"));
+        if (const Json* m = f.find(v, "contact_events"))
+            def.contact_events = f.boolean(*m, member_path(at, "contact_events"));
+        if (const Json* m = f.find(v, "sensor")) def.sensor = f.boolean(*m, member_path(at, "sensor"));
     }
 
     // What tears, dents, pins and turns a body.
@@ -402,6 +442,9 @@ void add_holding_json(Json& body, const SceneBody& b)
         body["pins"] = pins;
     }
     if (b.torque != 0.0) body["torque"] = b.torque;
+    if (b.def.user_data != 0) body["user_data"] = b.def.user_data;
+    if (b.def.contact_events) body["contact_events"] = true;
+    if (b.def.sensor) body["sensor"] = true;
 }
 
 Json body_json(const SceneBody& b)
@@ -461,6 +504,14 @@ Json scene_json(const Scene& scene)
         for (const Vec2 p : polyline) points.push_back(vec2_json(p));
         obstacles.push_back(points);
     }
+    Json sensors = Json::array();
+    for (const SceneSensor& s : scene.sensors) {
+        Json points = Json::array();
+        for (const Vec2 p : s.points) points.push_back(vec2_json(p));
+        Json sensor{{"points", points}, {"category", s.category}, {"mask", s.mask}};
+        if (s.user_data != 0) sensor["user_data"] = s.user_data;
+        sensors.push_back(sensor);
+    }
     Json bodies = Json::array();
     for (const SceneBody& b : scene.bodies) bodies.push_back(body_json(b));
     const Json contact{{"restitution", scene.world.contact.restitution},
@@ -479,6 +530,7 @@ Json scene_json(const Scene& scene)
              {"contact", contact},
              {"obstacles", obstacles},
              {"bodies", bodies}};
+    if (!scene.sensors.empty()) doc["sensors"] = sensors;
     if (!scene.attachments.empty()) {
         Json attachments = Json::array();
         for (const SceneAttachment& a : scene.attachments) attachments.push_back(attachment_json(a));

@@ -126,6 +126,15 @@ World load_world(const Scene& scene)
 {
     World world(scene.world);
     for (const auto& polyline : scene.obstacles) world.add_obstacle(polyline);
+    for (const SceneSensor& s : scene.sensors) {
+        ObstacleDef def;
+        def.points = s.points;
+        def.sensor = true;
+        def.category = s.category;
+        def.mask = s.mask;
+        def.user_data = s.user_data;
+        world.add_obstacle(def);
+    }
     const std::vector<BodyId> ids = add_bodies(world, scene);
     add_pins(world, scene, ids);
     add_attachments(world, scene, ids);
