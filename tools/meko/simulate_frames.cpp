@@ -22,12 +22,34 @@ void parse_size(const std::string& text, int& width, int& height)
         throw Error("--size", "", "expected WxH with sides in [16, 8192], got '" + text + "'");
 }
 
-// The scene rectangle a run shows: obstacles and the bodies where they start, with some room above.
-std::array<Vec2, 2> run_bounds(const Scene& scene, const RenderGeometry& geometry)
+// The world's solid obstacles as polylines, where they are now (kinematic ones move).
+std::vector<std::vector<Vec2>> obstacle_polylines(const World& world)
+{
+    const auto segments = world.obstacles().segments();
+    const auto polylines = world.obstacles().segment_polylines();
+    std::vector<std::vector<Vec2>> out;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        if (k == 0 || polylines[k] != polylines[k - 1]) out.push_back({segments[k].a});
+        out.back().push_back(segments[k].b);
+    }
+    return out;
+}
+
+std::vector<std::vector<Vec2>> sensor_polylines(const Scene& scene)
+{
+    std::vector<std::vector<Vec2>> out;
+    for (const SceneSensor& sensor : scene.sensors) out.push_back(sensor.points);
+    return out;
+}
+
+// The scene rectangle a run shows: obstacles, sensors and the bodies where they start.
+std::array<Vec2, 2> run_bounds(const World& world, const Scene& scene, const RenderGeometry& geometry)
 {
     std::vector<Vec2> points = geometry.particles;
-    for (const auto& polyline : scene.obstacles)
+    for (const auto& polyline : obstacle_polylines(world))
         points.insert(points.end(), polyline.begin(), polyline.end());
+    for (const SceneSensor& sensor : scene.sensors)
+        points.insert(points.end(), sensor.points.begin(), sensor.points.end());
     return raster::bounds_of(points);
 }
 
@@ -55,7 +77,7 @@ FrameWriter::FrameWriter(const FrameOptions& options, const Scene& scene, const 
     if (!std::filesystem::is_directory(dir))
         throw Error(dir.string(), "--frames", "cannot create the folder");
     mGeometry.add_world(world);
-    const auto bounds = run_bounds(scene, mGeometry.geometry());
+    const auto bounds = run_bounds(world, scene, mGeometry.geometry());
     mCamera = raster::fit_camera(bounds[0], bounds[1], mWidth, mHeight, 12.0);
     mImage = raster::Image(mWidth, mHeight);
     if (mOptions.no_sprites) return;
@@ -70,7 +92,11 @@ void FrameWriter::write(const World& world, long long frame)
     mGeometry.update(world);
     raster::Painter painter(mImage, mCamera);
     painter.clear(mStyle);
-    painter.draw_obstacles(mScene->obstacles, mStyle);
+    painter.draw_obstacles(obstacle_polylines(world), mStyle);
+    raster::DrawStyle sensors = mStyle;
+    sensors.obstacle = mStyle.sensor;
+    sensors.obstacle_width = 0.6 * mStyle.obstacle_width;
+    painter.draw_obstacles(sensor_polylines(*mScene), sensors);
     painter.draw_geometry(mGeometry.geometry(), mStyle, mPictureOf);
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06lld.png", frame);

@@ -16,9 +16,10 @@ struct DrawStyle {
     Rgba background{246, 244, 238, 255};
     Rgba obstacle{70, 70, 78, 255};
     double obstacle_width = 3.0;
-    bool fill_outline = true;    // fill the drawn outline (shows the bends of shape keeping)
-    bool fill_triangles = false; // fill the fill triangles (following the particles)
-    bool draw_sprites = true;    // textured bodies whose picture is given: the sprite instead of the fills
+    Rgba sensor{225, 140, 30, 255}; // sensor obstacles (drawn with draw_obstacles and this colour)
+    bool fill_outline = true;       // fill the drawn outline (shows the bends of shape keeping)
+    bool fill_triangles = false;    // fill the fill triangles (following the particles)
+    bool draw_sprites = true;       // textured bodies whose picture is given: the sprite instead of the fills
     Rgba outline_fill{120, 180, 230, 255};
     Rgba triangle_fill{190, 215, 240, 255};
     Rgba outline{25, 60, 110, 255};
