@@ -80,4 +80,16 @@ std::array<Vec2, 2> bounds_of(std::span<const Vec2> points)
     return {lo, hi};
 }
 
+std::vector<std::vector<Vec2>> obstacle_polylines(const Obstacles& obstacles)
+{
+    const auto segments = obstacles.segments();
+    const auto polylines = obstacles.segment_polylines();
+    std::vector<std::vector<Vec2>> out;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        if (k == 0 || polylines[k] != polylines[k - 1]) out.push_back({segments[k].a});
+        out.back().push_back(segments[k].b);
+    }
+    return out;
+}
+
 } // namespace meko::raster

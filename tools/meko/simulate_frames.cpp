@@ -22,19 +22,6 @@ void parse_size(const std::string& text, int& width, int& height)
         throw Error("--size", "", "expected WxH with sides in [16, 8192], got '" + text + "'");
 }
 
-// The world's solid obstacles as polylines, where they are now (kinematic ones move).
-std::vector<std::vector<Vec2>> obstacle_polylines(const World& world)
-{
-    const auto segments = world.obstacles().segments();
-    const auto polylines = world.obstacles().segment_polylines();
-    std::vector<std::vector<Vec2>> out;
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-        if (k == 0 || polylines[k] != polylines[k - 1]) out.push_back({segments[k].a});
-        out.back().push_back(segments[k].b);
-    }
-    return out;
-}
-
 std::vector<std::vector<Vec2>> sensor_polylines(const Scene& scene)
 {
     std::vector<std::vector<Vec2>> out;
@@ -46,7 +33,7 @@ std::vector<std::vector<Vec2>> sensor_polylines(const Scene& scene)
 std::array<Vec2, 2> run_bounds(const World& world, const Scene& scene, const RenderGeometry& geometry)
 {
     std::vector<Vec2> points = geometry.particles;
-    for (const auto& polyline : obstacle_polylines(world))
+    for (const auto& polyline : raster::obstacle_polylines(world.obstacles()))
         points.insert(points.end(), polyline.begin(), polyline.end());
     for (const SceneSensor& sensor : scene.sensors)
         points.insert(points.end(), sensor.points.begin(), sensor.points.end());
@@ -92,7 +79,7 @@ void FrameWriter::write(const World& world, long long frame)
     mGeometry.update(world);
     raster::Painter painter(mImage, mCamera);
     painter.clear(mStyle);
-    painter.draw_obstacles(obstacle_polylines(world), mStyle);
+    painter.draw_obstacles(raster::obstacle_polylines(world.obstacles()), mStyle);
     raster::DrawStyle sensors = mStyle;
     sensors.obstacle = mStyle.sensor;
     sensors.obstacle_width = 0.6 * mStyle.obstacle_width;

@@ -61,4 +61,8 @@ private:
 // The bounding box of points (m), as {min, max}; {0, 0} for none.
 std::array<Vec2, 2> bounds_of(std::span<const Vec2> points);
 
+// Solid obstacles as polylines of their segments' end points, where they are now (for
+// draw_obstacles: a world's kinematic obstacles move).
+std::vector<std::vector<Vec2>> obstacle_polylines(const Obstacles& obstacles);
+
 } // namespace meko::raster
