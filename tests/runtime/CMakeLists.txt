@@ -34,3 +34,9 @@ meko_add_test_suite(meko_runtime_render_tests LABEL unit SOURCES ${MEKO_RUNTIME_
 file(GLOB MEKO_RUNTIME_JOINT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/joints/*_test.cpp")
 meko_add_test_suite(meko_runtime_joint_tests LABEL unit SOURCES ${MEKO_RUNTIME_JOINT_TESTS}
                     LIBS meko::runtime_internal meko::fixtures)
+# World queries (runtime/src/query): hand-made bodies, and the pile against CGAL's exact kernel.
+file(GLOB MEKO_RUNTIME_QUERY_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/query/*_test.cpp")
+meko_add_test_suite(meko_runtime_query_tests LABEL unit SOURCES ${MEKO_RUNTIME_QUERY_TESTS}
+                    LIBS meko::runtime_internal meko::fixtures CGAL::CGAL)
+set_source_files_properties(query/query_oracle_test.cpp
+                            PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")

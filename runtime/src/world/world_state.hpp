@@ -24,6 +24,7 @@
 #include "meko/obstacle.hpp"
 #include "meko/vec2.hpp"
 #include "meko/world.hpp"
+#include "query/query_state.hpp"
 #include "sleep/sleep_state.hpp"
 #include "world/id_slots.hpp"
 #include "world/obstacle_entries.hpp"
@@ -289,6 +290,9 @@ public:
     bool move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const;
     BodyContactState mContacts;
     bool mBodyContact = false; // body contact enabled and something can touch (set in add_body)
+
+    // Queries (query/): the bodies' broad phase, built by the first query after the world changed.
+    mutable QueryState mQuery;
 
     WorldDef mDef;
     Obstacles mObstacles;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -174,6 +175,42 @@ TEST(StepAllocation, DestroyAndAddAgainAllocatesNothing)
         EXPECT_EQ(allocations.load() - before, 0) << to_string(integrator);
         EXPECT_EQ(world.bodies().size(), 6u);
     }
+}
+
+// Queries: the first one after bodies were added sizes the index; every later first-hit query, and
+// the index rebuilt after each step, allocates nothing (ray_cast_all may: it fills a vector).
+TEST(QueryAllocation, FirstHitQueriesAllocateNothingAfterTheFirst)
+{
+    World world(test::world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0, auto_substeps));
+    const Vec2 box[] = {{-3.0, 10.0}, {-3.0, 0.0}, {3.0, 0.0}, {3.0, 10.0}};
+    world.add_obstacle(box);
+    for (int k = 0; k < 8; ++k)
+        world.add_body(test::grid_square(0.5, 4, 0.1), test::body_at({-2.0 + 0.6 * k, 1.0 + 0.3 * k}));
+    std::array<PointHit, 4> points;
+    std::array<BodyHit, 4> boxes;
+    const auto query = [&](Vec2 at) {
+        std::size_t found = world.query_point(at, points);
+        found += world.query_box({at - Vec2{0.3, 0.3}, at + Vec2{0.3, 0.3}}, boxes);
+        found += world.ray_cast(at + Vec2{-2.0, 1.0}, at + Vec2{2.0, -1.0}).has_value() ? 1 : 0;
+        found += world.closest_particle(at, 0.5).has_value() ? 1 : 0;
+        return found;
+    };
+    query({0.0, 1.0}); // sizes the index
+    long during = 0;
+    std::size_t found = 0;
+    for (int s = 0; s < 120; ++s) {
+        world.step();
+        if (s == 60) { // the same bodies again: destroyed and added back, the index as large
+            const Body gone = world.bodies()[3];
+            world.destroy_body(gone.id);
+            world.add_body(test::grid_square(0.5, 4, 0.1), test::body_at({0.0, 4.0}));
+        }
+        const long before = allocations.load();
+        for (const Body& b : world.bodies()) found += query(world.center_of_mass(b.id));
+        during += allocations.load() - before;
+    }
+    EXPECT_EQ(during, 0);
+    EXPECT_GT(found, 120u * 8u * 3u) << "the queries found the bodies";
 }
 
 } // namespace
