@@ -36,6 +36,14 @@ endif()
 add_executable(meko_step_cost ${CMAKE_CURRENT_SOURCE_DIR}/step_cost.cpp)
 target_link_libraries(meko_step_cost PRIVATE meko::runtime meko::fixtures meko::warnings)
 
+# Queries on the peers scene for instruction counters (bench/query_cost.py: bench/results/queries.json).
+# It builds the scene from bench_drop_problem.cpp alone, so it needs neither meshgen nor the suites.
+add_executable(meko_query_cost ${CMAKE_CURRENT_SOURCE_DIR}/query_cost.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/suites/bench_drop_problem.cpp)
+target_include_directories(meko_query_cost PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/suites)
+target_compile_definitions(meko_query_cost PRIVATE MEKO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_link_libraries(meko_query_cost PRIVATE meko::runtime meko::warnings)
+
 # --- meshgen: every mesh algorithm on hulls of 10 to 1,000 vertices (results: bench/results/meshgen.json) ---
 find_package(benchmark QUIET)
 if(TARGET meko_meshgen AND benchmark_FOUND)

@@ -46,6 +46,14 @@ double piece_pad(Vec2 from, Vec2 to, double step)
     return 1e-6 * step + 1e-12 * magnitude;
 }
 
+// The box of the ray's part up to `fraction` (at most all of it), grown by `pad`.
+Box ray_box(Vec2 from, Vec2 to, double fraction, double pad)
+{
+    const Vec2 end = fraction >= 1.0 ? to : from + (to - from) * fraction;
+    return {{std::min(from.x, end.x) - pad, std::min(from.y, end.y) - pad},
+            {std::max(from.x, end.x) + pad, std::max(from.y, end.y) + pad}};
+}
+
 // The part [t0, t1] of the ray inside `bounds` grown by `pad`; false when it misses them.
 bool clip(Vec2 from, Vec2 d, const Box& bounds, double pad, double& t0, double& t1)
 {
@@ -94,13 +102,17 @@ void walk_ray(Vec2 from, Vec2 to, const Box& bounds, double step, Piece&& piece)
 
 // Calls each(touch) for every hull edge of `body` the ray touches.
 template <class Each>
-void touch_body(const WorldState& world, std::uint32_t body, Vec2 from, Vec2 to, Each&& each)
+void touch_body(const WorldState& world, std::uint32_t body, Vec2 from, Vec2 to, const Box& reach,
+                Each&& each)
 {
     const auto hull = world.hull(body);
     for (std::uint32_t k = 0; k < hull.size(); ++k) {
         const Vec2 a = world.position(hull[k]);
         const Vec2 b = world.position(hull[k + 1 < hull.size() ? k + 1 : 0]);
-        if (!predicates::segments_touch(from, to, a, b)) continue;
+        if (std::max(a.x, b.x) < reach.min.x || std::min(a.x, b.x) > reach.max.x ||
+            std::max(a.y, b.y) < reach.min.y || std::min(a.y, b.y) > reach.max.y ||
+            !predicates::segments_touch(from, to, a, b))
+            continue;
         each(Touch{first_touch(from, to, a, b), false, body, k});
     }
 }
@@ -164,17 +176,25 @@ std::optional<Touch> first_body_touch(const WorldState& world, const BodyIndex& 
     std::array<std::uint32_t, 16> recent;
     recent.fill(0xffffffffu);
     std::size_t next = 0;
-    const auto offer = [&best, before = Before{from, to}](const Touch& t) {
-        if (!best || before(t, *best)) best = t;
+    // The part of the ray a touch can still be on to come first (a box grown past rounding).
+    const double pad = piece_pad(from, to, index.cell_size());
+    Box reach = ray_box(from, to, 1.0, pad);
+    const auto offer = [&, before = Before{from, to}](const Touch& t) {
+        if (best && !before(t, *best)) return;
+        best = t;
+        reach = ray_box(from, to, t.place.fraction + t.place.error + 1e-9, pad);
     };
     if (index.empty()) return best;
-    walk_ray(from, to, index.bounds(), index.cell_size(), [&](Vec2 lo, Vec2 hi, double start) {
+    walk_ray(from, to, index.bounds(), 0.5 * index.cell_size(), [&](Vec2 lo, Vec2 hi, double start) {
         if (best && start > best->place.fraction) return false;
         index.visit_box(lo, hi, [&](std::uint32_t body) {
             if (std::find(recent.begin(), recent.end(), body) != recent.end()) return true;
             recent[next++ % recent.size()] = body;
-            if (body_may_touch(world, index, body, from, to, filter))
-                touch_body(world, body, from, to, offer);
+            const Box& box = index.boxes()[body];
+            if (box.min.x > reach.max.x || box.max.x < reach.min.x || box.min.y > reach.max.y ||
+                box.max.y < reach.min.y || !body_may_touch(world, index, body, from, to, filter))
+                return true;
+            touch_body(world, body, from, to, reach, offer);
             return true;
         });
         return true;
@@ -244,7 +264,8 @@ std::size_t all_ray_hits(const WorldState& world, Vec2 from, Vec2 to, std::vecto
     std::vector<Touch> touches;
     const auto keep = [&touches](const Touch& t) { touches.push_back(t); };
     for (const std::uint32_t body : bodies)
-        if (body_may_touch(world, index, body, from, to, filter)) touch_body(world, body, from, to, keep);
+        if (body_may_touch(world, index, body, from, to, filter))
+            touch_body(world, body, from, to, ray_box(from, to, 1.0, 0.0), keep);
     for (const std::uint32_t k : segments) touch_segment(world, index, k, from, to, filter, keep);
     // By fraction, then exactly where touch_order is: insertion moves each touch past its
     // neighbours at (nearly) the same place only.

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -373,6 +375,43 @@ TEST(WorldQuery, SeveralThreadsMayQueryAtOnce)
         for (std::thread& thread : threads) thread.join();
         for (const std::size_t c : counts) EXPECT_EQ(c, 20u);
     }
+}
+
+// The example of docs/runtime.md, "Asking the world: queries", as written there.
+TEST(WorldQuery, TheDocumentedExampleRuns)
+{
+    World world(still_world());
+    const Vec2 floor[] = {{-5.0, -1.0}, {5.0, -1.0}};
+    world.add_obstacle(floor);
+    add_square(world, {0.0, 0.0}, 5);
+    const Vec2 mouse{0.1, 0.2}, eye{-3.0, 0.0}, target{3.0, 0.0}, blast{0.5, 0.5};
+    AttachmentId drag;
+    // From here as in the document (with meko:: spelled out there).
+    std::array<meko::PointHit, 4> under;
+    const std::size_t found = world.query_point(mouse, under); // how many bodies contain it
+    if (found > 0) {
+        const meko::PointHit& top = under[std::min(found, under.size()) - 1]; // the last added of them
+        drag = world.add_drag(top.body, mouse);
+    }
+    // A line of sight: the first body or wall in between.
+    if (const std::optional<meko::RayHit> hit = world.ray_cast(eye, target)) {
+        if (hit->body != meko::BodyId{})
+            std::printf("body %llu at %.2f of the way\n", static_cast<unsigned long long>(hit->user_data),
+                        hit->fraction);
+        else
+            std::printf("wall, segment %u\n", hit->segment);
+    }
+    // Everything a blast's box catches, sensors left out.
+    meko::QueryFilter solid;
+    solid.sensors = false;
+    std::array<meko::BodyHit, 32> caught;
+    const std::size_t count =
+        world.query_box({blast - meko::Vec2{1.0, 1.0}, blast + meko::Vec2{1.0, 1.0}}, caught, solid);
+    for (std::size_t k = 0; k < std::min(count, caught.size()); ++k)
+        world.apply_body_force(caught[k].body, {0.0, 50.0});
+    // Up to here.
+    EXPECT_TRUE(world.is_valid(drag));
+    EXPECT_EQ(count, 1u);
 }
 
 } // namespace
