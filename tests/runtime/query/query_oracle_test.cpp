@@ -104,14 +104,25 @@ struct Oracle {
         return {at[hull[k]], at[hull[(k + 1) % hull.size()]]};
     }
 
+    // Whether hull edge k's box misses the closed box (compared in doubles, so exactly): then the
+    // edge shares no point with anything in the box, and CGAL need not be asked.
+    bool edge_misses(std::size_t body, std::size_t k, const Box& box) const
+    {
+        const auto hull = world.hull(world.bodies()[body].id);
+        const Vec2 a = world.position(hull[k]), b = world.position(hull[(k + 1) % hull.size()]);
+        return std::max(a.x, b.x) < box.min.x || std::min(a.x, b.x) > box.max.x ||
+               std::max(a.y, b.y) < box.min.y || std::min(a.y, b.y) > box.max.y;
+    }
+
     // Nonzero winding by crossings of the vertical ray up from q, or q on an edge.
     bool contains(std::size_t body, const P& q) const
     {
         int winding = 0;
         const std::size_t n = world.hull(world.bodies()[body].id).size();
+        const Vec2 qd{CGAL::to_double(q.x()), CGAL::to_double(q.y())}; // q is made of doubles
         for (std::size_t k = 0; k < n; ++k) {
             const auto [a, b] = edge(body, k);
-            if (a == b ? q == a : S(a, b).has_on(q)) return true;
+            if (!edge_misses(body, k, {qd, qd}) && (a == b ? q == a : S(a, b).has_on(q))) return true;
             if (a.x() <= q.x()) {
                 if (b.x() > q.x() && CGAL::orientation(a, b, q) == CGAL::RIGHT_TURN) ++winding;
             } else if (b.x() <= q.x() && CGAL::orientation(a, b, q) == CGAL::LEFT_TURN) {
@@ -143,6 +154,7 @@ struct Oracle {
         const K::Iso_rectangle_2 rect(P(box.min.x, box.min.y), P(box.max.x, box.max.y));
         const std::size_t n = world.hull(world.bodies()[body].id).size();
         for (std::size_t k = 0; k < n; ++k) {
+            if (edge_misses(body, k, box)) continue;
             const auto [a, b] = edge(body, k);
             if (a == b ? !rect.has_on_unbounded_side(a) : CGAL::do_intersect(S(a, b), rect)) return true;
         }
@@ -183,6 +195,7 @@ struct Oracle {
                 continue;
             const std::size_t n = world.hull(world.bodies()[body].id).size();
             for (std::size_t k = 0; k < n; ++k) {
+                if (edge_misses(body, k, reach)) continue;
                 const auto [a, c] = edge(body, k);
                 if (const auto t = touch(pf, pt, a, c))
                     touches.push_back(
