@@ -12,6 +12,7 @@ meko_add_test_suite(meko_runtime_allocation_tests LABEL unit SOURCES
 # Epic_converter (a default-constructed Segment_2 it returns with `false`), reached through the
 # exact tunneling oracle.
 set_source_files_properties(obstacle_spawn_test.cpp tunneling_test.cpp tunneling_slow_test.cpp car_sample_test.cpp
+                            collision_moving_test.cpp
                             PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 
 # Reliability tests (exact predicates, precision far from the origin, render outlines), one

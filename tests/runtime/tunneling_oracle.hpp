@@ -5,6 +5,7 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "meko/internal/collision.hpp"
+#include "meko/internal/moving_collision.hpp"
 
 namespace meko::test {
 
@@ -284,6 +286,344 @@ inline TunnelingReport run_on_segment_starts(std::uint64_t seed, long moves, int
             resolve ? resolve_particle_move(obstacles, model, from, to, (to - from) / dt, reference)
                     : ParticleMove{to, (to - from) / dt, 0};
         check_move(report, obstacles, from, to, reference, move, t, 0);
+    }
+    return report;
+}
+
+// ---- Moving segments ----------------------------------------------------------------------------
+// The exact oracle for a particle moving straight from `from` to `to` against a segment whose end
+// points move linearly (MovingSegment), in rational arithmetic: with w = p - a, u = b - a, v = b - p,
+// contact at t is f(t) = cross(u, w) = 0 with k(t) = -dot(w, v) <= 0, both quadratics in t. Roots
+// of f are x + y sqrt(D) with rational x, y, D; the sign of k there is that of alpha + beta sqrt(D),
+// decided by comparing squares.
+
+using Rational = CGAL::Exact_rational;
+
+struct RationalVec {
+    Rational x, y;
+};
+
+inline RationalVec rational(Vec2 p)
+{
+    return {Rational(p.x), Rational(p.y)};
+}
+
+inline RationalVec operator-(const RationalVec& a, const RationalVec& b)
+{
+    return {a.x - b.x, a.y - b.y};
+}
+
+inline Rational rational_cross(const RationalVec& a, const RationalVec& b)
+{
+    return a.x * b.y - a.y * b.x;
+}
+
+inline Rational rational_dot(const RationalVec& a, const RationalVec& b)
+{
+    return a.x * b.x + a.y * b.y;
+}
+
+// c0 + c1 t + c2 t^2.
+struct Quadratic {
+    Rational c0, c1, c2;
+    Rational at(const Rational& t) const { return c0 + (c1 + c2 * t) * t; }
+    bool zero() const { return CGAL::is_zero(c0) && CGAL::is_zero(c1) && CGAL::is_zero(c2); }
+};
+
+// The sign of alpha + beta sqrt(d), d >= 0.
+inline int sign_with_root(const Rational& alpha, const Rational& beta, const Rational& d)
+{
+    const int sa = CGAL::sign(alpha), sb = CGAL::is_zero(d) ? 0 : CGAL::sign(beta);
+    if (sb == 0) return sa;
+    if (sa == 0) return sb;
+    if (sa == sb) return sa;
+    const int squares = CGAL::sign(alpha * alpha - beta * beta * d); // |alpha| vs |beta| sqrt(d)
+    return sa > 0 ? squares : -squares;
+}
+
+// Whether k <= 0 somewhere on [0, 1], or on (0, 1] when open_at_zero.
+inline bool somewhere_nonpositive(const Quadratic& k, bool open_at_zero)
+{
+    if (CGAL::sign(k.at(Rational(1))) <= 0) return true;
+    if (!CGAL::is_zero(k.c2)) {
+        const Rational vertex = -k.c1 / (Rational(2) * k.c2);
+        if (CGAL::sign(vertex) > 0 && vertex < Rational(1) && CGAL::sign(k.at(vertex)) <= 0) return true;
+    }
+    const int s0 = CGAL::sign(k.c0);
+    if (!open_at_zero) return s0 <= 0;
+    if (s0 != 0) return s0 < 0;
+    const int s1 = CGAL::sign(k.c1);
+    return s1 != 0 ? s1 < 0 : CGAL::sign(k.c2) <= 0;
+}
+
+// Whether f = 0 and k <= 0 at some t in [0, 1] (in (0, 1] when open_at_zero).
+inline bool contact_exists(const Quadratic& f, const Quadratic& k, bool open_at_zero)
+{
+    if (f.zero()) return somewhere_nonpositive(k, open_at_zero);
+    // Roots x + y sqrt(d) (y = 0 for a rational root).
+    struct Root {
+        Rational x, y, d;
+    };
+    std::vector<Root> roots;
+    if (CGAL::is_zero(f.c2)) {
+        if (!CGAL::is_zero(f.c1)) roots.push_back({-f.c0 / f.c1, Rational(0), Rational(0)});
+    } else {
+        const Rational d = f.c1 * f.c1 - Rational(4) * f.c2 * f.c0;
+        const Rational x = -f.c1 / (Rational(2) * f.c2);
+        const Rational y = Rational(1) / (Rational(2) * f.c2);
+        if (CGAL::sign(d) == 0) roots.push_back({x, Rational(0), Rational(0)});
+        if (CGAL::sign(d) > 0) {
+            roots.push_back({x, y, d});
+            roots.push_back({x, -y, d});
+        }
+    }
+    for (const Root& r : roots) {
+        const int above_zero = sign_with_root(r.x, r.y, r.d);
+        if (above_zero < 0 || (open_at_zero && above_zero == 0)) continue;
+        if (sign_with_root(r.x - Rational(1), r.y, r.d) > 0) continue;
+        // k(r) with r^2 = x^2 + y^2 d + 2 x y sqrt(d).
+        const Rational alpha = k.c0 + k.c1 * r.x + k.c2 * (r.x * r.x + r.y * r.y * r.d);
+        const Rational beta = k.c1 * r.y + Rational(2) * k.c2 * r.x * r.y;
+        if (sign_with_root(alpha, beta, r.d) <= 0) return true;
+    }
+    return false;
+}
+
+// f and k of the move against s (see above).
+inline void moving_quadratics(Vec2 from, Vec2 to, const MovingSegment& s, Quadratic& f, Quadratic& k)
+{
+    const RationalVec u0 = rational(s.from.b) - rational(s.from.a), u1 = rational(s.to.b) - rational(s.to.a);
+    const RationalVec w0 = rational(from) - rational(s.from.a), w1 = rational(to) - rational(s.to.a);
+    const RationalVec v0 = rational(s.from.b) - rational(from), v1 = rational(s.to.b) - rational(to);
+    const RationalVec du = u1 - u0, dw = w1 - w0, dv = v1 - v0;
+    f = {rational_cross(u0, w0), rational_cross(u0, dw) + rational_cross(du, w0), rational_cross(du, dw)};
+    k = {-rational_dot(w0, v0), -(rational_dot(w0, dv) + rational_dot(dw, v0)), -rational_dot(dw, dv)};
+}
+
+// True when the move touches the moving segment at some t in [0, 1]. A particle starting exactly
+// on the segment may leave it: the move then violates only by touching it at some t in (0, 1], or
+// by leaving straight into the segment's far side from `reference` (while between its ends; leaving
+// past an end is free). With `reference` on the segment's line any side is allowed.
+inline bool moving_path_violates(Vec2 from, Vec2 to, const MovingSegment& s, Vec2 reference)
+{
+    Quadratic f, k;
+    moving_quadratics(from, to, s, f, k);
+    if (!on_segment(from, s.from)) return contact_exists(f, k, false);
+    const Quadratic h{f.c1, f.c2, Rational(0)}; // f(t) = t h(t): f(0) = 0
+    if (contact_exists(h, k, true)) return true;
+    const auto side = CGAL::orientation(point(s.from.a), point(s.from.b), point(reference));
+    if (side == CGAL::COLLINEAR) return false;
+    const int k0 = CGAL::sign(k.c0);
+    const int k_after = k0 != 0 ? k0 : (CGAL::sign(k.c1) != 0 ? CGAL::sign(k.c1) : CGAL::sign(k.c2));
+    if (k_after > 0) return false; // past an end point
+    const int h_after = CGAL::sign(h.c0) != 0 ? CGAL::sign(h.c0) : CGAL::sign(h.c1);
+    return h_after == -static_cast<int>(side);
+}
+
+// Moving obstacles for the random trajectories: polylines on a 1/8 grid and an arbitrary one, each
+// with its own motion per move.
+struct MovingWorld {
+    std::vector<std::vector<Vec2>> polylines;
+};
+
+inline MovingWorld random_moving_world(std::mt19937_64& rng)
+{
+    const Obstacles obstacles = random_obstacles(rng);
+    MovingWorld world;
+    const auto segments = obstacles.segments();
+    const auto owners = obstacles.segment_polylines();
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        if (k == 0 || owners[k] != owners[k - 1]) world.polylines.push_back({segments[k].a});
+        world.polylines.back().push_back(segments[k].b);
+    }
+    return world;
+}
+
+// A polyline's motion for one move: still, translated (by a dyadic step, so grid points stay exact,
+// or by any amount at speeds up to 10 obstacle lengths per move), rotated about a point (up to 0.6
+// rad), or both.
+inline RigidStep random_motion(std::mt19937_64& rng, const std::vector<Vec2>& points)
+{
+    std::uniform_real_distribution<double> real(-1.5, 1.5);
+    std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
+    RigidStep step;
+    const Vec2 pivot = rng() % 2 ? points[rng() % points.size()] : Vec2{real(rng), real(rng)};
+    step.from_origin = step.to_origin = pivot;
+    const auto kind = rng() % 6;
+    if (kind == 0) return step;
+    if (kind == 1) {
+        std::uniform_int_distribution<int> grid(-8, 8);
+        step.to_origin = pivot + Vec2{grid(rng) / 64.0, grid(rng) / 64.0};
+        return step;
+    }
+    if (kind != 2) {
+        const double speed = std::pow(10.0, std::uniform_real_distribution<double>(-12.0, 1.0)(rng));
+        const double a = angle(rng);
+        step.to_origin = pivot + Vec2{std::cos(a), std::sin(a)} * speed;
+    }
+    if (kind >= 2 && kind != 3) {
+        const double turn = std::uniform_real_distribution<double>(-0.6, 0.6)(rng);
+        step.cos_turn = std::cos(turn);
+        step.sin_turn = std::sin(turn);
+    }
+    return step;
+}
+
+// The move's MovingObstacles: every polyline from `world` to its moved copy `next`.
+inline MovingObstacles moving_obstacles(std::mt19937_64& rng, const MovingWorld& world, MovingWorld& next,
+                                        double duration)
+{
+    MovingObstacles moving;
+    moving.duration = duration;
+    next.polylines.clear();
+    for (const std::vector<Vec2>& points : world.polylines) {
+        const RigidStep motion = random_motion(rng, points);
+        moving.motions.push_back(motion);
+        std::vector<Vec2> moved;
+        for (const Vec2 p : points) moved.push_back(motion.apply(p));
+        for (std::size_t k = 0; k + 1 < points.size(); ++k)
+            moving.add({{points[k], points[k + 1]}, {moved[k], moved[k + 1]}});
+        next.polylines.push_back(std::move(moved));
+    }
+    return moving;
+}
+
+// A start: exactly on a segment at the start of the move (an end point, or the midpoint or quarter
+// point when exact), a hair off one, or free.
+inline Vec2 random_moving_start(std::mt19937_64& rng, const MovingObstacles& moving)
+{
+    std::uniform_real_distribution<double> real(-1.5, 1.5);
+    const Segment& s = moving.segments[rng() % moving.segments.size()].from;
+    switch (rng() % 6) {
+    case 0: return rng() % 2 ? s.a : s.b;
+    case 1: {
+        const Vec2 p = s.a + (s.b - s.a) * (rng() % 2 ? 0.5 : 0.25);
+        return p; // exactly on it for grid segments, a hair off otherwise
+    }
+    case 2: {
+        const double t = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+        return s.a + (s.b - s.a) * t;
+    }
+    case 3: {
+        const Vec2 m = (s.a + s.b) * 0.5;
+        return {std::nextafter(m.x, real(rng) * 10.0), std::nextafter(m.y, real(rng) * 10.0)};
+    }
+    default: return {real(rng), real(rng)};
+    }
+}
+
+// A target: still, carried by the polyline's motion, onto a segment or its end at the end of the
+// move, through an end point, or any direction at speeds from 1e-12 to 1e2 per move.
+inline Vec2 random_moving_target(std::mt19937_64& rng, const MovingObstacles& moving, Vec2 from)
+{
+    const std::size_t k = rng() % moving.segments.size();
+    const Segment& s = moving.segments[k].to;
+    std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
+    switch (rng() % 7) {
+    case 0: return from;
+    case 1: return moving.motions[moving.polylines[k]].apply(from);
+    case 2: return rng() % 2 ? s.a : s.b;
+    case 3: return (s.a + s.b) * 0.5;
+    case 4: return (rng() % 2 ? s.a : s.b) * 2.0 - from;
+    default: {
+        const double speed = std::pow(10.0, std::uniform_real_distribution<double>(-12.0, 2.0)(rng));
+        const double a = angle(rng);
+        return from + Vec2{std::cos(a), std::sin(a)} * speed;
+    }
+    }
+}
+
+// Checks one move against every moving segment; records the first violation. A move whose
+// fallback could not be certified counts as a violation too.
+inline void check_moving_move(TunnelingReport& report, const MovingObstacles& moving, Vec2 from, Vec2 to,
+                              Vec2 reference, const MovingMove& move, long trajectory, int index)
+{
+    ++report.moves;
+    for (const MovingSegment& s : moving.segments) {
+        if (on_segment(from, s.from)) {
+            ++report.starts_on_segment;
+            if (from == s.from.a || from == s.from.b) ++report.starts_on_corner;
+            break;
+        }
+    }
+    report.bounces += move.bounces;
+    bool bad = !move.certified || !std::isfinite(move.position.x) || !std::isfinite(move.position.y);
+    for (const MovingSegment& s : moving.segments)
+        bad = bad || moving_path_violates(from, move.position, s, reference);
+    if (bad && report.violations++ == 0) {
+        char line[400];
+        std::snprintf(line, sizeof line,
+                      "trajectory %ld move %d: (%.17g, %.17g) -> (%.17g, %.17g) reference (%.17g, %.17g) "
+                      "ended at (%.17g, %.17g)%s",
+                      trajectory, index, from.x, from.y, to.x, to.y, reference.x, reference.y,
+                      move.position.x, move.position.y, move.certified ? "" : " (uncertified)");
+        report.first = line;
+    }
+}
+
+// Chains of moves against moving polylines (translating, rotating, both, still); a chain goes on
+// from where the last move ended, the polylines from where they were moved. With resolve = false
+// particles ignore the obstacles, which shows that the oracle catches crossings.
+inline TunnelingReport run_moving_trajectories(std::uint64_t seed, long trajectories,
+                                               int moves_per_trajectory, int obstacle_sets,
+                                               bool resolve = true)
+{
+    std::mt19937_64 rng(seed);
+    TunnelingReport report;
+    std::vector<MovingWorld> worlds;
+    for (int k = 0; k < obstacle_sets; ++k) worlds.push_back(random_moving_world(rng));
+    const double dt = 1.0 / 60.0;
+    for (long t = 0; t < trajectories; ++t) {
+        MovingWorld world = worlds[static_cast<std::size_t>(t % obstacle_sets)];
+        MovingWorld next;
+        const ContactModel model = trajectory_model(t);
+        MovingObstacles moving = moving_obstacles(rng, world, next, dt);
+        Vec2 from = random_moving_start(rng, moving);
+        const Vec2 reference = random_reference(rng, from);
+        for (int m = 0; m < moves_per_trajectory; ++m) {
+            if (m > 0) {
+                world = next;
+                moving = moving_obstacles(rng, world, next, dt);
+            }
+            const Vec2 to = random_moving_target(rng, moving, from);
+            const MovingMove move =
+                resolve ? resolve_moving_contact(moving, model, from, to, (to - from) / dt, reference)
+                        : MovingMove{to, (to - from) / dt};
+            check_moving_move(report, moving, from, to, reference, move, t, m);
+            from = move.position;
+        }
+    }
+    return report;
+}
+
+// Single moves that all start exactly on a moving segment (an end point, or an exact interior
+// point of a grid segment), each with its own reference point.
+inline TunnelingReport run_moving_on_segment_starts(std::uint64_t seed, long moves, int obstacle_sets,
+                                                    bool resolve = true)
+{
+    std::mt19937_64 rng(seed);
+    TunnelingReport report;
+    std::vector<MovingWorld> worlds;
+    for (int k = 0; k < obstacle_sets; ++k) worlds.push_back(random_moving_world(rng));
+    const double dt = 1.0 / 60.0;
+    for (long t = 0; t < moves; ++t) {
+        const MovingWorld& world = worlds[static_cast<std::size_t>(t % obstacle_sets)];
+        MovingWorld next;
+        const ContactModel model = trajectory_model(t);
+        const MovingObstacles moving = moving_obstacles(rng, world, next, dt);
+        Vec2 from;
+        for (;;) {
+            const Segment& s = moving.segments[rng() % moving.segments.size()].from;
+            const int pick = static_cast<int>(rng() % 4);
+            from = pick == 0 ? s.a : pick == 1 ? s.b : s.a + (s.b - s.a) * (pick == 2 ? 0.5 : 0.25);
+            if (on_segment(from, s)) break;
+        }
+        const Vec2 reference = random_reference(rng, from);
+        const Vec2 to = random_moving_target(rng, moving, from);
+        const MovingMove move =
+            resolve ? resolve_moving_contact(moving, model, from, to, (to - from) / dt, reference)
+                    : MovingMove{to, (to - from) / dt};
+        check_moving_move(report, moving, from, to, reference, move, t, 0);
     }
     return report;
 }

@@ -82,5 +82,28 @@ TEST(Tunneling, OracleFlagsTheOldRuleForBodiesStartingOnTheFloor)
     EXPECT_EQ(old_flagged, 0);
 }
 
+// Moving segments (translating, rotating, both, still), the exact oracle extended to them: 2 * 10^4
+// chained moves and 10^4 starts exactly on a moving segment (the slow suite runs 10^6).
+TEST(Tunneling, RandomTrajectoriesNeverCrossAMovingSegment)
+{
+    const test::TunnelingReport report = test::run_moving_trajectories(20261225, 5000, 4, 64);
+    EXPECT_EQ(report.moves, 20000);
+    EXPECT_GT(report.bounces, 2000);
+    EXPECT_GT(report.starts_on_segment, 1000);
+    EXPECT_EQ(report.violations, 0) << report.first;
+    const test::TunnelingReport starts = test::run_moving_on_segment_starts(31, 10000, 64);
+    EXPECT_EQ(starts.starts_on_segment, 10000);
+    EXPECT_GT(starts.bounces, 1000);
+    EXPECT_EQ(starts.violations, 0) << starts.first;
+}
+
+TEST(Tunneling, MovingOracleCatchesParticlesThatIgnoreObstacles)
+{
+    const test::TunnelingReport report = test::run_moving_trajectories(8, 2000, 4, 16, false);
+    EXPECT_GT(report.violations, 1000);
+    const test::TunnelingReport starts = test::run_moving_on_segment_starts(8, 4000, 16, false);
+    EXPECT_GT(starts.violations, 1000);
+}
+
 } // namespace
 } // namespace meko

@@ -31,6 +31,18 @@ struct ObstacleDef {
     std::uint32_t category = default_category;
     std::uint32_t mask = default_mask;
     std::uint64_t user_data = 0; // returned by queries and events
+    // A kinematic obstacle is solid and moved by the game (World::set_obstacle_transform or
+    // set_obstacle_velocity); its points are in its own frame, placed at `position`, turned by
+    // `angle` (radians, counter-clockwise). Static obstacles ignore position and angle.
+    bool kinematic = false;
+    Vec2 position;
+    double angle = 0.0;
+};
+
+// Where a kinematic obstacle is: a point p of its own frame is at position + R(angle) p.
+struct ObstaclePlacement {
+    Vec2 position;
+    double angle = 0.0;
 };
 
 // One static obstacle segment from a to b (m). Obstacles have no thickness and no inside.
@@ -40,12 +52,22 @@ struct Segment {
 };
 
 // The solid geometry of a world: polylines of segments, stored flat with their bounding boxes,
-// and a uniform grid over them (the broad phase), rebuilt whenever a polyline is added or removed.
+// and a uniform grid over the static ones (the broad phase), rebuilt whenever a polyline is added
+// or removed. Moving (kinematic) polylines' segments are listed too, where they are now.
 class Obstacles {
 public:
     // Adds a polyline of >= 2 points as consecutive segments; returns the index of its first segment.
     // Zero-length segments are dropped. Throws meko::Error on fewer than 2 or non-finite points.
     std::size_t add_polyline(std::span<const Vec2> points);
+    // Adds a moving polyline's segments as they are (none dropped); returns the index of its first
+    // segment. Moving segments are not in the grid: visit_near and touches_box never report them.
+    std::size_t add_moving_polyline(std::span<const Segment> segments);
+    // Moves moving polyline `polyline` to `segments` (as many as it has).
+    void place_moving_polyline(std::size_t polyline, std::span<const Segment> segments);
+    // Whether polyline `polyline` is a moving one.
+    bool is_moving(std::size_t polyline) const { return mPolylineMoving[polyline] != 0; }
+    // First segment of polyline `polyline`.
+    std::size_t polyline_start(std::size_t polyline) const { return mPolylineStarts[polyline]; }
     // Removes polyline `polyline` (its position in add order among those left): its segments
     // leave, the later ones move down.
     void remove_polyline(std::size_t polyline);
@@ -97,6 +119,7 @@ private:
     std::vector<double> mBoxes; // 4 per segment
     std::vector<std::uint32_t> mSegmentPolylines;
     std::vector<std::uint32_t> mPolylineStarts; // first segment of each polyline
+    std::vector<std::uint8_t> mPolylineMoving;  // per polyline: 1 for a moving one (not in the grid)
 
     // Uniform grid over the box of all segments, compressed rows: the segments overlapping cell
     // c (index row * columns + column) are mCellSegments[mCellStart[c] .. mCellStart[c + 1]).

@@ -148,6 +148,12 @@ public:
     void destroy_obstacle(ObstacleId obstacle);
     bool is_valid(ObstacleId obstacle) const;
     std::uint64_t user_data(ObstacleId obstacle) const;
+    // A kinematic obstacle's placement at the end of the next step (end points move linearly within
+    // each substep), or its velocity, applied every step until changed; and its placement now.
+    // Throw meko::Error for a static or sensor obstacle or a bad id (docs/runtime.md).
+    void set_obstacle_transform(ObstacleId obstacle, Vec2 position, double angle);
+    void set_obstacle_velocity(ObstacleId obstacle, Vec2 velocity, double angular_velocity);
+    ObstaclePlacement obstacle_placement(ObstacleId obstacle) const;
     void set_user_data(BodyId body, std::uint64_t value);
 
     // Queries (query.hpp), between steps: exact geometry, read only, safe from several threads at
@@ -248,7 +254,7 @@ public:
     const Body& body(BodyId id) const;
     // Position of a body in bodies() (changes when an earlier body is destroyed).
     std::size_t body_index(BodyId id) const;
-    // Static obstacle segments.
+    // Obstacle segments (kinematic ones where they are now).
     const Obstacles& obstacles() const;
 
     // Particle state, one entry per particle (m, m/s, 1/kg, kg). Forces (N) are the spring and

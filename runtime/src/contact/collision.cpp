@@ -177,8 +177,10 @@ Vec2 settle_velocity(const Obstacles& obstacles, const ContactModel& model, Vec2
     const auto segments = obstacles.segments();
     if (near.overflow) {
         const auto boxes = obstacles.boxes();
+        const auto polylines = obstacles.segment_polylines();
         for (std::size_t k = 0; k < segments.size(); ++k) {
-            if (box_near_point(&boxes[4 * k], p, model.resting_distance))
+            if (box_near_point(&boxes[4 * k], p, model.resting_distance) &&
+                !obstacles.is_moving(polylines[k]))
                 v = settle_on(segments[k], model, p, v);
         }
         return v;

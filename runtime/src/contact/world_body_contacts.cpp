@@ -487,7 +487,8 @@ void WorldState::collect_contacts(std::size_t count, Detect&& detect)
 void WorldState::move_contact_particle(std::uint32_t particle, std::uint32_t body, Vec2 delta)
 {
     const Vec2 moved{mX[particle] + delta.x, mY[particle] + delta.y};
-    if (!mObstacles.empty() && !move_is_clear(particle, body, moved)) {
+    if (!mObstacles.empty() && (!move_is_clear(particle, body, moved) ||
+                                (!mKinematic.empty() && !kinematic_move_is_clear(particle, body, moved)))) {
         mContacts.pinned[particle] = 1;
         return;
     }

@@ -75,6 +75,7 @@ std::size_t WorldState::resolve_obstacle_contacts(double drift)
 {
     mLastContacts = 0;
     if (mObstacles.empty()) return 0;
+    if (!mKinematic.empty()) return resolve_kinematic_contacts(drift); // world_kinematic_contacts.cpp
     std::atomic<std::uint32_t> contacts{0};
     std::atomic<std::size_t> clear{0};
     mPool->parallel_for(mBodies.size(), mPool->grain_for(mBodies.size(), body_grain),

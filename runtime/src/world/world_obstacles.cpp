@@ -75,12 +75,18 @@ std::size_t WorldState::add_obstacle(std::span<const Vec2> polyline)
 ObstacleId WorldState::add_obstacle(const ObstacleDef& def)
 {
     check_points(def.points);
+    if (def.kinematic && def.sensor) throw Error("obstacle", "kinematic", "a sensor cannot be kinematic");
+    if (def.kinematic && !(std::isfinite(def.position.x) && std::isfinite(def.position.y)))
+        throw Error("obstacle", "position", "coordinate is not finite");
+    if (def.kinematic && !std::isfinite(def.angle)) throw Error("obstacle", "angle", "is not finite");
     const auto entry = static_cast<std::uint32_t>(mObstacleEntries.entries.size());
     reserve_room(mObstacleEntries.entries, entry + 1);
     if (def.sensor) {
         const bool closed = def.points.size() >= 4 && def.points.front() == def.points.back();
         mObstacleEntries.sensors.push_back(
             {{}, std::vector<Vec2>(def.points.begin(), def.points.end()), closed, box_of(def.points)});
+    } else if (def.kinematic) {
+        add_kinematic(def); // its corners are not body contact's (docs/runtime.md)
     } else {
         mObstacles.add_polyline(def.points);
         add_corners(def.points);
@@ -93,6 +99,7 @@ ObstacleId WorldState::add_obstacle(const ObstacleDef& def)
         mObstacleEntries.sensors.back().id = id;
     else
         mObstacleEntries.solid.push_back(id);
+    if (def.kinematic) mKinematic.polylines.back().id = id;
     ++mLayoutVersion;
     return id;
 }
@@ -108,6 +115,10 @@ void WorldState::destroy_obstacle(std::uint32_t entry)
             static_cast<std::size_t>(std::find(solid.begin(), solid.end(), gone.id) - solid.begin());
         // What rested on it falls: every sleeping body wakes (removing an obstacle is rare).
         for (std::uint32_t body = 0; body < mBodies.size(); ++body) wake(body);
+        if (mObstacles.is_moving(polyline))
+            std::erase_if(mKinematic.polylines,
+                          [&gone](const KinematicPolyline& k) { return k.id == gone.id; });
+        for (KinematicPolyline& k : mKinematic.polylines) k.polyline -= k.polyline > polyline ? 1 : 0;
         mObstacles.remove_polyline(polyline);
         solid.erase(solid.begin() + static_cast<std::ptrdiff_t>(polyline));
         rebuild_corners();
@@ -148,10 +159,64 @@ void WorldState::rebuild_corners()
     const auto polylines = mObstacles.segment_polylines();
     std::vector<Vec2> points;
     for (std::size_t k = 0; k < segments.size(); ++k) {
+        if (mObstacles.is_moving(polylines[k])) continue;
         if (k == 0 || polylines[k] != polylines[k - 1]) points.assign({segments[k].a});
         points.push_back(segments[k].b);
         if (k + 1 == segments.size() || polylines[k + 1] != polylines[k]) add_corners(points);
     }
+}
+
+// Kinematic obstacles: their points in their own frame, their segments in Obstacles where they are.
+void WorldState::add_kinematic(const ObstacleDef& def)
+{
+    KinematicPolyline k;
+    for (const Vec2 p : def.points)
+        if (k.local.empty() || k.local.back() != p) k.local.push_back(p);
+    k.placement = k.from = k.to = {def.position, def.angle};
+    k.polyline = static_cast<std::uint32_t>(mObstacles.polyline_count());
+    place_kinematic(k, k.placement, mKinematic.end);
+    mObstacles.add_moving_polyline(mKinematic.end);
+    mKinematic.polylines.push_back(std::move(k));
+}
+
+std::size_t WorldState::kinematic_index(ObstacleId id) const
+{
+    const std::uint32_t entry = obstacle_entry(id); // throws for a bad id
+    for (std::size_t k = 0; k < mKinematic.polylines.size(); ++k)
+        if (mKinematic.polylines[k].id == id) return k;
+    throw Error("world", id_text(id),
+                mObstacleEntries.entries[entry].sensor ? "is a sensor, not a kinematic obstacle"
+                                                       : "is a static obstacle, not a kinematic one");
+}
+
+void World::set_obstacle_transform(ObstacleId obstacle, Vec2 position, double angle)
+{
+    KinematicPolyline& k = mState->mKinematic.polylines[mState->kinematic_index(obstacle)];
+    if (!std::isfinite(position.x) || !std::isfinite(position.y))
+        throw Error("world", "set_obstacle_transform", "position is not finite");
+    if (!std::isfinite(angle)) throw Error("world", "set_obstacle_transform", "angle is not finite");
+    k.from = k.placement;
+    k.to = {position, angle};
+    k.pending = true;
+    k.velocity = {};
+    k.angular_velocity = 0.0;
+}
+
+void World::set_obstacle_velocity(ObstacleId obstacle, Vec2 velocity, double angular_velocity)
+{
+    KinematicPolyline& k = mState->mKinematic.polylines[mState->kinematic_index(obstacle)];
+    if (!std::isfinite(velocity.x) || !std::isfinite(velocity.y))
+        throw Error("world", "set_obstacle_velocity", "velocity is not finite");
+    if (!std::isfinite(angular_velocity))
+        throw Error("world", "set_obstacle_velocity", "angular velocity is not finite");
+    k.pending = false;
+    k.velocity = velocity;
+    k.angular_velocity = angular_velocity;
+}
+
+ObstaclePlacement World::obstacle_placement(ObstacleId obstacle) const
+{
+    return mState->mKinematic.polylines[mState->kinematic_index(obstacle)].placement;
 }
 
 std::uint64_t World::user_data(ObstacleId obstacle) const

@@ -17,6 +17,7 @@
 
 #include "body_models/body_model_state.hpp"
 #include "contact/body_contact_state.hpp"
+#include "contact/kinematic_state.hpp"
 #include "contact/obstacle_contact_state.hpp"
 #include "integration/integrator_scratch.hpp"
 #include "joints/joint_state.hpp"
@@ -103,6 +104,17 @@ public:
     ObstacleId new_obstacle_id(std::uint32_t entry);
     void add_corners(std::span<const Vec2> polyline);
     void rebuild_corners();
+    // Kinematic obstacles (world_kinematic.cpp): each substep's moving segments, particles against
+    // them (after the static pass), sleepers near a moving one woken.
+    std::size_t kinematic_index(ObstacleId id) const; // throws meko::Error for a static or sensor one
+    void add_kinematic(const ObstacleDef& def);
+    static void place_kinematic(const KinematicPolyline& k, const ObstaclePlacement& at,
+                                std::vector<Segment>& segments);
+    void begin_kinematic_substep(double travel, double h);
+    std::size_t resolve_kinematic_contacts(double drift);
+    std::uint32_t resolve_body_kinematic_contacts(std::size_t body);
+    bool kinematic_move_is_clear(std::uint32_t particle, std::uint32_t body, Vec2 moved) const;
+    KinematicState mKinematic;
     IdSlots mObstacleSlots; // per slot: the obstacle's position in mObstacleEntries.entries
     ObstacleEntries mObstacleEntries;
     // Counts changes of the bodies and obstacles there are (not of their motion): what queries and

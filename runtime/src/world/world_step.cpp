@@ -6,10 +6,12 @@
 
 namespace meko {
 
-// pin_travel: how far through this step's pin motion the integrator step ends, in (0, 1].
+// pin_travel: how far through this step's pin (and kinematic obstacle) motion the integrator step
+// ends, in (0, 1].
 void WorldState::integrate_step(double h, double pin_travel)
 {
     if (!mJoints.pins.empty()) begin_pin_substep(pin_travel, h);
+    if (!mKinematic.empty()) begin_kinematic_substep(pin_travel, h);
     StepContext step{h};
     step.drift = integrate(h); // keeps the start positions in mScratch.x0, mScratch.y0
     if (!mModels.shape_matches.empty()) {
