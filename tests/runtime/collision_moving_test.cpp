@@ -28,7 +28,9 @@ MovingSegment rotated(Segment s, Vec2 pivot, double turn)
 bool touches(const MovingSegment& s, Vec2 from, Vec2 to, Vec2 reference = {0.0, 10.0})
 {
     const bool touch = moving_segment_touch(s, from, to, reference).touches;
-    if (!touch) EXPECT_FALSE(test::moving_path_violates(from, to, s, reference));
+    if (!touch) {
+        EXPECT_FALSE(test::moving_path_violates(from, to, s, reference));
+    }
     return touch;
 }
 
@@ -45,7 +47,8 @@ TEST(MovingCollision, TranslatingSegmentSweepsOverAStillParticle)
     EXPECT_FALSE(touches(up, {0.0, 0.2}, {0.0, 0.2}));   // above where it stops
     EXPECT_FALSE(touches(up, {2.0, 0.05}, {2.0, 0.05})); // beside it
     EXPECT_FALSE(touches(up, {0.0, 0.05}, {0.0, 0.3}));  // running away faster
-    EXPECT_TRUE(touches(up, {0.0, 0.05}, {0.0, 0.12}));  // too slowly
+    EXPECT_FALSE(touches(up, {0.0, 0.05}, {0.0, 0.12})); // ending just above it
+    EXPECT_TRUE(touches(up, {0.0, 0.05}, {0.0, 0.08}));  // too slowly
 }
 
 TEST(MovingCollision, RotatingSegment)

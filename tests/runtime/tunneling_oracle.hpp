@@ -99,6 +99,7 @@ struct TunnelingReport {
     long starts_on_segment = 0;   // moves that start exactly on an obstacle segment
     long starts_on_corner = 0;    // of those, exactly at a segment's end point
     long old_rule_violations = 0; // moves path_violates_ignoring_side rejects
+    long uncertified = 0;         // moving segments: moves whose fallback was not proven clear
     std::string first;            // description of the first violation
 };
 
@@ -440,9 +441,9 @@ inline MovingWorld random_moving_world(std::mt19937_64& rng)
 }
 
 // A polyline's motion for one move: still, translated (by a dyadic step, so grid points stay exact,
-// or by any amount at speeds up to 10 obstacle lengths per move), rotated about a point (up to 0.6
-// rad), or both.
-inline RigidStep random_motion(std::mt19937_64& rng, const std::vector<Vec2>& points)
+// or by any amount at speeds up to 10 obstacle lengths per move), rotated about a point (up to
+// max_turn rad), or both.
+inline RigidStep random_motion(std::mt19937_64& rng, const std::vector<Vec2>& points, double max_turn)
 {
     std::uniform_real_distribution<double> real(-1.5, 1.5);
     std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
@@ -462,22 +463,24 @@ inline RigidStep random_motion(std::mt19937_64& rng, const std::vector<Vec2>& po
         step.to_origin = pivot + Vec2{std::cos(a), std::sin(a)} * speed;
     }
     if (kind >= 2 && kind != 3) {
-        const double turn = std::uniform_real_distribution<double>(-0.6, 0.6)(rng);
+        const double turn = std::uniform_real_distribution<double>(-max_turn, max_turn)(rng);
         step.cos_turn = std::cos(turn);
         step.sin_turn = std::sin(turn);
     }
     return step;
 }
 
-// The move's MovingObstacles: every polyline from `world` to its moved copy `next`.
+// The move's MovingObstacles: every polyline from `world` to its moved copy `next`, all by one rigid
+// motion (one kinematic body; obstacles moving apart from each other could crush a particle between
+// them, which no response can resolve).
 inline MovingObstacles moving_obstacles(std::mt19937_64& rng, const MovingWorld& world, MovingWorld& next,
-                                        double duration)
+                                        double duration, double max_turn)
 {
     MovingObstacles moving;
     moving.duration = duration;
     next.polylines.clear();
+    const RigidStep motion = random_motion(rng, world.polylines[rng() % world.polylines.size()], max_turn);
     for (const std::vector<Vec2>& points : world.polylines) {
-        const RigidStep motion = random_motion(rng, points);
         moving.motions.push_back(motion);
         std::vector<Vec2> moved;
         for (const Vec2 p : points) moved.push_back(motion.apply(p));
@@ -547,6 +550,7 @@ inline void check_moving_move(TunnelingReport& report, const MovingObstacles& mo
         }
     }
     report.bounces += move.bounces;
+    report.uncertified += !move.certified;
     bool bad = !move.certified || !std::isfinite(move.position.x) || !std::isfinite(move.position.y);
     for (const MovingSegment& s : moving.segments)
         bad = bad || moving_path_violates(from, move.position, s, reference);
@@ -566,7 +570,7 @@ inline void check_moving_move(TunnelingReport& report, const MovingObstacles& mo
 // particles ignore the obstacles, which shows that the oracle catches crossings.
 inline TunnelingReport run_moving_trajectories(std::uint64_t seed, long trajectories,
                                                int moves_per_trajectory, int obstacle_sets,
-                                               bool resolve = true)
+                                               bool resolve = true, double max_turn = 0.1)
 {
     std::mt19937_64 rng(seed);
     TunnelingReport report;
@@ -577,13 +581,13 @@ inline TunnelingReport run_moving_trajectories(std::uint64_t seed, long trajecto
         MovingWorld world = worlds[static_cast<std::size_t>(t % obstacle_sets)];
         MovingWorld next;
         const ContactModel model = trajectory_model(t);
-        MovingObstacles moving = moving_obstacles(rng, world, next, dt);
+        MovingObstacles moving = moving_obstacles(rng, world, next, dt, max_turn);
         Vec2 from = random_moving_start(rng, moving);
         const Vec2 reference = random_reference(rng, from);
         for (int m = 0; m < moves_per_trajectory; ++m) {
             if (m > 0) {
                 world = next;
-                moving = moving_obstacles(rng, world, next, dt);
+                moving = moving_obstacles(rng, world, next, dt, max_turn);
             }
             const Vec2 to = random_moving_target(rng, moving, from);
             const MovingMove move =
@@ -599,7 +603,7 @@ inline TunnelingReport run_moving_trajectories(std::uint64_t seed, long trajecto
 // Single moves that all start exactly on a moving segment (an end point, or an exact interior
 // point of a grid segment), each with its own reference point.
 inline TunnelingReport run_moving_on_segment_starts(std::uint64_t seed, long moves, int obstacle_sets,
-                                                    bool resolve = true)
+                                                    bool resolve = true, double max_turn = 0.1)
 {
     std::mt19937_64 rng(seed);
     TunnelingReport report;
@@ -610,7 +614,7 @@ inline TunnelingReport run_moving_on_segment_starts(std::uint64_t seed, long mov
         const MovingWorld& world = worlds[static_cast<std::size_t>(t % obstacle_sets)];
         MovingWorld next;
         const ContactModel model = trajectory_model(t);
-        const MovingObstacles moving = moving_obstacles(rng, world, next, dt);
+        const MovingObstacles moving = moving_obstacles(rng, world, next, dt, max_turn);
         Vec2 from;
         for (;;) {
             const Segment& s = moving.segments[rng() % moving.segments.size()].from;

@@ -24,16 +24,18 @@ TEST(TunnelingSlow, MillionMovesStartingOnASegmentKeepTheReferenceSide)
     }
 }
 
-// 10^6 chained moves against translating and rotating segments, and 10^6 moves starting exactly on
-// a moving segment, judged by the exact oracle.
+// 10^6 chained moves against translating and rotating segments (turns up to 0.1 rad per step), and
+// 10^6 moves starting exactly on a moving segment, judged by the exact oracle.
 TEST(TunnelingSlow, MillionRandomMovesNeverCrossAMovingSegment)
 {
     for (std::uint64_t seed : {11u, 12u}) {
         const test::TunnelingReport report = test::run_moving_trajectories(seed, 125000, 4, 512);
+        EXPECT_EQ(report.uncertified, 0) << "seed " << seed;
         EXPECT_EQ(report.violations, 0) << "seed " << seed << ": " << report.first;
     }
     for (std::uint64_t seed : {13u, 14u}) {
         const test::TunnelingReport report = test::run_moving_on_segment_starts(seed, 500000, 512);
+        EXPECT_EQ(report.uncertified, 0) << "seed " << seed;
         EXPECT_EQ(report.violations, 0) << "seed " << seed << ": " << report.first;
     }
 }

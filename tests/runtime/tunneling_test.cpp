@@ -82,19 +82,37 @@ TEST(Tunneling, OracleFlagsTheOldRuleForBodiesStartingOnTheFloor)
     EXPECT_EQ(old_flagged, 0);
 }
 
-// Moving segments (translating, rotating, both, still), the exact oracle extended to them: 2 * 10^4
-// chained moves and 10^4 starts exactly on a moving segment (the slow suite runs 10^6).
+// Moving segments (translating, rotating up to 0.1 rad per step, both, still), the exact oracle
+// extended to them: 2 * 10^4 chained moves and 10^4 starts exactly on a moving segment (the slow
+// suite runs 10^6 of each).
 TEST(Tunneling, RandomTrajectoriesNeverCrossAMovingSegment)
 {
     const test::TunnelingReport report = test::run_moving_trajectories(20261225, 5000, 4, 64);
     EXPECT_EQ(report.moves, 20000);
     EXPECT_GT(report.bounces, 2000);
     EXPECT_GT(report.starts_on_segment, 1000);
+    EXPECT_EQ(report.uncertified, 0);
     EXPECT_EQ(report.violations, 0) << report.first;
     const test::TunnelingReport starts = test::run_moving_on_segment_starts(31, 10000, 64);
+    EXPECT_EQ(starts.uncertified, 0);
     EXPECT_EQ(starts.starts_on_segment, 10000);
     EXPECT_GT(starts.bounces, 1000);
     EXPECT_EQ(starts.violations, 0) << starts.first;
+}
+
+// Turns up to 0.6 rad per step (36 rad/s at 60 Hz): every move the resolver proves clear is clear.
+// A particle exactly at the tip of a wedge narrower than the step's turn, with its body's centre
+// inside the wedge, has no straight move that provably keeps it there (the end points move on
+// chords); it is carried on the corner, uncertified (docs/runtime.md). Those are all the oracle
+// rejects, and they are rare.
+TEST(Tunneling, FastTurnsOnlyLeaveSharpWedgeTipsUncertified)
+{
+    const test::TunnelingReport report = test::run_moving_trajectories(5, 2500, 4, 64, true, 0.6);
+    EXPECT_EQ(report.violations, report.uncertified) << report.first;
+    EXPECT_LT(report.uncertified, 10);
+    const test::TunnelingReport starts = test::run_moving_on_segment_starts(6, 5000, 64, true, 0.6);
+    EXPECT_EQ(starts.violations, starts.uncertified) << starts.first;
+    EXPECT_LT(starts.uncertified, 30);
 }
 
 TEST(Tunneling, MovingOracleCatchesParticlesThatIgnoreObstacles)

@@ -108,7 +108,9 @@ TEST(KinematicObstacles, BadCallsThrow)
 }
 
 // The test: a soft body resting on a platform moving at 1 m/s, friction 0.5, slips less
-// than 1 cm per second relative to it once it has been carried up to speed.
+// than 1 cm per second relative to it once it has been carried up to speed. Slip is measured at
+// the contact (the particles resting on the platform); the body above them sways back and forth
+// from the jolt, its centre within a few centimetres.
 TEST(KinematicObstacles, BodyRidesAPlatformMovingAtOneMetrePerSecond)
 {
     WorldDef def = world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0);
@@ -117,37 +119,51 @@ TEST(KinematicObstacles, BodyRidesAPlatformMovingAtOneMetrePerSecond)
     World world(def);
     const std::vector<Vec2> platform{{-1.5, 0.0}, {1.5, 0.0}};
     const ObstacleId id = add_kinematic(world, platform);
-    const Asset asset = sample("square.greedy.meko");
-    const BodyId body = world.add_body(asset, body_at({0.0, 0.6}));
+    const BodyId body = world.add_body(sample("square.greedy.meko"), body_at({0.0, 0.6}));
     for (int k = 0; k < 120; ++k) world.step(); // settles on the still platform
     EXPECT_GT(lowest_y(world, body), 0.0);
     EXPECT_LT(lowest_y(world, body), 0.2);
     world.set_obstacle_velocity(id, {1.0, 0.0}, 0.0);
     for (int k = 0; k < 60; ++k) world.step(); // carried up to speed
-    const double start = centre_of(world, body).x - world.obstacle_placement(id).position.x;
+    const Body& b = world.body(body);
+    std::vector<std::uint32_t> resting;
+    for (std::uint32_t p = b.first_particle; p < b.first_particle + b.particle_count; ++p)
+        if (world.positions_y()[p] < 1e-3) resting.push_back(p);
+    ASSERT_GE(resting.size(), 2u);
+    const auto contact_x = [&] {
+        double x = 0.0;
+        for (const std::uint32_t p : resting) x += world.positions_x()[p];
+        return x / static_cast<double>(resting.size()) - world.obstacle_placement(id).position.x;
+    };
+    const double start = contact_x();
+    const double centre_start = centre_of(world, body).x - world.obstacle_placement(id).position.x;
     for (int k = 0; k < 120; ++k) {
         world.step();
         ASSERT_GT(lowest_y(world, body), 0.0) << k; // never through the platform
     }
-    const double slip = centre_of(world, body).x - world.obstacle_placement(id).position.x - start;
+    const double slip = contact_x() - start;
     EXPECT_LT(std::abs(slip), 0.02) << "slip over 2 s: " << slip;
+    const double sway = centre_of(world, body).x - world.obstacle_placement(id).position.x - centre_start;
+    EXPECT_LT(std::abs(sway), 0.05) << sway;
     EXPECT_NEAR(world.obstacle_placement(id).position.x, 3.0, 1e-9);
 }
 
 // An elevator moved by set_obstacle_transform each frame lifts a body, which never falls through.
 TEST(KinematicObstacles, ElevatorLiftsABody)
 {
-    World world(world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0, 2));
-    const std::vector<Vec2> cup{{-1.0, 1.0}, {-1.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
+    WorldDef def = world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0);
+    def.substeps = auto_substeps;
+    World world(def);
+    const std::vector<Vec2> cup{{-2.0, 1.5}, {-2.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}};
     const ObstacleId id = add_kinematic(world, cup);
-    const BodyId body = world.add_body(sample("blob.greedy.meko"), body_at({0.0, 0.6}));
+    const BodyId body = world.add_body(sample("blob.greedy.meko"), body_at({0.0, 1.3})); // 2.3 m wide
     for (int k = 0; k < 60; ++k) world.step();
     for (int k = 1; k <= 120; ++k) {
         world.set_obstacle_transform(id, {0.0, 2.0 * k / 60.0}, 0.0); // 2 m/s up
         world.step();
         ASSERT_GT(lowest_y(world, body), 2.0 * k / 60.0) << k;
     }
-    EXPECT_GT(centre_of(world, body).y, 4.0);
+    EXPECT_GT(centre_of(world, body).y, 4.0 + 0.5);
 }
 
 // A body on a spinning paddle is flung or carried, never through it.

@@ -326,20 +326,49 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
         const double offset = std::max(model.offset, 1e-10 * magnitude(end, r));
         target = end + n_end * offset + reflected;
     }
-    // Carried by the polyline first met, from where the particle started, pushed off that segment.
+    // Carried by the polyline first met, from where the particle started, then pushed off. The
+    // carried path plus an offset o that grows linearly to its end keeps the sign of cross(u0, o)
+    // at the start and of cross(u0, R^-1 o) at the end against each segment (R the step's turn):
+    // o = R^(1/2) q for a q well inside the allowed side of every segment the particle starts on
+    // (the bisector of their inward normals), or of the first segment's normal.
     const RigidStep& motion = moving.motions[moving.polylines[first_segment]];
-    const MovingSegment& s = moving.segments[first_segment];
     const Vec2 carried = motion.apply(from);
-    Vec2 n = side_normal(s.to.b - s.to.a, first_side);
+    const double half = 0.5 * std::atan2(motion.sin_turn, motion.cos_turn);
+    const double c = std::cos(half), sn = std::sin(half);
+    const auto half_turned = [&](Vec2 q) {
+        const double len = length(q);
+        if (!(len > 0.0)) return Vec2{};
+        q = q / len;
+        return Vec2{c * q.x - sn * q.y, sn * q.x + c * q.y};
+    };
+    // The segments the carried path touches: their normals on the side the particle keeps.
+    Vec2 inward;
+    for (std::size_t k = 0; k < moving.segments.size(); ++k) {
+        const MovingSegment& segment = moving.segments[k];
+        if (!box_overlaps_path(&moving.boxes[4 * k], from, carried)) continue;
+        const MovingTouch touch = moving_segment_touch(segment, from, carried, reference);
+        if (!touch.touches) continue;
+        const Segment& start = segment.from;
+        const bool on = predicates::point_on_segment(from, start.a, start.b);
+        const int side = predicates::orientation(start.a, start.b, on ? reference : from);
+        if (side != 0) inward += side_normal(start.b - start.a, side);
+    }
+    const Vec2 first_normal = side_normal(
+        moving.segments[first_segment].from.b - moving.segments[first_segment].from.a, first_side);
+    const Vec2 directions[] = {half_turned(inward), half_turned(first_normal), half_turned(reference - from)};
     double offset = std::max(model.offset, 1e-10 * magnitude(carried, carried));
     move.carried = true;
     move.velocity = (carried - from) / moving.duration;
     move.position = carried;
     if (moving_path_is_clear(moving, from, carried, reference)) return move;
     for (int attempt = 0; attempt < 8; ++attempt, offset *= 16.0) {
-        move.position = carried + n * offset;
-        if (moving_path_is_clear(moving, from, move.position, reference)) return move;
+        for (const Vec2 direction : directions) {
+            if (direction == Vec2{}) continue;
+            move.position = carried + direction * offset;
+            if (moving_path_is_clear(moving, from, move.position, reference)) return move;
+        }
     }
+    move.position = carried;
     move.certified = false;
     return move;
 }
