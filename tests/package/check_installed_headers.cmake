@@ -25,7 +25,7 @@ message(STATUS "${n} headers installed: the 12 public ones and meko.hpp")
 set(allowed_types
   Asset AssetFormat AssetSpring AssetTexture AssetTriangle AttachmentBreak AttachmentDef AttachmentId AttachmentKind
   AttachmentPoint Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange DragDef PinId Plasticity TornSpring
-  Box BodyHit ContactEvent ContactModel Error HullShape Integrator ObstacleDef ObstacleId Obstacles ParticleHit PointHit QualityMetrics QueryFilter RayHit RenderGeometry
+  Box BodyHit ContactEvent ContactModel Error HullShape Integrator ObstacleDef ObstacleId ObstaclePlacement Obstacles ParticleHit PointHit QualityMetrics QueryFilter RayHit RenderGeometry
   RenderGeometryBuilder Scene SceneAttachment SceneBody ScenePin Segment SensorEvent ShapeKeeping SleepEvent SpringKind StabilityWarning
   TimeStepping Vec2 World WorldDef WorldState)
 foreach(header IN LISTS installed)

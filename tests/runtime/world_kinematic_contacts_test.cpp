@@ -231,5 +231,25 @@ TEST(KinematicObstacles, DestroyingThePlatformDropsTheBody)
     EXPECT_EQ(world.obstacles().segments()[1].a, (Vec2{18.0, 0.0}));
 }
 
+// Bit-identical for any worker count, as the static pass.
+TEST(KinematicObstacles, SameResultForAnyWorkerCount)
+{
+    const auto run = [](int workers) {
+        WorldDef def = world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0, 2);
+        def.workers = workers;
+        World world(def);
+        const std::vector<Vec2> cup{{-4.0, 3.0}, {-4.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}};
+        const ObstacleId id = add_kinematic(world, cup);
+        world.set_obstacle_velocity(id, {0.5, 0.2}, 0.3);
+        const Asset square = sample("square.greedy.meko");
+        for (int k = 0; k < 40; ++k)
+            world.add_body(square, body_at({-3.0 + 0.7 * (k % 8), 0.6 + 1.1 * (k / 8)}));
+        for (int k = 0; k < 90; ++k) world.step();
+        return std::vector<double>(world.positions_x().begin(), world.positions_x().end());
+    };
+    const std::vector<double> one = run(1);
+    EXPECT_EQ(one, run(3));
+}
+
 } // namespace
 } // namespace meko
