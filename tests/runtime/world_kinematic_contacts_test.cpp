@@ -231,6 +231,23 @@ TEST(KinematicObstacles, DestroyingThePlatformDropsTheBody)
     EXPECT_EQ(world.obstacles().segments()[1].a, (Vec2{18.0, 0.0}));
 }
 
+// A platform slower than the sleep speed still carries what rests on it: the body never sleeps.
+TEST(KinematicObstacles, SlowPlatformKeepsItsLoadAwake)
+{
+    World world(world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 60.0));
+    const ObstacleId id = add_kinematic(world, plank);
+    const BodyId body = world.add_body(sample("square.greedy.meko"), body_at({0.0, 0.6}));
+    world.set_obstacle_velocity(id, {0.02, 0.0}, 0.0); // below sleep_speed (0.05 m/s)
+    for (int k = 0; k < 240; ++k) world.step();
+    const double before = centre_of(world, body).x - world.obstacle_placement(id).position.x;
+    for (int k = 0; k < 180; ++k) {
+        world.step();
+        ASSERT_FALSE(world.is_asleep(body)) << k;
+    }
+    const double after = centre_of(world, body).x - world.obstacle_placement(id).position.x;
+    EXPECT_LT(std::abs(after - before), 0.01); // carried along, 6 cm in those 3 s
+}
+
 // Bit-identical for any worker count, as the static pass.
 TEST(KinematicObstacles, SameResultForAnyWorkerCount)
 {

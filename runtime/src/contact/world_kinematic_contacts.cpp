@@ -118,10 +118,17 @@ std::uint32_t WorldState::resolve_body_kinematic_contacts(std::size_t index)
                                                   &mY[first], body.particle_count);
     const bool finite = all_finite(&mX[first], &mY[first], &mVX[first], &mVY[first], body.particle_count);
     const Box around = grown(bounds.swept, reach);
-    bool near = !finite;
-    for (std::size_t k = 0; k < moving.segments.size() && !near; ++k)
-        near = boxes_touch(&moving.boxes[4 * k], around);
+    bool near = !finite, near_moved = false;
+    for (std::size_t k = 0; k < moving.segments.size(); ++k) {
+        if (!boxes_touch(&moving.boxes[4 * k], around)) continue;
+        near = true;
+        const MovingSegment& s = moving.segments[k];
+        near_moved = near_moved || s.from.a != s.to.a || s.from.b != s.to.b;
+    }
     if (!near) return 0;
+    // Riding an obstacle that moves, however slowly, is not rest: no sleep (it would zero the
+    // velocity the ride gave, and the next substep's wake-up would start the ride over).
+    if (near_moved) mSleep.timer[index] = 0.0;
     Vec2 weighted;
     double mass = 0.0;
     for (std::uint32_t p = first; p < end; ++p) {
