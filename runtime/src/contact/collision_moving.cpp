@@ -341,7 +341,13 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
         q = q / len;
         return Vec2{c * q.x - sn * q.y, sn * q.x + c * q.y};
     };
-    // The segments the carried path touches: their normals on the side the particle keeps.
+    // The segments the carried path touches, and the sides the particle keeps of them: the allowed
+    // directions are a cone, the intersection of their half-planes through the start. Its bisector
+    // is the bisector of its two extreme rays (each along one of the lines); the sum of the normals
+    // can lie outside it when three or more lines meet.
+    constexpr int max_sides = 8;
+    Vec2 normals[max_sides], lines[max_sides];
+    int sides = 0;
     Vec2 inward;
     for (std::size_t k = 0; k < moving.segments.size(); ++k) {
         const MovingSegment& segment = moving.segments[k];
@@ -351,11 +357,39 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
         const Segment& start = segment.from;
         const bool on = predicates::point_on_segment(from, start.a, start.b);
         const int side = predicates::orientation(start.a, start.b, on ? reference : from);
-        if (side != 0) inward += side_normal(start.b - start.a, side);
+        const Vec2 normal = side_normal(start.b - start.a, side);
+        if (side == 0 || normal == Vec2{}) continue;
+        inward += normal;
+        if (sides < max_sides) {
+            normals[sides] = normal;
+            lines[sides++] = perp(normal);
+        }
+    }
+    Vec2 bisector;
+    if (sides > 1) {
+        double widest = 2.0;
+        Vec2 extreme[2 * max_sides];
+        int count = 0;
+        for (int i = 0; i < sides; ++i) {
+            for (const Vec2 ray : {lines[i], -lines[i]}) {
+                bool inside = true;
+                for (int j = 0; j < sides && inside; ++j) inside = j == i || dot(normals[j], ray) > 0.0;
+                if (inside) extreme[count++] = ray;
+            }
+        }
+        for (int i = 0; i < count; ++i) {
+            for (int j = i + 1; j < count; ++j) {
+                if (dot(extreme[i], extreme[j]) < widest) {
+                    widest = dot(extreme[i], extreme[j]);
+                    bisector = extreme[i] + extreme[j];
+                }
+            }
+        }
     }
     const Vec2 first_normal = side_normal(
         moving.segments[first_segment].from.b - moving.segments[first_segment].from.a, first_side);
-    const Vec2 directions[] = {half_turned(inward), half_turned(first_normal), half_turned(reference - from)};
+    const Vec2 directions[] = {half_turned(bisector), half_turned(inward), half_turned(first_normal),
+                               half_turned(reference - from)};
     double offset = std::max(model.offset, 1e-10 * magnitude(carried, carried));
     move.carried = true;
     move.velocity = (carried - from) / moving.duration;
