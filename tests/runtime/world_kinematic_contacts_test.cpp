@@ -174,6 +174,7 @@ TEST(KinematicObstacles, SpinningPaddleNeverLetsABodyThrough)
     world.set_obstacle_velocity(id, {}, 2.0);
     const BodyId body = world.add_body(sample("square.greedy.meko"), body_at({1.5, 1.0}));
     const Body& b = world.body(body);
+    std::uint32_t contacts = 0;
     for (int k = 0; k < 240; ++k) {
         // Which side of the paddle's line each particle is on, before and after the step.
         const auto sides = [&] {
@@ -188,11 +189,13 @@ TEST(KinematicObstacles, SpinningPaddleNeverLetsABodyThrough)
         };
         const std::vector<int> before = sides();
         world.step();
+        contacts += world.last_contacts();
         const std::vector<int> after = sides();
         for (std::size_t i = 0; i < before.size(); ++i)
             ASSERT_FALSE(before[i] != 0 && after[i] != 0 && before[i] != after[i])
                 << "step " << k << " particle " << i;
     }
+    EXPECT_GT(contacts, 10u); // it did meet the paddle (and was flung off it)
 }
 
 TEST(KinematicObstacles, SleepingBodyWakesWhenItsPlatformMoves)
