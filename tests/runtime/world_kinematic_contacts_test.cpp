@@ -251,6 +251,39 @@ TEST(KinematicObstacles, SlowPlatformKeepsItsLoadAwake)
     EXPECT_LT(std::abs(after - before), 0.01); // carried along, 6 cm in those 3 s
 }
 
+// Whether p is strictly inside the body's hull polygon (crossing count; the tips tested here are
+// never within rounding of an edge).
+bool inside_hull(const World& world, BodyId id, Vec2 p)
+{
+    const auto hull = world.hull(id);
+    bool inside = false;
+    for (std::size_t i = 0, j = hull.size() - 1; i < hull.size(); j = i++) {
+        const Vec2 a{world.positions_x()[hull[i]], world.positions_y()[hull[i]]};
+        const Vec2 b{world.positions_x()[hull[j]], world.positions_y()[hull[j]]};
+        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+            inside = !inside;
+    }
+    return inside;
+}
+
+// A kinematic spike's tip is a corner for body contact, as a static one's: it does not pierce a
+// body between two hull particles, still or moving under it.
+TEST(KinematicObstacles, SpikeTipDoesNotPierceABodyBetweenParticles)
+{
+    World world(world_def({0.0, -9.81}, Integrator::symplectic_euler, 1.0 / 120.0, 2));
+    const std::vector<Vec2> spike{{-3.0, 0.0}, {-0.02, 0.0}, {0.0, 0.6}, {0.02, 0.0}, {3.0, 0.0}};
+    const ObstacleId id = add_kinematic(world, spike);
+    // Particles 0.5 m apart: the spike tip falls between two bottom particles.
+    const BodyId body = world.add_body(test::grid_square(1.0, 3, 0.5, {4000.0, 2.0}), body_at({0.0, 1.5}));
+    for (int step = 0; step < 360; ++step) {
+        if (step == 240) world.set_obstacle_velocity(id, {0.1, 0.05}, 0.0);
+        world.step();
+        const Vec2 tip = world.obstacle_placement(id).position + Vec2{0.0, 0.6};
+        ASSERT_FALSE(inside_hull(world, body, tip)) << "the spike tip is inside the body at step " << step;
+    }
+    EXPECT_GT(world.last_body_contacts(), 0u); // resting on the tip
+}
+
 // Bit-identical for any worker count, as the static pass.
 TEST(KinematicObstacles, SameResultForAnyWorkerCount)
 {

@@ -18,12 +18,14 @@ struct EdgeContact {
     static constexpr std::uint32_t no_particle = 0xffffffffu;
     std::uint32_t particle = 0; // world particle index, or no_particle for an obstacle corner
     std::uint32_t a = 0, b = 0; // the edge's particles, in the other body's hull order
-    std::uint32_t particle_body = 0, edge_body = 0; // bodies of the particle and of the edge
-    Vec2 corner;                                    // the obstacle corner (particle == no_particle)
-    Vec2 normal;                                    // outward normal of the edge at the velocity solve
-    double s = 0.0;                                 // where along the edge (0 at a, 1 at b)
-    double budget = 0.0;                            // how far projection may still separate it this step (m)
-    double mass = 0.0;                              // effective mass of the contact along the normal (kg)
+    // Bodies of the particle and of the edge. For an obstacle corner particle_body is 0 for a static
+    // one, 1 + its index in KinematicState::corner_start / corner_end for a kinematic one.
+    std::uint32_t particle_body = 0, edge_body = 0;
+    Vec2 corner;         // the obstacle corner (particle == no_particle)
+    Vec2 normal;         // outward normal of the edge at the velocity solve
+    double s = 0.0;      // where along the edge (0 at a, 1 at b)
+    double budget = 0.0; // how far projection may still separate it this step (m)
+    double mass = 0.0;   // effective mass of the contact along the normal (kg)
     double target = 0.0; // normal relative speed wanted after the solve (restitution)
     double normal_impulse = 0.0, tangent_impulse = 0.0; // accumulated (N s)
 };

@@ -265,7 +265,7 @@ void WorldState::update_body_box(std::uint32_t k, bool pairs)
 {
     // Far from every obstacle (the obstacle pass skipped it) and so from every corner: without a
     // pair sweep, nothing needs its boxes.
-    if (!pairs && mObstacleContact.clear_step[k] == mStepCount) return;
+    if (!pairs && mObstacleContact.clear_step[k] == mStepCount && mKinematic.corner_end.empty()) return;
     const Body& body = mBodies[k];
     const std::uint32_t first = body.first_particle;
     const ParticleBounds bounds = mObstacleContact.bounds_step[k] == mStepCount
@@ -282,6 +282,12 @@ void WorldState::update_body_box(std::uint32_t k, bool pairs)
                               [](Vec2 corner, double x) { return corner.x < x; });
     for (; c != mContacts.corners.end() && c->x <= box.max.x && !mContacts.needs_edges[k]; ++c)
         mContacts.needs_edges[k] = c->y >= box.min.y && c->y <= box.max.y;
+    // A kinematic obstacle's corner whose move comes into the box.
+    for (std::size_t i = 0; i < mKinematic.corner_end.size() && !mContacts.needs_edges[k]; ++i) {
+        const Box moved = path_box(mKinematic.corner_start[i], mKinematic.corner_end[i]);
+        mContacts.needs_edges[k] = moved.min.x <= box.max.x && moved.max.x >= box.min.x &&
+                                   moved.min.y <= box.max.y && moved.max.y >= box.min.y;
+    }
 }
 
 // Which way round the hull runs now: counter-clockwise as baked, clockwise when the body has turned
@@ -453,6 +459,26 @@ void WorldState::detect_corner_contacts(std::uint32_t index, std::vector<EdgeCon
         contact.b = e.b;
         out.push_back(contact);
     }
+    // Kinematic corners: points moving over the step; particle_body is 1 + their index (0 for a
+    // static corner), for the solves to find where they started and how fast they move.
+    for (std::uint32_t i = 0; i < mKinematic.corner_end.size(); ++i) {
+        const Vec2 c0 = mKinematic.corner_start[i], c1 = mKinematic.corner_end[i];
+        EdgeChoice choice;
+        if (!choose_edge(c0, c1, edges, edge_arrays(mContacts.hull_edge_arrays, body.first_hull),
+                         body.hull_count, no_particle, false, mContacts.reach, mContacts.end_boxes[index],
+                         choice))
+            continue;
+        const HullEdge& e = edges[choice.edge];
+        EdgeContact contact;
+        contact.budget = correction_budget(choice, c0, e.a0, e.b0, c1, e.a1, e.b1);
+        contact.particle = no_particle;
+        contact.particle_body = i + 1;
+        contact.corner = c1;
+        contact.edge_body = index;
+        contact.a = e.a;
+        contact.b = e.b;
+        out.push_back(contact);
+    }
 }
 
 // Runs detect(item, out) for items [0, count) over the workers, each chunk of items into its
@@ -531,7 +557,9 @@ void WorldState::correct_contact_position(EdgeContact& c)
     // slide along the edge during this step, so projecting onto a tilted edge does not make
     // resting bodies creep.
     const Vec2 t = perp(n);
-    const Vec2 p0 = corner ? c.corner : Vec2{mScratch.x0[c.particle], mScratch.y0[c.particle]};
+    const Vec2 p0 = !corner                ? Vec2{mScratch.x0[c.particle], mScratch.y0[c.particle]}
+                    : c.particle_body == 0 ? c.corner
+                                           : mKinematic.corner_start[c.particle_body - 1];
     const Vec2 a0{mScratch.x0[c.a], mScratch.y0[c.a]};
     const Vec2 b0{mScratch.x0[c.b], mScratch.y0[c.b]};
     const double slide = dot((p - p0) - ((a - a0) * (1.0 - s) + (b - b0) * s), t);
@@ -552,8 +580,14 @@ void WorldState::solve_edge_contact_velocities()
 {
     const ContactModel& model = mDef.contact;
     const auto velocity_of = [this](std::uint32_t i) { return Vec2{mVX[i], mVY[i]}; };
+    const double h = mKinematic.moving.duration;
+    const auto corner_velocity = [this, h](std::uint32_t i) {
+        return (mKinematic.corner_end[i] - mKinematic.corner_start[i]) / h;
+    };
     const auto relative_velocity = [&](const EdgeContact& c) {
-        const Vec2 vp = c.particle == no_particle ? Vec2{} : velocity_of(c.particle);
+        const Vec2 vp = c.particle != no_particle ? velocity_of(c.particle)
+                        : c.particle_body == 0    ? Vec2{}
+                                                  : corner_velocity(c.particle_body - 1);
         return vp - (velocity_of(c.a) * (1.0 - c.s) + velocity_of(c.b) * c.s);
     };
     const auto apply = [this](const EdgeContact& c, Vec2 impulse) {
@@ -634,7 +668,7 @@ void WorldState::resolve_body_contacts(bool pairs)
             detect_pair_contacts(mContacts.pairs[k].first, mContacts.pairs[k].second, out);
         });
     }
-    if (!mContacts.corners.empty()) {
+    if (!mContacts.corners.empty() || !mKinematic.corner_end.empty()) {
         collect_contacts(mBodies.size(), [this](std::size_t k, std::vector<EdgeContact>& out) {
             detect_corner_contacts(static_cast<std::uint32_t>(k), out);
         });

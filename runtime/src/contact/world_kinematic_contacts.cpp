@@ -45,6 +45,8 @@ void WorldState::begin_kinematic_substep(double travel, double h)
     MovingObstacles& moving = mKinematic.moving;
     moving.clear();
     moving.duration = h;
+    mKinematic.corner_start.clear();
+    mKinematic.corner_end.clear();
     for (KinematicPolyline& k : mKinematic.polylines) {
         const ObstaclePlacement start = k.placement;
         ObstaclePlacement end;
@@ -62,6 +64,12 @@ void WorldState::begin_kinematic_substep(double travel, double h)
         for (std::size_t i = 0; i < mKinematic.start.size(); ++i)
             moving.add({mKinematic.start[i], mKinematic.end[i]});
         mObstacles.place_moving_polyline(k.polyline, mKinematic.end);
+        for (const std::uint32_t i : k.corners) { // the segments' own end points
+            const bool last = i + 1 == k.local.size();
+            if (mKinematic.start.empty()) break;
+            mKinematic.corner_start.push_back(last ? mKinematic.start[i - 1].b : mKinematic.start[i].a);
+            mKinematic.corner_end.push_back(last ? mKinematic.end[i - 1].b : mKinematic.end[i].a);
+        }
         k.placement = end;
         const bool moved = end.position != start.position || end.angle != start.angle;
         if (!moved || mSleep.sleeping == 0) continue;

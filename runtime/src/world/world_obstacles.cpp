@@ -86,7 +86,7 @@ ObstacleId WorldState::add_obstacle(const ObstacleDef& def)
         mObstacleEntries.sensors.push_back(
             {{}, std::vector<Vec2>(def.points.begin(), def.points.end()), closed, box_of(def.points)});
     } else if (def.kinematic) {
-        add_kinematic(def); // its corners are not body contact's (docs/runtime.md)
+        add_kinematic(def); // its corners move: mKinematic has them
     } else {
         mObstacles.add_polyline(def.points);
         add_corners(def.points);
@@ -172,6 +172,15 @@ void WorldState::add_kinematic(const ObstacleDef& def)
     KinematicPolyline k;
     for (const Vec2 p : def.points)
         if (k.local.empty() || k.local.back() != p) k.local.push_back(p);
+    for (std::uint32_t i = 0; i < k.local.size(); ++i) {
+        if (i > 0 && i + 1 < k.local.size()) { // the rule of add_corners
+            const Vec2 chord = k.local[i + 1] - k.local[i - 1];
+            const double off_chord = std::abs(cross(chord, k.local[i] - k.local[i - 1])) / length(chord);
+            if (dot(k.local[i] - k.local[i - 1], k.local[i + 1] - k.local[i]) > 0.0 && off_chord <= 1e-9)
+                continue;
+        }
+        k.corners.push_back(i);
+    }
     k.placement = k.from = k.to = {def.position, def.angle};
     k.polyline = static_cast<std::uint32_t>(mObstacles.polyline_count());
     place_kinematic(k, k.placement, mKinematic.end);

@@ -22,7 +22,8 @@ void WorldState::integrate_step(double h, double pin_travel)
     // Obstacle corners alone, and every body skipped by the obstacle pass as far from obstacles:
     // no corner can be near a body either. Bodies still apart: no pair to look for.
     const bool pairs = mBodyContact && !bodies_still_apart(step.drift);
-    if (pairs || (!mContacts.corners.empty() && step.clear_bodies < mBodies.size())) {
+    if (pairs || (!mContacts.corners.empty() && step.clear_bodies < mBodies.size()) ||
+        !mKinematic.corner_end.empty()) {
         resolve_body_contacts(pairs);
     } else {
         mContacts.contacts.clear();
