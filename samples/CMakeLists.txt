@@ -30,4 +30,11 @@ if(MEKO_BUILD_TESTS)
                    "${CMAKE_CURRENT_BINARY_DIR}/viewer-sprites.png" --jelly)
   set_tests_properties(viewer.sprites PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
                                                  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The platformer: kinematic obstacles uploaded every frame, the goal sensor drawn in orange.
+  add_test(NAME viewer.platformer
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/viewer/gui_test.sh" $<TARGET_FILE:meko-viewer>
+                   $<TARGET_FILE:meko-viewer-check> "${CMAKE_CURRENT_SOURCE_DIR}/scenes/platformer.scene.json"
+                   "${CMAKE_CURRENT_BINARY_DIR}/viewer-platformer.png" --sensor)
+  set_tests_properties(viewer.platformer PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
+                                                    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

@@ -22,6 +22,7 @@
 #include "gl.hpp"
 #include "meko/palette/spring_palette.hpp"
 #include "meko/raster/camera.hpp"
+#include "meko/raster/draw.hpp"
 #include "meko/raster/png.hpp"
 #include "meko/raster/texture.hpp"
 #include "meko/render_geometry.hpp"
@@ -185,12 +186,29 @@ struct GpuScene {
     std::vector<GLuint> pictures; // one per RenderGeometry::textures entry
     GLuint fill = 0;
     GLuint springs[meko::spring_kind_count] = {};
-    std::vector<GLint> obstacle_first;
+    std::vector<GLint> obstacle_first; // solid obstacles (as the world has them now), then sensors
     std::vector<GLsizei> obstacle_count;
+    std::size_t solid_polylines = 0;
+    bool moving = false; // the scene has kinematic obstacles: their points are uploaded every frame
 };
 
+// The world's solid obstacles where they are now, then the scene's sensors, as polylines.
+std::vector<std::vector<meko::Vec2>> obstacle_lines(const meko::World& world, const meko::Scene& scene)
+{
+    std::vector<std::vector<meko::Vec2>> lines = meko::raster::obstacle_polylines(world.obstacles());
+    for (const meko::SceneSensor& sensor : scene.sensors) lines.push_back(sensor.points);
+    return lines;
+}
+
+std::vector<meko::Vec2> flattened(const std::vector<std::vector<meko::Vec2>>& lines)
+{
+    std::vector<meko::Vec2> points;
+    for (const auto& line : lines) points.insert(points.end(), line.begin(), line.end());
+    return points;
+}
+
 GpuScene upload(const viewer::Gl& gl, const meko::RenderGeometry& g, const meko::Scene& scene,
-                std::span<const meko::raster::Image> pictures)
+                const meko::World& world, std::span<const meko::raster::Image> pictures)
 {
     GpuScene s;
     // Sprites: positions every frame (attribute 0), texture coordinates once (attribute 1).
@@ -208,14 +226,26 @@ GpuScene upload(const viewer::Gl& gl, const meko::RenderGeometry& g, const meko:
     for (int kind = 0; kind < meko::spring_kind_count; ++kind)
         s.springs[kind] = make_indices(gl, g.spring_indices[kind]);
     s.outline = make_stream(gl, g.outline, GL_DYNAMIC_DRAW);
-    std::vector<meko::Vec2> segments;
-    for (const auto& polyline : scene.obstacles) {
-        s.obstacle_first.push_back(static_cast<GLint>(segments.size()));
-        s.obstacle_count.push_back(static_cast<GLsizei>(polyline.size()));
-        segments.insert(segments.end(), polyline.begin(), polyline.end());
+    const auto lines = obstacle_lines(world, scene);
+    GLint first = 0;
+    for (const auto& line : lines) {
+        s.obstacle_first.push_back(first);
+        s.obstacle_count.push_back(static_cast<GLsizei>(line.size()));
+        first += static_cast<GLint>(line.size());
     }
-    s.obstacles = make_stream(gl, segments, GL_STATIC_DRAW);
+    s.solid_polylines = lines.size() - scene.sensors.size();
+    s.moving = !scene.kinematic_obstacles.empty();
+    s.obstacles = make_stream(gl, flattened(lines), s.moving ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
     return s;
+}
+
+// Kinematic obstacles move: their points again (the same count every frame).
+void update_obstacles(const viewer::Gl& gl, const GpuScene& s, const meko::World& world, const meko::Scene& scene)
+{
+    if (!s.moving) return;
+    const std::vector<meko::Vec2> points = flattened(obstacle_lines(world, scene));
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.obstacles.vbo);
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points.size() * sizeof(meko::Vec2)), points.data());
 }
 
 void update_positions(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g)
@@ -275,8 +305,10 @@ void draw(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g
     gl.Clear(GL_COLOR_BUFFER_BIT);
     gl.Uniform4f(color, 0.27f, 0.27f, 0.3f, 1.0f);
     gl.BindVertexArray(s.obstacles.vao);
-    for (std::size_t k = 0; k < s.obstacle_first.size(); ++k)
+    for (std::size_t k = 0; k < s.obstacle_first.size(); ++k) {
+        if (k == s.solid_polylines) gl.Uniform4f(color, 0.88f, 0.55f, 0.12f, 1.0f); // sensors
         gl.DrawArrays(GL_LINE_STRIP, s.obstacle_first[k], s.obstacle_count[k]);
+    }
     if (sprites) draw_sprites(gl, s, g, p);
 
     // Fill triangles and springs index the particle buffer: each body's range of each.
@@ -329,6 +361,10 @@ std::pair<meko::Vec2, meko::Vec2> scene_bounds(const meko::Scene& scene, const m
     std::vector<meko::Vec2> points = g.particles;
     for (const auto& polyline : scene.obstacles)
         points.insert(points.end(), polyline.begin(), polyline.end());
+    for (const meko::SceneSensor& sensor : scene.sensors)
+        points.insert(points.end(), sensor.points.begin(), sensor.points.end());
+    for (const meko::SceneKinematicObstacle& o : scene.kinematic_obstacles)
+        for (const meko::Vec2 p : o.points) points.push_back(meko::scene_placement(o, 0.0).position + p);
     meko::Vec2 lo = points.empty() ? meko::Vec2{} : points.front();
     meko::Vec2 hi = lo;
     for (const meko::Vec2 p : points) {
@@ -401,6 +437,7 @@ private:
     void push(const meko::Scene& scene, meko::World& world)
     {
         if (!mPending) meko::apply_scene_torques(world, scene, mIds);
+        meko::apply_scene_motions(world, scene);
         mPending = true;
     }
     std::vector<meko::BodyId> mIds;
@@ -452,7 +489,7 @@ int run(const Options& options)
     gl.UseProgram(programs.flat);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    GpuScene gpu = upload(gl, geometry.geometry(), scene, pictures);
+    GpuScene gpu = upload(gl, geometry.geometry(), scene, world, pictures);
     const auto bounds = scene_bounds(scene, geometry.geometry());
 
     double last_time = glfwGetTime();
@@ -480,6 +517,7 @@ int run(const Options& options)
         gl.UseProgram(programs.flat);
         set_camera(gl, programs.flat_transform, bounds, width, height);
         update_positions(gl, gpu, geometry.geometry());
+        update_obstacles(gl, gpu, world, scene);
         draw(gl, gpu, geometry.geometry(), programs, controls.sprites);
         if (options.frames > 0 && frame >= options.frames) {
             if (!options.screenshot.empty()) write_screenshot(gl, width, height, options.screenshot);

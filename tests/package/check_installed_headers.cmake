@@ -25,8 +25,8 @@ message(STATUS "${n} headers installed: the 12 public ones and meko.hpp")
 set(allowed_types
   Asset AssetFormat AssetSpring AssetTexture AssetTriangle AttachmentBreak AttachmentDef AttachmentId AttachmentKind
   AttachmentPoint Body BodyDef BodyId BodyModel BodyOutline BodyRenderRange DragDef PinId Plasticity TornSpring
-  Box BodyHit ContactEvent ContactModel Error HullShape Integrator ObstacleDef ObstacleId Obstacles ParticleHit PointHit QualityMetrics QueryFilter RayHit RenderGeometry
-  RenderGeometryBuilder Scene SceneAttachment SceneBody ScenePin Segment SensorEvent ShapeKeeping SleepEvent SpringKind StabilityWarning
+  Box BodyHit ContactEvent ContactModel Error Kind HullShape Integrator ObstacleDef ObstacleId ObstaclePlacement Obstacles ParticleHit PointHit QualityMetrics QueryFilter RayHit RenderGeometry
+  RenderGeometryBuilder Scene SceneAttachment SceneBody SceneKinematicObstacle SceneMotion ScenePin SceneSensor Segment SensorEvent ShapeKeeping SleepEvent SpringKind StabilityWarning
   TimeStepping Vec2 World WorldDef WorldState)
 foreach(header IN LISTS installed)
   file(READ "${PREFIX}/include/meko/${header}" text)
@@ -49,8 +49,9 @@ endforeach()
 file(READ "${PREFIX}/include/meko/world.hpp" world)
 string(REGEX MATCHALL "\n" world_newlines "${world}")
 list(LENGTH world_newlines world_line_count)
-if(world_line_count GREATER 320)
-  message(FATAL_ERROR "meko/world.hpp has ${world_line_count} lines, more than 320")
+# 340: kinematic obstacles' three calls pushed it past the earlier 320.
+if(world_line_count GREATER 340)
+  message(FATAL_ERROR "meko/world.hpp has ${world_line_count} lines, more than 340")
 endif()
 string(FIND "${world}" "\nclass World {" world_start)
 string(SUBSTRING "${world}" ${world_start} -1 world_class)

@@ -53,6 +53,22 @@ void expect_same_holding(const SceneBody& x, const SceneBody& y)
     EXPECT_EQ(x.def.sensor, y.def.sensor);
 }
 
+void expect_same_kinematic(const Scene& a, const Scene& b)
+{
+    ASSERT_EQ(a.kinematic_obstacles.size(), b.kinematic_obstacles.size());
+    for (std::size_t k = 0; k < a.kinematic_obstacles.size(); ++k) {
+        const SceneKinematicObstacle &x = a.kinematic_obstacles[k], &y = b.kinematic_obstacles[k];
+        EXPECT_EQ(x.points, y.points);
+        EXPECT_EQ(x.position, y.position);
+        EXPECT_EQ(x.angle, y.angle);
+        EXPECT_EQ(x.motion.kind, y.motion.kind);
+        EXPECT_EQ(x.motion.to, y.motion.to);
+        EXPECT_EQ(x.motion.period, y.motion.period);
+        EXPECT_EQ(x.motion.rate, y.motion.rate);
+        EXPECT_EQ(x.user_data, y.user_data);
+    }
+}
+
 void expect_same_sensors(const Scene& a, const Scene& b)
 {
     ASSERT_EQ(a.sensors.size(), b.sensors.size());
@@ -99,6 +115,7 @@ void expect_same_scene(const Scene& a, const Scene& b)
     }
     expect_same_attachments(a, b);
     expect_same_sensors(a, b);
+    expect_same_kinematic(a, b);
 }
 
 TEST(SceneFile, LoadsTheDocumentedExample)
@@ -222,7 +239,57 @@ TEST(SceneFile, RoundTripsEveryField)
     s.attachments = {{spring, {0u, 2u}}, {rope, {std::nullopt, 1u}}};
     s.sensors = {{{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 0.0}}, 2u, 5u, 99u},
                  {{{-3.0, 1.0}, {3.0, 1.25}}, 1u, 0u, 0u}};
+    SceneKinematicObstacle platform{{{-1.0, 0.0}, {1.0, 0.0}}, {0.5, 1.0}, 0.25, {}, 3u};
+    platform.motion = {SceneMotion::Kind::linear, {4.0, 1.0}, 6.0, 0.0};
+    SceneKinematicObstacle paddle{{{-1.0, 0.0}, {1.0, 0.0}}, {3.0, 2.0}, 0.0, {}, 0u};
+    paddle.motion.kind = SceneMotion::Kind::rotate;
+    paddle.motion.rate = -1.5;
+    SceneKinematicObstacle still{{{0.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}}, {}, 0.0, {}, 0u};
+    s.kinematic_obstacles = {platform, paddle, still};
     expect_same_scene(decode_scene_json(encode_scene_json(s), "rt"), s);
+}
+
+TEST(SceneMotion, PlacesObstaclesAlongTheirPaths)
+{
+    SceneKinematicObstacle platform{{{-1.0, 0.0}, {1.0, 0.0}}, {0.0, 1.0}, 0.0, {}, 0u};
+    platform.motion = {SceneMotion::Kind::linear, {4.0, 1.0}, 8.0, 0.0};
+    EXPECT_EQ(scene_placement(platform, 0.0).position, (Vec2{0.0, 1.0}));
+    EXPECT_EQ(scene_placement(platform, 2.0).position, (Vec2{2.0, 1.0}));
+    EXPECT_EQ(scene_placement(platform, 4.0).position, (Vec2{4.0, 1.0}));
+    EXPECT_EQ(scene_placement(platform, 6.0).position, (Vec2{2.0, 1.0}));
+    EXPECT_EQ(scene_placement(platform, 8.0).position, (Vec2{0.0, 1.0}));
+    SceneKinematicObstacle paddle{{{-1.0, 0.0}, {1.0, 0.0}}, {3.0, 2.0}, 0.5, {}, 0u};
+    paddle.motion.kind = SceneMotion::Kind::rotate;
+    paddle.motion.rate = 2.0;
+    EXPECT_EQ(scene_placement(paddle, 1.5).angle, 3.5);
+    EXPECT_EQ(scene_placement(paddle, 1.5).position, (Vec2{3.0, 2.0}));
+}
+
+TEST(SceneMotion, KeepsTheWorldsObstaclesOnTheirPathsStepByStep)
+{
+    Scene scene;
+    scene.world.gravity = {0.0, 0.0};
+    scene.obstacles = {{{-5.0, 0.0}, {5.0, 0.0}}};
+    scene.sensors = {{{{0.0, 0.0}, {1.0, 1.0}}, 1u, 1u, 0u}};
+    SceneKinematicObstacle platform{{{-1.0, 0.0}, {1.0, 0.0}}, {0.0, 1.0}, 0.0, {}, 0u};
+    platform.motion = {SceneMotion::Kind::linear, {4.0, 1.0}, 2.0, 0.0};
+    SceneKinematicObstacle paddle{{{-1.0, 0.0}, {1.0, 0.0}}, {3.0, 2.0}, 0.0, {}, 0u};
+    paddle.motion.kind = SceneMotion::Kind::rotate;
+    paddle.motion.rate = 1.0;
+    scene.kinematic_obstacles = {platform, paddle};
+    World world = load_world(scene);
+    ASSERT_EQ(world.obstacle_count(), 4u);
+    for (int step = 0; step < 300; ++step) {
+        apply_scene_motions(world, scene);
+        world.step();
+        for (std::size_t k = 0; k < 2; ++k) {
+            const ObstaclePlacement want = scene_placement(scene.kinematic_obstacles[k], world.time());
+            const ObstaclePlacement got = world.obstacle_placement(world.obstacle_id(2 + k));
+            EXPECT_NEAR(got.position.x, want.position.x, 1e-9) << step;
+            EXPECT_NEAR(got.position.y, want.position.y, 1e-9) << step;
+            EXPECT_NEAR(got.angle, want.angle, 1e-9) << step;
+        }
+    }
 }
 
 TEST(SceneFile, LoadsTheDocumentedJointsExample)
@@ -439,6 +506,15 @@ TEST(SceneFile, RejectsEachMalformedFieldWithItsOwnMessage)
         {scene_text("", R"({"asset": "a.meko", "sensor": "yes"})"),
          "bodies[0].sensor: expected true or false, got a string"},
         {scene_text(R"("sensors": [[[0, 0], [1, 0]]])"), "sensors[0]: expected an object, got an array"},
+        {scene_text(R"("kinematic_obstacles": [{"position": [0, 0]}])"), "kinematic_obstacles[0].points: missing"},
+        {scene_text(R"("kinematic_obstacles": [{"points": [[0, 0], [1, 0]], "motion": {"kind": "hop"}}])"),
+         "kinematic_obstacles[0].motion.kind: unknown motion \"hop\" (expected linear or rotate)"},
+        {scene_text(R"("kinematic_obstacles": [{"points": [[0, 0], [1, 0]], "motion": {"kind": "linear", "to": [1, 0], "period": 0}}])"),
+         "kinematic_obstacles[0].motion.period: must be > 0, got 0"},
+        {scene_text(R"("kinematic_obstacles": [{"points": [[0, 0], [1, 0]], "motion": {"kind": "rotate"}}])"),
+         "kinematic_obstacles[0].motion.rate: missing"},
+        {scene_text(R"("kinematic_obstacles": [{"points": [[0, 0], [1, 0]], "motion": {"kind": "rotate", "rate": 1, "to": [0, 0]}}])"),
+         "kinematic_obstacles[0].motion.to: unknown key (misspelt?)"},
         {scene_text(R"("sensors": [{"mask": 1}])"), "sensors[0].points: missing"},
         {scene_text(R"("sensors": [{"points": [[0, 0]]}])"),
          "sensors[0].points: a polyline needs at least 2 points, got 1"},

@@ -383,6 +383,7 @@ void run_simulate(const SimulateSettings& s)
     Breakage breakage;
     for (long long frame = 1; frame <= frames; ++frame) {
         apply_scene_torques(world, scene, ids);
+        apply_scene_motions(world, scene);
         // Headless there is no wall clock: in variable mode every frame lasts dt.
         if (scene.world.stepping == TimeStepping::variable) {
             world.update(scene.world.dt);

@@ -38,6 +38,26 @@ struct SceneSensor {
     std::uint64_t user_data = 0;
 };
 
+// How a kinematic obstacle of a scene moves (apply_scene_motions): back and forth along a line at a
+// constant speed, or turning at a constant rate about its position.
+struct SceneMotion {
+    enum class Kind : std::uint8_t { none, linear, rotate };
+    Kind kind = Kind::none;
+    Vec2 to;             // linear: the far end of the line (m); the near end is the obstacle's position
+    double period = 1.0; // linear: seconds for one round trip, > 0
+    double rate = 0.0;   // rotate: rad/s, counter-clockwise
+};
+
+// A kinematic obstacle of a scene (ObstacleDef with kinematic true): its points in its own frame,
+// placed at `position` turned by `angle`, moved by `motion`.
+struct SceneKinematicObstacle {
+    std::vector<Vec2> points; // >= 2 points (m), in the obstacle's own frame
+    Vec2 position;
+    double angle = 0.0; // rad
+    SceneMotion motion;
+    std::uint64_t user_data = 0;
+};
+
 // An attachment of a scene (World::add_attachment): its definition, with each end's body named by
 // its index in Scene::bodies instead of a BodyId (load_world sets the ids).
 struct SceneAttachment {
@@ -54,6 +74,7 @@ struct Scene {
     WorldDef world;                           // what load_world creates the world with
     std::vector<std::vector<Vec2>> obstacles; // each a polyline of static segments (>= 2 points)
     std::vector<SceneSensor> sensors;         // added after the obstacles
+    std::vector<SceneKinematicObstacle> kinematic_obstacles; // added after the sensors
     std::vector<SceneBody> bodies;
     std::vector<SceneAttachment> attachments; // added after the bodies and their pins
     std::filesystem::path directory;          // folder asset paths are relative to (set on load)
@@ -70,7 +91,7 @@ std::string encode_scene_json(const Scene& scene);
 std::filesystem::path resolve_asset_path(const Scene& scene, const SceneBody& body);
 
 // Builds a world from a scene: creates it with scene.world, adds the obstacles (ids in scene order:
-// scene.obstacles, then scene.sensors), reads each body's
+// scene.obstacles, scene.sensors, then scene.kinematic_obstacles), reads each body's
 // asset (read_asset on resolve_asset_path, once per file) and adds it with its BodyDef, then its
 // pins, then the attachments. Bodies get ids in scene order. Throws meko::Error naming the asset
 // file, or the scene's source and field (a pinned or attached particle or triangle the body does not
@@ -83,5 +104,13 @@ World load_world(const Scene& scene);
 // id scene body k got (load_world's bodies() in scene order); destroyed bodies are skipped. A runner
 // calls it before every step()/update() that takes a step.
 void apply_scene_torques(World& world, const Scene& scene, std::span<const BodyId> bodies);
+
+// Where a scene's kinematic obstacle is at time t (s): its motion from its position and angle.
+ObstaclePlacement scene_placement(const SceneKinematicObstacle& obstacle, double t);
+// Gives each kinematic obstacle of the scene the velocity that brings it from where it is to its
+// scene_placement at the end of the next fixed step (World::set_obstacle_velocity): exactly there
+// after a step(), close to its path through update()'s several steps. `world` is the one load_world
+// built from `scene`, its obstacles not destroyed. A runner calls it before every step()/update().
+void apply_scene_motions(World& world, const Scene& scene);
 
 } // namespace meko

@@ -51,7 +51,7 @@ public:
         f.expect_object(doc, "");
         check_format(doc);
         f.reject_unknown_keys(doc,
-                              {"format", "version", "gravity", "obstacles", "sensors", "bodies",
+                              {"format", "version", "gravity", "obstacles", "sensors", "kinematic_obstacles", "bodies",
                                "attachments", "integrator", "stepping", "dt", "substeps", "workers",
                                "sleeping", "contact"},
                               "");
@@ -59,6 +59,7 @@ public:
         if (const Json* v = f.find(doc, "gravity")) scene.world.gravity = f.vec2(*v, "gravity");
         if (const Json* v = f.find(doc, "obstacles")) scene.obstacles = read_obstacles(*v);
         if (const Json* v = f.find(doc, "sensors")) scene.sensors = read_sensors(*v);
+        if (const Json* v = f.find(doc, "kinematic_obstacles")) scene.kinematic_obstacles = read_kinematic(*v);
         scene.bodies = read_bodies(f.require(doc, "bodies", ""));
         if (const Json* v = f.find(doc, "attachments"))
             scene.attachments = read_attachments(*v, scene.bodies.size());
@@ -161,6 +162,46 @@ private:
             sensors.push_back(std::move(sensor));
         }
         return sensors;
+    }
+
+    std::vector<SceneKinematicObstacle> read_kinematic(const Json& v) const
+    {
+        f.expect_array(v, "kinematic_obstacles");
+        std::vector<SceneKinematicObstacle> obstacles;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const std::string at = index_path("kinematic_obstacles", k);
+            f.expect_object(v[k], at);
+            f.reject_unknown_keys(v[k], {"points", "position", "angle", "motion", "user_data"}, at);
+            SceneKinematicObstacle o;
+            o.points = read_polyline(f.require(v[k], "points", at), member_path(at, "points"));
+            if (const Json* m = f.find(v[k], "position")) o.position = f.vec2(*m, member_path(at, "position"));
+            if (const Json* m = f.find(v[k], "angle")) o.angle = f.number(*m, member_path(at, "angle"));
+            if (const Json* m = f.find(v[k], "motion")) o.motion = read_motion(*m, member_path(at, "motion"));
+            if (const Json* m = f.find(v[k], "user_data")) o.user_data = user_data(*m, member_path(at, "user_data"));
+            obstacles.push_back(std::move(o));
+        }
+        return obstacles;
+    }
+
+    // {"kind": "linear", "to": [x, y], "period": T} or {"kind": "rotate", "rate": w}.
+    SceneMotion read_motion(const Json& v, const std::string& at) const
+    {
+        f.expect_object(v, at);
+        SceneMotion motion;
+        const std::string kind = f.string(f.require(v, "kind", at), member_path(at, "kind"));
+        if (kind == "linear") {
+            f.reject_unknown_keys(v, {"kind", "to", "period"}, at);
+            motion.kind = SceneMotion::Kind::linear;
+            motion.to = f.vec2(f.require(v, "to", at), member_path(at, "to"));
+            motion.period = positive(f.require(v, "period", at), member_path(at, "period"));
+        } else if (kind == "rotate") {
+            f.reject_unknown_keys(v, {"kind", "rate"}, at);
+            motion.kind = SceneMotion::Kind::rotate;
+            motion.rate = f.number(f.require(v, "rate", at), member_path(at, "rate"));
+        } else {
+            f.fail(member_path(at, "kind"), "unknown motion \"" + kind + "\" (expected linear or rotate)");
+        }
+        return motion;
     }
 
     std::vector<SceneBody> read_bodies(const Json& v) const
@@ -496,6 +537,18 @@ Json attachment_json(const SceneAttachment& a)
     return attachment;
 }
 
+Json kinematic_json(const SceneKinematicObstacle& o)
+{
+    Json points = Json::array();
+    for (const Vec2 p : o.points) points.push_back(vec2_json(p));
+    Json obstacle{{"points", points}, {"position", vec2_json(o.position)}, {"angle", o.angle}};
+    if (o.motion.kind == SceneMotion::Kind::linear)
+        obstacle["motion"] = Json{{"kind", "linear"}, {"to", vec2_json(o.motion.to)}, {"period", o.motion.period}};
+    if (o.motion.kind == SceneMotion::Kind::rotate) obstacle["motion"] = Json{{"kind", "rotate"}, {"rate", o.motion.rate}};
+    if (o.user_data != 0) obstacle["user_data"] = o.user_data;
+    return obstacle;
+}
+
 Json scene_json(const Scene& scene)
 {
     Json obstacles = Json::array();
@@ -512,6 +565,8 @@ Json scene_json(const Scene& scene)
         if (s.user_data != 0) sensor["user_data"] = s.user_data;
         sensors.push_back(sensor);
     }
+    Json kinematic = Json::array();
+    for (const SceneKinematicObstacle& o : scene.kinematic_obstacles) kinematic.push_back(kinematic_json(o));
     Json bodies = Json::array();
     for (const SceneBody& b : scene.bodies) bodies.push_back(body_json(b));
     const Json contact{{"restitution", scene.world.contact.restitution},
@@ -531,6 +586,7 @@ Json scene_json(const Scene& scene)
              {"obstacles", obstacles},
              {"bodies", bodies}};
     if (!scene.sensors.empty()) doc["sensors"] = sensors;
+    if (!scene.kinematic_obstacles.empty()) doc["kinematic_obstacles"] = kinematic;
     if (!scene.attachments.empty()) {
         Json attachments = Json::array();
         for (const SceneAttachment& a : scene.attachments) attachments.push_back(attachment_json(a));

@@ -135,6 +135,15 @@ World load_world(const Scene& scene)
         def.user_data = s.user_data;
         world.add_obstacle(def);
     }
+    for (const SceneKinematicObstacle& o : scene.kinematic_obstacles) {
+        ObstacleDef def;
+        def.points = o.points;
+        def.kinematic = true;
+        def.position = o.position;
+        def.angle = o.angle;
+        def.user_data = o.user_data;
+        world.add_obstacle(def);
+    }
     const std::vector<BodyId> ids = add_bodies(world, scene);
     add_pins(world, scene, ids);
     add_attachments(world, scene, ids);

@@ -221,6 +221,8 @@ std::optional<Touch> first_obstacle_touch(const WorldState& world, const BodyInd
                  });
                  return true;
              });
+    // Kinematic segments are in no grid: each is tested (a level has few).
+    obstacles.visit_moving([&](std::uint32_t k) { touch_segment(world, index, k, from, to, filter, offer); });
     return best;
 }
 
@@ -256,6 +258,7 @@ std::size_t all_ray_hits(const WorldState& world, Vec2 from, Vec2 to, std::vecto
                 obstacles.visit_near(lo, hi, [&](std::uint32_t k) { return segments.push_back(k), true; });
                 return true;
             });
+        obstacles.visit_moving([&](std::uint32_t k) { segments.push_back(k); });
     }
     for (auto* list : {&bodies, &segments}) {
         std::sort(list->begin(), list->end());

@@ -1,7 +1,9 @@
 // The public World: each call resolves its BodyIds and forwards to WorldState.
 
 #include <atomic>
+#include <string>
 
+#include "meko/error.hpp"
 #include "world/world_state.hpp"
 
 namespace meko {
@@ -79,6 +81,18 @@ void World::destroy_obstacle(ObstacleId obstacle)
 bool World::is_valid(ObstacleId obstacle) const
 {
     return mState->is_valid(obstacle);
+}
+std::size_t World::obstacle_count() const
+{
+    return mState->mObstacleEntries.entries.size();
+}
+ObstacleId World::obstacle_id(std::size_t index) const
+{
+    const auto& entries = mState->mObstacleEntries.entries;
+    if (index >= entries.size())
+        throw Error("world", "obstacle_id", std::to_string(index) + " is out of range (the world has " +
+                                                std::to_string(entries.size()) + " obstacles)");
+    return entries[index].id;
 }
 void World::set_user_data(BodyId body, std::uint64_t value)
 {

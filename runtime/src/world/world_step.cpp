@@ -6,10 +6,12 @@
 
 namespace meko {
 
-// pin_travel: how far through this step's pin motion the integrator step ends, in (0, 1].
+// pin_travel: how far through this step's pin (and kinematic obstacle) motion the integrator step
+// ends, in (0, 1].
 void WorldState::integrate_step(double h, double pin_travel)
 {
     if (!mJoints.pins.empty()) begin_pin_substep(pin_travel, h);
+    if (!mKinematic.empty()) begin_kinematic_substep(pin_travel, h);
     StepContext step{h};
     step.drift = integrate(h); // keeps the start positions in mScratch.x0, mScratch.y0
     if (!mModels.shape_matches.empty()) {
@@ -20,7 +22,8 @@ void WorldState::integrate_step(double h, double pin_travel)
     // Obstacle corners alone, and every body skipped by the obstacle pass as far from obstacles:
     // no corner can be near a body either. Bodies still apart: no pair to look for.
     const bool pairs = mBodyContact && !bodies_still_apart(step.drift);
-    if (pairs || (!mContacts.corners.empty() && step.clear_bodies < mBodies.size())) {
+    if (pairs || (!mContacts.corners.empty() && step.clear_bodies < mBodies.size()) ||
+        !mKinematic.corner_end.empty()) {
         resolve_body_contacts(pairs);
     } else {
         mContacts.contacts.clear();
