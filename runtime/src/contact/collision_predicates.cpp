@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/exact_sums.hpp"
 #include "contact/orientation_filter.hpp"
 #include "meko/internal/collision.hpp"
 
@@ -15,27 +16,9 @@
 namespace meko {
 namespace {
 
-void two_sum(double a, double b, double& sum, double& error)
-{
-    sum = a + b;
-    const double b_virtual = sum - a;
-    const double a_virtual = sum - b_virtual;
-    error = (a - a_virtual) + (b - b_virtual);
-}
-
-void two_diff(double a, double b, double& diff, double& error)
-{
-    diff = a - b;
-    const double b_virtual = a - diff;
-    const double a_virtual = diff + b_virtual;
-    error = (a - a_virtual) + (b_virtual - b);
-}
-
-void two_product(double a, double b, double& product, double& error)
-{
-    product = a * b;
-    error = std::fma(a, b, -product);
-}
+using predicates::two_diff;
+using predicates::two_product;
+using predicates::two_sum;
 
 // At most 16 terms: 4 products of two-term differences, each an exact two-term product.
 constexpr int max_terms = 16;

@@ -131,10 +131,9 @@ void BodyIndex::fill_cells()
 
 std::size_t BodyIndex::cells_over(Vec2 lo, Vec2 hi) const
 {
-    if (mColumns == 0 ||
-        !(lo.x <= mBounds.max.x && hi.x >= mBounds.min.x && lo.y <= mBounds.max.y && hi.y >= mBounds.min.y))
-        return 0;
-    return static_cast<std::size_t>(column(hi.x) - column(lo.x) + 1) * (row(hi.y) - row(lo.y) + 1);
+    if (mColumns == 0 || !boxes_meet({lo, hi}, mBounds)) return 0;
+    const CellRange range = cells_of({lo, hi});
+    return static_cast<std::size_t>(range.c1 - range.c0 + 1) * (range.r1 - range.r0 + 1);
 }
 
 // The solid obstacles' box and each polyline's entry (position in mObstacleEntries.entries).

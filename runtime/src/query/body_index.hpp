@@ -6,6 +6,7 @@
 // entry for its filter and user data). Storage is kept between builds and sized by bounds that
 // depend on the number of bodies alone, so rebuilding for the same bodies never allocates.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -53,15 +54,35 @@ private:
     void index_obstacles(const WorldState& world);
     void use_cell(double cell);
     std::size_t cell_entries() const;
-    std::uint32_t column(double x) const { return cell_of(x, mBounds.min.x, mColumns); }
-    std::uint32_t row(double y) const { return cell_of(y, mBounds.min.y, mRows); }
-    std::uint32_t cell_of(double v, double origin, std::uint32_t count) const
+    // The cells a box covers, clamped to the grid: columns c0..c1, rows r0..r1.
+    struct CellRange {
+        std::uint32_t c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+    };
+    CellRange cells_of(const Box& box) const
     {
-        // Monotonic in v: a point of a body's box lies in one of the cells the box was put in.
-        const double f = (v - origin) * mInverseCell;
-        if (!(f > 0.0)) return 0;
-        if (f >= static_cast<double>(count - 1)) return count - 1;
-        return static_cast<std::uint32_t>(f);
+        return {column(box.min.x), column(box.max.x), row(box.min.y), row(box.max.y)};
+    }
+    std::uint32_t column(double x) const { return cell_index((x - mBounds.min.x) * mInverseCell, mColumns); }
+    std::uint32_t row(double y) const { return cell_index((y - mBounds.min.y) * mInverseCell, mRows); }
+    // Cell of a coordinate in cell units: its floor within [0, count - 1], and 0 for NaN. Never
+    // decreasing in `units`, so every point of a body's box is in a cell the box was put in.
+    static std::uint32_t cell_index(double units, std::uint32_t count)
+    {
+        const double last = static_cast<double>(count - 1);
+        if (units >= last) return count - 1;
+        return units > 0.0 ? static_cast<std::uint32_t>(units) : 0;
+    }
+    // The cell of `range` where a body whose box starts at `min` is reported: its own first cell,
+    // or the range's first column or row when its box starts before the range.
+    bool reported_in(std::uint32_t c, std::uint32_t r, Vec2 min, const CellRange& range) const
+    {
+        return c == std::max(column(min.x), range.c0) && r == std::max(row(min.y), range.r0);
+    }
+    std::span<const std::uint32_t> cell(std::uint32_t c, std::uint32_t r) const
+    {
+        const std::size_t k = static_cast<std::size_t>(r) * mColumns + c;
+        return std::span<const std::uint32_t>(mCellBodies)
+            .subspan(mCellStart[k], mCellStart[k + 1] - mCellStart[k]);
     }
     template <class Each>
     void for_each_cell(const Box& box, Each&& each) const;
@@ -89,33 +110,29 @@ private:
 template <class Each>
 void BodyIndex::for_each_cell(const Box& box, Each&& each) const
 {
-    const std::uint32_t c0 = column(box.min.x), c1 = column(box.max.x);
-    const std::uint32_t r0 = row(box.min.y), r1 = row(box.max.y);
-    for (std::uint32_t r = r0; r <= r1; ++r)
-        for (std::uint32_t c = c0; c <= c1; ++c) each(static_cast<std::size_t>(r) * mColumns + c);
+    const CellRange range = cells_of(box);
+    for (std::uint32_t r = range.r0; r <= range.r1; ++r)
+        for (std::uint32_t c = range.c0; c <= range.c1; ++c) each(static_cast<std::size_t>(r) * mColumns + c);
+}
+
+inline bool boxes_meet(const Box& a, const Box& b)
+{
+    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
 }
 
 template <class Visit>
 void BodyIndex::visit_box(Vec2 lo, Vec2 hi, Visit&& visit) const
 {
-    if (mColumns == 0 ||
-        !(lo.x <= mBounds.max.x && hi.x >= mBounds.min.x && lo.y <= mBounds.max.y && hi.y >= mBounds.min.y))
-        return;
-    const std::uint32_t c0 = column(lo.x), c1 = column(hi.x);
-    const std::uint32_t r0 = row(lo.y), r1 = row(hi.y);
-    const bool single = c0 == c1 && r0 == r1;
-    for (std::uint32_t r = r0; r <= r1; ++r) {
-        for (std::uint32_t c = c0; c <= c1; ++c) {
-            const std::size_t cell = static_cast<std::size_t>(r) * mColumns + c;
-            for (std::uint32_t i = mCellStart[cell]; i < mCellStart[cell + 1]; ++i) {
-                const std::uint32_t body = mCellBodies[i];
+    const Box query{lo, hi};
+    if (mColumns == 0 || !boxes_meet(query, mBounds)) return; // also false for a NaN
+    const CellRange range = cells_of(query);
+    // One cell: each body is in it once. Several: a body is reported in one of them only.
+    const bool one_cell = range.c0 == range.c1 && range.r0 == range.r1;
+    for (std::uint32_t r = range.r0; r <= range.r1; ++r) {
+        for (std::uint32_t c = range.c0; c <= range.c1; ++c) {
+            for (const std::uint32_t body : cell(c, r)) {
                 const Box& box = mBoxes[body];
-                if (box.min.x > hi.x || box.max.x < lo.x || box.min.y > hi.y || box.max.y < lo.y) continue;
-                // A body in several of the visited cells is reported in the first one only.
-                if (!single) {
-                    const std::uint32_t first_c = column(box.min.x), first_r = row(box.min.y);
-                    if (c != (first_c > c0 ? first_c : c0) || r != (first_r > r0 ? first_r : r0)) continue;
-                }
+                if (!boxes_meet(box, query) || !(one_cell || reported_in(c, r, box.min, range))) continue;
                 if (!visit(body)) return;
             }
         }

@@ -9,22 +9,14 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "contact/exact_sums.hpp"
+
 namespace meko {
 namespace {
 
-void two_sum(double a, double b, double& sum, double& error)
-{
-    sum = a + b;
-    const double b_virtual = sum - a;
-    const double a_virtual = sum - b_virtual;
-    error = (a - a_virtual) + (b - b_virtual);
-}
-
-void two_product(double a, double b, double& product, double& error)
-{
-    product = a * b;
-    error = std::fma(a, b, -product);
-}
+using predicates::two_diff;
+using predicates::two_product;
+using predicates::two_sum;
 
 // A sum of doubles kept exactly: non-overlapping components, smallest first, no zeros.
 template <int Capacity>
@@ -62,10 +54,9 @@ struct Difference {
 };
 Difference difference(double a, double b)
 {
-    const double d = a - b;
-    const double b_virtual = a - d;
-    const double a_virtual = d + b_virtual;
-    return {{(a - a_virtual) + (b_virtual - b), d}};
+    Difference d;
+    two_diff(a, b, d.part[1], d.part[0]);
+    return d;
 }
 
 // cross(u, v) for exact differences u = (ux, uy), v = (vx, vy): at most 16 components.

@@ -45,11 +45,6 @@ PointHit point_hit(const WorldState& world, std::uint32_t body, Vec2 p)
     return hit;
 }
 
-bool boxes_meet(const Box& a, const Box& b)
-{
-    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
-}
-
 // The bodies whose boxes meet `box`, in body order, into `found`; false when they do not fit (or
 // the box covers many cells): then the caller scans every body.
 template <std::size_t N>
