@@ -1,7 +1,8 @@
-// Rays: the segment from -> to, walked in pieces one grid cell long (the bodies' index, then the
-// obstacles' grid), each piece's box asking its grid for what is near; the first hit stops the walk
-// once the pieces left start past it. Which hull edges and obstacle segments the ray touches is
-// exact (segments_touch); where along the ray, in double (first_touch: exact ties at shared corners).
+// Rays: the segment from -> to, walked in pieces (half a cell of the bodies' index, then a cell of
+// the obstacles' grid), each piece's box asking its grid for what is near; the first hit stops the
+// walk once the pieces left start past it, and edges beyond it are not looked at. Which hull edges
+// and obstacle segments the ray touches is exact (segments_touch), and so is their order along the
+// ray (touch_order); the fractions handed back are computed in double.
 
 #include <algorithm>
 #include <array>
