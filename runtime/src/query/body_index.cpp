@@ -131,7 +131,7 @@ void BodyIndex::fill_cells()
 
 std::size_t BodyIndex::cells_over(Vec2 lo, Vec2 hi) const
 {
-    if (mColumns == 0 || !boxes_meet({lo, hi}, mBounds)) return 0;
+    if (mColumns == 0 || !overlap({lo, hi}, mBounds)) return 0;
     const CellRange range = cells_of({lo, hi});
     return static_cast<std::size_t>(range.c1 - range.c0 + 1) * (range.r1 - range.r0 + 1);
 }

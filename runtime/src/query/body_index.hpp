@@ -32,6 +32,8 @@ public:
     bool empty() const { return mColumns == 0; }
     const Box& bounds() const { return mBounds; }
     double cell_size() const { return mCellSize; }
+    // Whether a body's box meets the closed box `box`.
+    bool box_meets(std::uint32_t body, const Box& box) const { return overlap(mBoxes[body], box); }
     // Number of grid cells the closed box [lo, hi] overlaps (0 when it misses the grid).
     std::size_t cells_over(Vec2 lo, Vec2 hi) const;
 
@@ -78,6 +80,11 @@ private:
     {
         return c == std::max(column(min.x), range.c0) && r == std::max(row(min.y), range.r0);
     }
+    // Whether two closed boxes share a point (false when a coordinate is NaN).
+    static bool overlap(const Box& a, const Box& b)
+    {
+        return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
+    }
     std::span<const std::uint32_t> cell(std::uint32_t c, std::uint32_t r) const
     {
         const std::size_t k = static_cast<std::size_t>(r) * mColumns + c;
@@ -115,16 +122,11 @@ void BodyIndex::for_each_cell(const Box& box, Each&& each) const
         for (std::uint32_t c = range.c0; c <= range.c1; ++c) each(static_cast<std::size_t>(r) * mColumns + c);
 }
 
-inline bool boxes_meet(const Box& a, const Box& b)
-{
-    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
-}
-
 template <class Visit>
 void BodyIndex::visit_box(Vec2 lo, Vec2 hi, Visit&& visit) const
 {
     const Box query{lo, hi};
-    if (mColumns == 0 || !boxes_meet(query, mBounds)) return; // also false for a NaN
+    if (mColumns == 0 || !overlap(query, mBounds)) return; // also false for a NaN
     const CellRange range = cells_of(query);
     // One cell: each body is in it once. Several: a body is reported in one of them only.
     const bool one_cell = range.c0 == range.c1 && range.r0 == range.r1;
@@ -132,7 +134,7 @@ void BodyIndex::visit_box(Vec2 lo, Vec2 hi, Visit&& visit) const
         for (std::uint32_t c = range.c0; c <= range.c1; ++c) {
             for (const std::uint32_t body : cell(c, r)) {
                 const Box& box = mBoxes[body];
-                if (!boxes_meet(box, query) || !(one_cell || reported_in(c, r, box.min, range))) continue;
+                if (!overlap(box, query) || !(one_cell || reported_in(c, r, box.min, range))) continue;
                 if (!visit(body)) return;
             }
         }

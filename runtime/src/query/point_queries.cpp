@@ -109,7 +109,7 @@ std::size_t find_box_hits(const WorldState& world, const Box& box, std::span<Bod
         for (std::size_t k = 0; k < near_count; ++k) test(near[k]);
     } else {
         for (std::uint32_t body = 0; body < world.mBodies.size(); ++body)
-            if (index.indexed(body) && boxes_meet(index.boxes()[body], box)) test(body);
+            if (index.indexed(body) && index.box_meets(body, box)) test(body);
     }
     return count;
 }
