@@ -42,9 +42,11 @@ int main(int argc, char** argv)
                          100.0 * red_fraction);
             return 1;
         }
-        const double orange_fraction = static_cast<double>(orange) / static_cast<double>(image.pixels().size());
+        const double orange_fraction =
+            static_cast<double>(orange) / static_cast<double>(image.pixels().size());
         if (sensor && orange_fraction < 0.0005) {
-            std::fprintf(stderr, "%s: the sensors are not drawn (%.3f%% orange)\n", argv[1], 100.0 * orange_fraction);
+            std::fprintf(stderr, "%s: the sensors are not drawn (%.3f%% orange)\n", argv[1],
+                         100.0 * orange_fraction);
             return 1;
         }
         return 0;

@@ -240,12 +240,14 @@ GpuScene upload(const viewer::Gl& gl, const meko::RenderGeometry& g, const meko:
 }
 
 // Kinematic obstacles move: their points again (the same count every frame).
-void update_obstacles(const viewer::Gl& gl, const GpuScene& s, const meko::World& world, const meko::Scene& scene)
+void update_obstacles(const viewer::Gl& gl, const GpuScene& s, const meko::World& world,
+                      const meko::Scene& scene)
 {
     if (!s.moving) return;
     const std::vector<meko::Vec2> points = flattened(obstacle_lines(world, scene));
     gl.BindBuffer(GL_ARRAY_BUFFER, s.obstacles.vbo);
-    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points.size() * sizeof(meko::Vec2)), points.data());
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points.size() * sizeof(meko::Vec2)),
+                     points.data());
 }
 
 void update_positions(const viewer::Gl& gl, const GpuScene& s, const meko::RenderGeometry& g)

@@ -277,6 +277,37 @@ TEST_F(Simulate, TraceAndStateCountBrokenAttachmentsAndTornSprings)
     EXPECT_EQ(state["pins"], 0);
 }
 
+// The platformer sample: the jelly lands on the moving platform and rides it, the square falls past
+// the spinning paddle into the goal sensor; the trace names each in its scene list.
+TEST_F(Simulate, ThePlatformerTracesContactsWithMovingObstaclesAndTheGoalSensor)
+{
+    ASSERT_EQ(simulate(sample("platformer.scene.json") + " --seconds 4 --out " + out("state.json") +
+                       " --trace " + out("trace.jsonl")),
+              0)
+        << err;
+    std::ifstream trace(dir / "trace.jsonl");
+    std::string line;
+    int platform_begins = 0, goal_enters = 0, floor_begins = 0;
+    while (std::getline(trace, line)) {
+        const auto frame = nlohmann::json::parse(line);
+        if (!frame.contains("events")) continue;
+        const auto& events = frame["events"];
+        for (const auto& e : events.value("contact_begins", nlohmann::json::array())) {
+            if (e.value("kinematic_obstacle", -1) == 0 && e["body"] == 0) ++platform_begins;
+            if (e.contains("obstacle")) ++floor_begins;
+            EXPECT_GE(e["approach_speed"].get<double>(), 0.0);
+        }
+        for (const auto& e : events.value("sensor_enters", nlohmann::json::array()))
+            if (e.value("sensor", -1) == 0 && e["visitor"] == 2) ++goal_enters;
+    }
+    EXPECT_GE(platform_begins, 1);
+    EXPECT_GE(floor_begins, 1);
+    EXPECT_EQ(goal_enters, 1);
+    const auto state = nlohmann::json::parse(read_text(dir / "state.json"));
+    // Carried by the platform from x = -2.5 toward +2.5.
+    EXPECT_GT(state["bodies"][0]["center_of_mass"][0].get<double>(), -1.5);
+}
+
 // The car sample's wheels carry a torque: simulate applies it, so the car drives off to the right.
 TEST_F(Simulate, SceneTorquesDriveTheCar)
 {

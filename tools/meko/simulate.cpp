@@ -246,10 +246,11 @@ nlohmann::ordered_json final_state(const World& world, const Scene& scene, const
 }
 
 // Names in the trace: a body by its scene index, an obstacle by its place in the scene's lists
-// (load_world adds scene.obstacles, then scene.sensors, so a fresh world's slots follow that order).
+// (load_world adds scene.obstacles, scene.sensors, then scene.kinematic_obstacles, so a fresh
+// world's slots follow that order).
 struct TraceNames {
     const std::vector<BodyId>& ids;
-    std::size_t obstacles = 0;
+    std::size_t obstacles = 0, sensors = 0;
 
     nlohmann::ordered_json body(BodyId id) const
     {
@@ -263,8 +264,10 @@ struct TraceNames {
             event["other"] = body(body_id);
         } else if (obstacle.slot < obstacles) {
             event["obstacle"] = obstacle.slot;
-        } else {
+        } else if (obstacle.slot < obstacles + sensors) {
             event["sensor"] = obstacle.slot - obstacles;
+        } else {
+            event["kinematic_obstacle"] = obstacle.slot - obstacles - sensors;
         }
     }
 };
@@ -379,7 +382,7 @@ void run_simulate(const SimulateSettings& s)
     FrameWriter frame_writer(s.frames, scene, world);
     frame_writer.write(world, 0);
     std::string trace;
-    const TraceNames names{ids, scene.obstacles.size()};
+    const TraceNames names{ids, scene.obstacles.size(), scene.sensors.size()};
     Breakage breakage;
     for (long long frame = 1; frame <= frames; ++frame) {
         apply_scene_torques(world, scene, ids);

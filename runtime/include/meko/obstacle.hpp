@@ -74,7 +74,8 @@ public:
     {
         for (std::size_t p = 0; p < mPolylineStarts.size(); ++p) {
             if (mPolylineMoving[p] == 0) continue;
-            const std::size_t end = p + 1 < mPolylineStarts.size() ? mPolylineStarts[p + 1] : mSegments.size();
+            const std::size_t end =
+                p + 1 < mPolylineStarts.size() ? mPolylineStarts[p + 1] : mSegments.size();
             for (std::size_t k = mPolylineStarts[p]; k < end; ++k) visit(static_cast<std::uint32_t>(k));
         }
     }

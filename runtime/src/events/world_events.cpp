@@ -199,7 +199,8 @@ void WorldState::find_obstacle_touches(std::uint32_t body)
     const auto boxes = mObstacles.boxes();
     mObstacles.visit_moving([&](std::uint32_t k) { // kinematic segments are in no grid
         const double* s = &boxes[4 * static_cast<std::size_t>(k)];
-        if (s[0] <= box.max.x && s[2] >= box.min.x && s[1] <= box.max.y && s[3] >= box.min.y) near.push_back(k);
+        if (s[0] <= box.max.x && s[2] >= box.min.x && s[1] <= box.max.y && s[3] >= box.min.y)
+            near.push_back(k);
     });
     std::sort(near.begin(), near.end());
     const auto segments = mObstacles.segments();

@@ -51,15 +51,16 @@ public:
         f.expect_object(doc, "");
         check_format(doc);
         f.reject_unknown_keys(doc,
-                              {"format", "version", "gravity", "obstacles", "sensors", "kinematic_obstacles", "bodies",
-                               "attachments", "integrator", "stepping", "dt", "substeps", "workers",
+                              {"format", "version", "gravity", "obstacles", "sensors", "kinematic_obstacles",
+                               "bodies", "attachments", "integrator", "stepping", "dt", "substeps", "workers",
                                "sleeping", "contact"},
                               "");
         Scene scene;
         if (const Json* v = f.find(doc, "gravity")) scene.world.gravity = f.vec2(*v, "gravity");
         if (const Json* v = f.find(doc, "obstacles")) scene.obstacles = read_obstacles(*v);
         if (const Json* v = f.find(doc, "sensors")) scene.sensors = read_sensors(*v);
-        if (const Json* v = f.find(doc, "kinematic_obstacles")) scene.kinematic_obstacles = read_kinematic(*v);
+        if (const Json* v = f.find(doc, "kinematic_obstacles"))
+            scene.kinematic_obstacles = read_kinematic(*v);
         scene.bodies = read_bodies(f.require(doc, "bodies", ""));
         if (const Json* v = f.find(doc, "attachments"))
             scene.attachments = read_attachments(*v, scene.bodies.size());
@@ -174,10 +175,12 @@ private:
             f.reject_unknown_keys(v[k], {"points", "position", "angle", "motion", "user_data"}, at);
             SceneKinematicObstacle o;
             o.points = read_polyline(f.require(v[k], "points", at), member_path(at, "points"));
-            if (const Json* m = f.find(v[k], "position")) o.position = f.vec2(*m, member_path(at, "position"));
+            if (const Json* m = f.find(v[k], "position"))
+                o.position = f.vec2(*m, member_path(at, "position"));
             if (const Json* m = f.find(v[k], "angle")) o.angle = f.number(*m, member_path(at, "angle"));
             if (const Json* m = f.find(v[k], "motion")) o.motion = read_motion(*m, member_path(at, "motion"));
-            if (const Json* m = f.find(v[k], "user_data")) o.user_data = user_data(*m, member_path(at, "user_data"));
+            if (const Json* m = f.find(v[k], "user_data"))
+                o.user_data = user_data(*m, member_path(at, "user_data"));
             obstacles.push_back(std::move(o));
         }
         return obstacles;
@@ -543,8 +546,10 @@ Json kinematic_json(const SceneKinematicObstacle& o)
     for (const Vec2 p : o.points) points.push_back(vec2_json(p));
     Json obstacle{{"points", points}, {"position", vec2_json(o.position)}, {"angle", o.angle}};
     if (o.motion.kind == SceneMotion::Kind::linear)
-        obstacle["motion"] = Json{{"kind", "linear"}, {"to", vec2_json(o.motion.to)}, {"period", o.motion.period}};
-    if (o.motion.kind == SceneMotion::Kind::rotate) obstacle["motion"] = Json{{"kind", "rotate"}, {"rate", o.motion.rate}};
+        obstacle["motion"] =
+            Json{{"kind", "linear"}, {"to", vec2_json(o.motion.to)}, {"period", o.motion.period}};
+    if (o.motion.kind == SceneMotion::Kind::rotate)
+        obstacle["motion"] = Json{{"kind", "rotate"}, {"rate", o.motion.rate}};
     if (o.user_data != 0) obstacle["user_data"] = o.user_data;
     return obstacle;
 }

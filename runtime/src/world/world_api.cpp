@@ -90,8 +90,9 @@ ObstacleId World::obstacle_id(std::size_t index) const
 {
     const auto& entries = mState->mObstacleEntries.entries;
     if (index >= entries.size())
-        throw Error("world", "obstacle_id", std::to_string(index) + " is out of range (the world has " +
-                                                std::to_string(entries.size()) + " obstacles)");
+        throw Error("world", "obstacle_id",
+                    std::to_string(index) + " is out of range (the world has " +
+                        std::to_string(entries.size()) + " obstacles)");
     return entries[index].id;
 }
 void World::set_user_data(BodyId body, std::uint64_t value)

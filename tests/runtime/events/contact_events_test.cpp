@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "../test_assets.hpp"
@@ -149,6 +150,39 @@ TEST(ContactEvents, ADestroyedObstacleEndsItsContactsWithoutAnEvent)
         EXPECT_TRUE(d.world.contact_ends().empty());
     }
     EXPECT_LT(d.world.center_of_mass(d.body).y, -0.5); // it fell through where the floor was
+}
+
+TEST(ContactEvents, AKinematicPlatformReportsItsContactsAndRaysHitIt)
+{
+    World world(world_def({0.0, -9.81}, Integrator::symplectic_euler, dt, auto_substeps));
+    const Vec2 plank[] = {{-1.5, 0.0}, {1.5, 0.0}};
+    ObstacleDef platform;
+    platform.points = plank;
+    platform.kinematic = true;
+    platform.position = {0.0, 1.0};
+    platform.user_data = 8;
+    const ObstacleId id = world.add_obstacle(platform);
+    BodyDef def;
+    def.position = {0.0, 1.6};
+    def.contact_events = true;
+    const BodyId body = world.add_body(grid_square(0.5, 4, 0.05), def);
+    world.set_obstacle_velocity(id, {0.5, 0.0}, 0.0);
+    std::vector<ContactEvent> begins;
+    for (int frame = 0; frame < 120; ++frame) {
+        world.step();
+        for (const ContactEvent& e : world.contact_begins()) begins.push_back(e);
+    }
+    ASSERT_GE(begins.size(), 1u);
+    EXPECT_EQ(begins[0].body, body);
+    EXPECT_EQ(begins[0].obstacle, id);
+    EXPECT_EQ(begins[0].other_user_data, 8u);
+    // The platform moved 0.5 m: a ray beside the body finds it where it is now.
+    const double x = world.obstacle_placement(id).position.x + 1.2;
+    const std::optional<RayHit> hit = world.ray_cast({x, 3.0}, {x, -1.0});
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(hit->obstacle, id);
+    EXPECT_EQ(hit->user_data, 8u);
+    EXPECT_NEAR(hit->point.y, 1.0, 1e-12);
 }
 
 } // namespace

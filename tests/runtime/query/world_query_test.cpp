@@ -218,7 +218,9 @@ TEST(WorldQuery, TiesBetweenABodyAndAnObstacleGoToTheBody)
 {
     World world(still_world());
     const Vec2 ledge[] = {{-1.0, -0.5}, {1.0, -0.5}}; // along the square's bottom edge
-    const ObstacleId id = world.add_obstacle(ObstacleDef{ledge});
+    ObstacleDef ledge_def;
+    ledge_def.points = ledge;
+    const ObstacleId id = world.add_obstacle(ledge_def);
     const BodyId a = add_square(world, {0.0, 0.0});
     const std::optional<RayHit> hit = world.ray_cast({0.0, -2.0}, {0.0, 2.0});
     ASSERT_TRUE(hit);
@@ -301,7 +303,9 @@ TEST(WorldQuery, AnswersFollowStepsAndRemovals)
 {
     World world(still_world());
     const Vec2 floor[] = {{-5.0, -3.0}, {5.0, -3.0}};
-    const ObstacleId ground = world.add_obstacle(ObstacleDef{floor});
+    ObstacleDef floor_def;
+    floor_def.points = floor;
+    const ObstacleId ground = world.add_obstacle(floor_def);
     const BodyId a = add_square(world, {0.0, 0.0});
     BodyDef moving = body_at({3.0, 0.0}, {-6.0, 0.0});
     const BodyId b = world.add_body(grid_square(1.0, 2, 1.0), moving);
