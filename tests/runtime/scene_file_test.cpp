@@ -253,11 +253,11 @@ TEST(SceneMotion, PlacesObstaclesAlongTheirPaths)
 {
     SceneKinematicObstacle platform{{{-1.0, 0.0}, {1.0, 0.0}}, {0.0, 1.0}, 0.0, {}, 0u};
     platform.motion = {SceneMotion::Kind::linear, {4.0, 1.0}, 8.0, 0.0};
-    EXPECT_EQ(scene_placement(platform, 0.0).position, (Vec2{0.0, 1.0}));
-    EXPECT_EQ(scene_placement(platform, 2.0).position, (Vec2{2.0, 1.0}));
-    EXPECT_EQ(scene_placement(platform, 4.0).position, (Vec2{4.0, 1.0}));
-    EXPECT_EQ(scene_placement(platform, 6.0).position, (Vec2{2.0, 1.0}));
-    EXPECT_EQ(scene_placement(platform, 8.0).position, (Vec2{0.0, 1.0}));
+    EXPECT_NEAR(scene_placement(platform, 0.0).position.x, 0.0, 1e-12);
+    EXPECT_NEAR(scene_placement(platform, 2.0).position.x, 2.0, 1e-12);
+    EXPECT_NEAR(scene_placement(platform, 4.0).position.x, 4.0, 1e-12);
+    EXPECT_NEAR(scene_placement(platform, 6.0).position.x, 2.0, 1e-12);
+    EXPECT_NEAR(scene_placement(platform, 8.0).position.x, 0.0, 1e-12);
     SceneKinematicObstacle paddle{{{-1.0, 0.0}, {1.0, 0.0}}, {3.0, 2.0}, 0.5, {}, 0u};
     paddle.motion.kind = SceneMotion::Kind::rotate;
     paddle.motion.rate = 2.0;

@@ -38,8 +38,9 @@ struct SceneSensor {
     std::uint64_t user_data = 0;
 };
 
-// How a kinematic obstacle of a scene moves (apply_scene_motions): back and forth along a line at a
-// constant speed, or turning at a constant rate about its position.
+// How a kinematic obstacle of a scene moves (apply_scene_motions): back and forth along a line,
+// easing in and out at the ends (x = p + (to - p) (1 - cos(2 pi t / period)) / 2), or turning at a
+// constant rate about its position.
 struct SceneMotion {
     enum class Kind : std::uint8_t { none, linear, rotate };
     Kind kind = Kind::none;

@@ -12,9 +12,10 @@ ObstaclePlacement scene_placement(const SceneKinematicObstacle& obstacle, double
     const SceneMotion& m = obstacle.motion;
     ObstaclePlacement placement{obstacle.position, obstacle.angle};
     if (m.kind == SceneMotion::Kind::linear) {
-        // A triangle wave: out to `to` in half a period, back in the other half, at constant speed.
-        const double phase = std::fmod(t / m.period, 1.0);
-        const double along = phase < 0.5 ? 2.0 * phase : 2.0 - 2.0 * phase;
+        // Out to `to` in half a period and back in the other half, easing in and out (a cosine), so
+        // that what rides it is never jerked harder than (L / 2) (2 pi / T)^2.
+        constexpr double two_pi = 6.283185307179586;
+        const double along = 0.5 * (1.0 - std::cos(two_pi * std::fmod(t / m.period, 1.0)));
         placement.position = obstacle.position + (m.to - obstacle.position) * along;
     } else if (m.kind == SceneMotion::Kind::rotate) {
         placement.angle = obstacle.angle + m.rate * t;
