@@ -404,9 +404,13 @@ inline void moving_quadratics(Vec2 from, Vec2 to, const MovingSegment& s, Quadra
 // True when the move touches the moving segment at some t in [0, 1]. A particle starting exactly
 // on the segment may leave it: the move then violates only by touching it at some t in (0, 1], or
 // by leaving straight into the segment's far side from `reference` (while between its ends; leaving
-// past an end is free). With `reference` on the segment's line any side is allowed.
+// past an end is free). With `reference` on the segment's line any side is allowed. A particle
+// riding an end point exactly is allowed, as one staying put on a static segment.
 inline bool moving_path_violates(Vec2 from, Vec2 to, const MovingSegment& s, Vec2 reference)
 {
+    // Riding an end point exactly: it stays where it started relative to the segment (a particle
+    // staying put on a static one), never crossing it.
+    if ((from == s.from.a && to == s.to.a) || (from == s.from.b && to == s.to.b)) return false;
     Quadratic f, k;
     moving_quadratics(from, to, s, f, k);
     if (!on_segment(from, s.from)) return contact_exists(f, k, false);

@@ -101,11 +101,9 @@ TEST(Tunneling, RandomTrajectoriesNeverCrossAMovingSegment)
 }
 
 // Turns up to 0.6 rad per step (36 rad/s at 60 Hz): every move the resolver proves clear is clear.
-// A particle exactly at the tip of a wedge narrower than the step's turn, with its body's centre
-// inside the wedge, has no straight move that provably keeps it there (the end points move on
-// chords); it is carried on the corner, uncertified (docs/runtime.md). Those are all the oracle
-// rejects, and they are rare.
-TEST(Tunneling, FastTurnsOnlyLeaveSharpWedgeTipsUncertified)
+// What it cannot prove (a start exactly where two segments cross, under a fast turn) is all the
+// oracle rejects, and it is rare (docs/runtime.md, "Kinematic obstacles").
+TEST(Tunneling, FastTurnsLeaveOnlyRareUncertifiedMoves)
 {
     const test::TunnelingReport report = test::run_moving_trajectories(5, 2500, 4, 64, true, 0.6);
     EXPECT_EQ(report.violations, report.uncertified) << report.first;

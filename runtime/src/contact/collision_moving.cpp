@@ -89,6 +89,9 @@ double abs_max(std::initializer_list<Vec2> vs)
 MovingTouch moving_segment_touch(const MovingSegment& s, Vec2 from, Vec2 to, Vec2 reference)
 {
     MovingTouch touch;
+    // Riding an end point exactly (it moves on the same straight line): it stays where it started
+    // relative to the segment, the analogue of a particle staying put on a static one.
+    if ((from == s.from.a && to == s.to.a) || (from == s.from.b && to == s.to.b)) return touch;
     const bool on_start = predicates::point_on_segment(from, s.from.a, s.from.b);
     const int start_side = predicates::orientation(s.from.a, s.from.b, from);
     const int end_side = predicates::orientation(s.to.a, s.to.b, to);
@@ -401,6 +404,15 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
             move.position = carried + direction * offset;
             if (moving_path_is_clear(moving, from, move.position, reference)) return move;
         }
+    }
+    // At the tip of a wedge narrower than the turn no straight move keeps both sides: one starting
+    // exactly on an end point rides it.
+    const MovingSegment& met = moving.segments[first_segment];
+    for (const auto& [start, end] : {std::pair{met.from.a, met.to.a}, std::pair{met.from.b, met.to.b}}) {
+        if (from != start) continue;
+        move.position = end;
+        move.velocity = (end - start) / moving.duration;
+        if (moving_path_is_clear(moving, from, end, reference)) return move;
     }
     move.position = carried;
     move.certified = false;

@@ -62,8 +62,10 @@ struct MovingTouch {
 // b(t). touches = false is a proof that there is no contact for t in [0, 1]; a particle that
 // starts exactly on the segment (exact test) may leave it: then touches = false proves no contact
 // for t in (0, 1] and that it leaves to the side of `reference` (either side when `reference` is on
-// the line). Certified, not exact: the Bernstein coefficients of both quadratics are evaluated in
-// floating point with a rigorous error bound and subdivided; the signs at t = 0 and t = 1 are
+// the line). A particle exactly at an end point that moves exactly with it (from and to the end
+// point's two places) stays where it started relative to the segment: no touch, as a particle
+// staying put on a static segment. Certified, not exact: the Bernstein coefficients of both quadratics are
+// evaluated in floating point with a rigorous error bound and subdivided; the signs at t = 0 and t = 1 are
 // exact (predicates::orientation). An undecided case counts as a touch, so a clear answer is always
 // true and a touch may be reported for a particle that passes within rounding of the segment.
 MovingTouch moving_segment_touch(const MovingSegment& s, Vec2 from, Vec2 to, Vec2 reference);
