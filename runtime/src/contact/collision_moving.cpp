@@ -344,7 +344,7 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
         q = q / len;
         return Vec2{c * q.x - sn * q.y, sn * q.x + c * q.y};
     };
-    // The segments the carried path touches, and the sides the particle keeps of them: the allowed
+    // The segments the carried path touches or starts on, and the sides kept of them: the allowed
     // directions are a cone, the intersection of their half-planes through the start. Its bisector
     // is the bisector of its two extreme rays (each along one of the lines); the sum of the normals
     // can lie outside it when three or more lines meet.
@@ -355,10 +355,11 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
     for (std::size_t k = 0; k < moving.segments.size(); ++k) {
         const MovingSegment& segment = moving.segments[k];
         if (!box_overlaps_path(&moving.boxes[4 * k], from, carried)) continue;
-        const MovingTouch touch = moving_segment_touch(segment, from, carried, reference);
-        if (!touch.touches) continue;
         const Segment& start = segment.from;
         const bool on = predicates::point_on_segment(from, start.a, start.b);
+        // Every segment it starts on counts too: leaving one at an end point to its far side is
+        // free, but the test cannot prove it (the span quadratic is zero there).
+        if (!on && !moving_segment_touch(segment, from, carried, reference).touches) continue;
         const int side = predicates::orientation(start.a, start.b, on ? reference : from);
         const Vec2 normal = side_normal(start.b - start.a, side);
         if (side == 0 || normal == Vec2{}) continue;
