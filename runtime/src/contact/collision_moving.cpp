@@ -89,6 +89,9 @@ double abs_max(std::initializer_list<Vec2> vs)
 MovingTouch moving_segment_touch(const MovingSegment& s, Vec2 from, Vec2 to, Vec2 reference)
 {
     MovingTouch touch;
+    // Riding an end point exactly (it moves on the same straight line): it stays where it started
+    // relative to the segment, the analogue of a particle staying put on a static one.
+    if ((from == s.from.a && to == s.to.a) || (from == s.from.b && to == s.to.b)) return touch;
     const bool on_start = predicates::point_on_segment(from, s.from.a, s.from.b);
     const int start_side = predicates::orientation(s.from.a, s.from.b, from);
     const int end_side = predicates::orientation(s.to.a, s.to.b, to);
@@ -341,7 +344,7 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
         q = q / len;
         return Vec2{c * q.x - sn * q.y, sn * q.x + c * q.y};
     };
-    // The segments the carried path touches, and the sides the particle keeps of them: the allowed
+    // The segments the carried path touches or starts on, and the sides kept of them: the allowed
     // directions are a cone, the intersection of their half-planes through the start. Its bisector
     // is the bisector of its two extreme rays (each along one of the lines); the sum of the normals
     // can lie outside it when three or more lines meet.
@@ -352,10 +355,11 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
     for (std::size_t k = 0; k < moving.segments.size(); ++k) {
         const MovingSegment& segment = moving.segments[k];
         if (!box_overlaps_path(&moving.boxes[4 * k], from, carried)) continue;
-        const MovingTouch touch = moving_segment_touch(segment, from, carried, reference);
-        if (!touch.touches) continue;
         const Segment& start = segment.from;
         const bool on = predicates::point_on_segment(from, start.a, start.b);
+        // Every segment it starts on counts too: leaving one at an end point to its far side is
+        // free, but the test cannot prove it (the span quadratic is zero there).
+        if (!on && !moving_segment_touch(segment, from, carried, reference).touches) continue;
         const int side = predicates::orientation(start.a, start.b, on ? reference : from);
         const Vec2 normal = side_normal(start.b - start.a, side);
         if (side == 0 || normal == Vec2{}) continue;
@@ -401,6 +405,15 @@ MovingMove resolve_moving_contact(const MovingObstacles& moving, const ContactMo
             move.position = carried + direction * offset;
             if (moving_path_is_clear(moving, from, move.position, reference)) return move;
         }
+    }
+    // At the tip of a wedge narrower than the turn no straight move keeps both sides: one starting
+    // exactly on an end point rides it.
+    const MovingSegment& met = moving.segments[first_segment];
+    for (const auto& [start, end] : {std::pair{met.from.a, met.to.a}, std::pair{met.from.b, met.to.b}}) {
+        if (from != start) continue;
+        move.position = end;
+        move.velocity = (end - start) / moving.duration;
+        if (moving_path_is_clear(moving, from, end, reference)) return move;
     }
     move.position = carried;
     move.certified = false;
