@@ -6,6 +6,7 @@
 
 #include "contact/edge_contact.hpp"
 #include "contact/orientation_filter.hpp"
+#include "query/hull_tests.hpp"
 
 namespace meko {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // Exact winding test of p against the closed loop point(0) .. point(count - 1): on the loop, or
-// wound around a non-zero number of times.
+// wound around a non-zero number of times (a sensor's own polygon; hulls use the queries' test).
 template <class Point>
 bool loop_contains(std::size_t count, Point&& point, Vec2 p)
 {
@@ -106,8 +107,7 @@ Proximity inside_at(Vec2 p)
 
 bool hull_contains(const HullView& hull, Vec2 p)
 {
-    return loop_contains(
-        hull.loop.size(), [&hull](std::size_t k) { return hull.at(k); }, p);
+    return hull_contains(ParticlePositions{hull.x, hull.y}, hull.loop, p); // the queries' exact test
 }
 
 Proximity hull_near_hull(const HullView& a, const Box& box_a, const HullView& b, const Box& box_b,
